@@ -1,0 +1,19 @@
+# pushsim_add_test(<name> SOURCES <files...> LIBS <targets...>)
+# One executable per tested folder; every TEST becomes its own ctest entry.
+function(pushsim_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main pushsim_options)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(sub
+    control/model control/actuator control/qp control/hand control/lqr control/walking
+    control/controller engine/world engine/scenario engine/log engine/render
+    app/runner app/cli app/gui integration)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
