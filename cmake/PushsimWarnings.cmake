@@ -4,6 +4,12 @@ target_compile_options(pushsim_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow
   # the same scenario must give a byte-identical log: no fused multiply-add reordering
   -ffp-contract=off)
+# GCC 12 at -O2/-O3 reports -Wrestrict falsely inside std::string concatenation
+# (GCC bug 105651); the warning is kept on other compilers
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(pushsim_options INTERFACE -Wno-restrict)
+endif()
 if(PUSHSIM_WERROR)
   target_compile_options(pushsim_options INTERFACE -Werror)
 endif()

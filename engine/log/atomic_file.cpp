@@ -11,8 +11,11 @@ namespace {
 
 std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
   // the pid keeps two concurrent runs (e.g. maxpush trials) from sharing a temporary
-  return path.parent_path() /
-         ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
+  std::string name = ".";  // appended piecewise: GCC 12 warns falsely on operator+ chains
+  name += path.filename().string();
+  name += ".tmp.";
+  name += std::to_string(::getpid());
+  return path.parent_path() / name;
 }
 
 [[noreturn]] void fail(const std::string& what, const std::filesystem::path& path) {
