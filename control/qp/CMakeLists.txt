@@ -1,0 +1,3 @@
+target_sources(pushsim_control PRIVATE
+  qp_problem.cpp
+  qp_solver.cpp)
