@@ -1226,6 +1226,7 @@ def yaml_text(model, postures, infos):
            "# the ground is the plane z = 0. Units: m and rad.",
            "#   base_position    pelvis origin in world [m]",
            "#   base_orientation pelvis orientation, unit quaternion in the order [w, x, y, z]",
+           "#   support          feet on the ground: left, right",
            "#   joints           angle [rad] of every one of the 31 revolute joints, listed in",
            "#                    the URDF's depth-first order",
            "# Supporting soles are flat on z = 0 to 1e-9 m (forward kinematics of the URDF).",
@@ -1236,7 +1237,6 @@ def yaml_text(model, postures, infos):
         c = info["com"]
         out.append("  %s:" % name)
         out.append("    # %s" % POSTURE_NOTES[name])
-        out.append("    # support: %s" % ", ".join(support))
         out.append("    # CoM in world [m]: [%s]; CoM height %.6f m" % (fvec3(c), c[2]))
         for p in ("l_", "r_"):
             pos, R = info[p + "sole"]
@@ -1247,6 +1247,8 @@ def yaml_text(model, postures, infos):
         for p in ("l_", "r_"):
             pos, n = info[p + "palm"]
             out.append("    # %spalm in world [m]: [%s], normal [%s]" % (p, fvec3(pos), fvec3(n)))
+        sides = [{"l_sole": "left", "r_sole": "right"}[f] for f in support]
+        out.append("    support: [%s]  # feet on the ground" % ", ".join(sides))
         out.append("    base_position: [%s]" % ", ".join(yfloat(v) for v in base_p))
         out.append("    base_orientation: [%s]  # [w, x, y, z]"
                    % ", ".join(yfloat(v) for v in quat_from_r(base_R)))

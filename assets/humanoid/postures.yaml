@@ -3,13 +3,13 @@
 # the ground is the plane z = 0. Units: m and rad.
 #   base_position    pelvis origin in world [m]
 #   base_orientation pelvis orientation, unit quaternion in the order [w, x, y, z]
+#   support          feet on the ground: left, right
 #   joints           angle [rad] of every one of the 31 revolute joints, listed in
 #                    the URDF's depth-first order
 # Supporting soles are flat on z = 0 to 1e-9 m (forward kinematics of the URDF).
 postures:
   stand:
     # double support, knees bent, torso upright, CoM over the ankles
-    # support: l_sole, r_sole
     # CoM in world [m]: [0.000000, 0.000000, 0.780000]; CoM height 0.780000 m
     # l_sole in world [m]: [0.000000, 0.100000, 0.000000], rpy [0.000000, 0.000000, 0.000000]
     # r_sole in world [m]: [0.000000, -0.100000, 0.000000], rpy [0.000000, 0.000000, 0.000000]
@@ -17,6 +17,7 @@ postures:
     # r_ankle centre in world [m]: [0.000000, -0.100000, 0.080000]
     # l_palm in world [m]: [0.075249, 0.304117, 0.643592], normal [0.000000, 0.988771, 0.149438]
     # r_palm in world [m]: [0.075249, -0.304117, 0.643592], normal [0.000000, -0.988771, 0.149438]
+    support: [left, right]  # feet on the ground
     base_position: [-0.0178398683, 0.0, 0.8153850132]
     base_orientation: [1.0, 0.0, 0.0, 0.0]  # [w, x, y, z]
     joints:
@@ -53,7 +54,6 @@ postures:
       r_wrist_aa: 0.0
   one_foot_left:
     # standing on the LEFT foot, right foot lifted, CoM over the left ankle
-    # support: l_sole
     # CoM in world [m]: [0.000000, 0.100000, 0.777699]; CoM height 0.777699 m
     # l_sole in world [m]: [0.000000, 0.100000, 0.000000], rpy [0.000000, 0.000000, 0.000000]
     # r_sole in world [m]: [0.000000, -0.100000, 0.070000], rpy [0.000000, 0.000000, 0.000000]
@@ -61,6 +61,7 @@ postures:
     # r_ankle centre in world [m]: [0.000000, -0.100000, 0.150000]
     # l_palm in world [m]: [0.066088, 0.428472, 0.631912], normal [0.000000, 0.988771, 0.149438]
     # r_palm in world [m]: [0.066088, -0.179761, 0.631912], normal [0.000000, -0.988771, 0.149438]
+    support: [left]  # feet on the ground
     base_position: [-0.0270013359, 0.1243553188, 0.8037043563]
     base_orientation: [1.0, 0.0, 0.0, 0.0]  # [w, x, y, z]
     joints:
@@ -97,7 +98,6 @@ postures:
       r_wrist_aa: 0.0
   one_foot_right:
     # standing on the RIGHT foot, left foot lifted, CoM over the right ankle
-    # support: r_sole
     # CoM in world [m]: [0.000000, -0.100000, 0.777699]; CoM height 0.777699 m
     # l_sole in world [m]: [0.000000, 0.100000, 0.070000], rpy [0.000000, 0.000000, 0.000000]
     # r_sole in world [m]: [0.000000, -0.100000, 0.000000], rpy [0.000000, 0.000000, 0.000000]
@@ -105,6 +105,7 @@ postures:
     # r_ankle centre in world [m]: [0.000000, -0.100000, 0.080000]
     # l_palm in world [m]: [0.066088, 0.179761, 0.631912], normal [0.000000, 0.988771, 0.149438]
     # r_palm in world [m]: [0.066088, -0.428472, 0.631912], normal [0.000000, -0.988771, 0.149438]
+    support: [right]  # feet on the ground
     base_position: [-0.0270013359, -0.1243553188, 0.8037043563]
     base_orientation: [1.0, 0.0, 0.0, 0.0]  # [w, x, y, z]
     joints:

@@ -1,1 +1,1 @@
-target_sources(pushsim_engine PRIVATE atomic_file.cpp)
+target_sources(pushsim_engine PRIVATE atomic_file.cpp csv_writer.cpp json_writer.cpp)

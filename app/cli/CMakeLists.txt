@@ -1,0 +1,8 @@
+# the `pushsim` headless command line; it never links ImGui or GLFW
+add_library(pushsim_cli STATIC command_list.cpp run_command.cpp)
+target_include_directories(pushsim_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pushsim_cli PUBLIC pushsim_runner CLI11::CLI11 pushsim_options)
+
+add_executable(pushsim main.cpp)
+target_link_libraries(pushsim PRIVATE pushsim_cli)
+set_target_properties(pushsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,0 +1,56 @@
+#include "app/cli/run_command.hpp"
+
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+
+#include "app/runner/headless_run.hpp"
+#include "engine/scenario/scenario_loader.hpp"
+
+namespace pushsim::app {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string out = "out";
+  bool quiet = false;
+};
+
+int runCommand(const RunArgs& args) {
+  const engine::Scenario scenario = engine::loadScenario(args.scenario);
+  SimLoop loop(scenario);
+  RunOptions options;
+  options.out_dir = args.out;
+  options.progress = !args.quiet;
+  const RunResult result = runHeadless(loop, options);
+  if (!args.quiet) {
+    std::cout << scenario.name << ": " << toString(result.status);
+    if (result.fell) std::cout << " at " << result.fall_time << " s (" << loop.fall().reason << ")";
+    std::cout << ", " << result.sim_time << " s simulated at " << result.real_time_factor
+              << "x real time\n";
+    std::cout << "outputs: " << (std::filesystem::path(args.out) / "log.csv").string() << ", "
+              << (std::filesystem::path(args.out) / "summary.json").string() << "\n";
+  }
+  if (result.status == RunStatus::NumericalFailure) {
+    std::cerr << "pushsim run: " << loop.numericalFailure() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Run a scenario headless; write log.csv and summary.json");
+  cmd->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", args->out, "output folder")->capture_default_str();
+  cmd->add_flag("--quiet,-q", args->quiet, "no progress bar and no report");
+  cmd->callback([args] {
+    const int code = runCommand(*args);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace pushsim::app

@@ -1,0 +1,34 @@
+#pragma once
+// A whole headless run: scenario in, log.csv and summary.json out (atomically).
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "app/runner/sim_loop.hpp"
+
+namespace pushsim::app {
+
+struct RunOptions {
+  std::filesystem::path out_dir;       // empty: write nothing
+  bool progress = false;               // draw a progress bar on stderr
+  // called after every tick, e.g. to render frames; may be empty
+  std::function<void(const SimLoop&)> on_tick;
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::Running;
+  double sim_time = 0.0;           // [s]
+  double wall_time = 0.0;          // [s]
+  double real_time_factor = 0.0;   // sim_time / wall_time
+  bool fell = false;
+  double fall_time = 0.0;          // [s]
+  double final_com_deviation = 0.0;  // [m]
+  double max_com_deviation = 0.0;    // [m]
+  std::string summary_json;          // the summary document
+};
+
+/// Runs the loop to completion. Writes out_dir/log.csv and out_dir/summary.json.
+/// @throws std::runtime_error on I/O failure.
+RunResult runHeadless(SimLoop& loop, const RunOptions& options);
+
+}  // namespace pushsim::app

@@ -1,0 +1,60 @@
+#include "app/runner/run_summary.hpp"
+
+#include <cstdio>
+
+#include "engine/log/json_writer.hpp"
+#include "engine/world/push.hpp"
+
+namespace pushsim::app {
+
+std::string summaryJson(const SimLoop& loop, const RunResult& result) {
+  const engine::Scenario& s = loop.scenario();
+  char hash[32];
+  std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(s.hash));
+  engine::JsonWriter j;
+  j.beginObject();
+  j.key("pushsim_version").value(PUSHSIM_VERSION);
+  j.key("scenario").value(s.path);
+  j.key("scenario_name").value(s.name);
+  j.key("scenario_hash").value(hash);
+  j.key("seed").value(static_cast<double>(s.seed));
+  j.key("controller").value(s.controller.type);
+  j.key("status").value(toString(result.status));
+  if (!loop.numericalFailure().empty()) j.key("error").value(loop.numericalFailure());
+  j.key("fell").value(result.fell);
+  j.key("fall_time");
+  result.fell ? j.value(result.fall_time) : j.null();
+  j.key("fall_reason").value(loop.fall().reason);
+  j.key("sim_time").value(result.sim_time);
+  j.key("ticks").value(static_cast<double>(loop.ticks()));
+  j.key("pushes").beginArray();
+  for (std::size_t i = 0; i < s.pushes.size(); ++i) {
+    const engine::PushDef& p = s.pushes[i];
+    j.beginObject();
+    j.key("name").value(p.name);
+    j.key("link").value(p.link);
+    j.key("start").value(p.start);
+    j.key("peak_force").value(engine::peakForce(p));
+    j.key("impulse").value(loop.pushImpulses()[i]);
+    j.key("impulse_norm").value(loop.pushImpulses()[i].norm());
+    j.key("planned_impulse_norm").value(engine::totalImpulse(p).norm());
+    j.endObject();
+  }
+  j.endArray();
+  j.key("max_com_deviation").value(result.max_com_deviation);
+  j.key("final_com_deviation").value(result.final_com_deviation);
+  j.key("max_sole_slide").beginObject();
+  j.key("left").value(loop.maxSoleSlide()[0]);
+  j.key("right").value(loop.maxSoleSlide()[1]);
+  j.endObject();
+  j.key("wall_contact").value(loop.firstWallContact() >= 0.0);
+  j.key("first_wall_contact_time");
+  loop.firstWallContact() >= 0.0 ? j.value(loop.firstWallContact()) : j.null();
+  j.key("max_wall_force").value(loop.maxWallForce());
+  j.key("wall_time").value(result.wall_time);
+  j.key("real_time_factor").value(result.real_time_factor);
+  j.endObject();
+  return j.str();
+}
+
+}  // namespace pushsim::app

@@ -1,0 +1,193 @@
+#include "app/runner/sim_loop.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "control/controller/controller_registry.hpp"
+
+namespace pushsim::app {
+namespace {
+
+double horizontalDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return (a - b).head<2>().norm();
+}
+
+}  // namespace
+
+const char* toString(RunStatus status) {
+  switch (status) {
+    case RunStatus::Running: return "running";
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Fell: return "fell";
+    case RunStatus::NumericalFailure: return "numerical_failure";
+  }
+  return "unknown";
+}
+
+SimLoop::SimLoop(const engine::Scenario& scenario) : scenario_(scenario) {
+  const control::Model& model = *scenario_.model;
+  world_ = std::make_unique<engine::PhysicsWorld>(model, scenario_.world);
+  world_->setState(scenario_.q0, Eigen::VectorXd::Zero(model.nv));
+
+  control::ControllerContext ctx;
+  ctx.model = scenario_.model.get();
+  ctx.q_ref = scenario_.q0;
+  ctx.dt = scenario_.world.dt;
+  ctx.left_support = scenario_.left_support;
+  ctx.right_support = scenario_.right_support;
+  const control::ControllerType* type = control::findControllerType(scenario_.controller.type);
+  if (type == nullptr) {
+    throw std::invalid_argument("unknown controller '" + scenario_.controller.type + "'");
+  }
+  controller_ = type->make(ctx, scenario_.controller.params);
+
+  sensors_.q.resize(model.nq);
+  sensors_.v.resize(model.nv);
+  command_.tau = Eigen::VectorXd::Zero(model.nj);
+  record_.tau_desired = Eigen::VectorXd::Zero(model.nj);
+  record_.tau_applied = Eigen::VectorXd::Zero(model.nj);
+  record_.active_pushes.reserve(scenario_.pushes.size());
+  world_->getState(record_.q, record_.v);
+
+  for (const engine::PushDef& push : scenario_.pushes) {
+    const control::Frame& frame = model.frames[model.frameIndex(push.link)];
+    push_body_.push_back(frame.body);
+    push_X_BF.push_back(frame.X_BF);
+    push_impulse_.push_back(Eigen::Vector3d::Zero());
+  }
+
+  left_sole_frame_ = model.frameIndex(scenario_.world.left_sole_frame);
+  right_sole_frame_ = model.frameIndex(scenario_.world.right_sole_frame);
+  auto solePosition = [&](int f) {
+    const control::Frame& frame = model.frames[f];
+    return Eigen::Vector3d(world_->bodyPose(frame.body) * frame.X_BF.translation());
+  };
+  p_WLeftSole0_ = solePosition(left_sole_frame_);
+  p_WRightSole0_ = solePosition(right_sole_frame_);
+  p_WCom0_ = world_->centerOfMass();
+  p_WCom_prev_ = p_WCom0_;
+  record_.p_WCom = p_WCom0_;
+}
+
+SimLoop::~SimLoop() = default;
+
+void SimLoop::sense() {
+  world_->getState(sensors_.q, sensors_.v);
+  sensors_.t = world_->time();
+  const engine::ContactReport& c = world_->contacts();
+  sensors_.left_foot_normal_force = c.left_foot.normal_force;
+  sensors_.right_foot_normal_force = c.right_foot.normal_force;
+}
+
+void SimLoop::applyPushes(double t0, double t1) {
+  record_.push_force_W.setZero();
+  record_.active_pushes.clear();
+  for (std::size_t i = 0; i < scenario_.pushes.size(); ++i) {
+    const engine::PushDef& push = scenario_.pushes[i];
+    const Eigen::Vector3d f_W = engine::meanPushForce(push, t0, t1);
+    if (f_W.isZero(0.0)) continue;
+    const int body = push_body_[i];
+    const Eigen::Vector3d p_B = push_X_BF[i] * engine::pushPoint(push, 0.5 * (t0 + t1));
+    engine::BodyForce force;
+    force.body = body;
+    force.p_W = world_->bodyPose(body) * p_B;
+    force.f_W = f_W;
+    world_->addBodyForce(force);
+    push_impulse_[i] += f_W * (t1 - t0);
+    record_.push_force_W += f_W;
+    record_.active_pushes.push_back({static_cast<int>(i), force.p_W, f_W});
+  }
+}
+
+void SimLoop::tick() {
+  if (finished()) return;
+  const double t0 = world_->time();
+  const double dt = scenario_.world.dt;
+  sense();
+  controller_->step(sensors_, command_);
+  if (!command_.tau.allFinite()) {
+    numerical_failure_ = "controller '" + scenario_.controller.type +
+                         "' returned a non-finite torque at t = " + std::to_string(t0) + " s";
+    return;
+  }
+  record_.tau_desired = command_.tau;
+  // an ideal torque source, saturated at the URDF effort limits
+  const control::Model& model = *scenario_.model;
+  for (int j = 0; j < model.nj; ++j) {
+    const double limit = model.bodies[j + 1].limits.effort;
+    record_.tau_applied[j] = std::clamp(command_.tau[j], -limit, limit);
+  }
+  world_->setJointTorques(record_.tau_applied);
+  applyPushes(t0, t0 + dt);
+  world_->step();
+  ++ticks_;
+  measure();
+  detectFall();
+}
+
+void SimLoop::measure() {
+  world_->getState(record_.q, record_.v);
+  record_.t = world_->time();
+  if (!record_.q.allFinite() || !record_.v.allFinite()) {
+    numerical_failure_ = "the physics state became non-finite at t = " +
+                         std::to_string(record_.t) + " s";
+    return;
+  }
+  record_.p_WCom = world_->centerOfMass();
+  record_.v_WCom = (record_.p_WCom - p_WCom_prev_) / scenario_.world.dt;
+  p_WCom_prev_ = record_.p_WCom;
+  record_.push_impulse_W.setZero();
+  for (const Eigen::Vector3d& j : push_impulse_) record_.push_impulse_W += j;
+  max_com_deviation_ = std::max(max_com_deviation_, comDeviation());
+
+  const control::Model& model = *scenario_.model;
+  auto solePosition = [&](int f) {
+    const control::Frame& frame = model.frames[f];
+    return Eigen::Vector3d(world_->bodyPose(frame.body) * frame.X_BF.translation());
+  };
+  if (scenario_.left_support) {
+    max_sole_slide_[0] = std::max(max_sole_slide_[0],
+                                  horizontalDistance(solePosition(left_sole_frame_), p_WLeftSole0_));
+  }
+  if (scenario_.right_support) {
+    max_sole_slide_[1] = std::max(
+        max_sole_slide_[1], horizontalDistance(solePosition(right_sole_frame_), p_WRightSole0_));
+  }
+  const engine::ContactReport& c = world_->contacts();
+  if (c.wall_contact && first_wall_contact_ < 0.0) first_wall_contact_ = record_.t;
+  max_wall_force_ = std::max(max_wall_force_, c.wall_normal_force);
+}
+
+void SimLoop::detectFall() {
+  if (fall_.fell || !numerical_failure_.empty()) return;
+  const double base_z = record_.q[2];
+  const engine::ContactReport& c = world_->contacts();
+  if (base_z < scenario_.fall.min_base_height) {
+    fall_ = {true, record_.t, "base below " + std::to_string(scenario_.fall.min_base_height) + " m"};
+  } else if (c.non_foot_ground_contact) {
+    for (const engine::ContactPoint& p : c.points) {
+      if (p.surface == engine::ContactSurface::Ground && p.body != c.left_foot.body &&
+          p.body != c.right_foot.body) {
+        fall_ = {true, record_.t, model().bodies[p.body].name + " touched the ground"};
+        break;
+      }
+    }
+  }
+}
+
+double SimLoop::comDeviation() const { return horizontalDistance(record_.p_WCom, p_WCom0_); }
+
+bool SimLoop::finished() const {
+  if (!numerical_failure_.empty()) return true;
+  const double t = world_->time();
+  if (fall_.fell && t >= fall_.time + scenario_.fall.continue_after - 1e-12) return true;
+  return t >= scenario_.duration - 0.5 * scenario_.world.dt;
+}
+
+RunStatus SimLoop::status() const {
+  if (!numerical_failure_.empty()) return RunStatus::NumericalFailure;
+  if (!finished()) return RunStatus::Running;
+  return fall_.fell ? RunStatus::Fell : RunStatus::Completed;
+}
+
+}  // namespace pushsim::app

@@ -1,0 +1,106 @@
+#pragma once
+// SimLoop: one fixed-rate tick = sense -> control -> actuate -> push -> step, shared by the
+// headless CLI and the GUI. It owns the world and the controller of one scenario run.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/controller/controller.hpp"
+#include "engine/scenario/scenario_def.hpp"
+#include "engine/world/physics_world.hpp"
+
+namespace pushsim::app {
+
+/// Everything measured at the end of one tick, as plain data (logs, overlays, plots).
+struct TickRecord {
+  double t = 0.0;                 // time at the end of the tick [s]
+  Eigen::VectorXd q, v;           // true state (Model conventions)
+  Eigen::VectorXd tau_desired;    // controller output [N m]
+  Eigen::VectorXd tau_applied;    // torque reaching the joints [N m]
+  Eigen::Vector3d p_WCom = Eigen::Vector3d::Zero();   // [m]
+  Eigen::Vector3d v_WCom = Eigen::Vector3d::Zero();   // [m/s]
+  Eigen::Vector3d push_force_W = Eigen::Vector3d::Zero();    // sum of pushes this tick [N]
+  Eigen::Vector3d push_impulse_W = Eigen::Vector3d::Zero();  // sum delivered so far [N s]
+  struct ActivePush {
+    int index = 0;                                   // into Scenario::pushes
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();   // application point [m]
+    Eigen::Vector3d f_W = Eigen::Vector3d::Zero();   // mean force over the tick [N]
+  };
+  std::vector<ActivePush> active_pushes;
+};
+
+enum class RunStatus { Running, Completed, Fell, NumericalFailure };
+
+struct FallInfo {
+  bool fell = false;
+  double time = 0.0;       // [s]
+  std::string reason;      // "base below 0.45 m", "l_shank touched the ground"
+};
+
+class SimLoop {
+ public:
+  /// @throws std::invalid_argument / ScenarioError when the scenario cannot be built.
+  explicit SimLoop(const engine::Scenario& scenario);
+  ~SimLoop();
+
+  /// Advances one control period.
+  void tick();
+  /// True once the duration is reached, or continue_after has passed since a fall, or the
+  /// state became non-finite.
+  bool finished() const;
+  RunStatus status() const;
+
+  const engine::Scenario& scenario() const { return scenario_; }
+  const control::Model& model() const { return *scenario_.model; }
+  const engine::PhysicsWorld& world() const { return *world_; }
+  const control::Controller& controller() const { return *controller_; }
+  const TickRecord& record() const { return record_; }
+  const FallInfo& fall() const { return fall_; }
+  long ticks() const { return ticks_; }
+
+  /// Impulse delivered so far by each push, world frame [N s].
+  const std::vector<Eigen::Vector3d>& pushImpulses() const { return push_impulse_; }
+  /// Largest horizontal distance of the CoM from its start so far [m].
+  double maxComDeviation() const { return max_com_deviation_; }
+  /// Horizontal distance of the CoM from its start now [m].
+  double comDeviation() const;
+  /// Largest horizontal slide of each supporting sole from its start, left and right [m].
+  Eigen::Vector2d maxSoleSlide() const { return max_sole_slide_; }
+  /// First time a robot body pressed on the wall; negative if never [s].
+  double firstWallContact() const { return first_wall_contact_; }
+  double maxWallForce() const { return max_wall_force_; }
+  std::string numericalFailure() const { return numerical_failure_; }
+
+ private:
+  void sense();
+  void applyPushes(double t0, double t1);
+  void measure();
+  void detectFall();
+
+  engine::Scenario scenario_;
+  std::unique_ptr<engine::PhysicsWorld> world_;
+  std::unique_ptr<control::Controller> controller_;
+  control::Sensors sensors_;
+  control::Command command_;
+  TickRecord record_;
+  FallInfo fall_;
+  long ticks_ = 0;
+  std::vector<int> push_body_;             // per push
+  std::vector<Eigen::Isometry3d> push_X_BF;  // per push: pushed frame in its body
+  std::vector<Eigen::Vector3d> push_impulse_;
+  Eigen::Vector3d p_WCom0_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_WCom_prev_ = Eigen::Vector3d::Zero();
+  double max_com_deviation_ = 0.0;
+  int left_sole_frame_ = -1;
+  int right_sole_frame_ = -1;
+  Eigen::Vector3d p_WLeftSole0_, p_WRightSole0_;
+  Eigen::Vector2d max_sole_slide_ = Eigen::Vector2d::Zero();
+  double first_wall_contact_ = -1.0;
+  double max_wall_force_ = 0.0;
+  std::string numerical_failure_;
+};
+
+const char* toString(RunStatus status);
+
+}  // namespace pushsim::app

@@ -1,0 +1,61 @@
+#pragma once
+// The interface every balance controller implements: sensors in, desired torques and named
+// telemetry out. Nothing here knows about logs, GUIs or the simulator (DESIGN.md).
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "control/model/model.hpp"
+
+namespace pushsim::control {
+
+/// What the robot senses at one control tick, after the sensing model.
+struct Sensors {
+  double t = 0.0;       // time [s]
+  Eigen::VectorXd q;    // generalized position estimate (Model conventions), size nq
+  Eigen::VectorXd v;    // generalized velocity estimate, size nv
+  double left_foot_normal_force = 0.0;   // vertical ground force under the left sole [N]
+  double right_foot_normal_force = 0.0;  // [N]
+};
+
+/// What the controller asks of the joints.
+struct Command {
+  Eigen::VectorXd tau;  // desired joint torques, joint order, size nj [N m]
+};
+
+/// Named scalar signals a controller publishes every tick. Names are fixed when the
+/// controller is built, so logging and plotting bind to them once.
+struct Telemetry {
+  std::vector<std::string> names;
+  Eigen::VectorXd values;
+  std::string state;  // short human-readable controller state, e.g. "balancing"
+
+  /// Registers a signal at construction time; returns its index.
+  int add(std::string name) {
+    names.push_back(std::move(name));
+    values.conservativeResize(static_cast<Eigen::Index>(names.size()));
+    values[values.size() - 1] = 0.0;
+    return static_cast<int>(names.size()) - 1;
+  }
+};
+
+/// What every controller is built from.
+struct ControllerContext {
+  const Model* model = nullptr;
+  Eigen::VectorXd q_ref;  // the posture to hold, size nq
+  double dt = 1e-3;       // control period [s]
+  bool left_support = true;   // feet on the ground in the reference posture
+  bool right_support = true;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual std::string_view type() const = 0;
+  /// One control tick. Must not allocate. cmd.tau is sized nj by the caller.
+  virtual void step(const Sensors& sensors, Command& cmd) = 0;
+  virtual const Telemetry& telemetry() const = 0;
+};
+
+}  // namespace pushsim::control

@@ -1,0 +1,1 @@
+target_sources(pushsim_engine PRIVATE yaml_reader.cpp push_csv.cpp posture_file.cpp scenario_loader.cpp)

@@ -1,0 +1,355 @@
+#include "engine/scenario/scenario_loader.hpp"
+
+#include <fnmatch.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "control/controller/controller_registry.hpp"
+#include "control/model/urdf_parser.hpp"
+#include "engine/scenario/posture_file.hpp"
+#include "engine/scenario/push_csv.hpp"
+#include "engine/scenario/yaml_reader.hpp"
+
+namespace pushsim::engine {
+namespace {
+
+namespace fs = std::filesystem;
+
+// FNV-1a over the bytes of every file the scenario reads
+class ContentHash {
+ public:
+  void addFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    for (unsigned char c : text.str()) hash_ = (hash_ ^ c) * 1099511628211ull;
+  }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 14695981039346656037ull;
+};
+
+class Loader {
+ public:
+  explicit Loader(const std::string& path) : path_(path), dir_(fs::path(path).parent_path()) {}
+
+  Scenario load() {
+    const YamlNode root = YamlNode::loadFile(path_);
+    hash_.addFile(path_);
+    root.expectMap({"name", "description", "robot", "world", "duration", "seed", "pushes",
+                    "controller", "fall", "output"});
+    Scenario s;
+    s.path = path_;
+    s.name = root.getString("name", fs::path(path_).stem().string());
+    s.description = root.getString("description", "");
+    loadRobot(root.child("robot"), s);
+    if (root.has("world")) loadWorld(root.child("world"), s);
+    s.duration = root.getDouble("duration", s.duration);
+    if (!(s.duration > 0.0)) root.child("duration").fail("must be a positive time [s]");
+    if (root.has("seed")) s.seed = root.child("seed").asUint64();
+    if (root.has("pushes")) {
+      for (const YamlNode& p : root.child("pushes").items()) s.pushes.push_back(loadPush(p, s));
+    }
+    loadController(root.has("controller") ? root.child("controller") : YamlNode(YAML::Node(), path_, "controller"), s);
+    if (root.has("fall")) loadFall(root.child("fall"), s.fall);
+    if (root.has("output")) loadOutput(root.child("output"), s.output);
+    s.hash = hash_.value();
+    return s;
+  }
+
+ private:
+  std::string resolve(const YamlNode& node) const {
+    const fs::path p(node.asString());
+    const fs::path full = p.is_absolute() ? p : dir_ / p;
+    std::error_code ec;
+    if (!fs::is_regular_file(full, ec)) node.fail("file '" + full.string() + "' does not exist");
+    return full.lexically_normal().string();
+  }
+
+  void loadRobot(const YamlNode& robot, Scenario& s) {
+    robot.expectMap({"urdf", "postures", "posture", "joints", "base_position"});
+    s.urdf_path = resolve(robot.child("urdf"));
+    try {
+      s.model = std::make_shared<const control::Model>(control::parseUrdfFile(s.urdf_path));
+    } catch (const control::UrdfError& e) {
+      throw ScenarioError(robot.child("urdf").where() + ": robot.urdf: " + e.what());
+    }
+    hash_.addFile(s.urdf_path);
+    for (const control::Geometry& g : s.model->visuals) {
+      if (g.shape.type == control::Shape::Type::Mesh) hash_.addFile(g.shape.mesh_path);
+    }
+    const std::string postures =
+        robot.has("postures")
+            ? resolve(robot.child("postures"))
+            : (fs::path(s.urdf_path).parent_path() / "postures.yaml").string();
+    s.posture_name = robot.getString("posture", "stand");
+    const Posture posture = loadPosture(postures, s.posture_name, *s.model);
+    hash_.addFile(postures);
+    s.q0 = posture.q;
+    s.left_support = posture.left_support;
+    s.right_support = posture.right_support;
+    if (robot.has("joints")) {
+      for (const auto& [joint, value] : robot.child("joints").entries()) {
+        const int j = s.model->findJoint(joint);
+        if (j < 0) value.fail("the robot has no joint '" + joint + "'");
+        const double angle = value.asDouble();
+        const control::JointLimits& lim = s.model->bodies[j + 1].limits;
+        if (angle < lim.lower || angle > lim.upper) {
+          value.fail("outside the joint limits [" + std::to_string(lim.lower) + ", " +
+                     std::to_string(lim.upper) + "] rad");
+        }
+        s.q0[7 + j] = angle;
+      }
+    }
+    if (robot.has("base_position")) s.q0.head<3>() = robot.child("base_position").asVector3();
+  }
+
+  void loadWorld(const YamlNode& w, Scenario& s) {
+    WorldDef& def = s.world;
+    w.expectMap({"dt", "substeps", "solver_iterations", "gravity", "collision_margin", "ground",
+                 "wall", "contact_points"});
+    def.dt = w.getDouble("dt", def.dt);
+    if (!(def.dt > 0.0 && def.dt <= 0.05)) w.child("dt").fail("must be a period in (0, 0.05] s");
+    def.substeps = w.getInt("substeps", def.substeps);
+    if (def.substeps < 1 || def.substeps > 100) w.child("substeps").fail("must be in 1..100");
+    def.solver_iterations = w.getInt("solver_iterations", def.solver_iterations);
+    if (def.solver_iterations < 1 || def.solver_iterations > 1000) {
+      w.child("solver_iterations").fail("must be in 1..1000");
+    }
+    def.gravity_W = w.getVector3("gravity", def.gravity_W);
+    def.collision_margin = w.getDouble("collision_margin", def.collision_margin);
+    if (def.collision_margin < 0.0 || def.collision_margin >= 0.05) {
+      w.child("collision_margin").fail("must be in [0, 0.05) m");
+    }
+    if (w.has("ground")) {
+      const YamlNode g = w.child("ground");
+      g.expectMap({"friction", "restitution"});
+      def.ground.friction = g.getDouble("friction", def.ground.friction);
+      if (def.ground.friction < 0.0) g.child("friction").fail("must be >= 0");
+      def.ground.restitution = g.getDouble("restitution", def.ground.restitution);
+      if (def.ground.restitution < 0.0 || def.ground.restitution > 1.0) {
+        g.child("restitution").fail("must be in [0, 1]");
+      }
+    }
+    if (w.has("wall")) {
+      const YamlNode wall = w.child("wall");
+      wall.expectMap({"enabled", "position", "yaw", "size", "friction"});
+      def.wall.enabled = wall.getBool("enabled", def.wall.enabled);
+      def.wall.p_WCenter = wall.getVector3("position", def.wall.p_WCenter);
+      def.wall.yaw = wall.getDouble("yaw", def.wall.yaw);
+      def.wall.size = wall.getVector3("size", def.wall.size);
+      if ((def.wall.size.array() <= 0.0).any()) wall.child("size").fail("must be positive [m]");
+      def.wall.friction = wall.getDouble("friction", def.wall.friction);
+      if (def.wall.friction < 0.0) wall.child("friction").fail("must be >= 0");
+    }
+    if (w.has("contact_points")) loadContactPoints(w.child("contact_points"), s);
+  }
+
+  void loadContactPoints(const YamlNode& c, Scenario& s) {
+    c.expectMap({"grid", "points"});
+    WorldDef& def = s.world;
+    if (c.has("grid")) {
+      const YamlNode g = c.child("grid");
+      if (!def.wall.enabled) g.fail("a contact grid needs an enabled wall");
+      g.expectMap({"along", "height", "friction"});
+      auto range = [](const YamlNode& n, double& lo, double& hi, int& count) {
+        const std::vector<YamlNode> xs = n.items();
+        if (xs.size() != 3) n.fail("expected [first, last, count]");
+        lo = xs[0].asDouble();
+        hi = xs[1].asDouble();
+        count = xs[2].asInt();
+        if (count < 1 || count > 100) xs[2].fail("count must be in 1..100");
+        if (count > 1 && !(hi > lo)) n.fail("last must be greater than first");
+      };
+      double a0, a1, h0, h1;
+      int na, nh;
+      range(g.child("along"), a0, a1, na);
+      range(g.child("height"), h0, h1, nh);
+      const double mu = g.getDouble("friction", def.wall.friction);
+      if (mu < 0.0) g.child("friction").fail("must be >= 0");
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(def.wall.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      // the face that looks at the robot's starting position
+      Eigen::Vector3d n = R.col(1);
+      const Eigen::Vector3d to_robot = s.q0.head<3>() - def.wall.p_WCenter;
+      if (n.dot(to_robot) < 0.0) n = -n;
+      for (int i = 0; i < na; ++i) {
+        const double a = na == 1 ? a0 : a0 + (a1 - a0) * i / (na - 1);
+        if (std::abs(a) > 0.5 * def.wall.size.x()) g.child("along").fail("points run off the wall");
+        for (int k = 0; k < nh; ++k) {
+          const double h = nh == 1 ? h0 : h0 + (h1 - h0) * k / (nh - 1);
+          const double bottom = def.wall.p_WCenter.z() - 0.5 * def.wall.size.z();
+          if (h < bottom || h > bottom + def.wall.size.z()) {
+            g.child("height").fail("points lie above or below the wall");
+          }
+          ContactPointDef p;
+          p.p_W = def.wall.p_WCenter + a * R.col(0) + 0.5 * def.wall.size.y() * n;
+          p.p_W.z() = h;
+          p.normal_W = n;
+          p.friction = mu;
+          def.contact_points.push_back(p);
+        }
+      }
+    }
+    if (c.has("points")) {
+      for (const YamlNode& p : c.child("points").items()) {
+        p.expectMap({"position", "normal", "friction"});
+        ContactPointDef point;
+        point.p_W = p.child("position").asVector3();
+        point.normal_W = p.child("normal").asVector3();
+        if (point.normal_W.norm() < 1e-9) p.child("normal").fail("must be non-zero");
+        point.normal_W.normalize();
+        point.friction = p.getDouble("friction", def.wall.friction);
+        if (point.friction < 0.0) p.child("friction").fail("must be >= 0");
+        def.contact_points.push_back(point);
+      }
+    }
+  }
+
+  PushDef loadPush(const YamlNode& p, const Scenario& s) {
+    p.expectMap({"name", "link", "point", "direction", "start", "profile", "force", "duration",
+                 "file", "scale"});
+    PushDef push;
+    push.name = p.getString("name", "push" + std::to_string(push_count_++));
+    push.link = p.child("link").asString();
+    if (s.model->findFrame(push.link) < 0) {
+      p.child("link").fail("the robot has no link '" + push.link + "'");
+    }
+    push.p_L = p.getVector3("point", push.p_L);
+    push.start = p.child("start").asDouble();
+    if (push.start < 0.0) p.child("start").fail("must be >= 0 [s]");
+    const std::string profile = p.getString("profile", "constant");
+    if (profile == "constant" || profile == "half_sine") {
+      push.profile = profile == "constant" ? PushProfileType::Constant : PushProfileType::HalfSine;
+      const YamlNode dir = p.child("direction");
+      push.direction_W = dir.asVector3();
+      if (push.direction_W.norm() < 1e-9) dir.fail("must be non-zero");
+      push.direction_W.normalize();
+      push.force = p.child("force").asDouble();
+      if (push.force < 0.0) p.child("force").fail("must be >= 0 [N] (use direction for sign)");
+      push.duration = p.child("duration").asDouble();
+      if (!(push.duration > 0.0)) p.child("duration").fail("must be > 0 [s]");
+      for (const char* k : {"file", "scale"}) {
+        if (p.has(k)) p.child(k).fail(std::string("only recorded profiles take '") + k + "'");
+      }
+    } else if (profile == "recorded") {
+      push.profile = PushProfileType::Recorded;
+      const YamlNode file = p.child("file");
+      const std::string csv = resolve(file);
+      push.recorded = loadPushCsv(csv);
+      hash_.addFile(csv);
+      push.scale = p.getDouble("scale", 1.0);
+      if (push.scale < 0.0) p.child("scale").fail("must be >= 0");
+      for (const char* k : {"direction", "force", "duration"}) {
+        if (p.has(k)) {
+          p.child(k).fail(std::string("recorded profiles take their force from the CSV, not '") +
+                          k + "'");
+        }
+      }
+    } else {
+      p.child("profile").fail("expected constant, half_sine or recorded, got '" + profile + "'");
+    }
+    try {
+      validatePushDef(push);
+    } catch (const std::invalid_argument& e) {
+      p.fail(e.what());
+    }
+    return push;
+  }
+
+  void loadController(const YamlNode& c, Scenario& s) {
+    ControllerDef& def = s.controller;
+    if (c.raw() && c.has("type")) def.type = c.child("type").asString();
+    const control::ControllerType* type = control::findControllerType(def.type);
+    if (type == nullptr) {
+      (c.raw() && c.has("type") ? c.child("type") : c)
+          .fail("unknown controller '" + def.type + "' (available: " +
+                control::controllerTypeNames() + ")");
+    }
+    const std::vector<control::ParamSpec> specs = type->params();
+    const int nj = s.model->nj;
+    def.params = control::defaultParams(specs, nj);
+    if (!c.raw()) return;
+    std::vector<std::string> allowed = {"type"};
+    for (const control::ParamSpec& spec : specs) allowed.push_back(spec.key);
+    c.expectMap(allowed);
+    for (const auto& [key, node] : c.entries()) {
+      if (key == "type") continue;
+      const control::ParamSpec& spec = *control::findParam(specs, key);
+      def.params[key] = parseParam(spec, node, *s.model);
+    }
+    try {
+      control::validateParams(specs, def.params, nj);
+    } catch (const std::invalid_argument& e) {
+      c.fail(e.what());
+    }
+  }
+
+  // a scalar (broadcast), a full list, or for per-joint values a map of joint names or
+  // glob patterns ("*_knee") to values, applied in file order
+  static Eigen::VectorXd parseParam(const control::ParamSpec& spec, const YamlNode& node,
+                                    const control::Model& model) {
+    const int n = control::paramSize(spec, model.nj);
+    Eigen::VectorXd out = Eigen::VectorXd::Constant(n, spec.default_value);
+    if (node.isScalar()) {
+      out.setConstant(node.asDouble());
+    } else if (node.isSequence()) {
+      const Eigen::VectorXd v = node.asVector();
+      if (v.size() != n) {
+        node.fail("expected " + std::to_string(n) + " values, got " + std::to_string(v.size()));
+      }
+      out = v;
+    } else if (node.isMap() && spec.shape == control::ParamSpec::Shape::PerJoint) {
+      for (const auto& [pattern, value] : node.entries()) {
+        const double x = value.asDouble();
+        bool matched = false;
+        for (int j = 0; j < model.nj; ++j) {
+          if (fnmatch(pattern.c_str(), model.joint_names[j].c_str(), 0) == 0) {
+            out[j] = x;
+            matched = true;
+          }
+        }
+        if (!matched) value.fail("'" + pattern + "' matches no joint of the robot");
+      }
+    } else {
+      node.fail("expected a number or a list of numbers");
+    }
+    for (Eigen::Index i = 0; i < out.size(); ++i) {
+      if (out[i] < spec.min || out[i] > spec.max) {
+        node.fail("value " + std::to_string(out[i]) + " is outside [" + std::to_string(spec.min) +
+                  ", " + std::to_string(spec.max) + "] " + spec.unit);
+      }
+    }
+    return out;
+  }
+
+  static void loadFall(const YamlNode& f, FallDef& def) {
+    f.expectMap({"min_base_height", "continue_after"});
+    def.min_base_height = f.getDouble("min_base_height", def.min_base_height);
+    if (def.min_base_height < 0.0) f.child("min_base_height").fail("must be >= 0 [m]");
+    def.continue_after = f.getDouble("continue_after", def.continue_after);
+    if (def.continue_after < 0.0) f.child("continue_after").fail("must be >= 0 [s]");
+  }
+
+  static void loadOutput(const YamlNode& o, OutputDef& def) {
+    o.expectMap({"log_every", "log"});
+    def.log_every = o.getInt("log_every", def.log_every);
+    if (def.log_every < 1) o.child("log_every").fail("must be >= 1 tick");
+    def.log = o.getBool("log", def.log);
+  }
+
+  std::string path_;
+  fs::path dir_;
+  ContentHash hash_;
+  int push_count_ = 0;
+};
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) { return Loader(path).load(); }
+
+}  // namespace pushsim::engine

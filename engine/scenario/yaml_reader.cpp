@@ -1,0 +1,172 @@
+#include "engine/scenario/yaml_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace pushsim::engine {
+namespace {
+
+std::string joinPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string typeName(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "an undefined value";
+  }
+}
+
+}  // namespace
+
+YamlNode YamlNode::loadFile(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError(file + ": cannot read file");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return YamlNode(YAML::Load(text.str()), file, "");
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                        std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
+  }
+}
+
+std::string YamlNode::where() const {
+  const YAML::Mark mark = node_.Mark();
+  std::string out = file_;
+  if (!mark.is_null()) {
+    out += ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+  }
+  return out;
+}
+
+void YamlNode::fail(const std::string& message) const {
+  throw ScenarioError(where() + ": " + (path_.empty() ? "" : path_ + ": ") + message);
+}
+
+void YamlNode::expectMap(std::initializer_list<const char*> allowed) const {
+  expectMap(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlNode::expectMap(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) fail("expected a map, got " + typeName(node_));
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      YamlNode(kv.first, file_, joinPath(path_, key))
+          .fail("unknown key (allowed here: " + list + ")");
+    }
+  }
+}
+
+bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+YamlNode YamlNode::child(const std::string& key) const {
+  if (!node_.IsMap()) fail("expected a map, got " + typeName(node_));
+  const YAML::Node c = node_[key];
+  if (!c) fail("missing required key '" + key + "'");
+  return YamlNode(c, file_, joinPath(path_, key));
+}
+
+std::vector<YamlNode> YamlNode::items() const {
+  if (!node_.IsSequence()) fail("expected a list, got " + typeName(node_));
+  std::vector<YamlNode> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    out.emplace_back(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
+  if (!node_.IsMap()) fail("expected a map, got " + typeName(node_));
+  std::vector<std::pair<std::string, YamlNode>> out;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    out.emplace_back(key, YamlNode(kv.second, file_, joinPath(path_, key)));
+  }
+  return out;
+}
+
+double YamlNode::asDouble() const {
+  if (!node_.IsScalar()) fail("expected a number, got " + typeName(node_));
+  const std::string& s = node_.Scalar();
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size()) fail("expected a number, got '" + s + "'");
+  if (!std::isfinite(value)) fail("must be finite, got '" + s + "'");
+  return value;
+}
+
+int YamlNode::asInt() const {
+  if (!node_.IsScalar()) fail("expected an integer, got " + typeName(node_));
+  const std::string& s = node_.Scalar();
+  int value = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size()) fail("expected an integer, got '" + s + "'");
+  return value;
+}
+
+std::uint64_t YamlNode::asUint64() const {
+  if (!node_.IsScalar()) fail("expected a non-negative integer, got " + typeName(node_));
+  const std::string& s = node_.Scalar();
+  std::uint64_t value = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size()) {
+    fail("expected a non-negative integer, got '" + s + "'");
+  }
+  return value;
+}
+
+bool YamlNode::asBool() const {
+  if (!node_.IsScalar()) fail("expected true or false, got " + typeName(node_));
+  const std::string& s = node_.Scalar();
+  if (s == "true") return true;
+  if (s == "false") return false;
+  fail("expected true or false, got '" + s + "'");
+}
+
+std::string YamlNode::asString() const {
+  if (!node_.IsScalar()) fail("expected text, got " + typeName(node_));
+  return node_.Scalar();
+}
+
+Eigen::Vector3d YamlNode::asVector3() const {
+  if (!node_.IsSequence() || node_.size() != 3) fail("expected a list of 3 numbers [x, y, z]");
+  const std::vector<YamlNode> xs = items();
+  return Eigen::Vector3d(xs[0].asDouble(), xs[1].asDouble(), xs[2].asDouble());
+}
+
+Eigen::VectorXd YamlNode::asVector() const {
+  if (node_.IsScalar()) return Eigen::VectorXd::Constant(1, asDouble());
+  const std::vector<YamlNode> xs = items();
+  Eigen::VectorXd out(static_cast<Eigen::Index>(xs.size()));
+  for (std::size_t i = 0; i < xs.size(); ++i) out[static_cast<Eigen::Index>(i)] = xs[i].asDouble();
+  return out;
+}
+
+double YamlNode::getDouble(const std::string& key, double fallback) const {
+  return has(key) ? child(key).asDouble() : fallback;
+}
+int YamlNode::getInt(const std::string& key, int fallback) const {
+  return has(key) ? child(key).asInt() : fallback;
+}
+bool YamlNode::getBool(const std::string& key, bool fallback) const {
+  return has(key) ? child(key).asBool() : fallback;
+}
+std::string YamlNode::getString(const std::string& key, const std::string& fallback) const {
+  return has(key) ? child(key).asString() : fallback;
+}
+Eigen::Vector3d YamlNode::getVector3(const std::string& key, const Eigen::Vector3d& fallback) const {
+  return has(key) ? child(key).asVector3() : fallback;
+}
+
+}  // namespace pushsim::engine

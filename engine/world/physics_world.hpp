@@ -1,0 +1,78 @@
+#pragma once
+// The Bullet simulation of one robot beside a wall: a btMultiBodyDynamicsWorld in double
+// precision built from a control::Model. State goes in and out in the Model's conventions
+// (control/model/model.hpp), so nothing outside engine/world sees Bullet types.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "control/model/model.hpp"
+#include "engine/world/contact_report.hpp"
+#include "engine/world/world_def.hpp"
+
+namespace pushsim::engine {
+
+/// An external force on a body for the next step.
+struct BodyForce {
+  int body = 0;                                 // Model body index
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // application point [m]
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  // force [N]
+  Eigen::Vector3d tau_W = Eigen::Vector3d::Zero();  // extra pure torque [N m]
+};
+
+class PhysicsWorld {
+ public:
+  /// Builds the world. The model must outlive the world.
+  /// @throws std::invalid_argument naming the WorldDef field when the definition is invalid.
+  PhysicsWorld(const control::Model& model, const WorldDef& def);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  const control::Model& model() const { return model_; }
+  const WorldDef& def() const { return def_; }
+
+  /// Sets the robot state (q size nq, v size nv) and clears contact caches.
+  void setState(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+  /// Reads the robot state into q (nq) and v (nv); no allocation when they are sized.
+  void getState(Eigen::VectorXd& q, Eigen::VectorXd& v) const;
+
+  /// Joint torques [N m] (size nj) held constant over the next step and all its substeps.
+  void setJointTorques(const Eigen::VectorXd& tau);
+  /// Adds an external force for the next step only.
+  void addBodyForce(const BodyForce& force);
+
+  /// Advances the simulation by def().dt and refreshes contacts().
+  void step();
+
+  double time() const { return time_; }
+  const ContactReport& contacts() const { return contacts_; }
+
+  /// World pose of a Model body frame (the URDF link frame of the body).
+  Eigen::Isometry3d bodyPose(int body) const;
+  /// Total centre of mass of the robot [m], from Bullet's link poses.
+  Eigen::Vector3d centerOfMass() const;
+
+  /// Bullet's own forward dynamics without contacts or joint limits: the generalized
+  /// acceleration dv/dt (Model conventions, size nv) for state (q, v), joint torques tau and
+  /// external forces, computed by Bullet's articulated-body algorithm. The world state is
+  /// restored afterwards. For cross-checks of control/model against Bullet.
+  Eigen::VectorXd bulletForwardDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                        const Eigen::VectorXd& tau,
+                                        const std::vector<BodyForce>& forces = {});
+
+  struct Impl;
+
+ private:
+  const control::Model& model_;
+  WorldDef def_;
+  std::unique_ptr<Impl> impl_;
+  double time_ = 0.0;
+  ContactReport contacts_;
+};
+
+/// Checks a WorldDef. @throws std::invalid_argument naming the field.
+void validateWorldDef(const WorldDef& def);
+
+}  // namespace pushsim::engine
