@@ -1,0 +1,11 @@
+pushsim_add_test(actuator_tests
+  SOURCES
+    butterworth_test.cpp
+    gaussian_noise_test.cpp
+    joint_sensing_test.cpp
+    sine_fit_test.cpp
+    torque_loop_test.cpp
+    torque_loop_presets_test.cpp
+    torque_loop_response_test.cpp
+    torque_tracking_test.cpp
+  LIBS pushsim_control)
