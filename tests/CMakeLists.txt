@@ -10,7 +10,7 @@ function(pushsim_add_test name)
 endfunction()
 
 foreach(sub
-    control/model control/actuator control/qp control/hand control/lqr control/walking
+    control/urdf control/model control/actuator control/qp control/hand control/lqr control/walking
     control/controller engine/world engine/scenario engine/log engine/render
     app/runner app/cli app/gui integration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)

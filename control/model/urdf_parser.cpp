@@ -35,8 +35,11 @@ XmlIndex indexXml(const std::string& xml, const std::string& source) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error()) {
-    throw UrdfError(source + ":" + std::to_string(doc.ErrorRow()) + ":" +
-                    std::to_string(doc.ErrorCol()) + ": malformed XML: " + doc.ErrorDesc());
+    // tinyxml reports row 0 when the text ends inside an element
+    const std::string at = doc.ErrorRow() > 0 ? ":" + std::to_string(doc.ErrorRow()) + ":" +
+                                                    std::to_string(doc.ErrorCol())
+                                              : "";
+    throw UrdfError(source + at + ": malformed XML: " + doc.ErrorDesc());
   }
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (robot == nullptr) throw UrdfError(source + ": no <robot> element");

@@ -53,7 +53,7 @@ JsonWriter& JsonWriter::endArray() { return close(']'); }
 
 JsonWriter& JsonWriter::key(std::string_view k) {
   separate();
-  value(k);
+  appendString(k);
   out_ += ": ";
   after_key_ = true;
   return *this;
@@ -61,6 +61,11 @@ JsonWriter& JsonWriter::key(std::string_view k) {
 
 JsonWriter& JsonWriter::value(std::string_view s) {
   separate();
+  appendString(s);
+  return *this;
+}
+
+void JsonWriter::appendString(std::string_view s) {
   out_ += '"';
   for (char c : s) {
     switch (c) {
@@ -80,7 +85,6 @@ JsonWriter& JsonWriter::value(std::string_view s) {
     }
   }
   out_ += '"';
-  return *this;
 }
 
 JsonWriter& JsonWriter::value(double x) {

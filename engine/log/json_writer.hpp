@@ -26,6 +26,7 @@ class JsonWriter {
 
  private:
   void separate();
+  void appendString(std::string_view s);
   JsonWriter& close(char bracket);
   void indent();
   std::string out_;

@@ -55,7 +55,12 @@ class Loader {
     if (root.has("pushes")) {
       for (const YamlNode& p : root.child("pushes").items()) s.pushes.push_back(loadPush(p, s));
     }
-    loadController(root.has("controller") ? root.child("controller") : YamlNode(YAML::Node(), path_, "controller"), s);
+    if (root.has("controller")) {
+      const YamlNode controller = root.child("controller");
+      loadController(&controller, s);
+    } else {
+      loadController(nullptr, s);
+    }
     if (root.has("fall")) loadFall(root.child("fall"), s.fall);
     if (root.has("output")) loadOutput(root.child("output"), s.output);
     s.hash = hash_.value();
@@ -261,26 +266,29 @@ class Loader {
     return push;
   }
 
-  void loadController(const YamlNode& c, Scenario& s) {
+  // `node` is null when the scenario has no controller section: the defaults apply
+  void loadController(const YamlNode* node, Scenario& s) {
     ControllerDef& def = s.controller;
-    if (c.raw() && c.has("type")) def.type = c.child("type").asString();
+    if (node != nullptr && node->has("type")) def.type = node->child("type").asString();
     const control::ControllerType* type = control::findControllerType(def.type);
     if (type == nullptr) {
-      (c.raw() && c.has("type") ? c.child("type") : c)
-          .fail("unknown controller '" + def.type + "' (available: " +
-                control::controllerTypeNames() + ")");
+      const std::string msg = "unknown controller '" + def.type + "' (available: " +
+                              control::controllerTypeNames() + ")";
+      if (node != nullptr && node->has("type")) node->child("type").fail(msg);
+      throw ScenarioError(path_ + ": controller.type: " + msg);
     }
     const std::vector<control::ParamSpec> specs = type->params();
     const int nj = s.model->nj;
     def.params = control::defaultParams(specs, nj);
-    if (!c.raw()) return;
+    if (node == nullptr) return;
+    const YamlNode& c = *node;
     std::vector<std::string> allowed = {"type"};
     for (const control::ParamSpec& spec : specs) allowed.push_back(spec.key);
     c.expectMap(allowed);
-    for (const auto& [key, node] : c.entries()) {
+    for (const auto& [key, value] : c.entries()) {
       if (key == "type") continue;
       const control::ParamSpec& spec = *control::findParam(specs, key);
-      def.params[key] = parseParam(spec, node, *s.model);
+      def.params[key] = parseParam(spec, value, *s.model);
     }
     try {
       control::validateParams(specs, def.params, nj);

@@ -414,7 +414,7 @@ void PhysicsWorld::step() {
   }
   im.robot->clearForcesAndTorques();
   im.forces.clear();
-  time_ += def_.dt;
+  ++steps_;
   im.refreshPoses();
   summarizeContacts(contacts_, im.left_foot, im.right_foot);
 }

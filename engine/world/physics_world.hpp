@@ -46,7 +46,8 @@ class PhysicsWorld {
   /// Advances the simulation by def().dt and refreshes contacts().
   void step();
 
-  double time() const { return time_; }
+  /// Simulated time: the number of periods stepped times dt [s].
+  double time() const { return static_cast<double>(steps_) * def_.dt; }
   const ContactReport& contacts() const { return contacts_; }
 
   /// World pose of a Model body frame (the URDF link frame of the body).
@@ -68,7 +69,7 @@ class PhysicsWorld {
   const control::Model& model_;
   WorldDef def_;
   std::unique_ptr<Impl> impl_;
-  double time_ = 0.0;
+  long steps_ = 0;
   ContactReport contacts_;
 };
 

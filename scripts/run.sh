@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds Release into build/, and runs a scenario headless.
+#   scripts/run.sh [SCENARIO] [-- extra pushsim run arguments]
+# SCENARIO defaults to scenarios/wall_push.yaml; outputs go to out/<scenario name>/.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${PUSHSIM_BUILD_DIR:-$root/build}
+
+scenario=$root/scenarios/wall_push.yaml
+if [ $# -gt 0 ] && [ "$1" != "--" ]; then
+  scenario=$1
+  shift
+fi
+[ $# -gt 0 ] && [ "$1" = "--" ] && shift
+[ -f "$scenario" ] || { echo "run.sh: no scenario file '$scenario'" >&2; exit 2; }
+
+"$root/scripts/setup-build.sh"
+
+name=$(basename "$scenario" .yaml)
+out=$root/out/$name
+"$build/bin/pushsim" run "$scenario" --out "$out" "$@"
+echo "run.sh: outputs in $out"

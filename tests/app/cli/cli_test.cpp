@@ -1,0 +1,91 @@
+// The pushsim executable as a user meets it: exit codes, messages and output files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include "tests/support/temp_dir.hpp"
+
+namespace pushsim {
+namespace {
+
+using testing::readFile;
+using testing::sourcePath;
+using testing::TempDir;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome runPushsim(const std::string& args) {
+  const std::string cmd = std::string(PUSHSIM_BINARY) + " " + args + " 2>&1";
+  Outcome out;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return out;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+TEST(Cli, HelpListsTheSubcommands) {
+  const Outcome o = runPushsim("--help");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_NE(o.output.find("run"), std::string::npos);
+}
+
+TEST(Cli, BadScenarioExitsWithTwoAndNamesTheKey) {
+  TempDir dir;
+  const std::string yaml = dir.write(
+      "bad.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                      "\nworld:\n  dt: -1\n");
+  const Outcome o = runPushsim("run " + yaml + " --out " + (dir.path() / "out").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("bad.yaml:4:7: world.dt"), std::string::npos) << o.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out" / "summary.json"));
+}
+
+TEST(Cli, MissingScenarioFileExitsWithTwo) {
+  EXPECT_EQ(runPushsim("run /nonexistent/scenario.yaml").exit_code, 2);
+}
+
+TEST(Cli, UnknownOptionExitsWithTwo) {
+  EXPECT_EQ(runPushsim("run " + sourcePath("scenarios/stand.yaml") + " --frobnicate").exit_code, 2);
+}
+
+TEST(Cli, AFallIsAResultNotAnError) {
+  TempDir dir;
+  // a 400 N shove for 0.2 s topples the PD-controlled robot
+  const std::string yaml = dir.write(
+      "fall.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                       "\nduration: 3\npushes:\n  - {link: chest, start: 0.2, direction: [1, 0, 0], "
+                       "force: 400, duration: 0.2}\nfall: {continue_after: 0.2}\n");
+  const Outcome o = runPushsim("run " + yaml + " -q --out " + (dir.path() / "out").string());
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  const std::string summary = readFile((dir.path() / "out" / "summary.json").string());
+  EXPECT_NE(summary.find("\"fell\": true"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"status\": \"fell\""), std::string::npos) << summary;
+}
+
+TEST(Cli, RunWritesTheOutputsAtomically) {
+  TempDir dir;
+  const std::string yaml = dir.write(
+      "short.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                        "\nduration: 0.3\n");
+  const Outcome o = runPushsim("run " + yaml + " --out " + (dir.path() / "out").string());
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "out")) {
+    ++files;
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos);
+  }
+  EXPECT_EQ(files, 2);
+}
+
+}  // namespace
+}  // namespace pushsim

@@ -1,0 +1,1 @@
+pushsim_add_test(urdf_tests SOURCES urdf_parser_test.cpp LIBS pushsim_control)

@@ -1,0 +1,1 @@
+pushsim_add_test(scenario_tests SOURCES scenario_loader_test.cpp LIBS pushsim_engine)

@@ -1,0 +1,218 @@
+#include "engine/scenario/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/temp_dir.hpp"
+
+namespace pushsim::engine {
+namespace {
+
+using pushsim::testing::sourcePath;
+using pushsim::testing::TempDir;
+
+std::string robotBlock() {
+  return "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") + "\n";
+}
+
+// the message of the ScenarioError thrown when loading `yaml`
+std::string loadError(const TempDir& dir, const std::string& yaml) {
+  const std::string path = dir.write("s.yaml", yaml);
+  try {
+    loadScenario(path);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << yaml;
+  return "";
+}
+
+TEST(ScenarioLoader, MinimalScenarioGetsDocumentedDefaults) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("s.yaml", robotBlock()));
+  EXPECT_EQ(s.name, "s");
+  EXPECT_EQ(s.model->nj, 31);
+  EXPECT_DOUBLE_EQ(s.world.dt, 1e-3);
+  EXPECT_DOUBLE_EQ(s.duration, 10.0);
+  EXPECT_EQ(s.controller.type, "pd_posture");
+  EXPECT_EQ(s.posture_name, "stand");
+  EXPECT_TRUE(s.left_support && s.right_support);
+  EXPECT_EQ(s.q0.size(), s.model->nq);
+}
+
+TEST(ScenarioLoader, ShippedScenariosLoad) {
+  for (const char* name : {"stand", "wall_push", "recorded_push"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = loadScenario(sourcePath(std::string("scenarios/") + name + ".yaml"));
+    EXPECT_GT(s.duration, 0.0);
+  }
+}
+
+TEST(ScenarioLoader, UnknownKeyIsReportedWithLineAndColumn) {
+  TempDir dir;
+  const std::string msg = loadError(dir, robotBlock() + "world:\n  dt: 0.001\n  gravty: [0, 0, -9.81]\n");
+  EXPECT_NE(msg.find("s.yaml:5:3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("world.gravty"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown key"), std::string::npos) << msg;
+}
+
+TEST(ScenarioLoader, UnknownTopLevelKey) {
+  TempDir dir;
+  const std::string msg = loadError(dir, robotBlock() + "durration: 3\n");
+  EXPECT_NE(msg.find("s.yaml:3:1"), std::string::npos) << msg;
+}
+
+TEST(ScenarioLoader, WrongTypesAreErrors) {
+  TempDir dir;
+  EXPECT_NE(loadError(dir, robotBlock() + "duration: ten\n").find("expected a number"),
+            std::string::npos);
+  EXPECT_NE(loadError(dir, robotBlock() + "world: [1, 2]\n").find("expected a map"),
+            std::string::npos);
+  EXPECT_NE(loadError(dir, robotBlock() + "world:\n  substeps: 1.5\n").find("integer"),
+            std::string::npos);
+  EXPECT_NE(loadError(dir, robotBlock() + "world:\n  wall: {enabled: yes please}\n")
+                .find("true or false"),
+            std::string::npos);
+  EXPECT_NE(loadError(dir, robotBlock() + "world:\n  gravity: [0, -9.81]\n").find("3 numbers"),
+            std::string::npos);
+}
+
+TEST(ScenarioLoader, OutOfRangeAndNonFiniteNumbers) {
+  TempDir dir;
+  struct Case {
+    std::string yaml, key;
+  } cases[] = {
+      {"world:\n  dt: 0\n", "world.dt"},
+      {"world:\n  dt: -0.001\n", "world.dt"},
+      {"world:\n  dt: .nan\n", "world.dt"},
+      {"world:\n  ground: {friction: -0.5}\n", "world.ground.friction"},
+      {"world:\n  wall: {friction: -1}\n", "world.wall.friction"},
+      {"duration: -1\n", "duration"},
+      {"duration: .inf\n", "duration"},
+      {"controller: {type: pd_posture, kp: -5}\n", "controller.kp"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.yaml);
+    const std::string msg = loadError(dir, robotBlock() + c.yaml);
+    EXPECT_NE(msg.find(c.key), std::string::npos) << msg;
+  }
+}
+
+TEST(ScenarioLoader, MissingFilesAreNamed) {
+  TempDir dir;
+  std::string msg = loadError(dir, "robot:\n  urdf: nowhere.urdf\n");
+  EXPECT_NE(msg.find("nowhere.urdf"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("robot.urdf"), std::string::npos) << msg;
+
+  msg = loadError(dir, robotBlock() +
+                           "pushes:\n  - {link: chest, start: 1, profile: recorded, file: none.csv}\n");
+  EXPECT_NE(msg.find("none.csv"), std::string::npos) << msg;
+
+  // a URDF whose mesh is missing
+  const std::string urdf = dir.write("bad_mesh.urdf", R"(<robot name="r">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><geometry><mesh filename="meshes/gone.obj"/></geometry></visual></link></robot>)");
+  msg = loadError(dir, "robot:\n  urdf: " + urdf + "\n");
+  EXPECT_NE(msg.find("gone.obj"), std::string::npos) << msg;
+
+  EXPECT_THROW(loadScenario((dir.path() / "absent.yaml").string()), ScenarioError);
+}
+
+TEST(ScenarioLoader, PushOnMissingLink) {
+  TempDir dir;
+  const std::string msg =
+      loadError(dir, robotBlock() + "pushes:\n  - {link: tail, start: 1, direction: [0, 1, 0], "
+                                    "force: 100, duration: 0.1}\n");
+  EXPECT_NE(msg.find("pushes[0].link"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'tail'"), std::string::npos) << msg;
+}
+
+TEST(ScenarioLoader, PushFieldsAreChecked) {
+  TempDir dir;
+  const std::string base = robotBlock() + "pushes:\n  - {link: chest, start: 1, ";
+  EXPECT_NE(loadError(dir, base + "direction: [0, 0, 0], force: 100, duration: 0.1}\n")
+                .find("direction"),
+            std::string::npos);
+  EXPECT_NE(loadError(dir, base + "direction: [0, 1, 0], force: 100, duration: -0.1}\n")
+                .find("duration"),
+            std::string::npos);
+  EXPECT_NE(loadError(dir, base + "direction: [0, 1, 0], force: 100, duration: 0.1, "
+                                  "profile: square}\n")
+                .find("profile"),
+            std::string::npos);
+  EXPECT_NE(loadError(dir, base + "direction: [0, 1, 0], duration: 0.1}\n").find("force"),
+            std::string::npos);
+}
+
+TEST(ScenarioLoader, BadCsvCellsNameFileLineAndColumn) {
+  TempDir dir;
+  dir.write("p.csv", "t,fx,fy,fz\n0,0,0,0\n0.05,0,abc,0\n");
+  std::string msg = loadError(dir, robotBlock() + "pushes:\n  - {link: chest, start: 1, "
+                                                  "profile: recorded, file: p.csv}\n");
+  EXPECT_NE(msg.find("p.csv:3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'fy'"), std::string::npos) << msg;
+
+  dir.write("p.csv", "t,fx,fy\n0,0,0\n1,0,0\n");
+  msg = loadError(dir, robotBlock() + "pushes:\n  - {link: chest, start: 1, profile: recorded, "
+                                      "file: p.csv}\n");
+  EXPECT_NE(msg.find("missing column 'fz'"), std::string::npos) << msg;
+
+  dir.write("p.csv", "t,fx,fy,fz\n0,0,0,0\n0,1,0,0\n");
+  msg = loadError(dir, robotBlock() + "pushes:\n  - {link: chest, start: 1, profile: recorded, "
+                                      "file: p.csv}\n");
+  EXPECT_NE(msg.find("increase"), std::string::npos) << msg;
+}
+
+TEST(ScenarioLoader, UnknownControllerListsTheAvailableOnes) {
+  TempDir dir;
+  const std::string msg = loadError(dir, robotBlock() + "controller: {type: magic}\n");
+  EXPECT_NE(msg.find("magic"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("pd_posture"), std::string::npos) << msg;
+}
+
+TEST(ScenarioLoader, PerJointParametersTakeGlobPatternsInFileOrder) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write(
+      "s.yaml", robotBlock() + "controller:\n  type: pd_posture\n  kp: {\"*\": 100, \"*_knee\": 700, l_knee: 650}\n"));
+  const control::Model& m = *s.model;
+  const Eigen::VectorXd& kp = s.controller.params.at("kp");
+  EXPECT_DOUBLE_EQ(kp[m.jointIndex("l_knee")], 650.0);
+  EXPECT_DOUBLE_EQ(kp[m.jointIndex("r_knee")], 700.0);
+  EXPECT_DOUBLE_EQ(kp[m.jointIndex("torso_fe")], 100.0);
+  const std::string msg =
+      [&] { return loadError(dir, robotBlock() + "controller: {kp: {\"*_tail\": 3}}\n"); }();
+  EXPECT_NE(msg.find("matches no joint"), std::string::npos) << msg;
+}
+
+TEST(ScenarioLoader, ContactGridLiesOnTheWallFaceTowardsTheRobot) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write(
+      "s.yaml", robotBlock() + "world:\n  wall: {position: [0, 0.65, 1.0], size: [4, 0.1, 2]}\n"
+                               "  contact_points:\n    grid: {along: [-0.2, 0.2, 3], height: [0.8, 1.2, 2]}\n"));
+  ASSERT_EQ(s.world.contact_points.size(), 6u);
+  for (const ContactPointDef& c : s.world.contact_points) {
+    EXPECT_NEAR(c.p_W.y(), 0.6, 1e-12);
+    EXPECT_NEAR(c.normal_W.y(), -1.0, 1e-12);
+  }
+  EXPECT_NEAR(s.world.contact_points.front().p_W.x(), -0.2, 1e-12);
+  EXPECT_NEAR(s.world.contact_points.back().p_W.z(), 1.2, 1e-12);
+}
+
+TEST(ScenarioLoader, HashChangesWithAnyReferencedFile) {
+  TempDir dir;
+  dir.write("p.csv", "t,fx,fy,fz\n0,0,0,0\n0.1,0,100,0\n");
+  const std::string yaml = robotBlock() + "pushes:\n  - {link: chest, start: 1, profile: recorded, file: p.csv}\n";
+  const std::uint64_t h1 = loadScenario(dir.write("s.yaml", yaml)).hash;
+  EXPECT_EQ(h1, loadScenario(dir.write("s.yaml", yaml)).hash);
+  dir.write("p.csv", "t,fx,fy,fz\n0,0,0,0\n0.1,0,101,0\n");
+  EXPECT_NE(h1, loadScenario(dir.write("s.yaml", yaml)).hash);
+}
+
+TEST(ScenarioLoader, MalformedYamlNamesTheLine) {
+  TempDir dir;
+  const std::string msg = loadError(dir, robotBlock() + "world: {dt: 0.001\n");
+  EXPECT_NE(msg.find("malformed YAML"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("s.yaml:"), std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace pushsim::engine

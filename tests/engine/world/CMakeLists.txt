@@ -1,0 +1,1 @@
+pushsim_add_test(world_tests SOURCES physics_world_test.cpp push_test.cpp LIBS pushsim_engine)

@@ -1,0 +1,1 @@
+pushsim_add_test(integration_tests SOURCES headless_run_test.cpp LIBS pushsim_runner)
