@@ -1,0 +1,218 @@
+#include "control/model/contact.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "control/model/algorithm_steps.hpp"
+#include "control/model/checks.hpp"
+#include "control/model/kinematics.hpp"
+#include "control/model/mass_factorization.hpp"
+
+namespace pushsim::control {
+namespace {
+
+void checkContactData(const char* function, const Model& model, const Data& data,
+                      const ContactSet& set, const ContactData& cdata) {
+  detail::checkData(function, model, data);
+  if (cdata.m != set.rows || cdata.nv != model.nv ||
+      cdata.chain_begin.size() != set.contacts.size() + 1) {
+    throw std::invalid_argument(std::string(function) +
+                                ": ContactData was built for another contact set or model");
+  }
+}
+
+// the dofs that move `body`, from the root down (ascending: the model is depth-first)
+std::vector<int> chainOf(const Model& model, int body) {
+  std::vector<int> chain;
+  for (int b = body; b > 0; b = model.bodies[b].parent) chain.push_back(model.bodies[b].idx_v);
+  for (int k = 5; k >= 0; --k) chain.push_back(k);
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+}  // namespace
+
+ContactSet makeContactSet(const Model& model, const std::vector<ContactDef>& defs) {
+  ContactSet set;
+  for (const ContactDef& def : defs) {
+    const int frame = model.findFrame(def.frame);
+    if (frame < 0) {
+      throw std::invalid_argument("makeContactSet: model '" + model.name + "' (" + model.source +
+                                  ") has no frame '" + def.frame + "'");
+    }
+    for (const Contact& other : set.contacts) {
+      if (other.frame == frame) {
+        throw std::invalid_argument("makeContactSet: frame '" + def.frame + "' is listed twice");
+      }
+    }
+    Contact c;
+    c.frame = frame;
+    c.type = def.type;
+    c.rows = def.type == ContactType::Flat ? 6 : 3;
+    c.row = set.rows;
+    set.rows += c.rows;
+    set.contacts.push_back(c);
+  }
+  return set;
+}
+
+ContactData::ContactData(const Model& model, const ContactSet& set) : m(set.rows), nv(model.nv) {
+  const int n = static_cast<int>(set.contacts.size());
+  chain_begin.push_back(0);
+  std::vector<std::vector<int>> chains;
+  int rows = 0;
+  for (const Contact& c : set.contacts) {
+    if (c.frame < 0 || c.frame >= static_cast<int>(model.frames.size()) ||
+        c.rows != (c.type == ContactType::Flat ? 6 : 3) || c.row != rows) {
+      throw std::invalid_argument("ContactData: contact set does not match model '" + model.name +
+                                  "' (frame index " + std::to_string(c.frame) + ")");
+    }
+    rows += c.rows;
+    chains.push_back(chainOf(model, model.frames[c.frame].body));
+    chain_dofs.insert(chain_dofs.end(), chains.back().begin(), chains.back().end());
+    chain_begin.push_back(static_cast<int>(chain_dofs.size()));
+    row_contact.insert(row_contact.end(), c.rows, static_cast<int>(chains.size()) - 1);
+  }
+  if (rows != m) throw std::invalid_argument("ContactData: contact set rows do not add up");
+  shared_dofs.assign(static_cast<std::size_t>(n) * n, 0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const auto& chain_i = chains[i];
+      const auto& chain_j = chains[j];
+      std::size_t s = 0;
+      while (s < chain_i.size() && s < chain_j.size() && chain_i[s] == chain_j[s]) ++s;
+      shared_dofs[static_cast<std::size_t>(i) * n + j] = static_cast<int>(s);
+    }
+  }
+  const int balance_rows = 6 + std::max(n - 1, 0);
+  Jc = Eigen::MatrixXd::Zero(m, nv);
+  Jcdot_v = Eigen::VectorXd::Zero(m);
+  fc = Eigen::VectorXd::Zero(m);
+  qdd = Eigen::VectorXd::Zero(nv);
+  tau0 = Eigen::VectorXd::Zero(model.nj);
+  fc0 = Eigen::VectorXd::Zero(m);
+  qdd_free = Eigen::VectorXd::Zero(nv);
+  Y = Eigen::MatrixXd::Zero(nv, m);
+  YD = Eigen::MatrixXd::Zero(nv, m);
+  G = Eigen::MatrixXd::Zero(m, m);
+  G_llt = Eigen::LLT<Eigen::MatrixXd>(m);
+  rhs = Eigen::VectorXd::Zero(m);
+  t = Eigen::VectorXd::Zero(nv);
+  A = Eigen::MatrixXd::Zero(balance_rows, m);
+  AW = Eigen::MatrixXd::Zero(balance_rows, m);
+  W_inv = Eigen::VectorXd::Zero(m);
+  b = Eigen::VectorXd::Zero(balance_rows);
+  K = Eigen::MatrixXd::Zero(balance_rows, balance_rows);
+  K_ldlt = Eigen::LDLT<Eigen::MatrixXd>(balance_rows);
+  lambda = Eigen::VectorXd::Zero(balance_rows);
+  gen_force = Eigen::VectorXd::Zero(nv);
+}
+
+void contactJacobian(const Model& model, const Data& data, const ContactSet& set, ContactData& cdata) {
+  checkContactData("contactJacobian", model, data, set, cdata);
+  for (std::size_t i = 0; i < set.contacts.size(); ++i) {
+    const Contact& c = set.contacts[i];
+    const Frame& f = model.frames[c.frame];
+    const Eigen::Vector3d r = data.X_WB[f.body] * f.X_BF.translation() - data.p_WRef;
+    // columns outside the chain were zeroed at construction and never change
+    for (int s = cdata.chain_begin[i]; s < cdata.chain_begin[i + 1]; ++s) {
+      const int k = cdata.chain_dofs[s];
+      const auto S = data.J_W.col(k);
+      cdata.Jc.block<3, 1>(c.row, k) = S.head<3>() + S.tail<3>().cross(r);
+      if (c.type == ContactType::Flat) cdata.Jc.block<3, 1>(c.row + 3, k) = S.tail<3>();
+    }
+  }
+}
+
+void contactJdotV(const Model& model, const Data& data, const ContactSet& set, ContactData& cdata) {
+  checkContactData("contactJdotV", model, data, set, cdata);
+  for (const Contact& c : set.contacts) {
+    const Vector6d a = frameJdotV(model, data, c.frame, ReferenceFrame::LocalWorldAligned);
+    cdata.Jcdot_v.segment(c.row, c.rows) = a.head(c.rows);
+  }
+}
+
+bool contactDynamics(const Model& model, Data& data, const ContactSet& set, ContactData& cdata,
+                     const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& v,
+                     const Eigen::Ref<const Eigen::VectorXd>& tau) {
+  checkContactData("contactDynamics", model, data, set, cdata);
+  detail::checkSize("contactDynamics", "tau", tau.size(), model.nj);
+  detail::massAndBias(model, data, q, v);
+  bool ok = factorizeMassMatrix(model, data);
+  contactJacobian(model, data, set, cdata);
+  contactJdotV(model, data, set, cdata);
+
+  // unconstrained accelerations
+  cdata.qdd_free = -data.h;
+  cdata.qdd_free.tail(model.nj) += tau;
+  solveMassInPlace(data, cdata.qdd_free);
+
+  // Y = L^-T Jc^T column by column: back-substitution along the contact's chain only, since
+  // a right-hand side supported on a root path keeps that support
+  const int n = static_cast<int>(set.contacts.size());
+  for (int r = 0; r < cdata.m; ++r) {
+    const int i = cdata.row_contact[r];
+    const int begin = cdata.chain_begin[i];
+    const int end = cdata.chain_begin[i + 1];
+    for (int s = begin; s < end; ++s) cdata.Y(cdata.chain_dofs[s], r) = cdata.Jc(r, cdata.chain_dofs[s]);
+    for (int s = end - 1; s >= begin; --s) {
+      const int k = cdata.chain_dofs[s];
+      const double yk = cdata.Y(k, r);
+      for (int j = data.dof_parent[k]; j >= 0; j = data.dof_parent[j]) cdata.Y(j, r) -= data.L(k, j) * yk;
+    }
+    for (int s = begin; s < end; ++s) {
+      const int k = cdata.chain_dofs[s];
+      cdata.YD(k, r) = data.Dinv[k] * cdata.Y(k, r);
+    }
+  }
+  // G = Y^T D^-1 Y: two chains overlap only on their shared leading dofs
+  for (int r = 0; r < cdata.m; ++r) {
+    const int i = cdata.row_contact[r];
+    for (int c = r; c < cdata.m; ++c) {
+      const int j = cdata.row_contact[c];
+      const int shared = cdata.shared_dofs[static_cast<std::size_t>(i) * n + j];
+      const int begin = cdata.chain_begin[i];
+      double sum = 0.0;
+      for (int s = begin; s < begin + shared; ++s) {
+        const int k = cdata.chain_dofs[s];
+        sum += cdata.Y(k, r) * cdata.YD(k, c);
+      }
+      cdata.G(r, c) = sum;
+      cdata.G(c, r) = sum;
+    }
+  }
+  // rhs = -Jcdot v - Jc qdd_free
+  for (int r = 0; r < cdata.m; ++r) {
+    const int i = cdata.row_contact[r];
+    double sum = cdata.Jcdot_v[r];
+    for (int s = cdata.chain_begin[i]; s < cdata.chain_begin[i + 1]; ++s) {
+      const int k = cdata.chain_dofs[s];
+      sum += cdata.Jc(r, k) * cdata.qdd_free[k];
+    }
+    cdata.rhs[r] = -sum;
+  }
+  if (cdata.m > 0) {
+    cdata.G_llt.compute(cdata.G);
+    if (cdata.G_llt.info() != Eigen::Success) {
+      ok = false;
+      ++data.numeric_warnings;
+    }
+    cdata.fc = cdata.G_llt.solve(cdata.rhs);
+  }
+  // qdd = qdd_free + M^-1 Jc^T fc = qdd_free + L^-1 (D^-1 Y fc)
+  cdata.t.setZero();
+  for (int r = 0; r < cdata.m; ++r) {
+    const int i = cdata.row_contact[r];
+    const double fr = cdata.fc[r];
+    for (int s = cdata.chain_begin[i]; s < cdata.chain_begin[i + 1]; ++s) {
+      const int k = cdata.chain_dofs[s];
+      cdata.t[k] += cdata.YD(k, r) * fr;
+    }
+  }
+  solveLInPlace(data, cdata.t);
+  cdata.qdd = cdata.qdd_free + cdata.t;
+  return ok;
+}
+
+}  // namespace pushsim::control
