@@ -4,5 +4,5 @@ pushsim_add_test(qp_test
 
 # separate executable: it replaces malloc to count heap allocations during solves
 pushsim_add_test(qp_alloc_test
-  SOURCES qp_solver_alloc_test.cpp
+  SOURCES qp_solver_alloc_test.cpp malloc_counter.cpp
   LIBS pushsim_control)

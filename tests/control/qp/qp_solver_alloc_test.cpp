@@ -1,10 +1,5 @@
-// Proves that solveQp() performs no heap allocation once its workspace and result exist.
-// Eigen allocates with malloc (not operator new), so this executable replaces the C
-// allocator itself: every malloc/calloc/realloc/memalign is counted, then forwarded to
-// glibc. operator new in libstdc++ calls malloc, so it is counted too.
-#include <atomic>
-#include <cerrno>
-#include <cstddef>
+// Proves that solveQp() performs no heap allocation once its workspace and result exist
+// (allocations are counted by malloc_counter.cpp, which replaces malloc).
 #include <limits>
 #include <random>
 #include <vector>
@@ -12,77 +7,18 @@
 #include <gtest/gtest.h>
 
 #include "control/qp/qp_solver.hpp"
+#include "tests/control/qp/malloc_counter.hpp"
 #include "tests/control/qp/qp_test_support.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define PUSHSIM_COUNT_MALLOC 0
-#else
-#define PUSHSIM_COUNT_MALLOC 1
-#endif
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void noteAllocation() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-#if PUSHSIM_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* ptr, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-
-void* malloc(std::size_t size) {
-  noteAllocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  noteAllocation();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* ptr, std::size_t size) {
-  noteAllocation();
-  return __libc_realloc(ptr, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) {
-  noteAllocation();
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
-  noteAllocation();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
-  noteAllocation();
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : ENOMEM;
-}
-}
-#endif
 
 namespace pushsim::control {
 namespace {
 
-// counts allocations in a scope
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations.store(0);
-    g_counting.store(true);
-  }
-  ~AllocationCounter() { g_counting.store(false); }
-  long count() const { return g_allocations.load(); }
-};
-
 TEST(QpSolverAllocation, TheCounterSeesEigenAndStdAllocations) {
-  if (!PUSHSIM_COUNT_MALLOC) GTEST_SKIP() << "malloc is owned by the address sanitizer";
+  if (!pushsim::testing::kMallocCounting) GTEST_SKIP() << "malloc is owned by the address sanitizer";
   long eigen_count = 0;
   long std_count = 0;
   {
-    AllocationCounter counter;
+    pushsim::testing::AllocationCounter counter;
     Eigen::VectorXd v(64);
     v.setZero();
     eigen_count = counter.count();
@@ -95,7 +31,7 @@ TEST(QpSolverAllocation, TheCounterSeesEigenAndStdAllocations) {
 }
 
 TEST(QpSolverAllocation, SolvesDoNotAllocate) {
-  if (!PUSHSIM_COUNT_MALLOC) GTEST_SKIP() << "malloc is owned by the address sanitizer";
+  if (!pushsim::testing::kMallocCounting) GTEST_SKIP() << "malloc is owned by the address sanitizer";
   std::mt19937_64 rng(3);
   // a single workspace for the largest problem; problems and results built up front
   const QpDims max_dims{200, 40, 200};
@@ -122,7 +58,7 @@ TEST(QpSolverAllocation, SolvesDoNotAllocate) {
 
   long allocations = -1;
   {
-    AllocationCounter counter;
+    pushsim::testing::AllocationCounter counter;
     for (std::size_t i = 0; i < problems.size(); ++i) {
       solveQp(problems[i], defaultQpSettings(), ws, results[i]);
       cold[i] = results[i].status;
