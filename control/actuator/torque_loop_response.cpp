@@ -208,4 +208,25 @@ double spectralRadius(const LiftedTorqueLoop& lifted) {
   return ev.cwiseAbs().maxCoeff();
 }
 
+double bandwidthHz(const LiftedTorqueLoop& lifted) {
+  const double nyquist = 0.5 / lifted.period;
+  const double level = std::sqrt(0.5);
+  // scan for the first crossing, then bisect it
+  const double step = nyquist / 2000.0;
+  double lo = 0.0;
+  for (int k = 1; k < 2000; ++k) {
+    const double f = k * step;
+    if (std::abs(torqueLoopResponse(lifted, f)) < level) {
+      double hi = f;
+      while (hi - lo > 1e-6) {
+        const double mid = 0.5 * (lo + hi);
+        (std::abs(torqueLoopResponse(lifted, mid)) < level ? hi : lo) = mid;
+      }
+      return 0.5 * (lo + hi);
+    }
+    lo = f;
+  }
+  return nyquist;
+}
+
 }  // namespace pushsim::control

@@ -67,4 +67,9 @@ std::complex<double> torqueLoopResponse(const LiftedTorqueLoop& lifted, double f
 /// Spectral radius of A: below 1 means the loop is stable.
 double spectralRadius(const LiftedTorqueLoop& lifted);
 
+/// Torque bandwidth [Hz]: the lowest frequency at which |H| falls below 1/sqrt(2)
+/// (-3 dB), located to 1e-6 Hz. It returns the Nyquist frequency 1 / (2T) if |H| stays
+/// above that level.
+double bandwidthHz(const LiftedTorqueLoop& lifted);
+
 }  // namespace pushsim::control

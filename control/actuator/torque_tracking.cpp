@@ -59,6 +59,9 @@ TorqueTrackingResult runTorqueTracking(const TorqueTrackingDef& def, const Torqu
   TorqueLoopState loop_state = makeTorqueLoopState(loop);
   JointSensingState sense = makeJointSensingState(def.sensing, 1);
   Eigen::VectorXd tau_des(1), q(1), qd(1);
+  // start at rest, holding the sine's initial value (its offset)
+  tau_des[0] = def.offset;
+  resetTorqueLoop(loop, loop_state, tau_des);
   q.setZero();
   qd.setZero();
 

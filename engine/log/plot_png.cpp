@@ -205,6 +205,12 @@ Ticks makeTicks(double lo, double hi, int target) {
   return t;
 }
 
+// the largest scale, up to `scale`, at which `s` fits in `room` px (at least 1)
+int fittingScale(const std::string& s, int scale, int room) {
+  while (scale > 1 && textWidth(s, scale) > room) --scale;
+  return scale;
+}
+
 int maxTextWidth(const std::vector<std::string>& labels, int scale) {
   int w = 0;
   for (const std::string& s : labels) w = std::max(w, textWidth(s, scale));
@@ -319,7 +325,8 @@ void drawPanel(Canvas& canvas, const LinePlotDef& p, int width, int top, int hei
     canvas.fillRect(left - 6, y, left, y + 1, kAxis);
     drawText(canvas, left - 10, y, yt.labels[k], kText, kLabelScale, Align::End, Align::Center);
   }
-  drawText(canvas, (left + right) / 2, top + 8, p.title, kText, kLabelScale, Align::Center, Align::Start);
+  drawText(canvas, width / 2, top + 8, p.title, kText, fittingScale(p.title, kLabelScale, width - 16),
+           Align::Center, Align::Start);
   drawText(canvas, (left + right) / 2, plot_bottom + 10 + label_h + 12, p.x_label, kText,
            kLabelScale, Align::Center, Align::Start);
   drawText(canvas, 12, (plot_top + plot_bottom) / 2, p.y_label, kText, kLabelScale, Align::Center,
@@ -392,7 +399,8 @@ FigureRender renderFigure(const FigureDef& def) {
   out.image = blankImage(def.width, def.height);
   out.panels.resize(def.panels.size());
   Canvas canvas(out.image);
-  drawText(canvas, def.width / 2, 12, def.title, kText, kTitleScale, Align::Center, Align::Start);
+  drawText(canvas, def.width / 2, 12, def.title, kText,
+           fittingScale(def.title, kTitleScale, def.width - 16), Align::Center, Align::Start);
   for (int k = 0; k < n; ++k) {
     drawPanel(canvas, def.panels[k], def.width, title_h + k * panel_h, panel_h,
               "renderFigure: panel " + std::to_string(k), out.panels[k]);
@@ -515,7 +523,8 @@ HeatmapRender renderHeatmap(const HeatmapDef& def) {
     start = end;
   }
   canvas.frame(left - 1, title_h - 1, mat_right, mat_bottom, kAxis);
-  drawText(canvas, def.width / 2, 12, def.title, kText, kTitleScale, Align::Center, Align::Start);
+  drawText(canvas, def.width / 2, 12, def.title, kText,
+           fittingScale(def.title, kTitleScale, def.width - 16), Align::Center, Align::Start);
   drawText(canvas, 12, (title_h + mat_bottom) / 2, def.row_axis_label, kText, kLabelScale,
            Align::Center, Align::Start, true);
   drawText(canvas, (left + mat_right) / 2,

@@ -117,6 +117,29 @@ TEST(TorqueLoopResponse, VelocityCompensationActsOnlyThroughTheMovingLoad) {
             0.05);
 }
 
+TEST(TorqueLoopResponse, BandwidthOfASlowFirstOrderActuatorIsItsCornerFrequency) {
+  // open loop (k_ff = 1, no feedback), T_a = 50 ms: 1/(1 + s T_a) has its -3 dB point at
+  // 1/(2 pi T_a) = 3.183 Hz; 1 ms steps and the tick average shift it by far less than 1 %
+  TorqueLoopGains g;
+  g.kp = g.ki = g.kd = 0.0;
+  g.k_ff = 1.0;
+  HydraulicPlant p;
+  p.time_constant = 0.05;
+  TorqueLoopDef def = makeUniformTorqueLoopDef(Eigen::VectorXd::Constant(1, 100.0), g, p);
+  def.inner_rate = 1000.0;
+  def.delay_steps = 0;
+  JointLoad locked;
+  locked.locked = true;
+  const double bw = bandwidthHz(liftTorqueLoop(def, 0, JointSensingDef{}, locked));
+  EXPECT_NEAR(bw, 1.0 / (2.0 * std::numbers::pi * 0.05), 0.01 * bw);
+  const LiftedTorqueLoop lifted = liftTorqueLoop(def, 0, JointSensingDef{}, locked);
+  EXPECT_NEAR(std::abs(torqueLoopResponse(lifted, bw)), std::sqrt(0.5), 1e-6);
+  // the ideal source never drops
+  EXPECT_EQ(bandwidthHz(liftTorqueLoop(idealTorqueSourceDef(Eigen::VectorXd::Ones(1)), 0,
+                                       JointSensingDef{}, locked)),
+            500.0);
+}
+
 TEST(TorqueLoopResponse, RejectsUnusableSettings) {
   const Eigen::VectorXd limit = Eigen::VectorXd::Constant(1, 150.0);
   TorqueLoopDef def = eq22TorqueLoopDef(limit);

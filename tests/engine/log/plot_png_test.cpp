@@ -121,6 +121,23 @@ TEST(PlotPng, TextIsDrawnWithoutTruncation) {
   EXPECT_EQ(titleInk("0000000000"), 10 * titleInk("0"));
 }
 
+// a title too long for the image is drawn smaller instead of running off its edges
+TEST(PlotPng, LongTitlesShrinkToFit) {
+  FigureDef f = twoLines(false);
+  f.width = 300;
+  f.title = "a title much too long for three hundred pixels at the title size";
+  const FigureRender r = renderFigure(f);
+  bool left_edge_ink = false, right_edge_ink = false, ink = false;
+  for (int y = 0; y < r.panels[0].top - 30; ++y) {
+    left_edge_ink = left_edge_ink || luminance(r.image.pixel(0, y)) < 80;
+    right_edge_ink = right_edge_ink || luminance(r.image.pixel(r.image.width - 1, y)) < 80;
+    for (int x = 0; x < r.image.width; ++x) ink = ink || luminance(r.image.pixel(x, y)) < 80;
+  }
+  EXPECT_TRUE(ink);
+  EXPECT_FALSE(left_edge_ink);
+  EXPECT_FALSE(right_edge_ink);
+}
+
 TEST(PlotPng, FixedRangesClipTheDataToThePlotArea) {
   FigureDef f = twoLines(false);
   f.panels[0].y_range = std::pair{2.0, 4.0};
