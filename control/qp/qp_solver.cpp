@@ -40,6 +40,7 @@ class GiSolve {
   double loadNormal(int id);
   double rowNorm(int id) const;
   void computeStep();
+  void backSubstituteR(const double* b, double* y) const;
   double d2SquaredNorm() const { return q_ < n_ ? W_.d.segment(q_, n_ - q_).squaredNorm() : 0.0; }
   bool dependent() const {
     const double dd = W_.d.head(n_).squaredNorm();
@@ -110,35 +111,39 @@ const char* GiSolve::validate(std::span<const int> warm_active) const {
   return nullptr;
 }
 
-// H = L L' in place, reading the lower triangle of H only
+// H = U' U with U upper triangular (U = L'), reading the upper triangle of H; then
+// J = L^-T = U^-1. Both loops run down columns, which are contiguous in memory.
 bool GiSolve::factorHessian() {
-  Eigen::MatrixXd& L = W_.L;
+  Eigen::MatrixXd& U = W_.L;
   const Eigen::MatrixXd& H = P_.H;
   double diag_max = 0.0;
   for (int i = 0; i < n_; ++i) diag_max = std::max(diag_max, H(i, i));
   if (!(diag_max > 0.0)) return false;
   const double pivot_min = S_.pd_tol * diag_max;
   for (int j = 0; j < n_; ++j) {
-    double s = H(j, j);
-    for (int k = 0; k < j; ++k) s -= L(j, k) * L(j, k);
-    if (!(s > pivot_min)) return false;
-    const double ljj = std::sqrt(s);
-    L(j, j) = ljj;
-    for (int i = j + 1; i < n_; ++i) {
-      double t = H(i, j);
-      for (int k = 0; k < j; ++k) t -= L(i, k) * L(j, k);
-      L(i, j) = t / ljj;
+    const double* uj = &U(0, j);
+    for (int k = 0; k < j; ++k) {
+      const double* uk = &U(0, k);
+      double t = H(k, j);
+      for (int m = 0; m < k; ++m) t -= uk[m] * uj[m];
+      U(k, j) = t / uk[k];
     }
+    double s = H(j, j);
+    for (int m = 0; m < j; ++m) s -= uj[m] * uj[m];
+    if (!(s > pivot_min)) return false;
+    U(j, j) = std::sqrt(s);
   }
-  // J = L^-T: upper triangular, column c solves L' J(:, c) = e_c by back substitution
+  // column c of J solves U J(:, c) = e_c; back substitution in column (axpy) form
   Eigen::MatrixXd& J = W_.J;
   for (int c = 0; c < n_; ++c) {
-    for (int i = c + 1; i < n_; ++i) J(i, c) = 0.0;
-    J(c, c) = 1.0 / L(c, c);
-    for (int i = c - 1; i >= 0; --i) {
-      double t = 0.0;
-      for (int k = i + 1; k <= c; ++k) t += L(k, i) * J(k, c);
-      J(i, c) = -t / L(i, i);
+    double* jc = &J(0, c);
+    for (int i = 0; i < n_; ++i) jc[i] = 0.0;
+    jc[c] = 1.0;
+    for (int k = c; k >= 0; --k) {
+      const double v = jc[k] / U(k, k);
+      jc[k] = v;
+      const double* uk = &U(0, k);
+      for (int i = 0; i < k; ++i) jc[i] -= v * uk[i];
     }
   }
   return true;
@@ -198,10 +203,17 @@ void GiSolve::computeStep() {
   } else {
     W_.z.head(n_).setZero();
   }
-  for (int i = q_ - 1; i >= 0; --i) {
-    double t = W_.d(i);
-    for (int k = i + 1; k < q_; ++k) t -= W_.R(i, k) * W_.r(k);
-    W_.r(i) = t / W_.R(i, i);
+  backSubstituteR(W_.d.data(), W_.r.data());
+}
+
+// y = R^-1 b for the active q x q block of R, in column (axpy) form; b and y may alias
+void GiSolve::backSubstituteR(const double* b, double* y) const {
+  for (int i = 0; i < q_; ++i) y[i] = b[i];
+  for (int k = q_ - 1; k >= 0; --k) {
+    const double* rk = &W_.R(0, k);
+    const double v = y[k] / rk[k];
+    y[k] = v;
+    for (int i = 0; i < k; ++i) y[i] -= v * rk[i];
   }
 }
 
@@ -214,7 +226,7 @@ void GiSolve::addActive(int id) {
     const double a = d(j - 1);
     const double b = d(j);
     if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
+    const double h = std::sqrt(a * a + b * b);  // a, b are O(|J n|): no overflow
     const double c = a / h;
     const double s = b / h;
     d(j - 1) = h;
@@ -247,7 +259,7 @@ void GiSolve::dropActive(int k) {
     const double a = R(j, j);
     const double b = R(j + 1, j);
     if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
+    const double h = std::sqrt(a * a + b * b);  // a, b are O(|J n|): no overflow
     const double c = a / h;
     const double s = b / h;
     R(j, j) = h;
@@ -288,11 +300,7 @@ void GiSolve::recomputePrimalDual() {
   x_.noalias() = J * coef.head(n_);
   if (q_ > 0) {
     a.head(q_).noalias() += J.leftCols(q_).transpose() * P_.g;
-    for (int i = q_ - 1; i >= 0; --i) {
-      double t = a(i);
-      for (int k = i + 1; k < q_; ++k) t -= W_.R(i, k) * W_.u(k);
-      W_.u(i) = t / W_.R(i, i);
-    }
+    backSubstituteR(a.data(), W_.u.data());
   }
 }
 

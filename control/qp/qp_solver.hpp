@@ -41,7 +41,7 @@ namespace pushsim::control {
 /// Its contents are internal; one workspace must not be shared by concurrent solves.
 struct QpWorkspace {
   QpDims capacity;
-  Eigen::MatrixXd L;        // Cholesky factor of H (lower)
+  Eigen::MatrixXd L;        // Cholesky factor U = L' of H = U' U (upper triangle used)
   Eigen::MatrixXd J;        // L^-T Q
   Eigen::MatrixXd R;        // upper-triangular factor of the active normals
   Eigen::MatrixXd AT;       // A_eq' (columns are normals)

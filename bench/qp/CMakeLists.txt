@@ -1,0 +1,1 @@
+pushsim_add_bench(qp_bench SOURCES qp_bench.cpp LIBS pushsim_control)
