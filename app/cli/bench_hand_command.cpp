@@ -25,6 +25,10 @@ struct BenchHandArgs {
   std::string csv;
   double kappa = control::HandDef{}.kappa;
   double fn_max = control::HandBenchmarkDef{}.fn_max;
+  double dz_max_x = control::HandBenchmarkDef{}.dz_max.x();
+  double dz_max_y = control::HandBenchmarkDef{}.dz_max.y();
+  double slack_max = control::HandBenchmarkDef{}.slack_max;
+  double max_tilt_deg = control::HandBenchmarkDef{}.normal_max_tilt * 180.0 / 3.141592653589793;
 };
 
 // one row of the report: name, measured value, thesis value (NaN if none), unit
@@ -92,6 +96,9 @@ int runBenchHand(const BenchHandArgs& args) {
   def.seed = args.seed;
   def.hand.kappa = args.kappa;
   def.fn_max = args.fn_max;
+  def.dz_max << args.dz_max_x, args.dz_max_y;
+  def.slack_max = args.slack_max;
+  def.normal_max_tilt = args.max_tilt_deg * 3.141592653589793 / 180.0;
   control::validateHandBenchmarkDef(def);  // std::invalid_argument -> exit 2
   if (!args.csv.empty()) {
     // fail before a long run, not after it
@@ -125,9 +132,11 @@ int runBenchHand(const BenchHandArgs& args) {
   std::printf("pushsim bench-hand: thesis sec. 5.4.1, %lld cases, seed %llu, %d threads, %.1f s\n",
               static_cast<long long>(r.cases), static_cast<unsigned long long>(def.seed),
               args.threads, seconds);
-  std::printf("  kappa %.3g, fn_max %.4g N, mu in [%.2f, %.2f], |dZ| <= %.3f m, |S_z| <= %.3f m\n",
-              def.hand.kappa, def.fn_max, def.mu_min, def.mu_max, def.dz_max.maxCoeff(),
-              def.slack_max);
+  std::printf(
+      "  kappa %.3g, fn_max %.4g N, mu in [%.2f, %.2f], |dZ_x| <= %.3f m, |dZ_y| <= %.3f m, "
+      "|S_z| <= %.3f m, normal tilt <= %.1f deg\n",
+      def.hand.kappa, def.fn_max, def.mu_min, def.mu_max, def.dz_max.x(), def.dz_max.y(),
+      def.slack_max, args.max_tilt_deg);
   std::printf("  %-44s %16s %10s\n", "", "measured", "thesis");
   for (const Row& row : rows) {
     const std::string thesis = std::isnan(row.thesis) ? "-" : formatValue(row.thesis, row.unit);
@@ -182,6 +191,19 @@ void registerBenchHandCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--fn-max", args->fn_max, "normal force limit [N]")
       ->check(kPositiveReal)
+      ->capture_default_str();
+  cmd->add_option("--dz-max-x", args->dz_max_x, "dZ_x uniform in [-v, v] [m]")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--dz-max-y", args->dz_max_y, "dZ_y uniform in [-v, v] [m]")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--slack-max", args->slack_max, "QP2 slack box [-v, v]^2 [m]")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--max-tilt-deg", args->max_tilt_deg,
+                  "contact normals uniform within this angle of the wall normal [deg]")
+      ->check(CLI::Range(0.0, 180.0))
       ->capture_default_str();
   cmd->callback([args] {
     const int code = runBenchHand(*args);

@@ -5,7 +5,8 @@
 
 namespace pushsim::app {
 
-/// Adds `bench-hand` with --cases, --seed, --threads, --csv, --kappa and --fn-max. Bad
+/// Adds `bench-hand` with --cases, --seed, --threads, --csv and the sampling options
+/// --kappa, --fn-max, --dz-max-x, --dz-max-y, --slack-max, --max-tilt-deg. Bad
 /// values throw CLI::ParseError or std::invalid_argument from the callback, which `pushsim`
 /// maps to exit code 2.
 void registerBenchHandCommand(CLI::App& app);
