@@ -9,3 +9,10 @@ pushsim_add_test(actuator_tests
     torque_loop_response_test.cpp
     torque_tracking_test.cpp
   LIBS pushsim_control)
+
+# its own executable: malloc_counter.cpp replaces malloc for the whole program
+pushsim_add_test(actuator_alloc_tests
+  SOURCES
+    torque_loop_alloc_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/control/qp/malloc_counter.cpp
+  LIBS pushsim_control)

@@ -1,0 +1,1 @@
+pushsim_add_bench(actuator_bench SOURCES torque_loop_bench.cpp LIBS pushsim_control)
