@@ -14,8 +14,12 @@ namespace {
 void checkContactData(const char* function, const Model& model, const Data& data,
                       const ContactSet& set, const ContactData& cdata) {
   detail::checkData(function, model, data);
-  if (cdata.m != set.rows || cdata.nv != model.nv ||
-      cdata.chain_begin.size() != set.contacts.size() + 1) {
+  bool same = cdata.m == set.rows && cdata.nv == model.nv &&
+              cdata.contact_frames.size() == set.contacts.size();
+  for (std::size_t i = 0; same && i < set.contacts.size(); ++i) {
+    same = cdata.contact_frames[i] == set.contacts[i].frame;
+  }
+  if (!same) {
     throw std::invalid_argument(std::string(function) +
                                 ": ContactData was built for another contact set or model");
   }
@@ -68,6 +72,7 @@ ContactData::ContactData(const Model& model, const ContactSet& set) : m(set.rows
                                   "' (frame index " + std::to_string(c.frame) + ")");
     }
     rows += c.rows;
+    contact_frames.push_back(c.frame);
     chains.push_back(chainOf(model, model.frames[c.frame].body));
     chain_dofs.insert(chain_dofs.end(), chains.back().begin(), chains.back().end());
     chain_begin.push_back(static_cast<int>(chain_dofs.size()));
@@ -194,7 +199,16 @@ bool contactDynamics(const Model& model, Data& data, const ContactSet& set, Cont
   }
   if (cdata.m > 0) {
     cdata.G_llt.compute(cdata.G);
-    if (cdata.G_llt.info() != Eigen::Success) {
+    // a pivot that is round-off relative to the largest means dependent rows (redundant
+    // contacts): the forces are then not unique
+    bool regular = cdata.G_llt.info() == Eigen::Success;
+    if (regular) {
+      const auto pivots = cdata.G_llt.matrixLLT().diagonal();
+      const double smallest = pivots.minCoeff();
+      const double largest = pivots.maxCoeff();
+      regular = smallest * smallest > 1e-12 * largest * largest;
+    }
+    if (!regular) {
       ok = false;
       ++data.numeric_warnings;
     }

@@ -74,6 +74,7 @@ struct ContactData {
   std::vector<int> chain_begin;   // contact i's dofs: chain_dofs[chain_begin[i], chain_begin[i+1])
   std::vector<int> shared_dofs;   // n x n: number of leading dofs two contacts' chains share
   std::vector<int> row_contact;   // contact of each row
+  std::vector<int> contact_frames;  // frame of each contact, to recognise the set
   Eigen::VectorXd qdd_free;       // nv, M^-1 (S^T tau - h)
   Eigen::MatrixXd Y;              // nv x m, L^-T Jc^T
   Eigen::MatrixXd YD;             // nv x m, D^-1 L^-T Jc^T

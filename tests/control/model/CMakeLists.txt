@@ -8,4 +8,6 @@ pushsim_add_test(control_model_tests
     dynamics_test.cpp
     mass_factorization_test.cpp
     momentum_test.cpp
-  LIBS pushsim_control)
+    contact_test.cpp
+    gravity_compensation_test.cpp
+  LIBS pushsim_control yaml-cpp)

@@ -82,7 +82,7 @@ inline std::string branchedArmUrdf() {
   </joint>
   <joint name="j_tip" type="fixed">
     <parent link="a2"/><child link="a2_tip"/>
-    <origin xyz="0.25 0.0 0.0" rpy="0.2 0.1 -0.1"/>
+    <origin xyz="0.25 0.05 0.03" rpy="0.2 0.1 -0.1"/>
   </joint>
   <joint name="j_b2" type="revolute">
     <parent link="a1"/><child link="b2"/>
@@ -201,8 +201,9 @@ struct TreeCase {
   std::string name;
   Model model;
   std::vector<std::string> frames;         // frames whose kinematics to check
-  std::vector<ContactDef> two_flat;        // two flat contacts (double support)
+  std::vector<ContactDef> support;         // two contacts with m <= nv (double support)
   std::vector<ContactDef> mixed;           // a flat and a point contact
+  std::vector<ContactDef> redundant;       // a point contact on a flat contact's body
 };
 
 inline TreeCase armCase() {
@@ -210,8 +211,10 @@ inline TreeCase armCase() {
   c.name = "arm";
   c.model = parseUrdfString(branchedArmUrdf(), "branched_arm.urdf");
   c.frames = {"hub", "a2_tip", "b2_pad", "c1_foot", "a1"};
-  c.two_flat = {{"a2_tip", ContactType::Flat}, {"c1_foot", ContactType::Flat}};
+  // two flat contacts would be 12 rows for 10 dofs: over-constrained
+  c.support = {{"a2_tip", ContactType::Point}, {"c1_foot", ContactType::Flat}};
   c.mixed = {{"b2_pad", ContactType::Flat}, {"c1_foot", ContactType::Point}};
+  c.redundant = {{"a2_tip", ContactType::Flat}, {"a2", ContactType::Point}};
   return c;
 }
 
@@ -220,8 +223,9 @@ inline TreeCase humanoidLikeCase(Model model, std::string name) {
   c.name = std::move(name);
   c.model = std::move(model);
   c.frames = {"l_sole", "r_sole", "l_palm", "r_palm", "chest", "head"};
-  c.two_flat = {{"l_sole", ContactType::Flat}, {"r_sole", ContactType::Flat}};
+  c.support = {{"l_sole", ContactType::Flat}, {"r_sole", ContactType::Flat}};
   c.mixed = {{"l_sole", ContactType::Flat}, {"r_palm", ContactType::Point}};
+  c.redundant = {{"l_sole", ContactType::Flat}, {"l_foot", ContactType::Point}};
   return c;
 }
 
