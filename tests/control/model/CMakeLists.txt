@@ -11,3 +11,8 @@ pushsim_add_test(control_model_tests
     contact_test.cpp
     gravity_compensation_test.cpp
   LIBS pushsim_control yaml-cpp)
+
+# replaces the global allocation functions, so it is a program of its own
+pushsim_add_test(control_model_no_allocation_tests
+  SOURCES no_allocation_test.cpp
+  LIBS pushsim_control)
