@@ -1,0 +1,29 @@
+#pragma once
+// Anti-aliasing on the CPU while the frame is read back: a luma-edge filter in the spirit of
+// FXAA (find the edge, walk along it to both ends, blend across it by the position on the
+// stair step). On llvmpipe a 4x MSAA resolve costs about as much as the whole frame, and a
+// shader post-pass pays for every texture fetch; this pass only works on edge pixels.
+#include <cstdint>
+#include <vector>
+
+#include "engine/render/image.hpp"
+
+namespace pushsim::engine {
+
+/// A rectangle of pixels, rows counted from the top: [x0, x1) x [y0, y1).
+struct PixelRect {
+  int x0 = 0;
+  int y0 = 0;
+  int x1 = 0;
+  int y1 = 0;
+};
+
+/// Converts a bottom-up RGBA8 frame (what glReadPixels returns) to top-down RGB8 in `out`,
+/// smoothing jagged edges unless `antialias` is false. Pixels inside `keep_sharp` (text)
+/// are copied unfiltered. `luma` is working memory, kept between frames.
+/// @pre rgba holds width * height * 4 bytes
+void resolveFrame(const std::uint8_t* rgba, int width, int height, bool antialias,
+                  const std::vector<PixelRect>& keep_sharp, ImageRgb8& out,
+                  std::vector<std::uint8_t>& luma);
+
+}  // namespace pushsim::engine

@@ -1,0 +1,68 @@
+#pragma once
+// DrawList -> world-space vertex and index streams for one frame, in a few contiguous ranges.
+//
+// Why on the CPU: llvmpipe (Mesa's software rasterizer, what headless machines without a GPU
+// run) handles each instance of an instanced draw almost like a separate draw call, about
+// 20-40 us each. Transforming the few tens of thousands of vertices here instead lets the
+// renderer draw a whole frame with about ten draw calls. GL-free, so it is unit-tested.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "engine/render/draw_list.hpp"
+#include "engine/render/mesh_library.hpp"
+
+namespace pushsim::engine {
+
+/// One vertex as the shaders read it (44 bytes).
+struct WorldVertex {
+  float position[3];        ///< [m], world frame
+  float normal[3];          ///< unit, world frame
+  std::uint8_t color[4];    ///< sRGB and alpha
+  std::uint8_t params[4];   ///< emissive, specular, casts shadow (0 or 255), unused
+  float grid[3];            ///< in-face coordinates u, v [m] and grid cell [m]; (0.5, 0.5, 1)
+                            ///< when the shape has no grid
+};
+static_assert(sizeof(WorldVertex) == 44, "the vertex layout is shared with the shaders");
+
+/// A run of the index stream, drawn with one call.
+struct IndexRange {
+  std::uint32_t first = 0;  ///< first index
+  std::uint32_t count = 0;  ///< number of indices
+};
+
+/// A plane that receives planar shadows: n_W . p = d, n_W pointing to the lit side.
+struct ShadowReceiver {
+  Eigen::Vector3f n_W = Eigen::Vector3f::UnitZ();
+  float d = 0.0f;    ///< [m]
+  int stencil = 1;   ///< stencil value its pixels are marked with: 1 ground, 2 + i wall i
+  bool ground = true;
+};
+
+/// The frame's streams. The index ranges follow each other in this order, so the shadow
+/// casters (closed .. xray, plus walls for the ground) are contiguous.
+struct FrameGeometry {
+  std::vector<WorldVertex> vertices;
+  std::vector<std::uint32_t> indices;
+  IndexRange closed;       ///< opaque closed solids: back faces culled
+  IndexRange open;         ///< opaque mesh files: drawn double-sided
+  IndexRange xray;         ///< markers and arrows (closed primitives)
+  IndexRange walls;        ///< shadow receivers with a grid
+  std::vector<IndexRange> wall_ranges;  ///< each wall's part of `walls`, in list order
+  IndexRange ground;       ///< shadow receiver with a grid
+  IndexRange transparent;  ///< alpha < 1, back to front
+  std::vector<ShadowReceiver> receivers;
+
+  std::vector<int> scratch_ids;                        ///< working memory
+  std::vector<std::pair<float, int>> scratch_order;    ///< working memory
+};
+
+/// Bakes `list` into `out` (reusing its allocations).
+/// @param p_WEye            camera position [m], for sorting translucent shapes
+/// @param towards_light_W   unit direction to the sun, for choosing receiver planes
+/// @throws std::runtime_error naming a mesh file that cannot be loaded; the streams of
+///         `out` are then left unchanged.
+void buildFrameGeometry(const DrawList& list, MeshLibrary& meshes, const Eigen::Vector3d& p_WEye,
+                        const Eigen::Vector3d& towards_light_W, FrameGeometry& out);
+
+}  // namespace pushsim::engine

@@ -1,0 +1,178 @@
+#include "engine/render/frame_geometry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+namespace pushsim::engine {
+namespace {
+
+Eigen::Vector3f position(const WorldVertex& v) { return Eigen::Vector3f(v.position[0], v.position[1], v.position[2]); }
+Eigen::Vector3f normal(const WorldVertex& v) { return Eigen::Vector3f(v.normal[0], v.normal[1], v.normal[2]); }
+
+Scene bare() {
+  Scene scene;
+  scene.ground.reset();
+  return scene;
+}
+
+TEST(FrameGeometry, VerticesAreTransformedToTheWorldWithInverseTransposeNormals) {
+  Scene scene = bare();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 1.0, 0.3).normalized()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(0.5, -0.3, 0.9);
+  const Eigen::Vector3d size(0.1, 0.4, 2.0);
+  scene.bodies.push_back(makeBox(size, X, Rgba{1.0f, 0.5f, 0.0f, 1.0f}));
+  DrawList list;
+  buildDrawList(scene, list);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 1), Eigen::Vector3d::UnitZ(), g);
+  const MeshData box = unitBox();
+  ASSERT_EQ(g.vertices.size(), box.vertices.size());
+  ASSERT_EQ(g.closed.count, box.indices.size());
+  for (std::size_t i = 0; i < box.vertices.size(); ++i) {
+    const MeshVertex& v = box.vertices[i];
+    const Eigen::Vector3d p_L(v.position[0], v.position[1], v.position[2]);
+    const Eigen::Vector3d n_L(v.normal[0], v.normal[1], v.normal[2]);
+    EXPECT_LT((position(g.vertices[i]).cast<double>() - X * p_L.cwiseProduct(size)).norm(), 1e-5);
+    // a box face's normal is the rotated axis, whatever the scale
+    EXPECT_LT((normal(g.vertices[i]).cast<double>() - X.linear() * n_L).norm(), 1e-5);
+  }
+  EXPECT_EQ(g.vertices[0].color[0], 255);
+  EXPECT_EQ(g.vertices[0].color[1], 128);
+  EXPECT_EQ(g.vertices[0].params[2], 255);  // casts a shadow
+}
+
+TEST(FrameGeometry, RangesFollowEachOtherInDrawOrder) {
+  Scene scene;  // with the default ground
+  scene.bodies.push_back(makeSphere(0.1, Eigen::Vector3d::Zero(), Rgba{}));
+  scene.bodies.push_back(makeSphere(0.1, Eigen::Vector3d::Zero(), Rgba{1, 1, 1, 0.5f}));
+  scene.walls.push_back(makeBox(Eigen::Vector3d(2, 0.1, 2), Eigen::Isometry3d::Identity(), Rgba{}));
+  scene.p_WCom = Eigen::Vector3d(0, 0, 0.8);
+  DrawList list;
+  buildDrawList(scene, list);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 1), Eigen::Vector3d::UnitZ(), g);
+  const IndexRange order[] = {g.closed, g.open, g.xray, g.walls, g.ground, g.transparent};
+  std::uint32_t next = 0;
+  for (const IndexRange& r : order) {
+    EXPECT_EQ(r.first, next);
+    next = r.first + r.count;
+  }
+  EXPECT_EQ(next, g.indices.size());
+  EXPECT_GT(g.closed.count, 0u);
+  EXPECT_EQ(g.open.count, 0u);
+  EXPECT_GT(g.xray.count, 0u);
+  EXPECT_EQ(g.walls.count, 36u);
+  ASSERT_EQ(g.wall_ranges.size(), 1u);
+  EXPECT_EQ(g.wall_ranges[0].first, g.walls.first);
+  EXPECT_EQ(g.ground.count, 36u);
+  EXPECT_GT(g.transparent.count, 0u);
+  for (std::uint32_t i : g.indices) EXPECT_LT(i, g.vertices.size());
+}
+
+TEST(FrameGeometry, GroundAndWallFacesFacingTheLightReceiveShadows) {
+  Scene scene;
+  scene.ground = makeGround(0.05, 10.0, 0.5);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.0, 1.05, 1.0);
+  scene.walls.push_back(makeBox(Eigen::Vector3d(4, 0.1, 2), X, Rgba{}));
+  DrawList list;
+  buildDrawList(scene, list);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  const Eigen::Vector3d towards_light = Eigen::Vector3d(0.0, -1.0, 1.0).normalized();
+  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 1), towards_light, g);
+  ASSERT_EQ(g.receivers.size(), 2u);
+  const ShadowReceiver& ground = g.receivers[0];
+  EXPECT_TRUE(ground.ground);
+  EXPECT_EQ(ground.stencil, 1);
+  EXPECT_LT((ground.n_W - Eigen::Vector3f::UnitZ()).norm(), 1e-6f);
+  EXPECT_NEAR(ground.d, 0.05f, 1e-6f);
+  // the wall's face towards -y (towards the light) at y = 1.0: n = -y, n . p = -1
+  const ShadowReceiver& wall = g.receivers[1];
+  EXPECT_FALSE(wall.ground);
+  EXPECT_EQ(wall.stencil, 2);
+  EXPECT_LT((wall.n_W + Eigen::Vector3f::UnitY()).norm(), 1e-6f);
+  EXPECT_NEAR(wall.d, -1.0f, 1e-6f);
+  // lit from behind the wall, its front face receives nothing
+  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 1), Eigen::Vector3d(0.0, 1.0, 0.0), g);
+  ASSERT_EQ(g.receivers.size(), 1u);
+  EXPECT_LT((g.receivers[0].n_W - Eigen::Vector3f::UnitY()).norm(), 1e-6f);
+}
+
+TEST(FrameGeometry, GridCoordinatesAreMetricOnTheFace) {
+  Scene scene;
+  scene.ground = makeGround(0.0, 8.0, 0.5);
+  DrawList list;
+  buildDrawList(scene, list);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 1), Eigen::Vector3d::UnitZ(), g);
+  bool saw_top = false;
+  for (std::uint32_t k = 0; k < g.ground.count; ++k) {
+    const WorldVertex& v = g.vertices[g.indices[g.ground.first + k]];
+    EXPECT_FLOAT_EQ(v.grid[2], 0.5f);
+    if (v.normal[2] > 0.5f) {
+      saw_top = true;
+      // on the top face the grid runs along world x and y, in metres
+      EXPECT_NEAR(std::abs(v.grid[0]), 4.0f, 1e-5f);
+      EXPECT_NEAR(std::abs(v.grid[1]), 4.0f, 1e-5f);
+      EXPECT_NEAR(v.grid[0], v.position[0], 1e-5f);
+      EXPECT_NEAR(v.grid[1], v.position[1], 1e-5f);
+    }
+  }
+  EXPECT_TRUE(saw_top);
+}
+
+TEST(FrameGeometry, TranslucentShapesAreSortedBackToFront) {
+  Scene scene = bare();
+  for (double x : {1.0, 3.0, 2.0}) {
+    scene.bodies.push_back(makeSphere(0.1, Eigen::Vector3d(x, 0, 0), Rgba{1, 1, 1, 0.5f}));
+  }
+  DrawList list;
+  buildDrawList(scene, list);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  buildFrameGeometry(list, meshes, Eigen::Vector3d(-5, 0, 0), Eigen::Vector3d::UnitZ(), g);
+  const std::uint32_t per_sphere = g.transparent.count / 3;
+  float previous = 1e9f;
+  for (int k = 0; k < 3; ++k) {
+    const WorldVertex& v = g.vertices[g.indices[g.transparent.first + k * per_sphere]];
+    EXPECT_LT(v.position[0], previous);
+    previous = v.position[0];
+  }
+}
+
+TEST(FrameGeometry, BadMeshLeavesTheStreamsAsTheyWere) {
+  Scene scene = bare();
+  scene.bodies.push_back(makeSphere(0.1, Eigen::Vector3d::Zero(), Rgba{}));
+  DrawList list;
+  buildDrawList(scene, list);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 0), Eigen::Vector3d::UnitZ(), g);
+  const std::size_t vertices = g.vertices.size();
+  scene.bodies.push_back(makeMesh("/nonexistent/arm.obj", Eigen::Vector3d::Ones(), Eigen::Isometry3d::Identity(), Rgba{}));
+  buildDrawList(scene, list);
+  EXPECT_THROW(buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 0), Eigen::Vector3d::UnitZ(), g),
+               std::runtime_error);
+  EXPECT_EQ(g.vertices.size(), vertices);
+}
+
+TEST(FrameGeometry, DegenerateShapesAreSkipped) {
+  Scene scene = bare();
+  scene.bodies.push_back(makeSphere(0.0, Eigen::Vector3d::Zero(), Rgba{}));
+  DrawList list;
+  buildDrawList(scene, list);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 0), Eigen::Vector3d::UnitZ(), g);
+  EXPECT_TRUE(g.vertices.empty());
+  EXPECT_TRUE(g.indices.empty());
+}
+
+}  // namespace
+}  // namespace pushsim::engine
