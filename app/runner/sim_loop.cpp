@@ -35,6 +35,8 @@ SimLoop::SimLoop(const engine::Scenario& scenario) : scenario_(scenario) {
   ctx.dt = scenario_.world.dt;
   ctx.left_support = scenario_.left_support;
   ctx.right_support = scenario_.right_support;
+  ctx.left_sole_frame = scenario_.world.left_sole_frame;
+  ctx.right_sole_frame = scenario_.world.right_sole_frame;
   const control::ControllerType* type = control::findControllerType(scenario_.controller.type);
   if (type == nullptr) {
     throw std::invalid_argument("unknown controller '" + scenario_.controller.type + "'");

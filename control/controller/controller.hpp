@@ -47,6 +47,8 @@ struct ControllerContext {
   double dt = 1e-3;       // control period [s]
   bool left_support = true;   // feet on the ground in the reference posture
   bool right_support = true;
+  std::string left_sole_frame = "l_sole";   // flat-foot contact frames
+  std::string right_sole_frame = "r_sole";
 };
 
 class Controller {

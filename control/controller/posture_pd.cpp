@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "control/model/gravity_compensation.hpp"
+
 namespace pushsim::control {
 
 std::vector<ParamSpec> PosturePd::paramSpecs() {
@@ -9,6 +11,10 @@ std::vector<ParamSpec> PosturePd::paramSpecs() {
       {"kp", ParamSpec::Shape::PerJoint, 1, 300.0, 0.0, 1e5, "N m/rad",
        "joint stiffness towards the reference posture"},
       {"kd", ParamSpec::Shape::PerJoint, 1, 10.0, 0.0, 1e4, "N m s/rad", "joint damping"},
+      {"gravity_compensation", ParamSpec::Shape::Scalar, 1, 1.0, 0.0, 1.0, "-",
+       "weight of the posture's gravity-compensating torque (0 off, 1 on)"},
+      {"left_load_share", ParamSpec::Shape::Scalar, 1, 0.5, 0.0, 1.0, "-",
+       "share of the weight on the left foot in double support"},
   };
 }
 
@@ -21,7 +27,7 @@ PosturePd::PosturePd(const ControllerContext& ctx, const ParamValues& params)
   q_ref_ = ctx.q_ref.tail(model_.nj);
   kp_ = params.at("kp");
   kd_ = params.at("kd");
-  tau_ff_ = Eigen::VectorXd::Zero(model_.nj);
+  tau_ff_ = params.at("gravity_compensation")[0] * gravityCompensationTorque(ctx, params.at("left_load_share")[0]);
   sig_max_error_ = telemetry_.add("pd_max_joint_error");
   telemetry_.state = "standing";
 }
@@ -31,6 +37,31 @@ void PosturePd::step(const Sensors& s, Command& cmd) {
   const auto qd = s.v.tail(model_.nj);
   cmd.tau = kp_.cwiseProduct(q_ref_ - q) - kd_.cwiseProduct(qd) + tau_ff_;
   telemetry_.values[sig_max_error_] = (q_ref_ - q).cwiseAbs().maxCoeff();
+}
+
+Eigen::VectorXd gravityCompensationTorque(const ControllerContext& ctx, double left_share) {
+  const Model& model = *ctx.model;
+  std::vector<ContactDef> feet;
+  std::vector<double> shares;
+  if (ctx.left_support) {
+    feet.push_back({ctx.left_sole_frame, ContactType::Flat});
+    shares.push_back(ctx.right_support ? left_share : 1.0);
+  }
+  if (ctx.right_support) {
+    feet.push_back({ctx.right_sole_frame, ContactType::Flat});
+    shares.push_back(ctx.left_support ? 1.0 - left_share : 1.0);
+  }
+  const ContactSet set = makeContactSet(model, feet);
+  Data data(model);
+  ContactData cdata(model, set);
+  const GravityCompensationResult r = gravityCompensation(
+      model, data, set, cdata, ctx.q_ref,
+      Eigen::Map<const Eigen::VectorXd>(shares.data(), static_cast<Eigen::Index>(shares.size())));
+  if (!r.feasible) {
+    throw std::invalid_argument("the supporting feet cannot hold the reference posture "
+                                "(balance residual " + std::to_string(r.residual) + ")");
+  }
+  return cdata.tau0;
 }
 
 }  // namespace pushsim::control

@@ -1,6 +1,7 @@
 #pragma once
-// The standing controller of the foundation: joint PD to the reference posture, with an
-// optional feed-forward torque (gravity compensation once the dynamics model provides it).
+// The standing controller of the foundation: joint PD to the reference posture plus the
+// gravity-compensating torque tau0 of that posture (control/model/gravity_compensation.hpp),
+// with the weight split between the supporting feet by a chosen ratio.
 #include <vector>
 
 #include "control/controller/controller.hpp"
@@ -18,17 +19,22 @@ class PosturePd final : public Controller {
   void step(const Sensors& sensors, Command& cmd) override;
   const Telemetry& telemetry() const override { return telemetry_; }
 
-  /// Joint torques added to the PD term [N m], size nj.
-  void setFeedForward(const Eigen::VectorXd& tau_ff) { tau_ff_ = tau_ff; }
+  /// The feed-forward torque added to the PD term [N m], size nj.
+  const Eigen::VectorXd& feedForward() const { return tau_ff_; }
 
  private:
   const Model& model_;
   Eigen::VectorXd q_ref_;  // joint angles to hold [rad], size nj
   Eigen::VectorXd kp_;     // [N m/rad]
   Eigen::VectorXd kd_;     // [N m s/rad]
-  Eigen::VectorXd tau_ff_; // [N m]
+  Eigen::VectorXd tau_ff_; // gravity compensation of the reference posture, or 0 [N m]
   Telemetry telemetry_;
   int sig_max_error_ = 0;
 };
+
+/// The joint torques that hold ctx.q_ref at rest on its supporting feet, with `left_share`
+/// of the weight on the left foot in double support [N m].
+/// @throws std::invalid_argument if the feet cannot hold the posture.
+Eigen::VectorXd gravityCompensationTorque(const ControllerContext& ctx, double left_share);
 
 }  // namespace pushsim::control

@@ -289,6 +289,11 @@ PhysicsWorld::PhysicsWorld(const control::Model& model, const WorldDef& def)
   im.ground->setCollisionShape(plane.get());
   im.ground->setFriction(def_.ground.friction);
   im.ground->setRestitution(def_.ground.restitution);
+  // friction anchors keep a sticking contact point where it first touched and correct its
+  // drift at the position level; without them the velocity-level friction of 10 solver
+  // iterations lets standing feet creep by about 0.7 mm/s
+  im.ground->setCollisionFlags(im.ground->getCollisionFlags() |
+                               btCollisionObject::CF_HAS_FRICTION_ANCHOR);
   im.world->addCollisionObject(im.ground.get(), kStaticGroup, kRobotGroup);
   im.shapes.push_back(std::move(plane));
   if (def_.wall.enabled) {
@@ -302,6 +307,7 @@ PhysicsWorld::PhysicsWorld(const control::Model& model, const WorldDef& def)
     im.wall->setWorldTransform(toBullet(X_WWall));
     im.wall->setFriction(def_.wall.friction);
     im.wall->setRestitution(0.0);
+    im.wall->setCollisionFlags(im.wall->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     im.world->addCollisionObject(im.wall.get(), kStaticGroup, kRobotGroup);
     im.shapes.push_back(std::move(box));
   }
