@@ -34,6 +34,27 @@ std::vector<int> chainOf(const Model& model, int body) {
   return chain;
 }
 
+// Y = L^-T Jc^T for the `Rows` rows of contact i starting at `row`: back-substitution along the
+// contact's chain only, since a right-hand side supported on a root path keeps that support.
+// The rows of one dof are contiguous in the row-major Y, so each step is a Rows-wide axpy.
+template <int Rows>
+void backSubstituteContact(const Data& data, ContactData& cdata, int i, int row) {
+  const int begin = cdata.chain_begin[i];
+  const int end = cdata.chain_begin[i + 1];
+  for (int s = begin; s < end; ++s) {
+    const int k = cdata.chain_dofs[s];
+    cdata.Y.row(k).segment<Rows>(row) = cdata.Jc.col(k).segment<Rows>(row).transpose();
+  }
+  for (int s = end - 1; s >= begin; --s) {
+    const int k = cdata.chain_dofs[s];
+    const Eigen::Matrix<double, 1, Rows> yk = cdata.Y.row(k).segment<Rows>(row);
+    for (int a = data.ancestor_begin[k]; a < data.ancestor_begin[k + 1]; ++a) {
+      cdata.Y.row(data.ancestors[a]).segment<Rows>(row) -= data.L_values[a] * yk;
+    }
+    cdata.YD.row(k).segment<Rows>(row) = data.Dinv[k] * yk;
+  }
+}
+
 }  // namespace
 
 ContactSet makeContactSet(const Model& model, const std::vector<ContactDef>& defs) {
@@ -96,13 +117,12 @@ ContactData::ContactData(const Model& model, const ContactSet& set) : m(set.rows
   qdd = Eigen::VectorXd::Zero(nv);
   tau0 = Eigen::VectorXd::Zero(model.nj);
   fc0 = Eigen::VectorXd::Zero(m);
-  qdd_free = Eigen::VectorXd::Zero(nv);
-  Y = Eigen::MatrixXd::Zero(nv, m);
-  YD = Eigen::MatrixXd::Zero(nv, m);
+  z = Eigen::VectorXd::Zero(nv);
+  Y = RowMajorMatrix::Zero(nv, m);
+  YD = RowMajorMatrix::Zero(nv, m);
   G = Eigen::MatrixXd::Zero(m, m);
   G_llt = Eigen::LLT<Eigen::MatrixXd>(m);
   rhs = Eigen::VectorXd::Zero(m);
-  t = Eigen::VectorXd::Zero(nv);
   A = Eigen::MatrixXd::Zero(balance_rows, m);
   AW = Eigen::MatrixXd::Zero(balance_rows, m);
   W_inv = Eigen::VectorXd::Zero(m);
@@ -148,54 +168,46 @@ bool contactDynamics(const Model& model, Data& data, const ContactSet& set, Cont
   contactJacobian(model, data, set, cdata);
   contactJdotV(model, data, set, cdata);
 
-  // unconstrained accelerations
-  cdata.qdd_free = -data.h;
-  cdata.qdd_free.tail(model.nj) += tau;
-  solveMassInPlace(data, cdata.qdd_free);
+  // z = D^-1 L^-T (S^T tau - h), half of the unconstrained solve
+  cdata.z = -data.h;
+  cdata.z.tail(model.nj) += tau;
+  solveLTransposeInPlace(data, cdata.z);
+  cdata.z.array() *= data.Dinv.array();
 
-  // Y = L^-T Jc^T column by column: back-substitution along the contact's chain only, since
-  // a right-hand side supported on a root path keeps that support
   const int n = static_cast<int>(set.contacts.size());
-  for (int r = 0; r < cdata.m; ++r) {
-    const int i = cdata.row_contact[r];
-    const int begin = cdata.chain_begin[i];
-    const int end = cdata.chain_begin[i + 1];
-    for (int s = begin; s < end; ++s) cdata.Y(cdata.chain_dofs[s], r) = cdata.Jc(r, cdata.chain_dofs[s]);
-    for (int s = end - 1; s >= begin; --s) {
-      const int k = cdata.chain_dofs[s];
-      const double yk = cdata.Y(k, r);
-      for (int j = data.dof_parent[k]; j >= 0; j = data.dof_parent[j]) cdata.Y(j, r) -= data.L(k, j) * yk;
-    }
-    for (int s = begin; s < end; ++s) {
-      const int k = cdata.chain_dofs[s];
-      cdata.YD(k, r) = data.Dinv[k] * cdata.Y(k, r);
+  for (int i = 0; i < n; ++i) {
+    const Contact& c = set.contacts[i];
+    if (c.type == ContactType::Flat) {
+      backSubstituteContact<6>(data, cdata, i, c.row);
+    } else {
+      backSubstituteContact<3>(data, cdata, i, c.row);
     }
   }
-  // G = Y^T D^-1 Y: two chains overlap only on their shared leading dofs
-  for (int r = 0; r < cdata.m; ++r) {
-    const int i = cdata.row_contact[r];
-    for (int c = r; c < cdata.m; ++c) {
-      const int j = cdata.row_contact[c];
+  // G = Y^T D^-1 Y block by block: two chains overlap only on their shared leading dofs
+  for (int i = 0; i < n; ++i) {
+    const Contact& ci = set.contacts[i];
+    for (int j = i; j < n; ++j) {
+      const Contact& cj = set.contacts[j];
       const int shared = cdata.shared_dofs[static_cast<std::size_t>(i) * n + j];
-      const int begin = cdata.chain_begin[i];
-      double sum = 0.0;
-      for (int s = begin; s < begin + shared; ++s) {
+      auto block = cdata.G.block(ci.row, cj.row, ci.rows, cj.rows);
+      block.setZero();
+      for (int s = cdata.chain_begin[i]; s < cdata.chain_begin[i] + shared; ++s) {
         const int k = cdata.chain_dofs[s];
-        sum += cdata.Y(k, r) * cdata.YD(k, c);
+        block.noalias() += cdata.Y.row(k).segment(ci.row, ci.rows).transpose() *
+                           cdata.YD.row(k).segment(cj.row, cj.rows);
       }
-      cdata.G(r, c) = sum;
-      cdata.G(c, r) = sum;
+      if (j != i) cdata.G.block(cj.row, ci.row, cj.rows, ci.rows) = block.transpose();
     }
   }
-  // rhs = -Jcdot v - Jc qdd_free
-  for (int r = 0; r < cdata.m; ++r) {
-    const int i = cdata.row_contact[r];
-    double sum = cdata.Jcdot_v[r];
+  // rhs = -Jcdot v - Jc M^-1 (S^T tau - h) = -Jcdot v - Y^T z
+  for (int i = 0; i < n; ++i) {
+    const Contact& c = set.contacts[i];
+    auto rhs = cdata.rhs.segment(c.row, c.rows);
+    rhs = -cdata.Jcdot_v.segment(c.row, c.rows);
     for (int s = cdata.chain_begin[i]; s < cdata.chain_begin[i + 1]; ++s) {
       const int k = cdata.chain_dofs[s];
-      sum += cdata.Jc(r, k) * cdata.qdd_free[k];
+      rhs -= cdata.Y.row(k).segment(c.row, c.rows).transpose() * cdata.z[k];
     }
-    cdata.rhs[r] = -sum;
   }
   if (cdata.m > 0) {
     cdata.G_llt.compute(cdata.G);
@@ -214,18 +226,17 @@ bool contactDynamics(const Model& model, Data& data, const ContactSet& set, Cont
     }
     cdata.fc = cdata.G_llt.solve(cdata.rhs);
   }
-  // qdd = qdd_free + M^-1 Jc^T fc = qdd_free + L^-1 (D^-1 Y fc)
-  cdata.t.setZero();
-  for (int r = 0; r < cdata.m; ++r) {
-    const int i = cdata.row_contact[r];
-    const double fr = cdata.fc[r];
+  // qdd = L^-1 (z + D^-1 Y fc)
+  cdata.qdd = cdata.z;
+  for (int i = 0; i < n; ++i) {
+    const Contact& c = set.contacts[i];
+    const auto fc = cdata.fc.segment(c.row, c.rows);
     for (int s = cdata.chain_begin[i]; s < cdata.chain_begin[i + 1]; ++s) {
       const int k = cdata.chain_dofs[s];
-      cdata.t[k] += cdata.YD(k, r) * fr;
+      cdata.qdd[k] += cdata.YD.row(k).segment(c.row, c.rows).dot(fc);
     }
   }
-  solveLInPlace(data, cdata.t);
-  cdata.qdd = cdata.qdd_free + cdata.t;
+  solveLInPlace(data, cdata.qdd);
   return ok;
 }
 

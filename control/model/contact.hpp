@@ -17,7 +17,8 @@
 //     qdd = M^-1 (S^T tau - h + Jc^T fc)  =  Phi (S^T tau - h) - M^-1 Jc^T (Jc M^-1 Jc^T)^-1 Jcdot v
 // with Phi of eq. 3.6. The implementation never forms M^-1: it uses M = L^T D L
 // (mass_factorization.hpp), Y = L^-T Jc^T (which keeps the sparsity of Jc^T), and
-// Jc M^-1 Jc^T = Y^T D^-1 Y.
+//     Jc M^-1 Jc^T = Y^T D^-1 Y,   Jc M^-1 f = Y^T z,   qdd = L^-1 (z + D^-1 Y fc)
+// with z = D^-1 L^-T (S^T tau - h): one pass of L^-T, one of L^-1, no dense inverse.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <string>
@@ -75,13 +76,13 @@ struct ContactData {
   std::vector<int> shared_dofs;   // n x n: number of leading dofs two contacts' chains share
   std::vector<int> row_contact;   // contact of each row
   std::vector<int> contact_frames;  // frame of each contact, to recognise the set
-  Eigen::VectorXd qdd_free;       // nv, M^-1 (S^T tau - h)
-  Eigen::MatrixXd Y;              // nv x m, L^-T Jc^T
-  Eigen::MatrixXd YD;             // nv x m, D^-1 L^-T Jc^T
+  Eigen::VectorXd z;              // nv, D^-1 L^-T (S^T tau - h): M^-1 (S^T tau - h) = L^-1 z
+  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajorMatrix Y;               // nv x m, L^-T Jc^T; a contact's rows of a dof are contiguous
+  RowMajorMatrix YD;              // nv x m, D^-1 L^-T Jc^T
   Eigen::MatrixXd G;              // m x m, Jc M^-1 Jc^T
   Eigen::LLT<Eigen::MatrixXd> G_llt;
   Eigen::VectorXd rhs;            // m
-  Eigen::VectorXd t;              // nv
   // gravity compensation: min ||W^1/2 fc||^2 s.t. A fc = b
   Eigen::MatrixXd A;              // k x m, k = 6 + max(n - 1, 0)
   Eigen::MatrixXd AW;             // k x m, A W^-1

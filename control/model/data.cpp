@@ -43,6 +43,26 @@ Data::Data(const Model& model)
     body_last_dof[b] = k;
   }
   for (int k = 0; k < nv; ++k) dof_depth[k] = dof_parent[k] < 0 ? 1 : dof_depth[dof_parent[k]] + 1;
+  ancestor_begin.assign(nv + 1, 0);
+  for (int k = 0; k < nv; ++k) {
+    for (int i = dof_parent[k]; i >= 0; i = dof_parent[i]) ancestors.push_back(i);
+    ancestor_begin[k + 1] = static_cast<int>(ancestors.size());
+  }
+
+  axis_index.assign(nb, -1);
+  axis_sign.assign(nb, 1.0);
+  origin_rotated.assign(nb, 0);
+  for (int b = 1; b < nb; ++b) {
+    const Body& body = model.bodies[b];
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d e = Eigen::Vector3d::Unit(i);
+      if (body.axis_B == e || body.axis_B == -e) {
+        axis_index[b] = i;
+        axis_sign[b] = body.axis_B[i];
+      }
+    }
+    origin_rotated[b] = body.X_PB.linear() == Eigen::Matrix3d::Identity() ? 0 : 1;
+  }
 
   X_WB.assign(nb, Eigen::Isometry3d::Identity());
   X_WF.assign(model.frames.size(), Eigen::Isometry3d::Identity());
@@ -62,7 +82,8 @@ Data::Data(const Model& model)
   qdd = Eigen::VectorXd::Zero(nv);
   gen_force = Eigen::VectorXd::Zero(nv);
   B_W.assign(nb, Matrix6d::Zero());
-  L = Eigen::MatrixXd::Zero(nv, nv);
+  L_values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(ancestors.size()));
+  D = Eigen::VectorXd::Zero(nv);
   Dinv = Eigen::VectorXd::Zero(nv);
   mass = model.total_mass;
   J_Com = Eigen::Matrix3Xd::Zero(3, nv);

@@ -35,6 +35,15 @@ struct Data {
   std::vector<int> dof_body;       // body moved by dof k
   std::vector<int> body_last_dof;  // last (deepest) dof of body b: 5 for the base
   std::vector<int> dof_depth;      // number of dofs from k up to the root, k included
+  // strict ancestors of dof k, nearest first: ancestors[ancestor_begin[k], ancestor_begin[k+1]).
+  // For i = the p-th ancestor of k, i's own ancestors are k's list from p + 1 on: a chain.
+  std::vector<int> ancestors;
+  std::vector<int> ancestor_begin;
+  // joint shortcuts for forward kinematics: most URDF joints turn about a coordinate axis of
+  // an unrotated joint frame, which needs 12 multiplications instead of two 3x3 products
+  std::vector<int> axis_index;        // i if axis_B = +-e_i exactly, else -1 (per body)
+  std::vector<double> axis_sign;      // the sign of that e_i
+  std::vector<char> origin_rotated;   // X_PB.linear() is not exactly the identity
 
   // --- forwardKinematics(q) ------------------------------------------------------------
   std::vector<Eigen::Isometry3d> X_WB;  // pose of each body in W
@@ -62,8 +71,11 @@ struct Data {
   std::vector<Matrix6d> B_W;  // composite Coriolis inertias (computeCoriolisMatrix)
 
   // --- mass matrix factorization M = L^T D L (factorizeMassMatrix) ----------------------
-  Eigen::MatrixXd L;     // strictly lower part holds L (unit diagonal implied)
-  Eigen::VectorXd Dinv;  // inverse of D's diagonal
+  // L is unit lower triangular with non-zeros only at (k, ancestor of k); L_values holds row
+  // k's in the order of `ancestors`: L(k, ancestors[ancestor_begin[k] + p]) = L_values[that].
+  Eigen::VectorXd L_values;
+  Eigen::VectorXd D;     // diagonal of D
+  Eigen::VectorXd Dinv;  // its inverse
 
   // --- numeric health ----------------------------------------------------------------------
   int numeric_warnings = 0;  // count of failed factorizations (M or a contact matrix not

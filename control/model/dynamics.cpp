@@ -40,7 +40,9 @@ void massMatrix(const Model& /*model*/, Data& data) {
   for (int k = data.nv - 1; k >= 0; --k) {
     const Vector6d F = data.Ic_W[data.dof_body[k]] * data.J_W.col(k);
     data.F_W.col(k) = F;
-    for (int j = k; j >= 0; j = data.dof_parent[j]) {
+    data.M(k, k) = data.J_W.col(k).dot(F);
+    for (int s = data.ancestor_begin[k]; s < data.ancestor_begin[k + 1]; ++s) {
+      const int j = data.ancestors[s];
       const double m = data.J_W.col(j).dot(F);
       data.M(j, k) = m;
       data.M(k, j) = m;

@@ -1,5 +1,7 @@
 #include "control/model/kinematics.hpp"
 
+#include <cmath>
+
 #include "control/model/checks.hpp"
 #include "control/model/configuration.hpp"
 #include "control/model/so3.hpp"
@@ -39,16 +41,36 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Ei
   for (int b = 1; b < data.nb; ++b) {
     const Body& body = model.bodies[b];
     const Eigen::Isometry3d& X_WP = data.X_WB[body.parent];
-    // joint frame at zero angle, then the rotation about the body-frame axis
-    const Eigen::Matrix3d R_WJ = X_WP.linear() * body.X_PB.linear();
-    const Eigen::Vector3d p_WBody = X_WP.translation() + X_WP.linear() * body.X_PB.translation();
+    // joint frame at zero angle
+    Eigen::Matrix3d R_WJ;
+    if (data.origin_rotated[b]) {
+      R_WJ.noalias() = X_WP.linear() * body.X_PB.linear();
+    } else {
+      R_WJ = X_WP.linear();
+    }
     Eigen::Isometry3d& X_WBody = data.X_WB[b];
-    X_WBody.linear() = R_WJ * axisAngleRotation(body.axis_B, q[body.idx_q]);
-    X_WBody.translation() = p_WBody;
+    X_WBody.translation() = X_WP.translation() + X_WP.linear() * body.X_PB.translation();
+    const double angle = q[body.idx_q];
+    Eigen::Vector3d axis_W;
+    const int i = data.axis_index[b];
+    if (i >= 0) {
+      // rotation about +-e_i mixes the two other columns of R_WJ
+      const int j = (i + 1) % 3;
+      const int k = (i + 2) % 3;
+      const double c = std::cos(angle);
+      const double s = data.axis_sign[b] * std::sin(angle);
+      auto R = X_WBody.linear();
+      R.col(i) = R_WJ.col(i);
+      R.col(j) = c * R_WJ.col(j) + s * R_WJ.col(k);
+      R.col(k) = c * R_WJ.col(k) - s * R_WJ.col(j);
+      axis_W = data.axis_sign[b] * R_WJ.col(i);
+    } else {
+      X_WBody.linear().noalias() = R_WJ * axisAngleRotation(body.axis_B, angle);
+      axis_W = R_WJ * body.axis_B;
+    }
     // a revolute joint: rotation about axis_W through the body origin
-    const Eigen::Vector3d axis_W = R_WJ * body.axis_B;
     auto col = data.J_W.col(body.idx_v);
-    col.head<3>() = relative(data, p_WBody).cross(axis_W);
+    col.head<3>() = relative(data, X_WBody.translation()).cross(axis_W);
     col.tail<3>() = axis_W;
   }
 }

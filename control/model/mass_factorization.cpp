@@ -9,16 +9,20 @@ namespace pushsim::control {
 bool factorizeMassMatrix(const Model& model, Data& data) {
   detail::checkData("factorizeMassMatrix", model, data);
   const int nv = data.nv;
-  Eigen::MatrixXd& L = data.L;
-  // copy the tree pattern of M's lower triangle; the other entries of L stay zero
+  const int* anc = data.ancestors.data();
+  const int* begin = data.ancestor_begin.data();
+  double* L = data.L_values.data();
+  // gather the tree pattern of M: row k on its ancestors, and the diagonal
   for (int k = 0; k < nv; ++k) {
-    for (int i = k; i >= 0; i = data.dof_parent[i]) L(k, i) = data.M(k, i);
+    data.D[k] = data.M(k, k);
+    for (int s = begin[k]; s < begin[k + 1]; ++s) L[s] = data.M(k, anc[s]);
   }
   bool ok = true;
-  // eliminate from the leaves up: dof k only updates its ancestors' rows (Featherstone's
-  // LTDL, table 6.3), which keeps the tree pattern
+  // eliminate from the leaves up (Featherstone's LTDL, table 6.3): dof k updates only its
+  // ancestors' rows. The p-th ancestor i of k has k's remaining ancestors as its own, so each
+  // update is a contiguous axpy of row k's tail into row i.
   for (int k = nv - 1; k >= 0; --k) {
-    const double d = L(k, k);
+    const double d = data.D[k];
     if (!(d > 0.0) || !std::isfinite(d)) {
       ok = false;
       data.Dinv[k] = 0.0;
@@ -26,10 +30,16 @@ bool factorizeMassMatrix(const Model& model, Data& data) {
     }
     const double dinv = 1.0 / d;
     data.Dinv[k] = dinv;
-    for (int i = data.dof_parent[k]; i >= 0; i = data.dof_parent[i]) {
-      const double a = L(k, i) * dinv;
-      for (int j = i; j >= 0; j = data.dof_parent[j]) L(i, j) -= a * L(k, j);
-      L(k, i) = a;
+    double* Lk = L + begin[k];
+    const int len = begin[k + 1] - begin[k];
+    for (int p = 0; p < len; ++p) {
+      const int i = anc[begin[k] + p];
+      const double lki = Lk[p];
+      const double a = lki * dinv;
+      double* Li = L + begin[i] - (p + 1);  // Li[r] = L(i, anc_k[r]) for r > p
+      data.D[i] -= a * lki;
+      for (int r = p + 1; r < len; ++r) Li[r] -= a * Lk[r];
+      Lk[p] = a;
     }
   }
   if (!ok) ++data.numeric_warnings;
@@ -38,18 +48,24 @@ bool factorizeMassMatrix(const Model& model, Data& data) {
 
 void solveLTransposeInPlace(const Data& data, Eigen::Ref<Eigen::VectorXd> x) {
   detail::checkSize("solveLTransposeInPlace", "x", x.size(), data.nv);
+  const int* anc = data.ancestors.data();
+  const int* begin = data.ancestor_begin.data();
+  const double* L = data.L_values.data();
   for (int k = data.nv - 1; k >= 0; --k) {
     const double xk = x[k];
     if (xk == 0.0) continue;
-    for (int i = data.dof_parent[k]; i >= 0; i = data.dof_parent[i]) x[i] -= data.L(k, i) * xk;
+    for (int s = begin[k]; s < begin[k + 1]; ++s) x[anc[s]] -= L[s] * xk;
   }
 }
 
 void solveLInPlace(const Data& data, Eigen::Ref<Eigen::VectorXd> x) {
   detail::checkSize("solveLInPlace", "x", x.size(), data.nv);
+  const int* anc = data.ancestors.data();
+  const int* begin = data.ancestor_begin.data();
+  const double* L = data.L_values.data();
   for (int k = 0; k < data.nv; ++k) {
     double xk = x[k];
-    for (int i = data.dof_parent[k]; i >= 0; i = data.dof_parent[i]) xk -= data.L(k, i) * x[i];
+    for (int s = begin[k]; s < begin[k + 1]; ++s) xk -= L[s] * x[anc[s]];
     x[k] = xk;
   }
 }

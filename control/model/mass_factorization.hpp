@@ -12,7 +12,7 @@
 
 namespace pushsim::control {
 
-/// Factorizes data.M into data.L, data.Dinv. @pre data.M is current (crba).
+/// Factorizes data.M into data.L_values, data.D, data.Dinv. @pre data.M is current (crba).
 /// @return false (and ++data.numeric_warnings) if a pivot is not positive and finite,
 ///   i.e. M is not positive definite; the factor is then unusable.
 bool factorizeMassMatrix(const Model& model, Data& data);

@@ -27,17 +27,16 @@ TEST_P(MassFactorizationTest, ReproducesMAndKeepsTheTreeSparsity) {
   // unit lower triangular L with non-zeros only towards ancestors
   Eigen::MatrixXd L = Eigen::MatrixXd::Identity(model.nv, model.nv);
   for (int k = 0; k < model.nv; ++k) {
-    for (int i = data.dof_parent[k]; i >= 0; i = data.dof_parent[i]) L(k, i) = data.L(k, i);
-  }
-  for (int k = 0; k < model.nv; ++k) {
-    for (int i = 0; i < k; ++i) {
-      bool ancestor = false;
-      for (int j = data.dof_parent[k]; j >= 0; j = data.dof_parent[j]) ancestor |= j == i;
-      if (!ancestor) {
-        EXPECT_EQ(data.L(k, i), 0.0) << k << "," << i;
-      }
+    int expected_ancestor = data.dof_parent[k];
+    for (int s = data.ancestor_begin[k]; s < data.ancestor_begin[k + 1]; ++s) {
+      // the stored pattern is the path to the root, nearest first
+      EXPECT_EQ(data.ancestors[s], expected_ancestor);
+      expected_ancestor = data.dof_parent[expected_ancestor];
+      L(k, data.ancestors[s]) = data.L_values[s];
     }
+    EXPECT_EQ(expected_ancestor, -1);
   }
+  EXPECT_LT((data.D.cwiseProduct(data.Dinv) - Eigen::VectorXd::Ones(model.nv)).norm(), 1e-14);
   const Eigen::MatrixXd D = data.Dinv.cwiseInverse().asDiagonal();
   EXPECT_LT((L.transpose() * D * L - data.M).norm(), 1e-13 * data.M.norm());
 }
