@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "control/controller/controller_registry.hpp"
+#include "control/model/kinematics.hpp"
+#include "control/model/momentum.hpp"
 
 namespace pushsim::app {
 namespace {
@@ -24,7 +26,12 @@ const char* toString(RunStatus status) {
   return "unknown";
 }
 
-SimLoop::SimLoop(const engine::Scenario& scenario) : scenario_(scenario) {
+SimLoop::SimLoop(const engine::Scenario& scenario)
+    : scenario_(scenario),
+      joint_sensing_(control::makeJointSensingState(scenario.actuation.joint_sensing,
+                                                    scenario.model->nj)),
+      torque_loop_(control::makeTorqueLoopState(scenario.actuation.torque_loop)),
+      data_(*scenario.model) {
   const control::Model& model = *scenario_.model;
   world_ = std::make_unique<engine::PhysicsWorld>(model, scenario_.world);
   world_->setState(scenario_.q0, Eigen::VectorXd::Zero(model.nv));
@@ -37,6 +44,7 @@ SimLoop::SimLoop(const engine::Scenario& scenario) : scenario_(scenario) {
   ctx.right_support = scenario_.right_support;
   ctx.left_sole_frame = scenario_.world.left_sole_frame;
   ctx.right_sole_frame = scenario_.world.right_sole_frame;
+  ctx.motions = scenario_.motions;
   const control::ControllerType* type = control::findControllerType(scenario_.controller.type);
   if (type == nullptr) {
     throw std::invalid_argument("unknown controller '" + scenario_.controller.type + "'");
@@ -66,16 +74,22 @@ SimLoop::SimLoop(const engine::Scenario& scenario) : scenario_(scenario) {
   };
   p_WLeftSole0_ = solePosition(left_sole_frame_);
   p_WRightSole0_ = solePosition(right_sole_frame_);
-  p_WCom0_ = world_->centerOfMass();
-  p_WCom_prev_ = p_WCom0_;
+  p_WCom0_ = control::centerOfMass(model, data_, record_.q);
   record_.p_WCom = p_WCom0_;
 }
 
 SimLoop::~SimLoop() = default;
 
+// the base state comes from an ideal estimator; the joints go through the sensing model
 void SimLoop::sense() {
-  world_->getState(sensors_.q, sensors_.v);
+  const int nj = scenario_.model->nj;
   sensors_.t = world_->time();
+  sensors_.q = record_.q;
+  sensors_.v = record_.v;
+  control::senseJoints(scenario_.actuation.joint_sensing, joint_sensing_, record_.q.tail(nj),
+                       record_.v.tail(nj));
+  sensors_.q.tail(nj) = joint_sensing_.q;
+  sensors_.v.tail(nj) = joint_sensing_.qdot;
   const engine::ContactReport& c = world_->contacts();
   sensors_.left_foot_normal_force = c.left_foot.normal_force;
   sensors_.right_foot_normal_force = c.right_foot.normal_force;
@@ -113,12 +127,13 @@ void SimLoop::tick() {
     return;
   }
   record_.tau_desired = command_.tau;
-  // an ideal torque source, saturated at the URDF effort limits
-  const control::Model& model = *scenario_.model;
-  for (int j = 0; j < model.nj; ++j) {
-    const double limit = model.bodies[j + 1].limits.effort;
-    record_.tau_applied[j] = std::clamp(command_.tau[j], -limit, limit);
-  }
+  const int nj = scenario_.model->nj;
+  const control::TorqueLoopDef& loop = scenario_.actuation.torque_loop;
+  // the loop starts in the steady state that holds the first command, without a transient
+  if (ticks_ == 0) control::resetTorqueLoop(loop, torque_loop_, command_.tau);
+  control::stepTorqueLoop(loop, torque_loop_, command_.tau, record_.v.tail(nj),
+                          joint_sensing_.qdot, dt);
+  record_.tau_applied = torque_loop_.tau_applied;
   world_->setJointTorques(record_.tau_applied);
   applyPushes(t0, t0 + dt);
   world_->step();
@@ -135,9 +150,9 @@ void SimLoop::measure() {
                          std::to_string(record_.t) + " s";
     return;
   }
-  record_.p_WCom = world_->centerOfMass();
-  record_.v_WCom = (record_.p_WCom - p_WCom_prev_) / scenario_.world.dt;
-  p_WCom_prev_ = record_.p_WCom;
+  const Eigen::Matrix3Xd& J_Com = control::jacobianCenterOfMass(*scenario_.model, data_, record_.q);
+  record_.p_WCom = data_.p_WCom;
+  record_.v_WCom = J_Com * record_.v;
   record_.push_impulse_W.setZero();
   for (const Eigen::Vector3d& j : push_impulse_) record_.push_impulse_W += j;
   max_com_deviation_ = std::max(max_com_deviation_, comDeviation());

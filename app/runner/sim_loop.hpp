@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "control/actuator/joint_sensing.hpp"
+#include "control/actuator/torque_loop.hpp"
 #include "control/controller/controller.hpp"
+#include "control/model/data.hpp"
 #include "engine/scenario/scenario_def.hpp"
 #include "engine/world/physics_world.hpp"
 
@@ -83,6 +86,9 @@ class SimLoop {
   std::unique_ptr<control::Controller> controller_;
   control::Sensors sensors_;
   control::Command command_;
+  control::JointSensingState joint_sensing_;
+  control::TorqueLoopState torque_loop_;
+  control::Data data_;  // the model's scratch, for CoM and momentum of the true state
   TickRecord record_;
   FallInfo fall_;
   long ticks_ = 0;
@@ -90,7 +96,6 @@ class SimLoop {
   std::vector<Eigen::Isometry3d> push_X_BF;  // per push: pushed frame in its body
   std::vector<Eigen::Vector3d> push_impulse_;
   Eigen::Vector3d p_WCom0_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_WCom_prev_ = Eigen::Vector3d::Zero();
   double max_com_deviation_ = 0.0;
   int left_sole_frame_ = -1;
   int right_sole_frame_ = -1;

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "control/controller/reference_motion.hpp"
 #include "control/model/model.hpp"
 
 namespace pushsim::control {
@@ -49,6 +50,7 @@ struct ControllerContext {
   bool right_support = true;
   std::string left_sole_frame = "l_sole";   // flat-foot contact frames
   std::string right_sole_frame = "r_sole";
+  std::vector<JointMotion> motions;  // scripted motions of q_ref (reference_motion.hpp)
 };
 
 class Controller {

@@ -24,7 +24,10 @@ PosturePd::PosturePd(const ControllerContext& ctx, const ParamValues& params)
   if (ctx.q_ref.size() != model_.nq) {
     throw std::invalid_argument("pd_posture: reference posture has the wrong size");
   }
-  q_ref_ = ctx.q_ref.tail(model_.nj);
+  q0_ = ctx.q_ref;
+  motions_ = ctx.motions;
+  q_ref_ = q0_;
+  v_ref_ = Eigen::VectorXd::Zero(model_.nv);
   kp_ = params.at("kp");
   kd_ = params.at("kd");
   tau_ff_ = params.at("gravity_compensation")[0] * gravityCompensationTorque(ctx, params.at("left_load_share")[0]);
@@ -33,10 +36,11 @@ PosturePd::PosturePd(const ControllerContext& ctx, const ParamValues& params)
 }
 
 void PosturePd::step(const Sensors& s, Command& cmd) {
-  const auto q = s.q.tail(model_.nj);
-  const auto qd = s.v.tail(model_.nj);
-  cmd.tau = kp_.cwiseProduct(q_ref_ - q) - kd_.cwiseProduct(qd) + tau_ff_;
-  telemetry_.values[sig_max_error_] = (q_ref_ - q).cwiseAbs().maxCoeff();
+  if (!motions_.empty()) referenceAt(model_, motions_, q0_, s.t, q_ref_, v_ref_);
+  const auto e = q_ref_.tail(model_.nj) - s.q.tail(model_.nj);
+  const auto ed = v_ref_.tail(model_.nj) - s.v.tail(model_.nj);
+  cmd.tau = kp_.cwiseProduct(e) + kd_.cwiseProduct(ed) + tau_ff_;
+  telemetry_.values[sig_max_error_] = e.cwiseAbs().maxCoeff();
 }
 
 Eigen::VectorXd gravityCompensationTorque(const ControllerContext& ctx, double left_share) {

@@ -24,7 +24,10 @@ class PosturePd final : public Controller {
 
  private:
   const Model& model_;
-  Eigen::VectorXd q_ref_;  // joint angles to hold [rad], size nj
+  Eigen::VectorXd q0_;     // the reference posture, size nq
+  std::vector<JointMotion> motions_;
+  Eigen::VectorXd q_ref_;  // reference now, size nq
+  Eigen::VectorXd v_ref_;  // its rate, size nv
   Eigen::VectorXd kp_;     // [N m/rad]
   Eigen::VectorXd kd_;     // [N m s/rad]
   Eigen::VectorXd tau_ff_; // gravity compensation of the reference posture, or 0 [N m]

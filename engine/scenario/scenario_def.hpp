@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "control/actuator/joint_sensing.hpp"
+#include "control/actuator/torque_loop.hpp"
 #include "control/controller/param_spec.hpp"
+#include "control/controller/reference_motion.hpp"
 #include "control/model/model.hpp"
 #include "engine/world/push.hpp"
 #include "engine/world/world_def.hpp"
@@ -16,6 +19,14 @@ namespace pushsim::engine {
 struct ControllerDef {
   std::string type = "pd_posture";
   control::ParamValues params;  // complete: defaults filled in, validated
+};
+
+/// The path from desired to applied torque, and what the controller senses (thesis ch. 2).
+struct ActuationDef {
+  std::string loop = "ideal";  // ideal | eq2_1 | eq2_2 (torque_loop_presets.hpp)
+  control::TorqueLoopDef torque_loop;  // built for the model's effort limits
+  std::string sensing = "ideal";  // ideal | robot (potentiometers, differentiation, filters)
+  control::JointSensingDef joint_sensing = control::idealJointSensingDef();
 };
 
 struct FallDef {
@@ -39,11 +50,13 @@ struct Scenario {
   Eigen::VectorXd q0;       // initial configuration, size nq
   bool left_support = true;  // which feet the posture stands on
   bool right_support = true;
+  std::vector<control::JointMotion> motions;  // scripted reference motions
   WorldDef world;
   double duration = 10.0;   // simulated time [s]
   std::uint64_t seed = 1;   // every random stream of the run derives from it
   std::vector<PushDef> pushes;
   ControllerDef controller;
+  ActuationDef actuation;
   FallDef fall;
   OutputDef output;
   std::uint64_t hash = 0;   // FNV-1a of the scenario and every file it reads

@@ -8,7 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "control/actuator/torque_loop_presets.hpp"
 #include "control/controller/controller_registry.hpp"
+#include "control/model/model_edit.hpp"
 #include "control/model/urdf_parser.hpp"
 #include "engine/scenario/posture_file.hpp"
 #include "engine/scenario/push_csv.hpp"
@@ -42,7 +44,7 @@ class Loader {
     const YamlNode root = YamlNode::loadFile(path_);
     hash_.addFile(path_);
     root.expectMap({"name", "description", "robot", "world", "duration", "seed", "pushes",
-                    "controller", "fall", "output"});
+                    "motions", "controller", "actuation", "fall", "output"});
     Scenario s;
     s.path = path_;
     s.name = root.getString("name", fs::path(path_).stem().string());
@@ -54,6 +56,15 @@ class Loader {
     if (root.has("seed")) s.seed = root.child("seed").asUint64();
     if (root.has("pushes")) {
       for (const YamlNode& p : root.child("pushes").items()) s.pushes.push_back(loadPush(p, s));
+    }
+    if (root.has("motions")) {
+      for (const YamlNode& m : root.child("motions").items()) s.motions.push_back(loadMotion(m, s));
+    }
+    if (root.has("actuation")) {
+      const YamlNode actuation = root.child("actuation");
+      loadActuation(&actuation, s);
+    } else {
+      loadActuation(nullptr, s);
     }
     if (root.has("controller")) {
       const YamlNode controller = root.child("controller");
@@ -77,13 +88,26 @@ class Loader {
   }
 
   void loadRobot(const YamlNode& robot, Scenario& s) {
-    robot.expectMap({"urdf", "postures", "posture", "joints", "base_position"});
+    robot.expectMap({"urdf", "postures", "posture", "joints", "base_position", "payloads"});
     s.urdf_path = resolve(robot.child("urdf"));
+    control::Model model;
     try {
-      s.model = std::make_shared<const control::Model>(control::parseUrdfFile(s.urdf_path));
+      model = control::parseUrdfFile(s.urdf_path);
     } catch (const control::UrdfError& e) {
       throw ScenarioError(robot.child("urdf").where() + ": robot.urdf: " + e.what());
     }
+    if (robot.has("payloads")) {
+      for (const YamlNode& p : robot.child("payloads").items()) {
+        p.expectMap({"link", "mass", "position"});
+        const std::string link = p.child("link").asString();
+        const int frame = model.findFrame(link);
+        if (frame < 0) p.child("link").fail("the robot has no link '" + link + "'");
+        const double mass = p.child("mass").asDouble();
+        if (!(mass > 0.0)) p.child("mass").fail("must be > 0 [kg]");
+        model = control::addPointMass(model, frame, mass, p.getVector3("position", Eigen::Vector3d::Zero()));
+      }
+    }
+    s.model = std::make_shared<const control::Model>(std::move(model));
     hash_.addFile(s.urdf_path);
     for (const control::Geometry& g : s.model->visuals) {
       if (g.shape.type == control::Shape::Type::Mesh) hash_.addFile(g.shape.mesh_path);
@@ -333,6 +357,88 @@ class Loader {
       }
     }
     return out;
+  }
+
+  static control::JointMotion loadMotion(const YamlNode& m, const Scenario& s) {
+    m.expectMap({"joint", "amplitude", "frequency", "start"});
+    control::JointMotion motion;
+    const std::string joint = m.child("joint").asString();
+    motion.joint = s.model->findJoint(joint);
+    if (motion.joint < 0) m.child("joint").fail("the robot has no joint '" + joint + "'");
+    motion.amplitude = m.child("amplitude").asDouble();
+    motion.frequency = m.child("frequency").asDouble();
+    if (!(motion.frequency > 0.0)) m.child("frequency").fail("must be > 0 [Hz]");
+    motion.start = m.getDouble("start", 0.0);
+    if (motion.start < 0.0) m.child("start").fail("must be >= 0 [s]");
+    return motion;
+  }
+
+  static void loadActuation(const YamlNode* node, Scenario& s) {
+    ActuationDef& a = s.actuation;
+    const Eigen::VectorXd effort = s.model->effortLimits();
+    a.joint_sensing.seed = s.seed * 6364136223846793005ull + 1442695040888963407ull;
+    if (node == nullptr) {
+      a.torque_loop = control::idealTorqueSourceDef(effort);
+      return;
+    }
+    const YamlNode& n = *node;
+    n.expectMap({"loop", "time_constant", "piston_gain", "valve_offset", "sensing",
+                 "position_noise", "velocity", "velocity_noise", "filter_position",
+                 "filter_velocity", "cutoff"});
+    control::HydraulicPlant plant;
+    plant.time_constant = n.getDouble("time_constant", plant.time_constant);
+    plant.piston_gain = n.getDouble("piston_gain", plant.piston_gain);
+    plant.valve_offset = n.getDouble("valve_offset", plant.valve_offset);
+    if (plant.time_constant < 0.0) n.child("time_constant").fail("must be >= 0 [s]");
+    if (plant.piston_gain < 0.0) n.child("piston_gain").fail("must be >= 0 [N m s/rad]");
+    a.loop = n.getString("loop", a.loop);
+    if (a.loop == "ideal") {
+      a.torque_loop = control::idealTorqueSourceDef(effort);
+      for (const char* k : {"time_constant", "piston_gain", "valve_offset"}) {
+        if (n.has(k)) n.child(k).fail("the ideal torque source has no actuator model");
+      }
+    } else if (a.loop == "eq2_1") {
+      a.torque_loop = control::eq21TorqueLoopDef(effort, plant);
+    } else if (a.loop == "eq2_2") {
+      a.torque_loop = control::eq22TorqueLoopDef(effort, plant);
+    } else {
+      n.child("loop").fail("expected ideal, eq2_1 or eq2_2, got '" + a.loop + "'");
+    }
+    a.sensing = n.getString("sensing", a.sensing);
+    control::JointSensingDef& js = a.joint_sensing;
+    const std::uint64_t seed = js.seed;
+    if (a.sensing == "ideal") {
+      js = control::idealJointSensingDef();
+    } else if (a.sensing == "robot") {
+      js = control::JointSensingDef{};
+    } else {
+      n.child("sensing").fail("expected ideal or robot, got '" + a.sensing + "'");
+    }
+    js.seed = seed;
+    js.rate = 1.0 / s.world.dt;
+    js.position_noise_std = n.getDouble("position_noise", js.position_noise_std);
+    if (js.position_noise_std < 0.0) n.child("position_noise").fail("must be >= 0 [rad]");
+    js.velocity_noise_std = n.getDouble("velocity_noise", js.velocity_noise_std);
+    if (js.velocity_noise_std < 0.0) n.child("velocity_noise").fail("must be >= 0 [rad/s]");
+    if (n.has("velocity")) {
+      const std::string v = n.child("velocity").asString();
+      if (v == "finite_difference") {
+        js.velocity_source = control::VelocitySource::FiniteDifference;
+      } else if (v == "measured") {
+        js.velocity_source = control::VelocitySource::Measured;
+      } else {
+        n.child("velocity").fail("expected finite_difference or measured, got '" + v + "'");
+      }
+    }
+    js.filter_position = n.getBool("filter_position", js.filter_position);
+    js.filter_velocity = n.getBool("filter_velocity", js.filter_velocity);
+    js.cutoff = n.getDouble("cutoff", js.cutoff);
+    try {
+      control::validateJointSensingDef(js);
+      control::validateTorqueLoopDef(a.torque_loop);
+    } catch (const std::invalid_argument& e) {
+      n.fail(e.what());
+    }
   }
 
   static void loadFall(const YamlNode& f, FallDef& def) {

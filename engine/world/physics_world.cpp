@@ -449,15 +449,24 @@ Eigen::VectorXd PhysicsWorld::bulletForwardDynamics(const Eigen::VectorXd& q,
   setJointTorques(tau);
   im.forces = forces;
   im.applyLoads();
+  // the dynamics world adds gravity as forces at the link CoMs before each step; so do we
+  const btVector3 g = toBullet(def_.gravity_W);
+  im.robot->addBaseForce(im.robot->getBaseMass() * g);
+  for (int i = 0; i < im.robot->getNumLinks(); ++i) {
+    im.robot->addLinkForce(i, im.robot->getLinkMass(i) * g);
+  }
 
   // Bullet's velocity layout: base omega (world), base CoM velocity (world), joint rates
   const int n = 6 + model_.nj;
   Eigen::VectorXd before(n), after(n);
   for (int i = 0; i < n; ++i) before[i] = im.robot->getVelocityVector()[i];
-  im.robot->computeAccelerationsArticulatedBodyAlgorithmMultiDof(1.0, im.scratch_r, im.scratch_v3,
+  // Bullet adds h * qdd to the velocities (clamped at the coordinate speed limit): a short
+  // h keeps them far from the clamp, and (v1 - v0) / h loses only ~|v| eps / h
+  constexpr double h = 1e-4;
+  im.robot->computeAccelerationsArticulatedBodyAlgorithmMultiDof(h, im.scratch_r, im.scratch_v3,
                                                                  im.scratch_m, false, false, false);
   for (int i = 0; i < n; ++i) after[i] = im.robot->getVelocityVector()[i];
-  const Eigen::VectorXd acc = after - before;  // one unit step: the accelerations themselves
+  const Eigen::VectorXd acc = (after - before) / h;
 
   // to Model conventions: v_B = R^T (v_Com - w x r), w_B = R^T w
   const Eigen::Matrix3d R_WB = im.X_WB[0].linear();
