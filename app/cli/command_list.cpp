@@ -1,9 +1,15 @@
 #include "app/cli/command_list.hpp"
 
+#include "app/cli/bench_hand_command.hpp"
 #include "app/cli/run_command.hpp"
+#include "app/cli/torque_tracking_command.hpp"
 
 namespace pushsim::app {
 
-void registerCommands(CLI::App& app) { registerRunCommand(app); }
+void registerCommands(CLI::App& app) {
+  registerRunCommand(app);
+  registerTorqueTrackingCommand(app);
+  registerBenchHandCommand(app);
+}
 
 }  // namespace pushsim::app
