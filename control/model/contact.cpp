@@ -55,6 +55,20 @@ void backSubstituteContact(const Data& data, ContactData& cdata, int i, int row)
   }
 }
 
+// block (row_i, row_j) of G = Y^T D^-1 Y and its mirror: the chains of contacts i and j share
+// their first `shared` dofs, and Y vanishes off a contact's chain
+template <int RowsI, int RowsJ>
+void delassusBlock(ContactData& cdata, int i, int shared, int row_i, int row_j) {
+  Eigen::Matrix<double, RowsI, RowsJ> block = Eigen::Matrix<double, RowsI, RowsJ>::Zero();
+  for (int s = cdata.chain_begin[i]; s < cdata.chain_begin[i] + shared; ++s) {
+    const int k = cdata.chain_dofs[s];
+    block.noalias() += cdata.Y.row(k).segment<RowsI>(row_i).transpose() *
+                       cdata.YD.row(k).segment<RowsJ>(row_j);
+  }
+  cdata.G.block<RowsI, RowsJ>(row_i, row_j) = block;
+  if (row_i != row_j) cdata.G.block<RowsJ, RowsI>(row_j, row_i) = block.transpose();
+}
+
 }  // namespace
 
 ContactSet makeContactSet(const Model& model, const std::vector<ContactDef>& defs) {
@@ -189,14 +203,17 @@ bool contactDynamics(const Model& model, Data& data, const ContactSet& set, Cont
     for (int j = i; j < n; ++j) {
       const Contact& cj = set.contacts[j];
       const int shared = cdata.shared_dofs[static_cast<std::size_t>(i) * n + j];
-      auto block = cdata.G.block(ci.row, cj.row, ci.rows, cj.rows);
-      block.setZero();
-      for (int s = cdata.chain_begin[i]; s < cdata.chain_begin[i] + shared; ++s) {
-        const int k = cdata.chain_dofs[s];
-        block.noalias() += cdata.Y.row(k).segment(ci.row, ci.rows).transpose() *
-                           cdata.YD.row(k).segment(cj.row, cj.rows);
+      const bool flat_i = ci.type == ContactType::Flat;
+      const bool flat_j = cj.type == ContactType::Flat;
+      if (flat_i && flat_j) {
+        delassusBlock<6, 6>(cdata, i, shared, ci.row, cj.row);
+      } else if (flat_i) {
+        delassusBlock<6, 3>(cdata, i, shared, ci.row, cj.row);
+      } else if (flat_j) {
+        delassusBlock<3, 6>(cdata, i, shared, ci.row, cj.row);
+      } else {
+        delassusBlock<3, 3>(cdata, i, shared, ci.row, cj.row);
       }
-      if (j != i) cdata.G.block(cj.row, ci.row, cj.rows, ci.rows) = block.transpose();
     }
   }
   // rhs = -Jcdot v - Jc M^-1 (S^T tau - h) = -Jcdot v - Y^T z
