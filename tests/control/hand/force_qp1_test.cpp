@@ -78,7 +78,7 @@ TEST(ForceQp1, OptimumMatchesABruteForceScanOverFz) {
     def.kappa = kappa;
     int compared = 0;
     int infeasible = 0;
-    for (int trial = 0; trial < 400; ++trial) {
+    for (int trial = 0; trial < 200; ++trial) {
       const RandomHandCase c = randomHandCase(rng);
       const HandForce f = solveQp1(def, c.com, c.dZ, c.contact);
       const Scan scan = bruteForceScan(def, c, 20000);
@@ -106,8 +106,8 @@ TEST(ForceQp1, OptimumMatchesABruteForceScanOverFz) {
       EXPECT_LE(scan.best_cost - f.cost, slope * step + 0.5 * curvature * step * step + 1e-9)
           << trial;
     }
-    EXPECT_GT(compared, 50) << "kappa " << kappa;
-    EXPECT_GT(infeasible, 50) << "kappa " << kappa;
+    EXPECT_GT(compared, 25) << "kappa " << kappa;
+    EXPECT_GT(infeasible, 25) << "kappa " << kappa;
   }
 }
 

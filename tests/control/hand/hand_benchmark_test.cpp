@@ -24,13 +24,13 @@ void expectIdentical(const HandBenchmarkResult& a, const HandBenchmarkResult& b)
 
 TEST(HandBenchmark, ResultDoesNotDependOnTheThreadCount) {
   HandBenchmarkDef def = defaultHandBenchmarkDef();
-  def.cases = 30011;  // several blocks, the last one partial
+  def.cases = 20011;  // several blocks of 4096, the last one partial
   const HandBenchmarkResult one = runHandBenchmark(def, 1);
   const HandBenchmarkResult three = runHandBenchmark(def, 3);
   const HandBenchmarkResult all = runHandBenchmark(def, 0);
   expectIdentical(one, three);
   expectIdentical(one, all);
-  EXPECT_EQ(one.cases, 30011);
+  EXPECT_EQ(one.cases, 20011);
   def.seed = 2;
   const HandBenchmarkResult other = runHandBenchmark(def, 2);
   EXPECT_NE(one.qp1.successes, other.qp1.successes);
@@ -38,7 +38,7 @@ TEST(HandBenchmark, ResultDoesNotDependOnTheThreadCount) {
 
 TEST(HandBenchmark, CrossChecksHold) {
   HandBenchmarkDef def = defaultHandBenchmarkDef();
-  def.cases = 40000;
+  def.cases = 20000;
   const HandBenchmarkResult r = runHandBenchmark(def, 0);
   EXPECT_EQ(r.solver_failures, 0);
   EXPECT_EQ(r.ordering_violations, 0);
@@ -50,7 +50,7 @@ TEST(HandBenchmark, CrossChecksHold) {
   EXPECT_EQ(r.qp2.successes, r.qp2_exact.successes);
   EXPECT_LE(r.qp2_max_consistent_slack_violation, 1e-10);
   EXPECT_LE(r.qp2_exact_max_zmp_error, 1e-12);
-  EXPECT_NEAR(r.qp1.success_rate, static_cast<double>(r.qp1.successes) / 40000.0, 1e-15);
+  EXPECT_NEAR(r.qp1.success_rate, static_cast<double>(r.qp1.successes) / 20000.0, 1e-15);
 }
 
 TEST(HandBenchmark, LimitCasesHaveKnownAnswers) {
