@@ -6,10 +6,9 @@
 //   BM_InContact*: one force QP for one step, cycling through 1024 random cases
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Geometry>
 #include <random>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "control/hand/contact_selection.hpp"
 #include "control/hand/force_qp1.hpp"
@@ -116,7 +115,8 @@ void BM_InContactQp1(benchmark::State& state) {
     i = (i + 1) & 1023;
   }
   state.counters["thesis_us"] = 110.0;
-  state.counters["optimal_fraction"] = static_cast<double>(optimal) / static_cast<double>(state.iterations());
+  state.counters["optimal_fraction"] =
+      static_cast<double>(optimal) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_InContactQp1);
 
@@ -134,7 +134,8 @@ void BM_InContactQp2Exact(benchmark::State& state) {
     i = (i + 1) & 1023;
   }
   state.counters["thesis_us"] = 110.0;
-  state.counters["optimal_fraction"] = static_cast<double>(optimal) / static_cast<double>(state.iterations());
+  state.counters["optimal_fraction"] =
+      static_cast<double>(optimal) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_InContactQp2Exact);
 
@@ -152,7 +153,8 @@ void BM_InContactQp2McCormick(benchmark::State& state) {
     i = (i + 1) & 1023;
   }
   state.counters["thesis_us"] = 110.0;
-  state.counters["optimal_fraction"] = static_cast<double>(optimal) / static_cast<double>(state.iterations());
+  state.counters["optimal_fraction"] =
+      static_cast<double>(optimal) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_InContactQp2McCormick);
 
@@ -168,13 +170,19 @@ void BM_InContactHorizon(benchmark::State& state) {
   ContactSelection sel = makeContactSelection(16);
   const ContactSelectionDef sdef{static_cast<ForceModel>(state.range(0)), false};
   for (auto _ : state) {
-    selectContact(def, sdef, steps, cands, [](int) { return true; }, sel);
+    selectContact(
+        def, sdef, steps, cands, [](int) { return true; }, sel);
     benchmark::DoNotOptimize(sel.cost);
   }
   if (sel.status != HandStatus::Optimal) state.SkipWithError("contact infeasible");
   state.counters["thesis_us"] = 110.0;
 }
-BENCHMARK(BM_InContactHorizon)->ArgName("model")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InContactHorizon)
+    ->ArgName("model")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace pushsim::control

@@ -3,10 +3,9 @@
 // active set after a small change of g (a control tick). Run: build/bench/qp/qp_bench
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Dense>
 #include <random>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "control/qp/qp_solver.hpp"
 
@@ -59,7 +58,8 @@ void BM_GoldfarbIdnani(benchmark::State& state) {
   for (auto _ : state) {
     p.g = g0 + ((k++ & 1) ? dg : -dg);  // alternate between two nearby problems
     if (warm) {
-      solveQp(p, defaultQpSettings(), ws, r, std::span<const int>(prev.active.data(), prev.n_active));
+      solveQp(p, defaultQpSettings(), ws, r,
+              std::span<const int>(prev.active.data(), prev.n_active));
     } else {
       solveQp(p, defaultQpSettings(), ws, r);
     }

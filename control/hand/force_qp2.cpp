@@ -11,15 +11,19 @@ namespace pushsim::control {
 
 namespace {
 
-constexpr int kVars = 5;  // f_x, f_y, f_z, S_x, S_y
+constexpr int kVars = 5;   // f_x, f_y, f_z, S_x, S_y
 constexpr int kRows = 14;  // 6 pyramid + 2 x 4 McCormick
 
 HandStatus fromQp(QpStatus s) {
   switch (s) {
-    case QpStatus::Optimal: return HandStatus::Optimal;
-    case QpStatus::Infeasible: return HandStatus::Infeasible;
-    case QpStatus::InvalidInput: return HandStatus::InvalidInput;
-    default: return HandStatus::SolverFailure;
+    case QpStatus::Optimal:
+      return HandStatus::Optimal;
+    case QpStatus::Infeasible:
+      return HandStatus::Infeasible;
+    case QpStatus::InvalidInput:
+      return HandStatus::InvalidInput;
+    default:
+      return HandStatus::SolverFailure;
   }
 }
 
@@ -50,8 +54,8 @@ Qp2Check qp2Check(const HandDef& def, const ComState& com, const Eigen::Vector2d
   const Eigen::Vector2d shift = zmpShift(def, com, contact.p_WC, f_W);
   c.zmp_error = (shift - (dZ + S_relaxed)).cwiseAbs().maxCoeff();
   c.S_consistent = shift - dZ;
-  c.slack_box_violation = std::max({0.0, (slack.lo - c.S_consistent).maxCoeff(),
-                                    (c.S_consistent - slack.hi).maxCoeff()});
+  c.slack_box_violation = std::max(
+      {0.0, (slack.lo - c.S_consistent).maxCoeff(), (c.S_consistent - slack.hi).maxCoeff()});
   return c;
 }
 
@@ -113,7 +117,8 @@ Qp2Result solveQp2McCormick(const HandDef& def, const ComState& com, const Eigen
   solveQp(qp, w.settings, w.ws, w.result);
   out.force.status = fromQp(w.result.status);
   out.force.qp_iterations = w.result.iterations;
-  if (out.force.status == HandStatus::InvalidInput) out.force.invalid_field = w.result.invalid_field;
+  if (out.force.status == HandStatus::InvalidInput)
+    out.force.invalid_field = w.result.invalid_field;
   if (out.force.status != HandStatus::Optimal) return out;
   out.force.f_W = w.result.x.head<3>();
   out.force.f_C.noalias() = R * out.force.f_W;

@@ -10,7 +10,8 @@
 //   -p_z f_xy + (A - S_hi) f_z >= -m g (dZ + S_hi)
 // The bilinear term is an artifact of using (f_z, S_z) as unknowns: the set of forces it
 // describes is a polyhedron. So QP2 is the convex QP in f_W alone
-//   minimize f_b^2 + f_t^2 + kappa f_n^2  s.t.  eq. 5.14, the 4 rows above, f_z <= m g - min_foot_load
+//   minimize f_b^2 + f_t^2 + kappa f_n^2
+//   s.t. eq. 5.14, the 4 rows above, f_z <= m g - min_foot_load
 // solved exactly by the Goldfarb-Idnani solver; S_z = (p_z f_xy - A f_z - m g dZ)/(m g - f_z)
 // is recovered afterwards and the ZMP shift of eq. 5.9 is exactly dZ + S_z. Its feasible set
 // is the McCormick one minus the points with W != S_z f_z, so it succeeds at most as often

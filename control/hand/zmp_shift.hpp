@@ -1,6 +1,7 @@
 #pragma once
-// The ZMP of the LIPM with a hand force (thesis eqs. 5.3-5.12). Derivation (from the Newton-Euler equations 5.1-5.2 with Ldot = 0, cdd_z = 0
-// and the feet on z = 0; x and y are decoupled):
+// The ZMP of the LIPM with a hand force (thesis eqs. 5.3-5.12). Derivation (from the
+// Newton-Euler equations 5.1-5.2 with Ldot = 0, cdd_z = 0 and the feet on z = 0; x and y
+// are decoupled):
 //   Z_hand = (m g c - m c_z cdd + p_z f_xy - p_xy f_z) / (m g - f_z)        (5.3)
 //   Z_LIPM = c - c_z cdd / g =: a                                           (5.4)
 //   dZ     = Z_hand - Z_LIPM = (p_z f_xy + (a - p_xy) f_z) / (m g - f_z)    (5.9)

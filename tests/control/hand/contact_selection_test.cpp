@@ -1,11 +1,11 @@
 #include "control/hand/contact_selection.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <limits>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "control/hand/force_qp1.hpp"
 #include "control/hand/force_qp2_exact.hpp"
@@ -87,7 +87,8 @@ TEST(ContactSelection, NothingReachableOrFeasibleIsInfeasible) {
   const std::vector<HorizonStep> steps = pushAwayFromWall();
   std::vector<ContactCandidate> cands = {wallPoint(0, 1, 1), wallPoint(0, 1.2, 1)};
   ContactSelection sel = makeContactSelection(8);
-  selectContact(def, {}, steps, cands, [](int) { return false; }, sel);
+  selectContact(
+      def, {}, steps, cands, [](int) { return false; }, sel);
   EXPECT_EQ(sel.status, HandStatus::Infeasible);
   EXPECT_EQ(sel.best, -1);
   EXPECT_EQ(sel.n_unreachable, 2);
@@ -128,7 +129,8 @@ Brute bruteForce(const HandDef& def, ForceModel model, const std::vector<Horizon
       if (st.dZ.isZero(0.0)) continue;
       HandForce f;
       if (model == ForceModel::Qp1) f = solveQp1(def, st.com, st.dZ, cands[i]);
-      if (model == ForceModel::Qp2Exact) f = solveQp2Exact(def, st.com, st.dZ, st.slack, cands[i], wx);
+      if (model == ForceModel::Qp2Exact)
+        f = solveQp2Exact(def, st.com, st.dZ, st.slack, cands[i], wx);
       if (model == ForceModel::Qp2McCormick)
         f = solveQp2McCormick(def, st.com, st.dZ, st.slack, cands[i], w2).force;
       if (f.status != HandStatus::Optimal) {
@@ -171,10 +173,11 @@ TEST(ContactSelection, EnumerationMatchesBruteForceOnRandomInstances) {
       const Brute b = bruteForce(def, model, steps, cands, reach);
       for (bool prune : {true, false}) {
         const ContactSelectionDef sdef{model, prune};
-        selectContact(def, sdef, steps, cands,
-                      [&reach](int i) { return reach[static_cast<std::size_t>(i)]; }, sel);
-        const bool any_shift = std::any_of(steps.begin(), steps.end(),
-                                           [](const HorizonStep& st) { return !st.dZ.isZero(0.0); });
+        selectContact(
+            def, sdef, steps, cands, [&reach](int i) { return reach[static_cast<std::size_t>(i)]; },
+            sel);
+        const bool any_shift = std::any_of(
+            steps.begin(), steps.end(), [](const HorizonStep& st) { return !st.dZ.isZero(0.0); });
         if (!any_shift) {  // no contact needed at all
           EXPECT_EQ(sel.status, HandStatus::Optimal) << trial;
           EXPECT_EQ(sel.best, -1) << trial;
@@ -205,7 +208,8 @@ TEST(ContactSelection, BadInputIsNamed) {
   EXPECT_EQ(sel.status, HandStatus::InvalidInput);
   EXPECT_STREQ(sel.invalid_field, "ContactCandidate.R_CW");
   // an unreachable bad candidate is never looked at
-  selectContact(def, {}, steps, cands, [](int) { return false; }, sel);
+  selectContact(
+      def, {}, steps, cands, [](int) { return false; }, sel);
   EXPECT_EQ(sel.status, HandStatus::Infeasible);
 
   ContactSelection small = makeContactSelection(2);

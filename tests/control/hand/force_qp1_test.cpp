@@ -1,10 +1,10 @@
 #include "control/hand/force_qp1.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "control/hand/friction_pyramid.hpp"
 #include "control/qp/qp_solver.hpp"
@@ -22,7 +22,8 @@ double scanCost(const HandDef& def, const RandomHandCase& c, double f_z, double 
   const ForceLine line = forceLine(def, c.com, c.dZ, c.contact.p_WC);
   const Eigen::Vector3d f = line.u_W + line.v_W * f_z;
   if (pyramidViolation(c.contact, f) > tol) return std::numeric_limits<double>::infinity();
-  if (f.z() > def.mass * def.gravity - def.min_foot_load) return std::numeric_limits<double>::infinity();
+  if (f.z() > def.mass * def.gravity - def.min_foot_load)
+    return std::numeric_limits<double>::infinity();
   const Eigen::Vector3d fc = c.contact.R_CW * f;
   return fc.x() * fc.x() + fc.y() * fc.y() + def.kappa * fc.z() * fc.z();
 }
@@ -63,8 +64,8 @@ TEST(ForceQp1, ForceShiftsTheZmpByDzAndStaysInThePyramid) {
     EXPECT_NEAR((shift - c.dZ).lpNorm<Eigen::Infinity>(), 0.0, 1e-12) << trial;
     EXPECT_LE(pyramidViolation(c.contact, f.f_W), 1e-9 * (1.0 + c.contact.fn_max)) << trial;
     EXPECT_NEAR((c.contact.R_CW * f.f_W - f.f_C).norm(), 0.0, 1e-10);
-    const double cost = f.f_C.x() * f.f_C.x() + f.f_C.y() * f.f_C.y() +
-                        def.kappa * f.f_C.z() * f.f_C.z();
+    const double cost =
+        f.f_C.x() * f.f_C.x() + f.f_C.y() * f.f_C.y() + def.kappa * f.f_C.z() * f.f_C.z();
     EXPECT_NEAR(f.cost, cost, 1e-9 * (1.0 + cost));
     EXPECT_EQ(f.S_z.norm(), 0.0);
   }

@@ -1,10 +1,10 @@
 #include "control/hand/force_qp2_exact.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "control/hand/force_qp1.hpp"
 #include "control/hand/friction_pyramid.hpp"

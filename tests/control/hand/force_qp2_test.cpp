@@ -1,9 +1,9 @@
 #include "control/hand/force_qp2.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "control/hand/force_qp1.hpp"
 #include "control/hand/force_qp2_exact.hpp"
@@ -47,7 +47,8 @@ TEST(ForceQp2McCormick, SolutionSatisfiesTheRelaxedProblem) {
       EXPECT_LE(k.W(j), w.hi + tol) << trial;
     }
     // the gap report is |W - S f| / p_z
-    const double gap = (k.W - k.S_relaxed * r.force.f_W.z()).cwiseAbs().maxCoeff() / c.contact.p_WC.z();
+    const double gap =
+        (k.W - k.S_relaxed * r.force.f_W.z()).cwiseAbs().maxCoeff() / c.contact.p_WC.z();
     EXPECT_NEAR(k.line_gap, gap, 1e-12 * (1.0 + gap));
   }
   EXPECT_GT(optimal, 600);
@@ -156,8 +157,8 @@ TEST(ForceQp2McCormick, BadInputIsReported) {
   Qp2Workspace ws = makeQp2Workspace();
   SlackBox box;
   box.hi.y() = -1.0;
-  const Qp2Result r =
-      solveQp2McCormick(HandDef{}, ComState{}, Eigen::Vector2d(0.01, 0), box, ContactCandidate{}, ws);
+  const Qp2Result r = solveQp2McCormick(HandDef{}, ComState{}, Eigen::Vector2d(0.01, 0), box,
+                                        ContactCandidate{}, ws);
   EXPECT_EQ(r.force.status, HandStatus::InvalidInput);
   EXPECT_STREQ(r.force.invalid_field, "SlackBox");
 }

@@ -1,9 +1,9 @@
 #include "control/hand/friction_pyramid.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "tests/control/hand/hand_test_support.hpp"
 
@@ -15,11 +15,11 @@ TEST(FrictionPyramid, ViolationInContactCoordinates) {
   c.mu = 0.5;
   c.fn_max = 100.0;
   EXPECT_EQ(pyramidViolation(c, Eigen::Vector3d(0, 0, 0)), 0.0);
-  EXPECT_EQ(pyramidViolation(c, Eigen::Vector3d(5, -5, 10)), 0.0);    // on the edges
+  EXPECT_EQ(pyramidViolation(c, Eigen::Vector3d(5, -5, 10)), 0.0);          // on the edges
   EXPECT_NEAR(pyramidViolation(c, Eigen::Vector3d(7, 0, 10)), 2.0, 1e-15);  // |f_b| - mu f_n
   EXPECT_NEAR(pyramidViolation(c, Eigen::Vector3d(0, -8, 10)), 3.0, 1e-15);
-  EXPECT_NEAR(pyramidViolation(c, Eigen::Vector3d(0, 0, -4)), 4.0, 1e-15);   // pulling
-  EXPECT_NEAR(pyramidViolation(c, Eigen::Vector3d(0, 0, 130)), 30.0, 1e-13); // over fn_max
+  EXPECT_NEAR(pyramidViolation(c, Eigen::Vector3d(0, 0, -4)), 4.0, 1e-15);    // pulling
+  EXPECT_NEAR(pyramidViolation(c, Eigen::Vector3d(0, 0, 130)), 30.0, 1e-13);  // over fn_max
 }
 
 TEST(FrictionPyramid, RowsAgreeWithTheViolation) {

@@ -1,9 +1,9 @@
 // The hand-contact solvers are meant for the control loop: no heap allocation once their
 // workspaces exist (allocations counted by tests/control/qp/malloc_counter.cpp).
+#include <gtest/gtest.h>
+
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "control/hand/contact_selection.hpp"
 #include "control/hand/force_qp1.hpp"
@@ -16,7 +16,8 @@ namespace pushsim::control {
 namespace {
 
 TEST(HandAllocation, SolvesAndSelectionDoNotAllocate) {
-  if (!pushsim::testing::kMallocCounting) GTEST_SKIP() << "malloc is owned by the address sanitizer";
+  if (!pushsim::testing::kMallocCounting)
+    GTEST_SKIP() << "malloc is owned by the address sanitizer";
   std::mt19937_64 rng(60);
   const HandDef def;
   std::vector<testing::RandomHandCase> cases;
@@ -41,12 +42,13 @@ TEST(HandAllocation, SolvesAndSelectionDoNotAllocate) {
       optimal[0] += solveQp1(def, c.com, c.dZ, c.contact).status == HandStatus::Optimal;
       optimal[1] += solveQp2McCormick(def, c.com, c.dZ, box, c.contact, w2).force.status ==
                     HandStatus::Optimal;
-      optimal[2] += solveQp2Exact(def, c.com, c.dZ, box, c.contact, wx).status ==
-                    HandStatus::Optimal;
+      optimal[2] +=
+          solveQp2Exact(def, c.com, c.dZ, box, c.contact, wx).status == HandStatus::Optimal;
     }
     int m = 0;
     for (ForceModel model : {ForceModel::Qp1, ForceModel::Qp2Exact, ForceModel::Qp2McCormick}) {
-      selectContact(def, {model, true}, steps, cands, [](int i) { return i % 3 != 0; }, sel);
+      selectContact(
+          def, {model, true}, steps, cands, [](int i) { return i % 3 != 0; }, sel);
       selected[m++] = sel.status;
     }
     allocations = counter.count();

@@ -1,9 +1,9 @@
 #include "control/hand/hand_benchmark.hpp"
 
+#include <gtest/gtest.h>
+
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace pushsim::control {
 namespace {

@@ -1,10 +1,10 @@
 #include "control/hand/hand_types.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace pushsim::control {
 namespace {
@@ -71,8 +71,8 @@ TEST(HandTypes, BadContactsAndStatesAreNamed) {
   s.a_WCom_xy.x() = std::nan("");
   EXPECT_STREQ(checkComState(s), "ComState.a_WCom_xy");
 
-  EXPECT_STREQ(checkHandInputs(defaultHandDef(), ComState{},
-                               Eigen::Vector2d(std::nan(""), 0.0), ContactCandidate{}),
+  EXPECT_STREQ(checkHandInputs(defaultHandDef(), ComState{}, Eigen::Vector2d(std::nan(""), 0.0),
+                               ContactCandidate{}),
                "dZ");
   SlackBox box;
   box.lo.x() = 0.1;  // lo > hi

@@ -1,8 +1,8 @@
 #include "control/hand/mccormick.hpp"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 namespace pushsim::control {
 namespace {

@@ -1,9 +1,9 @@
 #include "control/hand/zmp_shift.hpp"
 
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
+#include <random>
 
 #include "tests/control/hand/hand_test_support.hpp"
 
@@ -31,7 +31,8 @@ TEST(ZmpShift, LipmZmpIsCMinusHeightTimesAccelOverG) {
   EXPECT_NEAR(z.x(), 0.1 - 0.8 * 1.0 / 9.81, 1e-15);
   EXPECT_NEAR(z.y(), -0.2 + 0.8 * 0.5 / 9.81, 1e-15);
   // with no hand force the feet's centre of pressure is the LIPM ZMP
-  const Eigen::Vector2d cop = copFromNewtonEuler(def, com, Eigen::Vector3d(0, 0.5, 1), Eigen::Vector3d::Zero());
+  const Eigen::Vector2d cop =
+      copFromNewtonEuler(def, com, Eigen::Vector3d(0, 0.5, 1), Eigen::Vector3d::Zero());
   EXPECT_NEAR((cop - z).norm(), 0.0, 1e-14);
 }
 

@@ -1,10 +1,10 @@
 // Proves that solveQp() performs no heap allocation once its workspace and result exist
 // (allocations are counted by malloc_counter.cpp, which replaces malloc).
+#include <gtest/gtest.h>
+
 #include <limits>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "control/qp/qp_solver.hpp"
 #include "tests/control/qp/malloc_counter.hpp"
@@ -14,7 +14,8 @@ namespace pushsim::control {
 namespace {
 
 TEST(QpSolverAllocation, TheCounterSeesEigenAndStdAllocations) {
-  if (!pushsim::testing::kMallocCounting) GTEST_SKIP() << "malloc is owned by the address sanitizer";
+  if (!pushsim::testing::kMallocCounting)
+    GTEST_SKIP() << "malloc is owned by the address sanitizer";
   long eigen_count = 0;
   long std_count = 0;
   {
@@ -31,13 +32,15 @@ TEST(QpSolverAllocation, TheCounterSeesEigenAndStdAllocations) {
 }
 
 TEST(QpSolverAllocation, SolvesDoNotAllocate) {
-  if (!pushsim::testing::kMallocCounting) GTEST_SKIP() << "malloc is owned by the address sanitizer";
+  if (!pushsim::testing::kMallocCounting)
+    GTEST_SKIP() << "malloc is owned by the address sanitizer";
   std::mt19937_64 rng(3);
   // a single workspace for the largest problem; problems and results built up front
   const QpDims max_dims{200, 40, 200};
   QpWorkspace ws = makeQpWorkspace(max_dims);
   std::vector<QpProblem> problems;
-  for (int i = 0; i < 6; ++i) problems.push_back(testing::randomFeasibleProblem(rng, {5 + 39 * i, i * 8, 40 * i}));
+  for (int i = 0; i < 6; ++i)
+    problems.push_back(testing::randomFeasibleProblem(rng, {5 + 39 * i, i * 8, 40 * i}));
   problems.push_back(testing::randomFeasibleProblem(rng, max_dims));
   // infeasible, not convex and invalid variants
   QpProblem infeasible = makeQpProblem({3, 0, 2});
