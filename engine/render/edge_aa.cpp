@@ -2,14 +2,19 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
+#include <thread>
 
 namespace pushsim::engine {
 namespace {
 
 // contrast below max(kMinContrast, brightest / 8) is not an edge (flat or textured area)
 constexpr int kMinContrast = 20;
-// how far the walk along an edge looks for its end [px]
-constexpr int kMaxSteps = 10;
+// the offsets [px] at which the walk along an edge looks for its end: dense near the
+// pixel, sparser further out, like FXAA's quality presets
+constexpr int kWalk[] = {1, 2, 3, 4, 6, 8, 12};
+constexpr int kWalkEnd = 16;  // assumed distance when no end was found
+constexpr std::uint8_t kSolidTag = 255;
 
 struct Frame {
   const std::uint8_t* rgba;  // bottom-up source
@@ -26,7 +31,7 @@ struct Frame {
 // pixel (offset `across`) ends, and the luma change found there
 void walk(const Frame& f, int x, int y, int sx, int sy, int ax, int ay, int edge_luma2,
           int gradient2, int& distance, int& delta2) {
-  for (int k = 1; k <= kMaxSteps; ++k) {
+  for (int k : kWalk) {
     const int px = x + k * sx;
     const int py = y + k * sy;
     if (px < 0 || py < 0 || px >= f.w || py >= f.h || px + ax < 0 || py + ay < 0 ||
@@ -43,7 +48,7 @@ void walk(const Frame& f, int x, int y, int sx, int sy, int ax, int ay, int edge
       return;
     }
   }
-  distance = kMaxSteps + 1;
+  distance = kWalkEnd;
   delta2 = 0;
 }
 
@@ -121,53 +126,120 @@ void filterPixel(const Frame& f, int x, int y, std::uint8_t* out) {
   }
 }
 
+
+// flip, drop alpha and compute luma (Rec. 709 weights) and tags for rows [y0, y1)
+void convertRows(const std::uint8_t* rgba, int width, int height, int y0, int y1, ImageRgb8& out,
+                 std::uint8_t* luma, std::uint8_t* alpha) {
+  const auto w = static_cast<std::size_t>(width);
+  for (int y = y0; y < y1; ++y) {
+    const std::uint8_t* src = rgba + static_cast<std::size_t>(height - 1 - y) * w * 4;
+    std::uint8_t* dst = out.at(0, y);
+    std::uint8_t* l = luma + static_cast<std::size_t>(y) * w;
+    std::uint8_t* a = alpha + static_cast<std::size_t>(y) * w;
+    for (std::size_t x = 0; x < w; ++x) {
+      const unsigned r = src[4 * x];
+      const unsigned g = src[4 * x + 1];
+      const unsigned b = src[4 * x + 2];
+      dst[3 * x] = static_cast<std::uint8_t>(r);
+      dst[3 * x + 1] = static_cast<std::uint8_t>(g);
+      dst[3 * x + 2] = static_cast<std::uint8_t>(b);
+      l[x] = static_cast<std::uint8_t>((54 * r + 183 * g + 19 * b) >> 8);
+      a[x] = src[4 * x + 3];
+    }
+  }
+}
+
+// the edge filter for output rows [y0, y1); reads only the converted frame, writes only
+// its own rows, so bands can run in parallel
+void filterRows(const Frame& frame, const std::uint8_t* alpha, int y0, int y1,
+                const std::vector<PixelRect>& keep_sharp, ImageRgb8& out, std::uint8_t* flags) {
+  const auto w = static_cast<std::size_t>(frame.w);
+  for (int y = std::max(y0, 1); y < std::min(y1, frame.h - 1); ++y) {
+    const std::uint8_t* row = frame.luma + static_cast<std::size_t>(y) * w;
+    const std::uint8_t* up = row - w;
+    const std::uint8_t* down = row + w;
+    const std::uint8_t* tag = alpha + static_cast<std::size_t>(y) * w;
+    const std::uint8_t* tag_up = tag - w;
+    const std::uint8_t* tag_down = tag + w;
+    // the contrast test of filterPixel for every pixel, branch-free over bytes so the
+    // compiler vectorizes it; only the few edge pixels go on to the full filter
+    for (std::size_t x = 1; x + 1 < w; ++x) {
+      const std::uint8_t c = row[x];
+      const std::uint8_t hi = std::max(std::max(std::max(c, row[x - 1]), std::max(row[x + 1], up[x])), down[x]);
+      const std::uint8_t lo = std::min(std::min(std::min(c, row[x - 1]), std::min(row[x + 1], up[x])), down[x]);
+      const std::uint8_t threshold = std::max(static_cast<std::uint8_t>(kMinContrast), static_cast<std::uint8_t>(hi >> 3));
+      // inside one shader-antialiased surface (same tag all around, not 255) only grid
+      // lines make contrast: not a geometric edge. Bitwise, not short-circuit, logic
+      // keeps the loop vectorizable.
+      const std::uint8_t t = tag[x];
+      const unsigned same = static_cast<unsigned>(t != kSolidTag) & static_cast<unsigned>(tag[x - 1] == t) &
+                            static_cast<unsigned>(tag[x + 1] == t) & static_cast<unsigned>(tag_up[x] == t) &
+                            static_cast<unsigned>(tag_down[x] == t);
+      const unsigned edge = static_cast<unsigned>(static_cast<std::uint8_t>(hi - lo) >= threshold);
+      flags[x] = static_cast<std::uint8_t>(edge & (same ^ 1u));
+    }
+    flags[0] = 0;
+    flags[w - 1] = 0;
+    // skip eight flat pixels at a time
+    for (std::size_t x = 0; x < w; x += 8) {
+      std::uint64_t word = 0;
+      const std::size_t n = std::min<std::size_t>(8, w - x);
+      std::memcpy(&word, flags + x, n);
+      if (word == 0) continue;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (flags[x + k] == 0) continue;
+        const int px = static_cast<int>(x + k);
+        bool sharp = false;
+        for (const PixelRect& r : keep_sharp) {
+          if (px >= r.x0 && px < r.x1 && y >= r.y0 && y < r.y1) {
+            sharp = true;
+            break;
+          }
+        }
+        if (!sharp) filterPixel(frame, px, y, out.at(px, y));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void resolveFrame(const std::uint8_t* rgba, int width, int height, bool antialias,
                   const std::vector<PixelRect>& keep_sharp, ImageRgb8& out,
-                  std::vector<std::uint8_t>& luma) {
+                  std::vector<std::uint8_t>& luma, int threads) {
   out.resize(width, height);
-  luma.resize(static_cast<std::size_t>(width) * height);
-  // flip, drop alpha and compute luma (Rec. 709 weights) in one pass
-  for (int y = 0; y < height; ++y) {
-    const std::uint8_t* src = rgba + static_cast<std::size_t>(height - 1 - y) * width * 4;
-    std::uint8_t* dst = out.at(0, y);
-    std::uint8_t* l = luma.data() + static_cast<std::size_t>(y) * width;
-    for (int x = 0; x < width; ++x) {
-      const unsigned r = src[0];
-      const unsigned g = src[1];
-      const unsigned b = src[2];
-      dst[0] = static_cast<std::uint8_t>(r);
-      dst[1] = static_cast<std::uint8_t>(g);
-      dst[2] = static_cast<std::uint8_t>(b);
-      l[x] = static_cast<std::uint8_t>((54 * r + 183 * g + 19 * b) >> 8);
-      src += 4;
-      dst += 3;
-    }
-  }
+  const auto w = static_cast<std::size_t>(width);
+  const std::size_t pixels = w * static_cast<std::size_t>(height);
+  const int bands = std::clamp(threads, 1, std::max(1, height / 16));
+  // luma rows, tag rows, then a row of edge flags per band
+  luma.resize(2 * pixels + w * static_cast<std::size_t>(bands));
+  std::uint8_t* alpha = luma.data() + pixels;
+  auto band_rows = [&](int b, int& y0, int& y1) {
+    y0 = height * b / bands;
+    y1 = height * (b + 1) / bands;
+  };
+  // the bands split the rows; the filter starts only once every row is converted, since
+  // it reads a few rows above and below its own
+  auto in_parallel = [&](auto&& work) {
+    std::vector<std::thread> helpers;
+    for (int b = 1; b < bands; ++b) helpers.emplace_back([&work, b] { work(b); });
+    work(0);
+    for (std::thread& t : helpers) t.join();
+  };
+  in_parallel([&](int b) {
+    int y0 = 0;
+    int y1 = 0;
+    band_rows(b, y0, y1);
+    convertRows(rgba, width, height, y0, y1, out, luma.data(), alpha);
+  });
   if (!antialias || width < 3 || height < 3) return;
   const Frame frame{rgba, luma.data(), width, height};
-  for (int y = 1; y < height - 1; ++y) {
-    const std::uint8_t* row = luma.data() + static_cast<std::size_t>(y) * width;
-    for (int x = 1; x < width - 1; ++x) {
-      // most pixels are flat: all four neighbours within half the threshold means the
-      // contrast is below it
-      const int c = row[x];
-      constexpr int kHalf = kMinContrast / 2;
-      if (std::abs(row[x - 1] - c) < kHalf && std::abs(row[x + 1] - c) < kHalf &&
-          std::abs(row[x - width] - c) < kHalf && std::abs(row[x + width] - c) < kHalf) {
-        continue;
-      }
-      bool sharp = false;
-      for (const PixelRect& r : keep_sharp) {
-        if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) {
-          sharp = true;
-          break;
-        }
-      }
-      if (!sharp) filterPixel(frame, x, y, out.at(x, y));
-    }
-  }
+  in_parallel([&](int b) {
+    int y0 = 0;
+    int y1 = 0;
+    band_rows(b, y0, y1);
+    filterRows(frame, alpha, y0, y1, keep_sharp, out, alpha + pixels + w * static_cast<std::size_t>(b));
+  });
 }
 
 }  // namespace pushsim::engine

@@ -21,9 +21,17 @@ struct PixelRect {
 /// Converts a bottom-up RGBA8 frame (what glReadPixels returns) to top-down RGB8 in `out`,
 /// smoothing jagged edges unless `antialias` is false. Pixels inside `keep_sharp` (text)
 /// are copied unfiltered. `luma` is working memory, kept between frames.
+///
+/// The alpha channel tags surfaces: 255 for solid shapes; any other value for a surface
+/// whose shader antialiases its own pattern (the renderer's ground, walls, shadows and sky
+/// each have their own). A pixel whose four neighbours carry the same non-255 tag lies
+/// inside such a surface and is not filtered, which spares the grid lines.
 /// @pre rgba holds width * height * 4 bytes
+///
+/// `threads` bands of rows are processed in parallel (the result does not depend on it):
+/// while the frame is read back the GL worker threads are idle, so this uses their cores.
 void resolveFrame(const std::uint8_t* rgba, int width, int height, bool antialias,
                   const std::vector<PixelRect>& keep_sharp, ImageRgb8& out,
-                  std::vector<std::uint8_t>& luma);
+                  std::vector<std::uint8_t>& luma, int threads = 1);
 
 }  // namespace pushsim::engine

@@ -62,13 +62,26 @@ bool appendInstance(const DrawInstance& instance, const MeshData& mesh, FrameGeo
   return true;
 }
 
+// the radius on screen [px] that picks a round primitive's tessellation
+float radiusPx(const DrawInstance& instance, const FrameView& view) {
+  const float radius = instance.M_WL.col(0).norm();
+  const float distance = (instance.M_WL.col(3).cast<double>() - view.p_WEye).cast<float>().norm();
+  return radius * static_cast<float>(view.focal_px) / std::max(distance, 1e-3f);
+}
+
+const MeshData& meshFor(const DrawInstance& instance, int id, const MeshLibrary& meshes,
+                        const FrameView& view) {
+  return meshes.round(id) ? meshes.mesh(id, radiusPx(instance, view)) : meshes.mesh(id);
+}
+
 template <typename Filter>
-IndexRange appendAll(const std::vector<DrawInstance>& instances, const int* ids, MeshLibrary& meshes,
-                     FrameGeometry& out, Filter keep) {
+IndexRange appendAll(const std::vector<DrawInstance>& instances, const int* ids,
+                     const MeshLibrary& meshes, const FrameView& view, FrameGeometry& out,
+                     Filter keep) {
   IndexRange range;
   range.first = static_cast<std::uint32_t>(out.indices.size());
   for (std::size_t i = 0; i < instances.size(); ++i) {
-    if (keep(ids[i])) appendInstance(instances[i], meshes.mesh(ids[i]), out);
+    if (keep(ids[i])) appendInstance(instances[i], meshFor(instances[i], ids[i], meshes, view), out);
   }
   range.count = static_cast<std::uint32_t>(out.indices.size()) - range.first;
   return range;
@@ -90,7 +103,9 @@ void addReceiver(const DrawInstance& instance, int mesh_id, const Eigen::Vector3
   bool found = false;
   for (int axis = 0; axis < 3; ++axis) {
     if (quad && axis != 2) continue;
-    const float area = A.col((axis + 1) % 3).norm() * A.col((axis + 2) % 3).norm();
+    const int ua = (axis + 1) % 3;
+    const int va = (axis + 2) % 3;
+    const float area = A.col(ua).norm() * A.col(va).norm();
     for (float sign : {1.0f, -1.0f}) {
       if (quad && sign < 0.0f) continue;
       const Eigen::Vector3f n = (N.col(axis) * sign).normalized();
@@ -103,6 +118,11 @@ void addReceiver(const DrawInstance& instance, int mesh_id, const Eigen::Vector3
       const Eigen::Vector3f centre = t + A.col(axis) * (box ? 0.5f * sign : 0.0f);
       receiver.n_W = n;
       receiver.d = n.dot(centre);
+      receiver.centre_W = centre;
+      receiver.u_W = A.col(ua).normalized();
+      receiver.v_W = A.col(va).normalized();
+      receiver.half_u = 0.5f * A.col(ua).norm();
+      receiver.half_v = 0.5f * A.col(va).norm();
       found = true;
     }
   }
@@ -112,45 +132,101 @@ void addReceiver(const DrawInstance& instance, int mesh_id, const Eigen::Vector3
   out.receivers.push_back(receiver);
 }
 
+// whether the shadow of a sphere (centre c, radius r) along the light can fall on the face
+bool castsOn(const ShadowReceiver& receiver, const Eigen::Vector3f& c, float r,
+             const Eigen::Vector3f& towards_light) {
+  const float height = receiver.n_W.dot(c) - receiver.d;
+  if (height < -r) return false;  // behind the receiver
+  const float facing = receiver.n_W.dot(towards_light);
+  const Eigen::Vector3f on_plane = c - towards_light * (std::max(height, 0.0f) / facing);
+  // the shadow of the sphere stretches by 1 / facing along the light's trace on the plane
+  const float reach = r / facing;
+  const Eigen::Vector3f offset = on_plane - receiver.centre_W;
+  return std::abs(offset.dot(receiver.u_W)) <= receiver.half_u + reach &&
+         std::abs(offset.dot(receiver.v_W)) <= receiver.half_v + reach;
+}
+
+// the coarse caster meshes, each once, with index lists per receiver it can shadow
+void appendCasters(const std::vector<DrawInstance>& instances, const int* ids, bool is_wall,
+                   const MeshLibrary& meshes, const Eigen::Vector3f& towards_light,
+                   FrameGeometry& out) {
+  std::vector<std::vector<std::uint32_t>>& lists = out.scratch_casters;
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    const DrawInstance& instance = instances[i];
+    if (!instance.casts_shadow) continue;
+    const int id = ids[i];
+    const Eigen::Matrix3f A = instance.M_WL.leftCols<3>();
+    const Eigen::Vector3f centre = A * meshes.boundsCentre(id) + instance.M_WL.col(3);
+    const float radius = (A.cwiseAbs() * meshes.boundsHalf(id)).norm();
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    bool appended = false;
+    for (std::size_t k = 0; k < out.receivers.size(); ++k) {
+      const ShadowReceiver& receiver = out.receivers[k];
+      // walls cast onto the ground, but not onto themselves or each other
+      if (is_wall && !receiver.ground) continue;
+      if (!castsOn(receiver, centre, radius, towards_light)) continue;
+      const MeshData& mesh = meshes.shadowMesh(id);
+      if (!appended) {
+        const std::size_t before = out.indices.size();
+        if (!appendInstance(instance, mesh, out)) break;
+        // the caster's own indices are only a template: each receiver gets a copy below
+        out.indices.resize(before);
+        appended = true;
+      }
+      std::vector<std::uint32_t>& list = lists[2 * k + (meshes.closed(id) ? 0 : 1)];
+      for (std::uint32_t index : mesh.indices) list.push_back(base + index);
+    }
+  }
+}
+
 }  // namespace
 
-void buildFrameGeometry(const DrawList& list, MeshLibrary& meshes, const Eigen::Vector3d& p_WEye,
+FrameView frameView(const Camera& camera, int height_px) {
+  FrameView view;
+  view.p_WEye = camera.p_WEye;
+  view.focal_px = 0.5 * height_px / std::tan(0.5 * camera.fovy_deg * 3.14159265358979323846 / 180.0);
+  return view;
+}
+
+void buildFrameGeometry(const DrawList& list, MeshLibrary& meshes, const FrameView& view,
                         const Eigen::Vector3d& towards_light_W, FrameGeometry& out) {
-  // resolve (and load) every mesh before touching `out`, so a bad file leaves it as it was
+  // resolve (and load) every mesh before touching the streams, so a bad file leaves them
   std::vector<int>& ids = out.scratch_ids;
   ids.clear();
   for (const auto* pass : {&list.opaque, &list.xray, &list.walls, &list.ground, &list.transparent}) {
     for (const DrawInstance& instance : *pass) ids.push_back(meshes.idFor(instance));
   }
-
   out.vertices.clear();
   out.indices.clear();
   out.receivers.clear();
-  const int* id = ids.data();
-  const int* opaque_ids = id;
+  const int* opaque_ids = ids.data();
   const int* xray_ids = opaque_ids + list.opaque.size();
   const int* wall_ids = xray_ids + list.xray.size();
   const int* ground_ids = wall_ids + list.walls.size();
   const int* transparent_ids = ground_ids + list.ground.size();
 
   auto all = [](int) { return true; };
-  out.closed = appendAll(list.opaque, opaque_ids, meshes, out, [&](int m) { return meshes.closed(m); });
-  out.open = appendAll(list.opaque, opaque_ids, meshes, out, [&](int m) { return !meshes.closed(m); });
-  out.xray = appendAll(list.xray, xray_ids, meshes, out, all);
+  out.closed = appendAll(list.opaque, opaque_ids, meshes, view, out, [&](int m) { return meshes.closed(m); });
+  out.open = appendAll(list.opaque, opaque_ids, meshes, view, out, [&](int m) { return !meshes.closed(m); });
+  out.xray = appendAll(list.xray, xray_ids, meshes, view, out, all);
   out.wall_ranges.clear();
   out.walls.first = static_cast<std::uint32_t>(out.indices.size());
   for (std::size_t i = 0; i < list.walls.size(); ++i) {
     const auto first = static_cast<std::uint32_t>(out.indices.size());
-    appendInstance(list.walls[i], meshes.mesh(wall_ids[i]), out);
+    appendInstance(list.walls[i], meshes.receiverMesh(wall_ids[i]), out);
     out.wall_ranges.push_back(IndexRange{first, static_cast<std::uint32_t>(out.indices.size()) - first});
   }
   out.walls.count = static_cast<std::uint32_t>(out.indices.size()) - out.walls.first;
-  out.ground = appendAll(list.ground, ground_ids, meshes, out, all);
+  out.ground.first = static_cast<std::uint32_t>(out.indices.size());
+  for (std::size_t i = 0; i < list.ground.size(); ++i) {
+    appendInstance(list.ground[i], meshes.receiverMesh(ground_ids[i]), out);
+  }
+  out.ground.count = static_cast<std::uint32_t>(out.indices.size()) - out.ground.first;
 
   // translucent shapes back to front by the distance of their centres
   std::vector<std::pair<float, int>>& order = out.scratch_order;
   order.clear();
-  const Eigen::Vector3f eye = p_WEye.cast<float>();
+  const Eigen::Vector3f eye = view.p_WEye.cast<float>();
   for (std::size_t i = 0; i < list.transparent.size(); ++i) {
     order.emplace_back(-(list.transparent[i].M_WL.col(3) - eye).squaredNorm(), static_cast<int>(i));
   }
@@ -158,7 +234,7 @@ void buildFrameGeometry(const DrawList& list, MeshLibrary& meshes, const Eigen::
   out.transparent.first = static_cast<std::uint32_t>(out.indices.size());
   for (const auto& [key, i] : order) {
     const auto k = static_cast<std::size_t>(i);
-    appendInstance(list.transparent[k], meshes.mesh(transparent_ids[k]), out);
+    appendInstance(list.transparent[k], meshFor(list.transparent[k], transparent_ids[k], meshes, view), out);
   }
   out.transparent.count = static_cast<std::uint32_t>(out.indices.size()) - out.transparent.first;
 
@@ -169,6 +245,22 @@ void buildFrameGeometry(const DrawList& list, MeshLibrary& meshes, const Eigen::
   // stencil values are 8 bits: walls beyond the 253rd receive no shadows
   for (std::size_t i = 0; i < list.walls.size() && i < 253; ++i) {
     addReceiver(list.walls[i], wall_ids[i], towards_light, static_cast<int>(2 + i), false, out);
+  }
+
+  std::vector<std::vector<std::uint32_t>>& lists = out.scratch_casters;
+  if (lists.size() < 2 * out.receivers.size()) lists.resize(2 * out.receivers.size());
+  for (auto& l : lists) l.clear();
+  appendCasters(list.opaque, opaque_ids, false, meshes, towards_light, out);
+  appendCasters(list.xray, xray_ids, false, meshes, towards_light, out);
+  appendCasters(list.walls, wall_ids, true, meshes, towards_light, out);
+  for (std::size_t k = 0; k < out.receivers.size(); ++k) {
+    for (int open = 0; open < 2; ++open) {
+      const std::vector<std::uint32_t>& l = lists[2 * k + static_cast<std::size_t>(open)];
+      IndexRange& range = open ? out.receivers[k].open : out.receivers[k].closed;
+      range.first = static_cast<std::uint32_t>(out.indices.size());
+      range.count = static_cast<std::uint32_t>(l.size());
+      out.indices.insert(out.indices.end(), l.begin(), l.end());
+    }
   }
 }
 

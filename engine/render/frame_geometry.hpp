@@ -4,11 +4,14 @@
 // Why on the CPU: llvmpipe (Mesa's software rasterizer, what headless machines without a GPU
 // run) handles each instance of an instanced draw almost like a separate draw call, about
 // 20-40 us each. Transforming the few tens of thousands of vertices here instead lets the
-// renderer draw a whole frame with about ten draw calls. GL-free, so it is unit-tested.
+// renderer draw a whole frame with about ten draw calls. Round primitives get as many facets
+// as their size on screen needs, and each shadow receiver gets only the casters whose
+// shadow can reach it, in a coarse version. GL-free, so it is unit-tested.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
+#include "engine/render/camera.hpp"
 #include "engine/render/draw_list.hpp"
 #include "engine/render/mesh_library.hpp"
 
@@ -31,16 +34,32 @@ struct IndexRange {
   std::uint32_t count = 0;  ///< number of indices
 };
 
-/// A plane that receives planar shadows: n_W . p = d, n_W pointing to the lit side.
+/// A face that receives planar shadows: the plane n_W . p = d, n_W pointing to the lit side,
+/// bounded by the rectangle centre_W +- half_u u_W +- half_v v_W.
 struct ShadowReceiver {
   Eigen::Vector3f n_W = Eigen::Vector3f::UnitZ();
   float d = 0.0f;    ///< [m]
+  Eigen::Vector3f centre_W = Eigen::Vector3f::Zero();
+  Eigen::Vector3f u_W = Eigen::Vector3f::UnitX();
+  Eigen::Vector3f v_W = Eigen::Vector3f::UnitY();
+  float half_u = 0.0f;  ///< [m]
+  float half_v = 0.0f;  ///< [m]
   int stencil = 1;   ///< stencil value its pixels are marked with: 1 ground, 2 + i wall i
   bool ground = true;
+  IndexRange closed;  ///< casters that are closed solids (their far sides can be culled)
+  IndexRange open;    ///< casters drawn double-sided
 };
 
-/// The frame's streams. The index ranges follow each other in this order, so the shadow
-/// casters (closed .. xray, plus walls for the ground) are contiguous.
+/// Where the frame is seen from, for choosing levels of detail.
+struct FrameView {
+  Eigen::Vector3d p_WEye = Eigen::Vector3d::Zero();  ///< [m]
+  double focal_px = 1000.0;  ///< pixels per unit of tangent: 0.5 * height / tan(fovy / 2)
+};
+
+FrameView frameView(const Camera& camera, int height_px);
+
+/// The frame's streams. The colour-pass ranges follow each other in this order; the
+/// receivers' caster ranges come after them.
 struct FrameGeometry {
   std::vector<WorldVertex> vertices;
   std::vector<std::uint32_t> indices;
@@ -53,16 +72,17 @@ struct FrameGeometry {
   IndexRange transparent;  ///< alpha < 1, back to front
   std::vector<ShadowReceiver> receivers;
 
-  std::vector<int> scratch_ids;                        ///< working memory
-  std::vector<std::pair<float, int>> scratch_order;    ///< working memory
+  // working memory
+  std::vector<int> scratch_ids;
+  std::vector<std::pair<float, int>> scratch_order;
+  std::vector<std::vector<std::uint32_t>> scratch_casters;
 };
 
 /// Bakes `list` into `out` (reusing its allocations).
-/// @param p_WEye            camera position [m], for sorting translucent shapes
-/// @param towards_light_W   unit direction to the sun, for choosing receiver planes
+/// @param towards_light_W   unit direction to the sun, for the receivers and their casters
 /// @throws std::runtime_error naming a mesh file that cannot be loaded; the streams of
 ///         `out` are then left unchanged.
-void buildFrameGeometry(const DrawList& list, MeshLibrary& meshes, const Eigen::Vector3d& p_WEye,
+void buildFrameGeometry(const DrawList& list, MeshLibrary& meshes, const FrameView& view,
                         const Eigen::Vector3d& towards_light_W, FrameGeometry& out);
 
 }  // namespace pushsim::engine

@@ -95,6 +95,22 @@ void setLight(const LightUniforms& u, const Lighting& l, const Eigen::Matrix4d& 
   setVec3(u.ground_ambient, l.ground_ambient);
 }
 
+// NDC height of the horizon, less a margin: below it the ground (or the clear colour, the
+// sky's below-horizon shade) fills the frame, so the sky pass skips those rows. With the
+// camera's up along z the horizon is a horizontal line; -1 when it is not in view.
+float skyBottom(const Camera& camera, const Eigen::Matrix4d& view_proj) {
+  const Eigen::Vector3d forward = camera.p_WTarget - camera.p_WEye;
+  const Eigen::Vector2d level = forward.head<2>();
+  if (level.norm() < 1e-6 * forward.norm() || (camera.up_W - Eigen::Vector3d::UnitZ()).norm() > 1e-9) {
+    return -1.0f;
+  }
+  const Eigen::Vector3d far_point =
+      camera.p_WEye + 0.9 * camera.z_far * Eigen::Vector3d(level.x(), level.y(), 0.0).normalized();
+  const Eigen::Vector4d clip = view_proj * far_point.homogeneous();
+  if (clip.w() <= 0.0) return -1.0f;
+  return static_cast<float>(std::clamp(clip.y() / clip.w() - 0.08, -1.0, 1.0));
+}
+
 }  // namespace
 
 struct GlRenderer::Impl {
@@ -110,9 +126,9 @@ struct GlRenderer::Impl {
   GLuint text_program = 0;
   LightUniforms u_object, u_receiver;
   GLint u_ghost_view_proj = -1, u_ghost_alpha = -1;
-  GLint u_receiver_eye = -1, u_fog_color = -1, u_fog_range = -1;
+  GLint u_receiver_eye = -1, u_fog_color = -1, u_fog_range = -1, u_receiver_tag = -1;
   GLint u_shadow_view_proj = -1, u_shadow_plane = -1, u_shadow_light = -1, u_shadow_factor = -1;
-  GLint u_sky_inverse = -1, u_sky_eye = -1, u_sky_top = -1, u_sky_horizon = -1;
+  GLint u_sky_inverse = -1, u_sky_eye = -1, u_sky_top = -1, u_sky_horizon = -1, u_sky_bottom = -1;
   GLint u_text_scale = -1;
 
   GLuint vao = 0;
@@ -157,7 +173,7 @@ GlRenderer::Impl::Impl(const GlRendererDef& d) : def(d) {
     if (samples < 2) samples = 0;
   }
   object_program = linkProgram("object", shaders::kObjectVertex, shaders::kObjectFragment);
-  ghost_program = linkProgram("ghost", shaders::kObjectVertex, shaders::kGhostFragment);
+  ghost_program = linkProgram("ghost", shaders::kGhostVertex, shaders::kObjectFragment);
   receiver_program = linkProgram("receiver", shaders::kReceiverVertex, shaders::kReceiverFragment);
   shadow_program = linkProgram("shadow", shaders::kShadowVertex, shaders::kShadowFragment);
   sky_program = linkProgram("sky", shaders::kSkyVertex, shaders::kSkyFragment);
@@ -167,6 +183,7 @@ GlRenderer::Impl::Impl(const GlRendererDef& d) : def(d) {
   u_receiver_eye = uniformLocation(receiver_program, "u_eye_w");
   u_fog_color = uniformLocation(receiver_program, "u_fog_color");
   u_fog_range = uniformLocation(receiver_program, "u_fog_range");
+  u_receiver_tag = uniformLocation(receiver_program, "u_tag");
   u_ghost_view_proj = uniformLocation(ghost_program, "u_view_proj");
   u_ghost_alpha = uniformLocation(ghost_program, "u_alpha");
   u_shadow_view_proj = uniformLocation(shadow_program, "u_view_proj");
@@ -177,6 +194,7 @@ GlRenderer::Impl::Impl(const GlRendererDef& d) : def(d) {
   u_sky_eye = uniformLocation(sky_program, "u_eye_w");
   u_sky_top = uniformLocation(sky_program, "u_sky_top");
   u_sky_horizon = uniformLocation(sky_program, "u_sky_horizon");
+  u_sky_bottom = uniformLocation(sky_program, "u_y_bottom");
   u_text_scale = uniformLocation(text_program, "u_pixel_to_ndc");
 
   // the frame's vertex stream: one buffer, one layout for every geometry program
@@ -202,8 +220,8 @@ GlRenderer::Impl::Impl(const GlRendererDef& d) : def(d) {
   std::vector<float> sky_vertices;
   for (int j = 0; j <= kSkyRows; ++j) {
     for (int i = 0; i <= kSkyColumns; ++i) {
-      sky_vertices.push_back(-1.0f + 2.0f * static_cast<float>(i) / kSkyColumns);
-      sky_vertices.push_back(-1.0f + 2.0f * static_cast<float>(j) / kSkyRows);
+      sky_vertices.push_back(static_cast<float>(i) / kSkyColumns);
+      sky_vertices.push_back(static_cast<float>(j) / kSkyRows);
     }
   }
   std::vector<std::uint32_t> sky_indices;
@@ -405,7 +423,7 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   }
   // everything that can fail on bad input (mesh files) happens before any GL state changes
   buildDrawList(scene, list);
-  buildFrameGeometry(list, meshes, scene.camera.p_WEye, scene.light.towards_light_W, geometry);
+  buildFrameGeometry(list, meshes, frameView(scene.camera, height), scene.light.towards_light_W, geometry);
   buildText(scene, width, height);
 
   stats = RenderStats{};
@@ -430,7 +448,8 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   glDepthMask(GL_TRUE);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glStencilMask(0xFF);
-  glClearColor(scene.sky_horizon.r, scene.sky_horizon.g, scene.sky_horizon.b, 1.0f);
+  // the sky's colour below the horizon, where the sky pass does not draw
+  glClearColor(0.92f * scene.sky_horizon.r, 0.92f * scene.sky_horizon.g, 0.92f * scene.sky_horizon.b, 0.0f);
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glBindVertexArray(vao);
@@ -445,12 +464,16 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   draw(geometry.xray);
   glDisable(GL_CULL_FACE);
   draw(geometry.open);
+  // on a software rasterizer the worker threads start on the shapes now, while this thread
+  // goes on processing the receivers, shadows and overlays
+  glFlush();
 
   // receivers tag their visible pixels in the stencil buffer: 1 ground, 2 + i wall i
   glUseProgram(receiver_program);
   setLight(u_receiver, lighting, view_proj, eye);
   setVec3(u_receiver_eye, eye);
-  setVec3(u_fog_color, Eigen::Vector3f(scene.sky_horizon.r, scene.sky_horizon.g, scene.sky_horizon.b));
+  // far ground fades into the sky's below-horizon shade
+  setVec3(u_fog_color, 0.92f * Eigen::Vector3f(scene.sky_horizon.r, scene.sky_horizon.g, scene.sky_horizon.b));
   float ground_extent = 40.0f;
   if (!list.ground.empty()) {
     const Eigen::Vector3f size = list.ground.front().M_WL.leftCols<3>().colwise().norm().transpose();
@@ -463,11 +486,14 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   glEnable(GL_STENCIL_TEST);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   glEnable(GL_CULL_FACE);
-  const std::uint32_t walls_end = geometry.walls.first + geometry.walls.count;
+  // the alpha channel tags surfaces for the edge filter (edge_aa.hpp): solids 1, walls
+  // 0.5, ground 0.25, shadowed receivers 0.75, sky 0
+  glUniform1f(u_receiver_tag, 0.5f);
   for (std::size_t i = 0; i < geometry.wall_ranges.size(); ++i) {
     glStencilFunc(GL_ALWAYS, static_cast<GLint>(std::min<std::size_t>(2 + i, 255)), 0xFF);
     draw(geometry.wall_ranges[i]);
   }
+  glUniform1f(u_receiver_tag, 0.25f);
   glStencilFunc(GL_ALWAYS, 1, 0xFF);
   draw(geometry.ground);
 
@@ -477,12 +503,9 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
     setMat4(u_shadow_view_proj, view_proj);
     setVec3(u_shadow_light, lighting.towards_light);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_ZERO, GL_SRC_COLOR);
+    glBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ONE, GL_ZERO);
     glDepthMask(GL_FALSE);
-    glDisable(GL_CULL_FACE);
     glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
-    const std::uint32_t casters_first = geometry.closed.first;
-    const std::uint32_t casters_end = geometry.xray.first + geometry.xray.count;
     for (const ShadowReceiver& receiver : geometry.receivers) {
       glStencilFunc(GL_EQUAL, receiver.stencil, 0xFF);
       glUniform4f(u_shadow_plane, receiver.n_W.x(), receiver.n_W.y(), receiver.n_W.z(), receiver.d);
@@ -491,9 +514,12 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
       const float ndl = std::max(0.0f, receiver.n_W.dot(lighting.towards_light));
       const Eigen::Vector3f lit = ambient + lighting.sun * ndl;
       setVec3(u_shadow_factor, ambient.cwiseQuotient(lit.cwiseMax(Eigen::Vector3f::Constant(1e-6f))).cwiseSqrt());
-      // walls cast onto the ground, but not onto themselves
-      const std::uint32_t end = receiver.ground ? walls_end : casters_end;
-      draw(IndexRange{casters_first, end - casters_first});
+      // flattened along the light, a closed solid's far side covers its near side exactly;
+      // seen from the lit side of the plane the near side stays counter-clockwise
+      glEnable(GL_CULL_FACE);
+      draw(receiver.closed);
+      glDisable(GL_CULL_FACE);
+      draw(receiver.open);
     }
     glDepthMask(GL_TRUE);
   }
@@ -508,6 +534,7 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   setVec3(u_sky_eye, eye);
   glUniform3f(u_sky_top, scene.sky_top.r, scene.sky_top.g, scene.sky_top.b);
   glUniform3f(u_sky_horizon, scene.sky_horizon.r, scene.sky_horizon.g, scene.sky_horizon.b);
+  glUniform1f(u_sky_bottom, skyBottom(scene.camera, view_proj));
   glBindVertexArray(sky_vao);
   glDrawElements(GL_TRIANGLES, sky_index_count, GL_UNSIGNED_INT, nullptr);
   ++stats.draw_calls;
@@ -564,7 +591,7 @@ void GlRenderer::readRgb(ImageRgb8& image) {
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, d.readback.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   resolveFrame(d.readback.data(), w, h, d.def.antialiasing == AntiAliasing::EdgeFilter, d.text_rects,
-               image, d.luma);
+               image, d.luma, d.def.resolve_threads);
 }
 
 ImageRgb8 GlRenderer::renderImage(const Scene& scene, int width, int height) {

@@ -30,6 +30,7 @@ enum class AntiAliasing {
 struct GlRendererDef {
   AntiAliasing antialiasing = AntiAliasing::EdgeFilter;
   bool shadows = true;  ///< planar shadows of all casters on the ground and on the walls
+  int resolve_threads = 2;  ///< threads of the readback conversion and edge filter, >= 1
 };
 
 inline GlRendererDef defaultGlRendererDef() { return {}; }

@@ -2,10 +2,11 @@
 
 namespace pushsim::engine::shaders {
 
-// llvmpipe runs fragment shaders on the CPU and evaluates both sides of every branch, so
-// the fragment programs are short and branch-free, and pow() (exp2 of log2) is replaced by
-// repeated squaring. Lighting is linear; colours come in as sRGB and are squared (gamma 2)
-// on the way in and square-rooted on the way out.
+// llvmpipe runs fragment shaders on the CPU, 4x4 pixels at a time, and evaluates both sides
+// of every branch, so lighting is done per vertex and the fragment programs are short and
+// branch-free; pow() (exp2 of log2) is replaced by repeated squaring. Lighting is linear:
+// colours come in as sRGB and are squared (gamma 2) on the way in, square-rooted on the
+// way out.
 
 const char* const kObjectVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
@@ -13,51 +14,44 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
 layout(location = 3) in vec4 a_params;
 uniform mat4 u_view_proj;
-out vec3 v_position_w;
-out vec3 v_normal_w;
-flat out vec4 v_color;
-flat out vec2 v_material;  // emissive, specular
-void main() {
-  v_position_w = a_position;
-  v_normal_w = a_normal;
-  v_color = a_color;
-  v_material = a_params.xy;
-  gl_Position = u_view_proj * vec4(a_position, 1.0);
-}
-)";
-
-const char* const kObjectFragment = R"(#version 330 core
-in vec3 v_position_w;
-in vec3 v_normal_w;
-flat in vec4 v_color;
-flat in vec2 v_material;
 uniform vec3 u_eye_w;
 uniform vec3 u_towards_light;
 uniform vec3 u_sun;             // linear
 uniform vec3 u_sky_ambient;     // linear
 uniform vec3 u_ground_ambient;  // linear
-out vec4 o_color;
+out vec4 v_color;               // display space
 void main() {
-  vec3 n = normalize(gl_FrontFacing ? v_normal_w : -v_normal_w);
-  vec3 base = v_color.rgb * v_color.rgb;
+  // Blinn-Phong per vertex (as fixed-function OpenGL and MuJoCo shade): on llvmpipe a small
+  // triangle costs a few 4x4 pixel stamps of fragment shading, so the pixels only copy
+  vec3 n = a_normal;
+  vec3 base = a_color.rgb * a_color.rgb;
   float ndl = max(dot(n, u_towards_light), 0.0);
-  vec3 h = normalize(u_towards_light + normalize(u_eye_w - v_position_w));
+  vec3 h = normalize(u_towards_light + normalize(u_eye_w - a_position));
   float s = max(dot(n, h), 0.0);
-  s *= s; s *= s; s *= s; s *= s; s *= s;  // Blinn-Phong exponent 32
+  s *= s; s *= s; s *= s; s *= s; s *= s;  // exponent 32
   vec3 ambient = mix(u_ground_ambient, u_sky_ambient, 0.5 + 0.5 * n.z);
-  vec3 color = base * (ambient + u_sun * ndl) + u_sun * (s * v_material.y * min(1.0, 8.0 * ndl));
-  o_color = vec4(sqrt(mix(color, base, v_material.x)), v_color.a);
+  vec3 color = base * (ambient + u_sun * ndl) + u_sun * (s * a_params.y * min(1.0, 8.0 * ndl));
+  v_color = vec4(sqrt(mix(color, base, a_params.x)), a_color.a);
+  gl_Position = u_view_proj * vec4(a_position, 1.0);
 }
 )";
 
-const char* const kGhostFragment = R"(#version 330 core
-in vec3 v_position_w;
-in vec3 v_normal_w;
-flat in vec4 v_color;
-flat in vec2 v_material;
-uniform float u_alpha;
+const char* const kObjectFragment = R"(#version 330 core
+in vec4 v_color;
 out vec4 o_color;
-void main() { o_color = vec4(v_color.rgb, u_alpha); }
+void main() { o_color = v_color; }
+)";
+
+const char* const kGhostVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 2) in vec4 a_color;
+uniform mat4 u_view_proj;
+uniform float u_alpha;
+out vec4 v_color;
+void main() {
+  v_color = vec4(a_color.rgb, u_alpha);
+  gl_Position = u_view_proj * vec4(a_position, 1.0);
+}
 )";
 
 const char* const kReceiverVertex = R"(#version 330 core
@@ -66,21 +60,25 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
 layout(location = 4) in vec3 a_grid;
 uniform mat4 u_view_proj;
+uniform vec3 u_eye_w;
 uniform vec3 u_towards_light;
 uniform vec3 u_sun;
 uniform vec3 u_sky_ambient;
 uniform vec3 u_ground_ambient;
-out vec3 v_position_w;
+uniform vec2 u_fog_range;  // [m] start, 1 / (end - start)
 out vec2 v_grid;
+out float v_fog;
 flat out vec3 v_lit;      // display-space colour of the plain face
 flat out float v_inv_cell;
 void main() {
-  // a flat face under a directional light has one diffuse value: light it per vertex
+  // a flat face under a directional light has one diffuse value: light it per vertex, and
+  // fog it per vertex too (receivers are split into a grid for that)
   vec3 base = a_color.rgb * a_color.rgb;
   float ndl = max(dot(a_normal, u_towards_light), 0.0);
   vec3 ambient = mix(u_ground_ambient, u_sky_ambient, 0.5 + 0.5 * a_normal.z);
   v_lit = sqrt(base * (ambient + u_sun * ndl));
-  v_position_w = a_position;
+  float fog = clamp((distance(u_eye_w, a_position) - u_fog_range.x) * u_fog_range.y, 0.0, 1.0);
+  v_fog = fog * fog * (3.0 - 2.0 * fog);
   v_grid = a_grid.xy;
   v_inv_cell = 1.0 / a_grid.z;
   gl_Position = u_view_proj * vec4(a_position, 1.0);
@@ -88,13 +86,12 @@ void main() {
 )";
 
 const char* const kReceiverFragment = R"(#version 330 core
-in vec3 v_position_w;
 in vec2 v_grid;
+in float v_fog;
 flat in vec3 v_lit;
 flat in float v_inv_cell;
-uniform vec3 u_eye_w;
 uniform vec3 u_fog_color;  // display space
-uniform vec2 u_fog_range;  // [m] start, 1 / (end - start)
+uniform float u_tag;       // alpha that tells the edge filter which surface this is
 out vec4 o_color;
 void main() {
   // checker of grid cells with lines on their borders, both faded where a cell gets
@@ -109,24 +106,16 @@ void main() {
   float l = max(line.x, line.y) * (1.0 - fade);
   vec3 color = v_lit * mix(mix(1.0, 0.88, parity), 0.94, fade);
   color = mix(color, v_lit * 1.35 + 0.02, 0.6 * l);
-  vec3 to_eye = u_eye_w - v_position_w;
-  float fog = clamp((sqrt(dot(to_eye, to_eye)) - u_fog_range.x) * u_fog_range.y, 0.0, 1.0);
-  o_color = vec4(mix(color, u_fog_color, fog * fog * (3.0 - 2.0 * fog)), 1.0);
+  o_color = vec4(mix(color, u_fog_color, v_fog), u_tag);
 }
 )";
 
 const char* const kShadowVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
-layout(location = 3) in vec4 a_params;
 uniform mat4 u_view_proj;
 uniform vec4 u_plane;            // n, d of the receiver: n . p = d
 uniform vec3 u_towards_light;
 void main() {
-  // shapes that cast no shadow are moved out of the clip volume
-  if (a_params.z < 0.5) {
-    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
-    return;
-  }
   // slide each vertex on the lit side along the light onto the plane, lifted 1 mm so it
   // wins the depth test against the receiver
   float height = dot(u_plane.xyz, a_position) - u_plane.w;
@@ -140,30 +129,32 @@ void main() {
 const char* const kShadowFragment = R"(#version 330 core
 uniform vec3 u_factor;  // shadowed / lit, display space
 out vec4 o_color;
-void main() { o_color = vec4(u_factor, 1.0); }
+void main() { o_color = vec4(u_factor, 0.75); }  // alpha: the shadowed-surface tag
 )";
 
 const char* const kSkyVertex = R"(#version 330 core
-layout(location = 0) in vec2 a_ndc;
+layout(location = 0) in vec2 a_grid;  // [0, 1]^2 over the part of the screen above y_bottom
 uniform mat4 u_inverse_view_proj;
 uniform vec3 u_eye_w;
 uniform vec3 u_sky_top;      // display space
 uniform vec3 u_sky_horizon;  // display space
+uniform float u_y_bottom;    // NDC y below which the ground hides the sky
 out vec3 v_color;
 void main() {
   // the gradient is evaluated on a coarse screen grid and interpolated: the pixels only
   // copy a colour
-  vec4 far_w = u_inverse_view_proj * vec4(a_ndc, 1.0, 1.0);
+  vec2 ndc = vec2(2.0 * a_grid.x - 1.0, mix(u_y_bottom, 1.0, a_grid.y));
+  vec4 far_w = u_inverse_view_proj * vec4(ndc, 1.0, 1.0);
   float elevation = normalize(far_w.xyz / far_w.w - u_eye_w).z;
   v_color = elevation >= 0.0 ? mix(u_sky_horizon, u_sky_top, sqrt(elevation)) : u_sky_horizon * 0.92;
-  gl_Position = vec4(a_ndc, 1.0, 1.0);
+  gl_Position = vec4(ndc, 1.0, 1.0);
 }
 )";
 
 const char* const kSkyFragment = R"(#version 330 core
 in vec3 v_color;
 out vec4 o_color;
-void main() { o_color = vec4(v_color, 1.0); }
+void main() { o_color = vec4(v_color, 0.0); }  // alpha: the sky's tag
 )";
 
 const char* const kTextVertex = R"(#version 330 core

@@ -9,9 +9,9 @@ inline constexpr int kColor = 2;
 inline constexpr int kParams = 3;
 inline constexpr int kGrid = 4;
 
-extern const char* const kObjectVertex;    ///< lit shapes: bodies, markers, arrows
-extern const char* const kObjectFragment;  ///< per-pixel Blinn-Phong, hemisphere ambient
-extern const char* const kGhostFragment;   ///< hidden parts of markers, flat and translucent
+extern const char* const kObjectVertex;    ///< bodies, markers, arrows: Blinn-Phong per vertex
+extern const char* const kObjectFragment;  ///< copies the interpolated colour
+extern const char* const kGhostVertex;     ///< hidden parts of markers, flat and translucent
 extern const char* const kReceiverVertex;  ///< ground and walls: flat faces, lit per vertex
 extern const char* const kReceiverFragment;  ///< checker grid, fog
 extern const char* const kShadowVertex;    ///< casters flattened onto a receiver plane

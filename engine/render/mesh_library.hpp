@@ -1,6 +1,9 @@
 #pragma once
 // The meshes a frame can use, by id: the unit primitives first (in PrimitiveMesh order),
-// then mesh files in the order they were first used. GL-free; the renderer keeps one.
+// then mesh files in the order they were first used. Spheres, cylinders and cones come in
+// several tessellations picked by their size on screen; every mesh has a coarse copy for
+// casting shadows. GL-free; the renderer keeps one library for its lifetime.
+#include <Eigen/Core>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -12,6 +15,9 @@ namespace pushsim::engine {
 
 class MeshLibrary {
  public:
+  /// Levels of detail of the round primitives, by projected radius [px]: below 3, 10, 30, above.
+  static constexpr int kLevels = 4;
+
   MeshLibrary();
 
   /// The id of the instance's mesh; a mesh file is loaded on first use and cached by path.
@@ -20,13 +26,35 @@ class MeshLibrary {
   /// Loads a mesh file now. @throws as idFor().
   int idForPath(const std::string& path);
 
-  const MeshData& mesh(int id) const { return meshes_[static_cast<std::size_t>(id)]; }
-  /// Whether the mesh is a closed, outward-wound solid whose back faces can be culled.
-  bool closed(int id) const { return id < kPrimitiveMeshCount && id != static_cast<int>(PrimitiveMesh::Quad); }
+  /// The mesh to draw for `id` when its radius covers `radius_px` pixels on screen.
+  const MeshData& mesh(int id, float radius_px = 1e9f) const;
+  /// The mesh of a shadow receiver (ground, wall): boxes and quads split into a grid, so
+  /// that the fog computed per vertex follows the distance; other meshes unchanged.
+  const MeshData& receiverMesh(int id) const;
+  /// The coarse copy used for shadows.
+  const MeshData& shadowMesh(int id) const;
+  /// Centre and half extents of the mesh's axis-aligned bounding box, in its own frame.
+  const Eigen::Vector3f& boundsCentre(int id) const { return meshes_[static_cast<std::size_t>(id)].centre; }
+  const Eigen::Vector3f& boundsHalf(int id) const { return meshes_[static_cast<std::size_t>(id)].half; }
+  /// Whether the mesh is a closed, outward-wound solid whose back faces can be culled:
+  /// all primitives but the quad, and mesh files that pass isClosedOutward().
+  bool closed(int id) const { return meshes_[static_cast<std::size_t>(id)].closed; }
+  /// Whether the mesh has levels of detail (sphere, cylinder, cone).
+  bool round(int id) const;
   int size() const { return static_cast<int>(meshes_.size()); }
 
  private:
-  std::vector<MeshData> meshes_;
+  struct Entry {
+    std::vector<MeshData> levels;  // kLevels for round primitives, else one
+    MeshData shadow;
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    Eigen::Vector3f half = Eigen::Vector3f::Zero();
+    bool closed = true;
+  };
+  void add(Entry entry);
+  std::vector<Entry> meshes_;
+  MeshData box_grid_;
+  MeshData quad_grid_;
   std::unordered_map<std::string, int> by_path_;
 };
 

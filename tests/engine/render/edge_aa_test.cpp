@@ -9,7 +9,7 @@ namespace {
 
 // an RGBA frame stored bottom-up, as glReadPixels returns it, from a top-down painter
 template <typename Paint>
-std::vector<std::uint8_t> bottomUp(int w, int h, Paint paint) {
+std::vector<std::uint8_t> bottomUp(int w, int h, Paint paint, std::uint8_t tag = 255) {
   std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -18,7 +18,7 @@ std::vector<std::uint8_t> bottomUp(int w, int h, Paint paint) {
       p[0] = v;
       p[1] = v;
       p[2] = v;
-      p[3] = 255;
+      p[3] = tag;
     }
   }
   return rgba;
@@ -91,14 +91,45 @@ TEST(EdgeAa, KeepSharpRectanglesAreCopied) {
   EXPECT_EQ(sharp.rgb, plain.rgb);
 }
 
-TEST(EdgeAa, SameInputSameOutput) {
-  const auto rgba = bottomUp(64, 48, [](int x, int y) { return (x * x + 3 * y * y) % 97 < 40 ? 200 : 40; });
+TEST(EdgeAa, PatternsInsideOneTaggedSurfaceAreLeftToItsShader) {
+  const int w = 80, h = 40;
+  auto paint = [](int x, int y) -> std::uint8_t { return 8 * (y - 10) > x ? 230 : 20; };
+  ImageRgb8 solid;
+  ImageRgb8 surface;
+  ImageRgb8 plain;
+  std::vector<std::uint8_t> luma;
+  const auto as_solid = bottomUp(w, h, paint);
+  const auto as_surface = bottomUp(w, h, paint, 64);
+  resolveFrame(as_solid.data(), w, h, true, {}, solid, luma);
+  resolveFrame(as_surface.data(), w, h, true, {}, surface, luma);
+  resolveFrame(as_solid.data(), w, h, false, {}, plain, luma);
+  EXPECT_NE(solid.rgb, plain.rgb);
+  EXPECT_EQ(surface.rgb, plain.rgb);
+  // where two tagged surfaces meet, the edge is geometry and gets filtered
+  auto two_surfaces = bottomUp(w, h, paint, 64);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (8 * (y - 10) > x) two_surfaces[(static_cast<std::size_t>(h - 1 - y) * w + x) * 4 + 3] = 128;
+    }
+  }
+  ImageRgb8 met;
+  resolveFrame(two_surfaces.data(), w, h, true, {}, met, luma);
+  EXPECT_EQ(met.rgb, solid.rgb);
+}
+
+TEST(EdgeAa, SameInputSameOutputWhateverTheThreads) {
+  const auto rgba = bottomUp(64, 96, [](int x, int y) { return (x * x + 3 * y * y) % 97 < 40 ? 200 : 40; });
   ImageRgb8 a;
   ImageRgb8 b;
   std::vector<std::uint8_t> luma;
-  resolveFrame(rgba.data(), 64, 48, true, {}, a, luma);
-  resolveFrame(rgba.data(), 64, 48, true, {}, b, luma);
+  resolveFrame(rgba.data(), 64, 96, true, {}, a, luma);
+  resolveFrame(rgba.data(), 64, 96, true, {}, b, luma);
   EXPECT_EQ(a.rgb, b.rgb);
+  for (int threads : {2, 3, 5}) {
+    ImageRgb8 c;
+    resolveFrame(rgba.data(), 64, 96, true, {}, c, luma, threads);
+    EXPECT_EQ(a.rgb, c.rgb) << threads << " threads";
+  }
 }
 
 }  // namespace

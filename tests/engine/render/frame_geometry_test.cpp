@@ -3,12 +3,20 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace pushsim::engine {
 namespace {
 
 Eigen::Vector3f position(const WorldVertex& v) { return Eigen::Vector3f(v.position[0], v.position[1], v.position[2]); }
 Eigen::Vector3f normal(const WorldVertex& v) { return Eigen::Vector3f(v.normal[0], v.normal[1], v.normal[2]); }
+
+FrameView viewFrom(const Eigen::Vector3d& eye) {
+  FrameView view;
+  view.p_WEye = eye;
+  view.focal_px = 360.0 / std::tan(20.0 * M_PI / 180.0);  // 720 px high, 40 degrees
+  return view;
+}
 
 Scene bare() {
   Scene scene;
@@ -27,7 +35,7 @@ TEST(FrameGeometry, VerticesAreTransformedToTheWorldWithInverseTransposeNormals)
   buildDrawList(scene, list);
   MeshLibrary meshes;
   FrameGeometry g;
-  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 1), Eigen::Vector3d::UnitZ(), g);
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(3, 0, 1)), Eigen::Vector3d::UnitZ(), g);
   const MeshData box = unitBox();
   ASSERT_EQ(g.vertices.size(), box.vertices.size());
   ASSERT_EQ(g.closed.count, box.indices.size());
@@ -54,21 +62,30 @@ TEST(FrameGeometry, RangesFollowEachOtherInDrawOrder) {
   buildDrawList(scene, list);
   MeshLibrary meshes;
   FrameGeometry g;
-  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 1), Eigen::Vector3d::UnitZ(), g);
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(3, 0, 1)), Eigen::Vector3d::UnitZ(), g);
   const IndexRange order[] = {g.closed, g.open, g.xray, g.walls, g.ground, g.transparent};
   std::uint32_t next = 0;
   for (const IndexRange& r : order) {
     EXPECT_EQ(r.first, next);
     next = r.first + r.count;
   }
+  // then the receivers' casters
+  for (const ShadowReceiver& r : g.receivers) {
+    EXPECT_EQ(r.closed.first, next);
+    EXPECT_EQ(r.open.first, r.closed.first + r.closed.count);
+    next = r.open.first + r.open.count;
+  }
   EXPECT_EQ(next, g.indices.size());
   EXPECT_GT(g.closed.count, 0u);
   EXPECT_EQ(g.open.count, 0u);
   EXPECT_GT(g.xray.count, 0u);
-  EXPECT_EQ(g.walls.count, 36u);
+  // receivers are split into a grid for the per-vertex fog
+  const std::size_t receiver_indices = meshes.receiverMesh(static_cast<int>(PrimitiveMesh::Box)).indices.size();
+  EXPECT_GT(receiver_indices, 36u);
+  EXPECT_EQ(g.walls.count, receiver_indices);
   ASSERT_EQ(g.wall_ranges.size(), 1u);
   EXPECT_EQ(g.wall_ranges[0].first, g.walls.first);
-  EXPECT_EQ(g.ground.count, 36u);
+  EXPECT_EQ(g.ground.count, receiver_indices);
   EXPECT_GT(g.transparent.count, 0u);
   for (std::uint32_t i : g.indices) EXPECT_LT(i, g.vertices.size());
 }
@@ -84,7 +101,7 @@ TEST(FrameGeometry, GroundAndWallFacesFacingTheLightReceiveShadows) {
   MeshLibrary meshes;
   FrameGeometry g;
   const Eigen::Vector3d towards_light = Eigen::Vector3d(0.0, -1.0, 1.0).normalized();
-  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 1), towards_light, g);
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(3, 0, 1)), towards_light, g);
   ASSERT_EQ(g.receivers.size(), 2u);
   const ShadowReceiver& ground = g.receivers[0];
   EXPECT_TRUE(ground.ground);
@@ -98,7 +115,7 @@ TEST(FrameGeometry, GroundAndWallFacesFacingTheLightReceiveShadows) {
   EXPECT_LT((wall.n_W + Eigen::Vector3f::UnitY()).norm(), 1e-6f);
   EXPECT_NEAR(wall.d, -1.0f, 1e-6f);
   // lit from behind the wall, its front face receives nothing
-  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 1), Eigen::Vector3d(0.0, 1.0, 0.0), g);
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(3, 0, 1)), Eigen::Vector3d(0.0, 1.0, 0.0), g);
   ASSERT_EQ(g.receivers.size(), 1u);
   EXPECT_LT((g.receivers[0].n_W - Eigen::Vector3f::UnitY()).norm(), 1e-6f);
 }
@@ -110,21 +127,19 @@ TEST(FrameGeometry, GridCoordinatesAreMetricOnTheFace) {
   buildDrawList(scene, list);
   MeshLibrary meshes;
   FrameGeometry g;
-  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 1), Eigen::Vector3d::UnitZ(), g);
-  bool saw_top = false;
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(3, 0, 1)), Eigen::Vector3d::UnitZ(), g);
+  float widest = 0.0f;
   for (std::uint32_t k = 0; k < g.ground.count; ++k) {
     const WorldVertex& v = g.vertices[g.indices[g.ground.first + k]];
     EXPECT_FLOAT_EQ(v.grid[2], 0.5f);
     if (v.normal[2] > 0.5f) {
-      saw_top = true;
       // on the top face the grid runs along world x and y, in metres
-      EXPECT_NEAR(std::abs(v.grid[0]), 4.0f, 1e-5f);
-      EXPECT_NEAR(std::abs(v.grid[1]), 4.0f, 1e-5f);
       EXPECT_NEAR(v.grid[0], v.position[0], 1e-5f);
       EXPECT_NEAR(v.grid[1], v.position[1], 1e-5f);
+      widest = std::max(widest, std::abs(v.grid[0]));
     }
   }
-  EXPECT_TRUE(saw_top);
+  EXPECT_NEAR(widest, 4.0f, 1e-5f);
 }
 
 TEST(FrameGeometry, TranslucentShapesAreSortedBackToFront) {
@@ -136,7 +151,7 @@ TEST(FrameGeometry, TranslucentShapesAreSortedBackToFront) {
   buildDrawList(scene, list);
   MeshLibrary meshes;
   FrameGeometry g;
-  buildFrameGeometry(list, meshes, Eigen::Vector3d(-5, 0, 0), Eigen::Vector3d::UnitZ(), g);
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(-5, 0, 0)), Eigen::Vector3d::UnitZ(), g);
   const std::uint32_t per_sphere = g.transparent.count / 3;
   float previous = 1e9f;
   for (int k = 0; k < 3; ++k) {
@@ -153,11 +168,11 @@ TEST(FrameGeometry, BadMeshLeavesTheStreamsAsTheyWere) {
   buildDrawList(scene, list);
   MeshLibrary meshes;
   FrameGeometry g;
-  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 0), Eigen::Vector3d::UnitZ(), g);
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(3, 0, 0)), Eigen::Vector3d::UnitZ(), g);
   const std::size_t vertices = g.vertices.size();
   scene.bodies.push_back(makeMesh("/nonexistent/arm.obj", Eigen::Vector3d::Ones(), Eigen::Isometry3d::Identity(), Rgba{}));
   buildDrawList(scene, list);
-  EXPECT_THROW(buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 0), Eigen::Vector3d::UnitZ(), g),
+  EXPECT_THROW(buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(3, 0, 0)), Eigen::Vector3d::UnitZ(), g),
                std::runtime_error);
   EXPECT_EQ(g.vertices.size(), vertices);
 }
@@ -169,9 +184,58 @@ TEST(FrameGeometry, DegenerateShapesAreSkipped) {
   buildDrawList(scene, list);
   MeshLibrary meshes;
   FrameGeometry g;
-  buildFrameGeometry(list, meshes, Eigen::Vector3d(3, 0, 0), Eigen::Vector3d::UnitZ(), g);
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(3, 0, 0)), Eigen::Vector3d::UnitZ(), g);
   EXPECT_TRUE(g.vertices.empty());
   EXPECT_TRUE(g.indices.empty());
+}
+
+TEST(FrameGeometry, RoundShapesGetFacetsByTheirSizeOnScreen) {
+  Scene scene = bare();
+  scene.bodies.push_back(makeSphere(0.05, Eigen::Vector3d(1.0, 0.0, 0.0), Rgba{}));   // near: ~50 px
+  scene.bodies.push_back(makeSphere(0.05, Eigen::Vector3d(40.0, 0.0, 0.0), Rgba{}));  // far: ~2 px
+  DrawList list;
+  buildDrawList(scene, list);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d::Zero()), Eigen::Vector3d::UnitZ(), g);
+  const std::size_t near_vertices = meshes.mesh(static_cast<int>(PrimitiveMesh::Sphere), 50.0f).vertices.size();
+  const std::size_t far_vertices = meshes.mesh(static_cast<int>(PrimitiveMesh::Sphere), 2.0f).vertices.size();
+  EXPECT_GT(near_vertices, 4 * far_vertices);
+  EXPECT_EQ(g.vertices.size(), near_vertices + far_vertices);
+  // the first vertices belong to the near sphere
+  EXPECT_NEAR(g.vertices[0].position[0], 1.0f, 0.06f);
+  EXPECT_NEAR(g.vertices[near_vertices].position[0], 40.0f, 0.06f);
+}
+
+TEST(FrameGeometry, ReceiversGetOnlyCastersWhoseShadowCanReachThem) {
+  Scene scene;
+  scene.ground = makeGround(0.0, 20.0, 0.5);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.0, 1.05, 1.0);
+  scene.walls.push_back(makeBox(Eigen::Vector3d(2.0, 0.1, 2.0), X, Rgba{}));
+  // light straight from -y and above at 45 degrees: shadows move +y and down equally
+  const Eigen::Vector3d towards_light = Eigen::Vector3d(0.0, -1.0, 1.0).normalized();
+  scene.bodies.push_back(makeSphere(0.1, Eigen::Vector3d(0.0, 0.5, 1.5), Rgba{}));   // shadow on the wall at z = 1
+  scene.bodies.push_back(makeSphere(0.1, Eigen::Vector3d(0.0, -2.0, 0.5), Rgba{}));  // only the ground
+  scene.bodies.push_back(makeSphere(0.1, Eigen::Vector3d(0.0, 0.5, 1.0), Rgba{}));   // casts none
+  scene.bodies.back().casts_shadow = false;
+  DrawList list;
+  buildDrawList(scene, list);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(0, -5, 2)), towards_light, g);
+  ASSERT_EQ(g.receivers.size(), 2u);
+  const std::size_t per_sphere = meshes.shadowMesh(static_cast<int>(PrimitiveMesh::Sphere)).indices.size();
+  const std::size_t per_wall = meshes.shadowMesh(static_cast<int>(PrimitiveMesh::Box)).indices.size();
+  // the ground: both casting spheres (their shadows are inside its 20 m) and the wall
+  EXPECT_EQ(g.receivers[0].closed.count, 2 * per_sphere + per_wall);
+  // the wall: the sphere in front of it only
+  EXPECT_EQ(g.receivers[1].closed.count, per_sphere);
+  EXPECT_EQ(g.receivers[1].open.count, 0u);
+  // the caster copy lies where the sphere is
+  const WorldVertex& v = g.vertices[g.indices[g.receivers[1].closed.first]];
+  EXPECT_NEAR(v.position[1], 0.5f, 0.11f);
+  EXPECT_NEAR(v.position[2], 1.5f, 0.11f);
 }
 
 }  // namespace

@@ -62,6 +62,35 @@ TEST(MeshData, UnitBoxIsTheClosedCubeOfSideOne) {
   expectClosedOutwardConvex(box, Eigen::Vector3d::Zero());
 }
 
+TEST(MeshData, UnitBoxGridSplitsEveryFace) {
+  const MeshData grid = unitBoxGrid(4);
+  EXPECT_EQ(grid.vertices.size(), 6u * 25u);
+  EXPECT_EQ(grid.indices.size(), 6u * 16u * 6u);
+  for (const MeshVertex& v : grid.vertices) {
+    EXPECT_FLOAT_EQ(std::max({std::abs(v.position[0]), std::abs(v.position[1]), std::abs(v.position[2])}), 0.5f);
+  }
+  expectClosedOutwardConvex(grid, Eigen::Vector3d::Zero());
+  EXPECT_EQ(unitBoxGrid(1).indices, unitBox().indices);
+  EXPECT_THROW(unitBoxGrid(0), std::invalid_argument);
+}
+
+TEST(MeshData, ClosedOutwardMeshesAreRecognised) {
+  EXPECT_TRUE(isClosedOutward(unitBox()));
+  EXPECT_TRUE(isClosedOutward(unitSphere(12, 8)));
+  EXPECT_TRUE(isClosedOutward(unitCylinder(10)));
+  EXPECT_TRUE(isClosedOutward(unitCone(10)));
+  EXPECT_FALSE(isClosedOutward(unitQuad()));  // open
+  MeshData inside_out = unitBox();
+  for (std::size_t t = 0; t < inside_out.indices.size(); t += 3) std::swap(inside_out.indices[t + 1], inside_out.indices[t + 2]);
+  EXPECT_FALSE(isClosedOutward(inside_out));  // closed, but wound inwards
+  MeshData flipped_face = unitBox();
+  std::swap(flipped_face.indices[1], flipped_face.indices[2]);
+  EXPECT_FALSE(isClosedOutward(flipped_face));  // one triangle wound the other way
+  MeshData holed = unitBox();
+  holed.indices.resize(holed.indices.size() - 3);
+  EXPECT_FALSE(isClosedOutward(holed));
+}
+
 TEST(MeshData, UnitSphereVerticesLieOnTheUnitSphere) {
   const MeshData sphere = unitSphere(12, 8);
   for (const MeshVertex& v : sphere.vertices) {
@@ -100,6 +129,30 @@ TEST(MeshData, UnitQuadFacesUp) {
                                   .cross(position(quad, quad.indices[t + 2]) - position(quad, quad.indices[t]));
     EXPECT_GT(n.z(), 0.0);
   }
+}
+
+TEST(MeshData, ClusteringKeepsTheShapeWithFewerTriangles) {
+  const MeshData fine = unitSphere(48, 32);
+  const MeshData coarse = simplifyByClustering(fine, 0.25f);
+  EXPECT_LT(coarse.indices.size(), fine.indices.size() / 4);
+  EXPECT_GT(coarse.indices.size(), 3u * 20u);
+  // merged vertices stay near the surface: within a cell's diagonal of the unit sphere
+  for (const MeshVertex& v : coarse.vertices) {
+    const double r = Eigen::Vector3d(v.position[0], v.position[1], v.position[2]).norm();
+    EXPECT_NEAR(r, 1.0, 0.25 * std::sqrt(3.0));
+  }
+  // surviving triangles keep facing outwards
+  int outward = 0;
+  for (std::size_t t = 0; t < coarse.indices.size(); t += 3) {
+    const Eigen::Vector3d n = (position(coarse, coarse.indices[t + 1]) - position(coarse, coarse.indices[t]))
+                                  .cross(position(coarse, coarse.indices[t + 2]) - position(coarse, coarse.indices[t]));
+    const Eigen::Vector3d mid = (position(coarse, coarse.indices[t]) + position(coarse, coarse.indices[t + 1]) +
+                                 position(coarse, coarse.indices[t + 2])) / 3.0;
+    if (n.dot(mid) > 0.0) ++outward;
+  }
+  EXPECT_EQ(outward, static_cast<int>(coarse.indices.size() / 3));
+  for (std::uint32_t i : coarse.indices) EXPECT_LT(i, coarse.vertices.size());
+  EXPECT_THROW(simplifyByClustering(fine, 0.0f), std::invalid_argument);
 }
 
 }  // namespace

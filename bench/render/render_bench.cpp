@@ -1,0 +1,157 @@
+// Speed of the headless video path at 720p on this machine's software GL (llvmpipe):
+//   BM_RenderReadback   render + readback of the humanoid-beside-a-wall frame (goal >= 100 fps)
+//   BM_FfmpegSink       H.264 encoding throughput of the ffmpeg pipe at 720p, 30 fps
+//   BM_ExportVideo      render + readback + encode, the whole video export
+// Run: build/bench/render/render_bench --benchmark_repetitions=5
+//      --benchmark_report_aggregates_only=true     (the median row is the figure to quote)
+// Write a sample frame instead: render_bench --write_sample=frame.png
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "bench/render/bench_scene.hpp"
+#include "engine/render/egl_context.hpp"
+#include "engine/render/ffmpeg_video_sink.hpp"
+#include "engine/render/gl_renderer.hpp"
+
+namespace pushsim::bench {
+namespace {
+
+constexpr int kWidth = 1280;
+constexpr int kHeight = 720;
+constexpr int kSceneFrames = 60;  // two seconds of motion at 30 fps, cycled
+
+std::vector<engine::Scene>& scenes() {
+  static std::vector<engine::Scene> all = [] {
+    HumanoidScene humanoid;
+    std::vector<engine::Scene> v;
+    for (int k = 0; k < kSceneFrames; ++k) v.push_back(humanoid.at(k / 30.0));
+    return v;
+  }();
+  return all;
+}
+
+engine::GlRendererDef defFor(const benchmark::State& state) {
+  engine::GlRendererDef def;
+  def.antialiasing = static_cast<engine::AntiAliasing>(state.range(0));
+  def.shadows = state.range(1) != 0;
+  return def;
+}
+
+const char* aaName(std::int64_t mode) {
+  switch (static_cast<engine::AntiAliasing>(mode)) {
+    case engine::AntiAliasing::None: return "no AA";
+    case engine::AntiAliasing::EdgeFilter: return "edge filter";
+    case engine::AntiAliasing::Msaa4: return "MSAA 4x";
+  }
+  return "?";
+}
+
+void BM_RenderReadback(benchmark::State& state) {
+  engine::GlRenderer renderer(defFor(state));
+  engine::ImageRgb8 image;
+  const std::vector<engine::Scene>& frames = scenes();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    renderer.render(frames[k++ % frames.size()], kWidth, kHeight);
+    renderer.readRgb(image);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["draw_calls"] = renderer.stats().draw_calls;
+  state.counters["triangles"] = static_cast<double>(renderer.stats().triangles);
+  state.counters["shapes"] = renderer.stats().instances;
+  state.SetLabel(std::string(aaName(state.range(0))) + (state.range(1) ? ", shadows" : ", no shadows"));
+}
+BENCHMARK(BM_RenderReadback)
+    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1})
+    ->Args({static_cast<int>(engine::AntiAliasing::None), 1})
+    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 0})
+    ->Args({static_cast<int>(engine::AntiAliasing::Msaa4), 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+std::filesystem::path videoPath(const char* name) {
+  return std::filesystem::temp_directory_path() / name;
+}
+
+// 90 frames (3 s of video) per iteration, from frames rendered beforehand
+void BM_FfmpegSink(benchmark::State& state) {
+  engine::GlRenderer renderer;
+  std::vector<engine::ImageRgb8> frames(30);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    renderer.render(scenes()[k], kWidth, kHeight);
+    renderer.readRgb(frames[k]);
+  }
+  engine::FfmpegVideoDef def;
+  def.width = kWidth;
+  def.height = kHeight;
+  def.fps = 30.0;
+  constexpr int kFrames = 90;
+  for (auto _ : state) {
+    engine::FfmpegVideoSink sink(videoPath("pushsim_bench_sink.mp4"), def);
+    for (int k = 0; k < kFrames; ++k) sink.write(frames[static_cast<std::size_t>(k) % frames.size()]);
+    sink.finish();
+  }
+  std::filesystem::remove(videoPath("pushsim_bench_sink.mp4"));
+  state.SetItemsProcessed(state.iterations() * kFrames);
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations() * kFrames),
+                                             benchmark::Counter::kIsRate);
+  state.SetLabel("720p H.264 " + def.preset + " crf " + std::to_string(def.crf));
+}
+BENCHMARK(BM_FfmpegSink)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// a 5 s, 30 fps video: 150 frames rendered, read back and encoded
+void BM_ExportVideo(benchmark::State& state) {
+  engine::GlRenderer renderer;
+  engine::ImageRgb8 image;
+  engine::FfmpegVideoDef def;
+  def.width = kWidth;
+  def.height = kHeight;
+  constexpr int kFrames = 150;
+  for (auto _ : state) {
+    engine::FfmpegVideoSink sink(videoPath("pushsim_bench_export.mp4"), def);
+    for (int k = 0; k < kFrames; ++k) {
+      renderer.render(scenes()[static_cast<std::size_t>(k) % scenes().size()], kWidth, kHeight);
+      renderer.readRgb(image);
+      sink.write(image);
+    }
+    sink.finish();
+  }
+  std::filesystem::remove(videoPath("pushsim_bench_export.mp4"));
+  state.SetItemsProcessed(state.iterations() * kFrames);
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations() * kFrames),
+                                             benchmark::Counter::kIsRate);
+  state.SetLabel("5 s of video at 30 fps");
+}
+BENCHMARK(BM_ExportVideo)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace pushsim::bench
+
+int main(int argc, char** argv) {
+  // one headless context for the whole program
+  pushsim::engine::EglContext context;
+  for (int i = 1; i < argc; ++i) {
+    const char* prefix = "--write_sample=";
+    if (std::strncmp(argv[i], prefix, std::strlen(prefix)) == 0) {
+      const std::string path = argv[i] + std::strlen(prefix);
+      pushsim::engine::GlRenderer renderer;
+      pushsim::engine::writePng(path, renderer.renderImage(pushsim::bench::scenes()[12], 1280, 720));
+      std::cout << "wrote " << path << " (" << context.rendererName() << ")\n";
+      return 0;
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("gl", context.rendererName());
+  benchmark::AddCustomContext("egl_platform", context.platformName());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
