@@ -8,6 +8,7 @@
 
 #include "control/model/kinematics.hpp"
 #include "control/model/urdf_parser.hpp"
+#include "engine/render/model_visuals.hpp"
 
 namespace pushsim::bench {
 namespace {
@@ -44,11 +45,6 @@ Eigen::Isometry3d pose(const Eigen::Vector3d& p) {
   return X;
 }
 
-engine::Rgba rgba(const Eigen::Vector4d& c) {
-  return engine::Rgba{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]),
-                      static_cast<float>(c[3])};
-}
-
 }  // namespace
 
 HumanoidScene::HumanoidScene()
@@ -68,26 +64,7 @@ engine::Scene HumanoidScene::at(double t) {
 
   engine::Scene scene;
   scene.camera = engine::presetCamera(engine::defaultCameraPresetDef(), Eigen::Vector3d(0, 0, 0.78));
-  for (const control::Geometry& g : model_.visuals) {
-    const Eigen::Isometry3d X_WG = data_.X_WB[static_cast<std::size_t>(g.body)] * g.X_BG;
-    const control::Shape& s = g.shape;
-    switch (s.type) {
-      case control::Shape::Type::Box:
-        scene.bodies.push_back(engine::makeBox(s.size, X_WG, rgba(g.rgba)));
-        break;
-      case control::Shape::Type::Sphere: {
-        engine::SceneGeometry sphere = engine::makeSphere(s.size.x(), X_WG.translation(), rgba(g.rgba));
-        scene.bodies.push_back(sphere);
-        break;
-      }
-      case control::Shape::Type::Cylinder:
-        scene.bodies.push_back(engine::makeCylinder(s.size.x(), s.size.y(), X_WG, rgba(g.rgba)));
-        break;
-      case control::Shape::Type::Mesh:
-        scene.bodies.push_back(engine::makeMesh(s.mesh_path, s.mesh_scale, X_WG, rgba(g.rgba)));
-        break;
-    }
-  }
+  engine::appendModelVisuals(model_, data_.X_WB, scene.bodies);
 
   // the wall at the robot's left, parallel to x, its face at y = 0.6 (thesis Fig. 5.1)
   engine::SceneGeometry wall = engine::makeBox(Eigen::Vector3d(3.0, 0.1, 2.0), pose(Eigen::Vector3d(0.3, 0.65, 1.0)),

@@ -15,6 +15,7 @@ target_sources(pushsim_engine PRIVATE
   mesh_data.cpp
   mesh_library.cpp
   mesh_loader.cpp
+  model_visuals.cpp
   png_sequence_sink.cpp
   scene.cpp
   text_batch.cpp)

@@ -11,8 +11,17 @@ std::uint8_t toByte(float v) {
   return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
 }
 
+// which triangles of a closed mesh can be skipped: those facing away from the eye (they
+// are hidden by the near side), or away from the light (for shadow casters). Dropping them
+// here spares llvmpipe's single-threaded vertex and triangle setup half the work.
+struct Cull {
+  enum class Mode { None, AwayFromPoint, AwayFromDirection } mode = Mode::None;
+  Eigen::Vector3f v = Eigen::Vector3f::Zero();  // the eye [m], or the unit direction to the light
+};
+
 // appends one instance's mesh, transformed to the world; false for a degenerate matrix
-bool appendInstance(const DrawInstance& instance, const MeshData& mesh, FrameGeometry& out) {
+bool appendInstance(const DrawInstance& instance, const MeshData& mesh, FrameGeometry& out,
+                    const Cull& cull = Cull{}) {
   const Eigen::Matrix3f A = instance.M_WL.leftCols<3>();
   const float det = A.determinant();
   if (!(std::abs(det) > 1e-15f) || !std::isfinite(det)) return false;
@@ -58,7 +67,25 @@ bool appendInstance(const DrawInstance& instance, const MeshData& mesh, FrameGeo
     }
     out.vertices.push_back(w);
   }
-  for (std::uint32_t i : mesh.indices) out.indices.push_back(base + i);
+  // a mirroring transform (negative determinant, e.g. a URDF mesh scaled by -1) turns the
+  // winding around: swapping two corners makes the triangles counter-clockwise again
+  const bool flip = det < 0.0f;
+  const WorldVertex* v = out.vertices.data() + base;
+  for (std::size_t k = 0; k + 2 < mesh.indices.size(); k += 3) {
+    const std::uint32_t ia = mesh.indices[k];
+    const std::uint32_t ib = mesh.indices[flip ? k + 2 : k + 1];
+    const std::uint32_t ic = mesh.indices[flip ? k + 1 : k + 2];
+    if (cull.mode != Cull::Mode::None) {
+      const Eigen::Vector3f a(v[ia].position[0], v[ia].position[1], v[ia].position[2]);
+      const Eigen::Vector3f b(v[ib].position[0], v[ib].position[1], v[ib].position[2]);
+      const Eigen::Vector3f c(v[ic].position[0], v[ic].position[1], v[ic].position[2]);
+      const Eigen::Vector3f n = (b - a).cross(c - a);
+      const Eigen::Vector3f toward =
+          cull.mode == Cull::Mode::AwayFromPoint ? Eigen::Vector3f(cull.v - a) : cull.v;
+      if (!(n.dot(toward) > 0.0f)) continue;
+    }
+    out.indices.insert(out.indices.end(), {base + ia, base + ib, base + ic});
+  }
   return true;
 }
 
@@ -74,6 +101,15 @@ const MeshData& meshFor(const DrawInstance& instance, int id, const MeshLibrary&
   return meshes.round(id) ? meshes.mesh(id, radiusPx(instance, view)) : meshes.mesh(id);
 }
 
+Cull eyeCull(const MeshLibrary& meshes, int id, const FrameView& view) {
+  Cull cull;
+  if (meshes.closed(id)) {
+    cull.mode = Cull::Mode::AwayFromPoint;
+    cull.v = view.p_WEye.cast<float>();
+  }
+  return cull;
+}
+
 template <typename Filter>
 IndexRange appendAll(const std::vector<DrawInstance>& instances, const int* ids,
                      const MeshLibrary& meshes, const FrameView& view, FrameGeometry& out,
@@ -81,7 +117,10 @@ IndexRange appendAll(const std::vector<DrawInstance>& instances, const int* ids,
   IndexRange range;
   range.first = static_cast<std::uint32_t>(out.indices.size());
   for (std::size_t i = 0; i < instances.size(); ++i) {
-    if (keep(ids[i])) appendInstance(instances[i], meshFor(instances[i], ids[i], meshes, view), out);
+    if (keep(ids[i])) {
+      appendInstance(instances[i], meshFor(instances[i], ids[i], meshes, view), out,
+                     eyeCull(meshes, ids[i], view));
+    }
   }
   range.count = static_cast<std::uint32_t>(out.indices.size()) - range.first;
   return range;
@@ -151,6 +190,7 @@ void appendCasters(const std::vector<DrawInstance>& instances, const int* ids, b
                    const MeshLibrary& meshes, const Eigen::Vector3f& towards_light,
                    FrameGeometry& out) {
   std::vector<std::vector<std::uint32_t>>& lists = out.scratch_casters;
+  std::vector<std::uint32_t>& triangles = out.scratch_triangles;
   for (std::size_t i = 0; i < instances.size(); ++i) {
     const DrawInstance& instance = instances[i];
     if (!instance.casts_shadow) continue;
@@ -158,23 +198,29 @@ void appendCasters(const std::vector<DrawInstance>& instances, const int* ids, b
     const Eigen::Matrix3f A = instance.M_WL.leftCols<3>();
     const Eigen::Vector3f centre = A * meshes.boundsCentre(id) + instance.M_WL.col(3);
     const float radius = (A.cwiseAbs() * meshes.boundsHalf(id)).norm();
-    const auto base = static_cast<std::uint32_t>(out.vertices.size());
     bool appended = false;
     for (std::size_t k = 0; k < out.receivers.size(); ++k) {
       const ShadowReceiver& receiver = out.receivers[k];
       // walls cast onto the ground, but not onto themselves or each other
       if (is_wall && !receiver.ground) continue;
       if (!castsOn(receiver, centre, radius, towards_light)) continue;
-      const MeshData& mesh = meshes.shadowMesh(id);
       if (!appended) {
+        // flattened along the light, a closed solid's side facing away from the light
+        // lands under the side facing it: only the latter is kept
+        Cull cull;
+        if (meshes.closed(id)) {
+          cull.mode = Cull::Mode::AwayFromDirection;
+          cull.v = towards_light;
+        }
         const std::size_t before = out.indices.size();
-        if (!appendInstance(instance, mesh, out)) break;
-        // the caster's own indices are only a template: each receiver gets a copy below
+        if (!appendInstance(instance, meshes.shadowMesh(id), out, cull)) break;
+        // the caster's indices are copied to each receiver's list below
+        triangles.assign(out.indices.begin() + static_cast<std::ptrdiff_t>(before), out.indices.end());
         out.indices.resize(before);
         appended = true;
       }
       std::vector<std::uint32_t>& list = lists[2 * k + (meshes.closed(id) ? 0 : 1)];
-      for (std::uint32_t index : mesh.indices) list.push_back(base + index);
+      list.insert(list.end(), triangles.begin(), triangles.end());
     }
   }
 }
@@ -213,13 +259,13 @@ void buildFrameGeometry(const DrawList& list, MeshLibrary& meshes, const FrameVi
   out.walls.first = static_cast<std::uint32_t>(out.indices.size());
   for (std::size_t i = 0; i < list.walls.size(); ++i) {
     const auto first = static_cast<std::uint32_t>(out.indices.size());
-    appendInstance(list.walls[i], meshes.receiverMesh(wall_ids[i]), out);
+    appendInstance(list.walls[i], meshes.receiverMesh(wall_ids[i]), out, eyeCull(meshes, wall_ids[i], view));
     out.wall_ranges.push_back(IndexRange{first, static_cast<std::uint32_t>(out.indices.size()) - first});
   }
   out.walls.count = static_cast<std::uint32_t>(out.indices.size()) - out.walls.first;
   out.ground.first = static_cast<std::uint32_t>(out.indices.size());
   for (std::size_t i = 0; i < list.ground.size(); ++i) {
-    appendInstance(list.ground[i], meshes.receiverMesh(ground_ids[i]), out);
+    appendInstance(list.ground[i], meshes.receiverMesh(ground_ids[i]), out, eyeCull(meshes, ground_ids[i], view));
   }
   out.ground.count = static_cast<std::uint32_t>(out.indices.size()) - out.ground.first;
 
@@ -234,7 +280,8 @@ void buildFrameGeometry(const DrawList& list, MeshLibrary& meshes, const FrameVi
   out.transparent.first = static_cast<std::uint32_t>(out.indices.size());
   for (const auto& [key, i] : order) {
     const auto k = static_cast<std::size_t>(i);
-    appendInstance(list.transparent[k], meshFor(list.transparent[k], transparent_ids[k], meshes, view), out);
+    appendInstance(list.transparent[k], meshFor(list.transparent[k], transparent_ids[k], meshes, view), out,
+                   eyeCull(meshes, transparent_ids[k], view));
   }
   out.transparent.count = static_cast<std::uint32_t>(out.indices.size()) - out.transparent.first;
 

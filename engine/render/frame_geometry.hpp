@@ -59,7 +59,8 @@ struct FrameView {
 FrameView frameView(const Camera& camera, int height_px);
 
 /// The frame's streams. The colour-pass ranges follow each other in this order; the
-/// receivers' caster ranges come after them.
+/// receivers' caster ranges come after them. Triangles of closed solids facing away from
+/// the eye (colour pass) or from the light (casters) are left out.
 struct FrameGeometry {
   std::vector<WorldVertex> vertices;
   std::vector<std::uint32_t> indices;
@@ -76,6 +77,7 @@ struct FrameGeometry {
   std::vector<int> scratch_ids;
   std::vector<std::pair<float, int>> scratch_order;
   std::vector<std::vector<std::uint32_t>> scratch_casters;
+  std::vector<std::uint32_t> scratch_triangles;
 };
 
 /// Bakes `list` into `out` (reusing its allocations).

@@ -12,6 +12,7 @@ pushsim_add_test(engine_render_tests
     mesh_data_test.cpp
     mesh_library_test.cpp
     mesh_loader_test.cpp
+    model_visuals_test.cpp
     png_sequence_sink_test.cpp
     text_batch_test.cpp
   LIBS pushsim_engine)

@@ -38,7 +38,23 @@ TEST(FrameGeometry, VerticesAreTransformedToTheWorldWithInverseTransposeNormals)
   buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(3, 0, 1)), Eigen::Vector3d::UnitZ(), g);
   const MeshData box = unitBox();
   ASSERT_EQ(g.vertices.size(), box.vertices.size());
-  ASSERT_EQ(g.closed.count, box.indices.size());
+  // the box is closed: only the triangles facing the eye are kept, all of them
+  // counter-clockwise from the eye
+  const Eigen::Vector3f eye(3, 0, 1);
+  int facing = 0;
+  for (std::size_t t = 0; t < box.indices.size(); t += 3) {
+    const Eigen::Vector3d a = X * Eigen::Vector3d(box.vertices[box.indices[t]].position[0] * size.x(), box.vertices[box.indices[t]].position[1] * size.y(), box.vertices[box.indices[t]].position[2] * size.z());
+    const Eigen::Vector3d n = X.linear() * Eigen::Vector3d(box.vertices[box.indices[t]].normal[0], box.vertices[box.indices[t]].normal[1], box.vertices[box.indices[t]].normal[2]);
+    if (n.dot(eye.cast<double>() - a) > 0.0) ++facing;
+  }
+  ASSERT_EQ(g.closed.count, 3u * facing);
+  EXPECT_GE(facing, 2);
+  EXPECT_LE(facing, 6);
+  for (std::uint32_t k = 0; k < g.closed.count; k += 3) {
+    const Eigen::Vector3f a = position(g.vertices[g.indices[k]]);
+    const Eigen::Vector3f n = (position(g.vertices[g.indices[k + 1]]) - a).cross(position(g.vertices[g.indices[k + 2]]) - a);
+    EXPECT_GT(n.dot(eye - a), 0.0f);
+  }
   for (std::size_t i = 0; i < box.vertices.size(); ++i) {
     const MeshVertex& v = box.vertices[i];
     const Eigen::Vector3d p_L(v.position[0], v.position[1], v.position[2]);
@@ -82,10 +98,15 @@ TEST(FrameGeometry, RangesFollowEachOtherInDrawOrder) {
   // receivers are split into a grid for the per-vertex fog
   const std::size_t receiver_indices = meshes.receiverMesh(static_cast<int>(PrimitiveMesh::Box)).indices.size();
   EXPECT_GT(receiver_indices, 36u);
-  EXPECT_EQ(g.walls.count, receiver_indices);
+  // seen from (3, 0, 1), one or more of a box's faces (1/6 of its grid each) face the eye
+  EXPECT_EQ(g.walls.count % (receiver_indices / 6), 0u);
+  EXPECT_GE(g.walls.count, receiver_indices / 6);
+  EXPECT_LE(g.walls.count, receiver_indices / 2);
   ASSERT_EQ(g.wall_ranges.size(), 1u);
   EXPECT_EQ(g.wall_ranges[0].first, g.walls.first);
-  EXPECT_EQ(g.ground.count, receiver_indices);
+  EXPECT_EQ(g.wall_ranges[0].count, g.walls.count);
+  EXPECT_EQ(g.ground.count % (receiver_indices / 6), 0u);
+  EXPECT_GE(g.ground.count, receiver_indices / 6);
   EXPECT_GT(g.transparent.count, 0u);
   for (std::uint32_t i : g.indices) EXPECT_LT(i, g.vertices.size());
 }
@@ -152,13 +173,15 @@ TEST(FrameGeometry, TranslucentShapesAreSortedBackToFront) {
   MeshLibrary meshes;
   FrameGeometry g;
   buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(-5, 0, 0)), Eigen::Vector3d::UnitZ(), g);
-  const std::uint32_t per_sphere = g.transparent.count / 3;
+  // the spheres' triangles come far to near: x never grows along the index stream
   float previous = 1e9f;
-  for (int k = 0; k < 3; ++k) {
-    const WorldVertex& v = g.vertices[g.indices[g.transparent.first + k * per_sphere]];
-    EXPECT_LT(v.position[0], previous);
-    previous = v.position[0];
+  for (std::uint32_t k = 0; k < g.transparent.count; k += 3) {
+    const float x = std::round(g.vertices[g.indices[g.transparent.first + k]].position[0]);
+    EXPECT_LE(x, previous);
+    previous = x;
   }
+  EXPECT_EQ(std::round(g.vertices[g.indices[g.transparent.first]].position[0]), 3.0f);
+  EXPECT_EQ(previous, 1.0f);
 }
 
 TEST(FrameGeometry, BadMeshLeavesTheStreamsAsTheyWere) {
@@ -175,6 +198,26 @@ TEST(FrameGeometry, BadMeshLeavesTheStreamsAsTheyWere) {
   EXPECT_THROW(buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(3, 0, 0)), Eigen::Vector3d::UnitZ(), g),
                std::runtime_error);
   EXPECT_EQ(g.vertices.size(), vertices);
+}
+
+TEST(FrameGeometry, MirroredShapesStayCounterClockwise) {
+  DrawList list;
+  DrawInstance mirrored;
+  mirrored.primitive = PrimitiveMesh::Box;
+  mirrored.M_WL = unitMeshMatrix(Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.5, 0.5, 0.5), Eigen::Vector3d::Zero());
+  list.opaque.push_back(mirrored);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  const Eigen::Vector3f eye(2.0f, 1.0f, 0.5f);
+  buildFrameGeometry(list, meshes, viewFrom(eye.cast<double>()), Eigen::Vector3d::UnitZ(), g);
+  ASSERT_GT(g.closed.count, 0u);
+  for (std::uint32_t k = 0; k < g.closed.count; k += 3) {
+    const Eigen::Vector3f a = position(g.vertices[g.indices[k]]);
+    const Eigen::Vector3f n = (position(g.vertices[g.indices[k + 1]]) - a).cross(position(g.vertices[g.indices[k + 2]]) - a);
+    EXPECT_GT(n.dot(eye - a), 0.0f);
+    // and the vertex normals agree with the winding
+    EXPECT_GT(n.dot(normal(g.vertices[g.indices[k]])), 0.0f);
+  }
 }
 
 TEST(FrameGeometry, DegenerateShapesAreSkipped) {
@@ -225,8 +268,22 @@ TEST(FrameGeometry, ReceiversGetOnlyCastersWhoseShadowCanReachThem) {
   FrameGeometry g;
   buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d(0, -5, 2)), towards_light, g);
   ASSERT_EQ(g.receivers.size(), 2u);
-  const std::size_t per_sphere = meshes.shadowMesh(static_cast<int>(PrimitiveMesh::Sphere)).indices.size();
-  const std::size_t per_wall = meshes.shadowMesh(static_cast<int>(PrimitiveMesh::Box)).indices.size();
+  // casters keep only their triangles facing the light (scaling and moving keep the facing)
+  auto facing_light = [&](const MeshData& mesh) {
+    std::size_t n = 0;
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+      const float* a = mesh.vertices[mesh.indices[t]].position;
+      const float* b = mesh.vertices[mesh.indices[t + 1]].position;
+      const float* c = mesh.vertices[mesh.indices[t + 2]].position;
+      const Eigen::Vector3f pa(a[0], a[1], a[2]);
+      const Eigen::Vector3f normal = (Eigen::Vector3f(b[0], b[1], b[2]) - pa).cross(Eigen::Vector3f(c[0], c[1], c[2]) - pa);
+      if (normal.dot(towards_light.cast<float>()) > 0.0f) n += 3;
+    }
+    return n;
+  };
+  const std::size_t per_sphere = facing_light(meshes.shadowMesh(static_cast<int>(PrimitiveMesh::Sphere)));
+  const std::size_t per_wall = facing_light(meshes.shadowMesh(static_cast<int>(PrimitiveMesh::Box)));
+  EXPECT_EQ(per_wall, 12u);  // the wall's front and top
   // the ground: both casting spheres (their shadows are inside its 20 m) and the wall
   EXPECT_EQ(g.receivers[0].closed.count, 2 * per_sphere + per_wall);
   // the wall: the sphere in front of it only
