@@ -1,0 +1,1 @@
+pushsim_add_bench(world_bench SOURCES world_bench.cpp LIBS pushsim_runner)
