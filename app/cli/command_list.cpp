@@ -2,12 +2,14 @@
 
 #include "app/cli/bench_hand_command.hpp"
 #include "app/cli/run_command.hpp"
+#include "app/cli/screenshot_command.hpp"
 #include "app/cli/torque_tracking_command.hpp"
 
 namespace pushsim::app {
 
 void registerCommands(CLI::App& app) {
   registerRunCommand(app);
+  registerScreenshotCommand(app);
   registerTorqueTrackingCommand(app);
   registerBenchHandCommand(app);
 }

@@ -5,6 +5,8 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli/video_options.hpp"
+#include "app/runner/frame_recorder.hpp"
 #include "app/runner/headless_run.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
@@ -15,6 +17,7 @@ struct RunArgs {
   std::string scenario;
   std::string out = "out";
   bool quiet = false;
+  VideoArgs video;
 };
 
 int runCommand(const RunArgs& args) {
@@ -23,14 +26,31 @@ int runCommand(const RunArgs& args) {
   RunOptions options;
   options.out_dir = args.out;
   options.progress = !args.quiet;
+  std::unique_ptr<FrameRecorder> recorder;
+  if (!args.video.video.empty() || !args.video.frames.empty()) {
+    VideoOptions video;
+    video.video = args.video.video;
+    video.frames_dir = args.video.frames;
+    video.fps = args.video.fps;
+    video.width = args.video.width;
+    video.height = args.video.height;
+    video.camera = chooseCamera(args.video, scenario.camera);
+    recorder = std::make_unique<FrameRecorder>(loop, video);
+    options.on_tick = [&recorder](const SimLoop& l) { recorder->onTick(l); };
+  }
   const RunResult result = runHeadless(loop, options);
+  if (recorder) recorder->finish();
   if (!args.quiet) {
     std::cout << scenario.name << ": " << toString(result.status);
     if (result.fell) std::cout << " at " << result.fall_time << " s (" << loop.fall().reason << ")";
     std::cout << ", " << result.sim_time << " s simulated at " << result.real_time_factor
               << "x real time\n";
     std::cout << "outputs: " << (std::filesystem::path(args.out) / "log.csv").string() << ", "
-              << (std::filesystem::path(args.out) / "summary.json").string() << "\n";
+              << (std::filesystem::path(args.out) / "summary.json").string();
+    if (!args.video.video.empty()) std::cout << ", " << args.video.video;
+    if (!args.video.frames.empty()) std::cout << ", " << args.video.frames << "/";
+    if (recorder) std::cout << " (" << recorder->framesWritten() << " frames)";
+    std::cout << "\n";
   }
   if (result.status == RunStatus::NumericalFailure) {
     std::cerr << "pushsim run: " << loop.numericalFailure() << "\n";
@@ -47,6 +67,7 @@ void registerRunCommand(CLI::App& app) {
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", args->out, "output folder")->capture_default_str();
   cmd->add_flag("--quiet,-q", args->quiet, "no progress bar and no report");
+  addVideoOptions(*cmd, args->video, true);
   cmd->callback([args] {
     const int code = runCommand(*args);
     if (code != 0) throw CLI::RuntimeError(code);

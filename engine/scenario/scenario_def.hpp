@@ -11,6 +11,7 @@
 #include "control/controller/param_spec.hpp"
 #include "control/controller/reference_motion.hpp"
 #include "control/model/model.hpp"
+#include "engine/render/camera.hpp"
 #include "engine/world/push.hpp"
 #include "engine/world/world_def.hpp"
 
@@ -59,6 +60,7 @@ struct Scenario {
   ActuationDef actuation;
   FallDef fall;
   OutputDef output;
+  CameraPresetDef camera;   // for videos and screenshots
   std::uint64_t hash = 0;   // FNV-1a of the scenario and every file it reads
 };
 

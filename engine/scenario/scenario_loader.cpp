@@ -44,7 +44,7 @@ class Loader {
     const YamlNode root = YamlNode::loadFile(path_);
     hash_.addFile(path_);
     root.expectMap({"name", "description", "robot", "world", "duration", "seed", "pushes",
-                    "motions", "controller", "actuation", "fall", "output"});
+                    "motions", "controller", "actuation", "fall", "output", "camera"});
     Scenario s;
     s.path = path_;
     s.name = root.getString("name", fs::path(path_).stem().string());
@@ -74,6 +74,7 @@ class Loader {
     }
     if (root.has("fall")) loadFall(root.child("fall"), s.fall);
     if (root.has("output")) loadOutput(root.child("output"), s.output);
+    if (root.has("camera")) loadCamera(root.child("camera"), s.camera);
     s.hash = hash_.value();
     return s;
   }
@@ -447,6 +448,30 @@ class Loader {
     if (def.min_base_height < 0.0) f.child("min_base_height").fail("must be >= 0 [m]");
     def.continue_after = f.getDouble("continue_after", def.continue_after);
     if (def.continue_after < 0.0) f.child("continue_after").fail("must be >= 0 [s]");
+  }
+
+  static void loadCamera(const YamlNode& c, CameraPresetDef& def) {
+    c.expectMap({"preset", "target", "yaw", "pitch", "distance", "fov"});
+    const std::string preset = c.getString("preset", "free");
+    if (preset == "side") {
+      def.preset = CameraPreset::Side;
+    } else if (preset == "front") {
+      def.preset = CameraPreset::Front;
+    } else if (preset == "follow") {
+      def.preset = CameraPreset::FollowCom;
+    } else if (preset == "free") {
+      def.preset = CameraPreset::Free;
+    } else {
+      c.child("preset").fail("expected side, front, follow or free, got '" + preset + "'");
+    }
+    def.p_WTarget = c.getVector3("target", def.p_WTarget);
+    def.yaw_deg = c.getDouble("yaw", def.yaw_deg);
+    def.pitch_deg = c.getDouble("pitch", def.pitch_deg);
+    if (std::abs(def.pitch_deg) >= 89.0) c.child("pitch").fail("must be within (-89, 89) deg");
+    def.distance = c.getDouble("distance", def.distance);
+    if (!(def.distance > 0.0)) c.child("distance").fail("must be > 0 [m]");
+    def.fovy_deg = c.getDouble("fov", def.fovy_deg);
+    if (!(def.fovy_deg > 1.0 && def.fovy_deg < 170.0)) c.child("fov").fail("must be in (1, 170) deg");
   }
 
   static void loadOutput(const YamlNode& o, OutputDef& def) {

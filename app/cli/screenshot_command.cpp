@@ -1,0 +1,48 @@
+#include "app/cli/screenshot_command.hpp"
+
+#include <iostream>
+#include <memory>
+
+#include "app/cli/video_options.hpp"
+#include "app/runner/frame_recorder.hpp"
+#include "engine/render/image.hpp"
+#include "engine/scenario/scenario_loader.hpp"
+
+namespace pushsim::app {
+namespace {
+
+struct ScreenshotArgs {
+  std::string scenario;
+  double at = 0.0;
+  std::string out = "screenshot.png";
+  VideoArgs video;
+};
+
+void screenshot(const ScreenshotArgs& args) {
+  const engine::Scenario scenario = engine::loadScenario(args.scenario);
+  if (args.at > scenario.duration) {
+    throw engine::ScenarioError("--at " + std::to_string(args.at) + " s is after the end of " +
+                                args.scenario + " (" + std::to_string(scenario.duration) + " s)");
+  }
+  SimLoop loop(scenario);
+  const long ticks = std::lround(args.at / scenario.world.dt);
+  while (loop.ticks() < ticks && !loop.finished()) loop.tick();
+  const engine::ImageRgb8 image = renderSnapshot(
+      loop, chooseCamera(args.video, scenario.camera), args.video.width, args.video.height);
+  engine::writePng(args.out, image);
+  std::cout << "wrote " << args.out << " (t = " << loop.record().t << " s)\n";
+}
+
+}  // namespace
+
+void registerScreenshotCommand(CLI::App& app) {
+  auto args = std::make_shared<ScreenshotArgs>();
+  CLI::App* cmd = app.add_subcommand("screenshot", "Render one frame of a scenario at a given time");
+  cmd->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--at", args->at, "simulated time of the frame [s]")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--out,-o", args->out, "PNG file")->capture_default_str();
+  addVideoOptions(*cmd, args->video, false);
+  cmd->callback([args] { screenshot(*args); });
+}
+
+}  // namespace pushsim::app

@@ -1,0 +1,65 @@
+#include "app/runner/frame_recorder.hpp"
+
+#include "engine/render/ffmpeg_video_sink.hpp"
+#include "engine/render/png_sequence_sink.hpp"
+
+namespace pushsim::app {
+namespace {
+
+// a missing mesh fails before the first frame, not in the middle of a run
+void preloadMeshes(engine::GlRenderer& renderer, const control::Model& model) {
+  for (const control::Geometry& g : model.visuals) {
+    if (g.shape.type == control::Shape::Type::Mesh) renderer.preloadMesh(g.shape.mesh_path);
+  }
+}
+
+}  // namespace
+
+FrameRecorder::FrameRecorder(const SimLoop& loop, const VideoOptions& options)
+    : options_(options), clock_(options.fps, loop.scenario().world.dt) {
+  preloadMeshes(renderer_, loop.model());
+  if (!options_.video.empty()) {
+    engine::FfmpegVideoDef def;
+    def.width = options_.width;
+    def.height = options_.height;
+    def.fps = options_.fps;
+    sinks_.push_back(std::make_unique<engine::FfmpegVideoSink>(options_.video, def));
+  }
+  if (!options_.frames_dir.empty()) {
+    sinks_.push_back(std::make_unique<engine::PngSequenceSink>(options_.frames_dir));
+  }
+  renderFrames(loop, clock_.framesDueAt(loop.ticks()));
+}
+
+FrameRecorder::~FrameRecorder() = default;
+
+void FrameRecorder::renderFrames(const SimLoop& loop, int count) {
+  if (count <= 0) return;
+  buildScene(loop, options_.camera, options_.overlays, scene_);
+  renderer_.render(scene_, options_.width, options_.height);
+  renderer_.readRgb(image_);
+  for (int i = 0; i < count; ++i) {
+    for (auto& sink : sinks_) sink->write(image_);
+    ++frames_;
+  }
+}
+
+void FrameRecorder::onTick(const SimLoop& loop) {
+  renderFrames(loop, clock_.framesDueAt(loop.ticks()));
+}
+
+void FrameRecorder::finish() {
+  for (auto& sink : sinks_) sink->finish();
+}
+
+engine::ImageRgb8 renderSnapshot(const SimLoop& loop, const engine::CameraPresetDef& camera,
+                                 int width, int height, const SceneOverlays& overlays) {
+  engine::EglContext context;
+  engine::GlRenderer renderer;
+  preloadMeshes(renderer, loop.model());
+  engine::Scene scene;
+  buildScene(loop, camera, overlays, scene);
+  return renderer.renderImage(scene, width, height);
+}
+
+}  // namespace pushsim::app
