@@ -18,5 +18,5 @@ fi
 
 name=$(basename "$scenario" .yaml)
 out=$root/out/$name
-"$build/bin/pushsim" run "$scenario" --out "$out" "$@"
+"$build/bin/pushsim" run "$scenario" --out "$out" --video "$out/video.mp4" "$@"
 echo "run.sh: outputs in $out"

@@ -50,6 +50,7 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
     throw std::invalid_argument("unknown controller '" + scenario_.controller.type + "'");
   }
   controller_ = type->make(ctx, scenario_.controller.params);
+  params_ = scenario_.controller.params;
 
   sensors_.q.resize(model.nq);
   sensors_.v.resize(model.nv);
@@ -59,12 +60,7 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   record_.active_pushes.reserve(scenario_.pushes.size());
   world_->getState(record_.q, record_.v);
 
-  for (const engine::PushDef& push : scenario_.pushes) {
-    const control::Frame& frame = model.frames[model.frameIndex(push.link)];
-    push_body_.push_back(frame.body);
-    push_X_BF.push_back(frame.X_BF);
-    push_impulse_.push_back(Eigen::Vector3d::Zero());
-  }
+  for (const engine::PushDef& push : scenario_.pushes) resolvePush(push);
 
   left_sole_frame_ = model.frameIndex(scenario_.world.left_sole_frame);
   right_sole_frame_ = model.frameIndex(scenario_.world.right_sole_frame);
@@ -79,6 +75,48 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
 }
 
 SimLoop::~SimLoop() = default;
+
+void SimLoop::resolvePush(const engine::PushDef& push) {
+  const control::Model& model = *scenario_.model;
+  const control::Frame& frame = model.frames[model.frameIndex(push.link)];
+  push_body_.push_back(frame.body);
+  push_X_BF.push_back(frame.X_BF);
+  push_impulse_.push_back(Eigen::Vector3d::Zero());
+}
+
+void SimLoop::addPush(const engine::PushDef& push) {
+  engine::validatePushDef(push);
+  if (scenario_.model->findFrame(push.link) < 0) {
+    throw std::invalid_argument("push '" + push.name + "': the robot has no link '" + push.link + "'");
+  }
+  if (push.start < time() - 0.5 * scenario_.world.dt) {
+    throw std::invalid_argument("push '" + push.name + "' starts in the past");
+  }
+  resolvePush(push);
+  scenario_.pushes.push_back(push);
+  record_.active_pushes.reserve(scenario_.pushes.size());
+}
+
+void SimLoop::applyControllerUpdate(const control::ParamValues& params,
+                                    const control::Controller::ParamUpdate& update) {
+  update(*controller_);
+  params_ = params;
+  scenario_.events.push_back({time(), params});
+  next_event_ = scenario_.events.size();
+}
+
+void SimLoop::setControllerParams(const control::ParamValues& params) {
+  applyControllerUpdate(params, controller_->prepareParams(params));
+}
+
+void SimLoop::applyDueEvents() {
+  const double t = time() + 0.5 * scenario_.world.dt;
+  while (next_event_ < scenario_.events.size() && scenario_.events[next_event_].t <= t) {
+    const engine::ControllerEvent& e = scenario_.events[next_event_++];
+    controller_->prepareParams(e.params)(*controller_);
+    params_ = e.params;
+  }
+}
 
 // the base state comes from an ideal estimator; the joints go through the sensing model
 void SimLoop::sense() {
@@ -117,6 +155,7 @@ void SimLoop::applyPushes(double t0, double t1) {
 
 void SimLoop::tick() {
   if (finished()) return;
+  applyDueEvents();
   const double t0 = world_->time();
   const double dt = scenario_.world.dt;
   sense();

@@ -47,8 +47,23 @@ class SimLoop {
   explicit SimLoop(const engine::Scenario& scenario);
   ~SimLoop();
 
-  /// Advances one control period.
+  /// Advances one control period. Scenario events due at its start apply first.
   void tick();
+
+  /// Schedules another push (interactive sessions). It is appended to scenario().pushes, so
+  /// saving scenario() replays it. @pre push.start >= time() - dt / 2.
+  /// @throws std::invalid_argument on an invalid push or a start in the past.
+  void addPush(const engine::PushDef& push);
+  /// Applies a parameter change prepared by controller().prepareParams(params), now, between
+  /// two ticks, and records it in scenario().events at the current time.
+  void applyControllerUpdate(const control::ParamValues& params,
+                             const control::Controller::ParamUpdate& update);
+  /// prepareParams and applyControllerUpdate in one call, on this thread.
+  void setControllerParams(const control::ParamValues& params);
+  /// The controller parameters in force now.
+  const control::ParamValues& controllerParams() const { return params_; }
+  /// Simulated time now [s].
+  double time() const { return world_->time(); }
   /// True once the duration is reached, or continue_after has passed since a fall, or the
   /// state became non-finite.
   bool finished() const;
@@ -77,6 +92,8 @@ class SimLoop {
 
  private:
   void sense();
+  void applyDueEvents();
+  void resolvePush(const engine::PushDef& push);
   void applyPushes(double t0, double t1);
   void measure();
   void detectFall();
@@ -104,6 +121,8 @@ class SimLoop {
   double first_wall_contact_ = -1.0;
   double max_wall_force_ = 0.0;
   std::string numerical_failure_;
+  control::ParamValues params_;   // controller parameters in force
+  std::size_t next_event_ = 0;    // first scenario event not yet applied
 };
 
 const char* toString(RunStatus status);

@@ -2,10 +2,12 @@
 // The interface every balance controller implements: sensors in, desired torques and named
 // telemetry out. Nothing here knows about logs, GUIs or the simulator (DESIGN.md).
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "control/controller/param_spec.hpp"
 #include "control/controller/reference_motion.hpp"
 #include "control/model/model.hpp"
 
@@ -55,8 +57,19 @@ struct ControllerContext {
 
 class Controller {
  public:
+  /// Applies a prepared parameter change to the controller that prepared it. Cheap.
+  using ParamUpdate = std::function<void(Controller&)>;
+
   virtual ~Controller() = default;
   virtual std::string_view type() const = 0;
+
+  /// Live tuning, in two phases so that slow work (new LQR gains) runs off the physics
+  /// thread. prepareParams may run on any thread while step() runs: it reads only what the
+  /// controller was built from. Its result is applied between two ticks. A replayed session
+  /// prepares and applies synchronously at the same tick, with the same result.
+  /// `params` is complete (every key of the type's ParamSpecs).
+  /// @throws std::invalid_argument on invalid parameters.
+  virtual ParamUpdate prepareParams(const ParamValues& params) const = 0;
   /// One control tick. Must not allocate. cmd.tau is sized nj by the caller.
   virtual void step(const Sensors& sensors, Command& cmd) = 0;
   virtual const Telemetry& telemetry() const = 0;

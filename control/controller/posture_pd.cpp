@@ -19,7 +19,7 @@ std::vector<ParamSpec> PosturePd::paramSpecs() {
 }
 
 PosturePd::PosturePd(const ControllerContext& ctx, const ParamValues& params)
-    : model_(*ctx.model) {
+    : ctx_(ctx), model_(*ctx.model) {
   validateParams(paramSpecs(), params, model_.nj);
   if (ctx.q_ref.size() != model_.nq) {
     throw std::invalid_argument("pd_posture: reference posture has the wrong size");
@@ -33,6 +33,18 @@ PosturePd::PosturePd(const ControllerContext& ctx, const ParamValues& params)
   tau_ff_ = params.at("gravity_compensation")[0] * gravityCompensationTorque(ctx, params.at("left_load_share")[0]);
   sig_max_error_ = telemetry_.add("pd_max_joint_error");
   telemetry_.state = "standing";
+}
+
+Controller::ParamUpdate PosturePd::prepareParams(const ParamValues& params) const {
+  validateParams(paramSpecs(), params, model_.nj);
+  Eigen::VectorXd tau_ff = params.at("gravity_compensation")[0] *
+                           gravityCompensationTorque(ctx_, params.at("left_load_share")[0]);
+  return [kp = params.at("kp"), kd = params.at("kd"), tau_ff](Controller& c) {
+    auto& pd = static_cast<PosturePd&>(c);
+    pd.kp_ = kp;
+    pd.kd_ = kd;
+    pd.tau_ff_ = tau_ff;
+  };
 }
 
 void PosturePd::step(const Sensors& s, Command& cmd) {

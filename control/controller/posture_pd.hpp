@@ -17,12 +17,14 @@ class PosturePd final : public Controller {
 
   std::string_view type() const override { return "pd_posture"; }
   void step(const Sensors& sensors, Command& cmd) override;
+  ParamUpdate prepareParams(const ParamValues& params) const override;
   const Telemetry& telemetry() const override { return telemetry_; }
 
   /// The feed-forward torque added to the PD term [N m], size nj.
   const Eigen::VectorXd& feedForward() const { return tau_ff_; }
 
  private:
+  ControllerContext ctx_;
   const Model& model_;
   Eigen::VectorXd q0_;     // the reference posture, size nq
   std::vector<JointMotion> motions_;

@@ -30,6 +30,13 @@ struct ActuationDef {
   control::JointSensingDef joint_sensing = control::idealJointSensingDef();
 };
 
+/// A change of the controller's parameters during the run (recorded by the GUI, replayed by
+/// the CLI). It takes effect at the first tick that starts at or after t.
+struct ControllerEvent {
+  double t = 0.0;               // [s]
+  control::ParamValues params;  // complete, validated
+};
+
 struct FallDef {
   double min_base_height = 0.45;  // the base below this height is a fall [m]
   double continue_after = 1.0;    // simulated time kept after a fall, then stop [s]
@@ -57,6 +64,7 @@ struct Scenario {
   std::uint64_t seed = 1;   // every random stream of the run derives from it
   std::vector<PushDef> pushes;
   ControllerDef controller;
+  std::vector<ControllerEvent> events;  // in time order
   ActuationDef actuation;
   FallDef fall;
   OutputDef output;

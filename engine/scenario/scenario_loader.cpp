@@ -44,7 +44,7 @@ class Loader {
     const YamlNode root = YamlNode::loadFile(path_);
     hash_.addFile(path_);
     root.expectMap({"name", "description", "robot", "world", "duration", "seed", "pushes",
-                    "motions", "controller", "actuation", "fall", "output", "camera"});
+                    "motions", "controller", "events", "actuation", "fall", "output", "camera"});
     Scenario s;
     s.path = path_;
     s.name = root.getString("name", fs::path(path_).stem().string());
@@ -71,6 +71,9 @@ class Loader {
       loadController(&controller, s);
     } else {
       loadController(nullptr, s);
+    }
+    if (root.has("events")) {
+      for (const YamlNode& e : root.child("events").items()) s.events.push_back(loadEvent(e, s));
     }
     if (root.has("fall")) loadFall(root.child("fall"), s.fall);
     if (root.has("output")) loadOutput(root.child("output"), s.output);
@@ -326,8 +329,17 @@ class Loader {
   // glob patterns ("*_knee") to values, applied in file order
   static Eigen::VectorXd parseParam(const control::ParamSpec& spec, const YamlNode& node,
                                     const control::Model& model) {
+    Eigen::VectorXd out =
+        Eigen::VectorXd::Constant(control::paramSize(spec, model.nj), spec.default_value);
+    parseParamInto(spec, node, model, out);
+    return out;
+  }
+
+  // `out` holds the values before this node (defaults, or the value in force); map entries
+  // change only the joints they match
+  static void parseParamInto(const control::ParamSpec& spec, const YamlNode& node,
+                             const control::Model& model, Eigen::VectorXd& out) {
     const int n = control::paramSize(spec, model.nj);
-    Eigen::VectorXd out = Eigen::VectorXd::Constant(n, spec.default_value);
     if (node.isScalar()) {
       out.setConstant(node.asDouble());
     } else if (node.isSequence()) {
@@ -357,7 +369,36 @@ class Loader {
                   ", " + std::to_string(spec.max) + "] " + spec.unit);
       }
     }
-    return out;
+  }
+
+  // an event lists only the parameters it changes; the rest keep the values in force before it
+  ControllerEvent loadEvent(const YamlNode& e, const Scenario& s) {
+    e.expectMap({"t", "controller"});
+    ControllerEvent event;
+    event.t = e.child("t").asDouble();
+    if (event.t < 0.0) e.child("t").fail("must be >= 0 [s]");
+    if (!s.events.empty() && event.t < s.events.back().t) {
+      e.child("t").fail("events must be in time order");
+    }
+    event.params = s.events.empty() ? s.controller.params : s.events.back().params;
+    const control::ControllerType* type = control::findControllerType(s.controller.type);
+    const std::vector<control::ParamSpec> specs = type->params();
+    const YamlNode c = e.child("controller");
+    std::vector<std::string> allowed;
+    for (const control::ParamSpec& spec : specs) allowed.push_back(spec.key);
+    c.expectMap(allowed);
+    for (const auto& [key, value] : c.entries()) {
+      const control::ParamSpec& spec = *control::findParam(specs, key);
+      Eigen::VectorXd v = event.params.at(key);
+      parseParamInto(spec, value, *s.model, v);
+      event.params[key] = v;
+    }
+    try {
+      control::validateParams(specs, event.params, s.model->nj);
+    } catch (const std::invalid_argument& err) {
+      c.fail(err.what());
+    }
+    return event;
   }
 
   static control::JointMotion loadMotion(const YamlNode& m, const Scenario& s) {
