@@ -8,9 +8,10 @@ build=${PUSHSIM_BUILD_DIR:-$root/build}
 
 "$root/scripts/install-deps.sh"
 
+mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
-  -DPUSHSIM_WERROR="${PUSHSIM_WERROR:-OFF}" >"$build-configure.log" 2>&1 || {
-  cat "$build-configure.log" >&2
+  -DPUSHSIM_WERROR="${PUSHSIM_WERROR:-OFF}" >"$build/configure.log" 2>&1 || {
+  cat "$build/configure.log" >&2
   echo "setup-build: cmake configure failed (log above)" >&2
   exit 1
 }
