@@ -11,6 +11,7 @@
 #include "control/controller/param_spec.hpp"
 #include "control/controller/reference_motion.hpp"
 #include "control/model/model.hpp"
+#include "engine/render/camera.hpp"
 #include "engine/world/push.hpp"
 #include "engine/world/world_def.hpp"
 
@@ -27,6 +28,13 @@ struct ActuationDef {
   control::TorqueLoopDef torque_loop;  // built for the model's effort limits
   std::string sensing = "ideal";  // ideal | robot (potentiometers, differentiation, filters)
   control::JointSensingDef joint_sensing = control::idealJointSensingDef();
+};
+
+/// A change of the controller's parameters during the run (recorded by the GUI, replayed by
+/// the CLI). It takes effect at the first tick that starts at or after t.
+struct ControllerEvent {
+  double t = 0.0;               // [s]
+  control::ParamValues params;  // complete, validated
 };
 
 struct FallDef {
@@ -56,9 +64,11 @@ struct Scenario {
   std::uint64_t seed = 1;   // every random stream of the run derives from it
   std::vector<PushDef> pushes;
   ControllerDef controller;
+  std::vector<ControllerEvent> events;  // in time order
   ActuationDef actuation;
   FallDef fall;
   OutputDef output;
+  CameraPresetDef camera;   // for videos and screenshots
   std::uint64_t hash = 0;   // FNV-1a of the scenario and every file it reads
 };
 
