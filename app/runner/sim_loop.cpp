@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "control/actuator/actuation_params.hpp"
 #include "control/controller/controller_registry.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
@@ -31,7 +32,10 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
       joint_sensing_(control::makeJointSensingState(scenario.actuation.joint_sensing,
                                                     scenario.model->nj)),
       torque_loop_(control::makeTorqueLoopState(scenario.actuation.torque_loop)),
-      data_(*scenario.model) {
+      data_(*scenario.model),
+      actuation_params_(scenario.actuation.params),
+      loop_def_(scenario.actuation.torque_loop),
+      sensing_def_(scenario.actuation.joint_sensing) {
   const control::Model& model = *scenario_.model;
   world_ = std::make_unique<engine::PhysicsWorld>(model, scenario_.world);
   world_->setState(scenario_.q0, Eigen::VectorXd::Zero(model.nv));
@@ -101,7 +105,7 @@ void SimLoop::applyControllerUpdate(const control::ParamValues& params,
                                     const control::Controller::ParamUpdate& update) {
   update(*controller_);
   params_ = params;
-  scenario_.events.push_back({time(), params});
+  scenario_.events.push_back({time(), params, {}});
   next_event_ = scenario_.events.size();
 }
 
@@ -113,9 +117,40 @@ void SimLoop::applyDueEvents() {
   const double t = time() + 0.5 * scenario_.world.dt;
   while (next_event_ < scenario_.events.size() && scenario_.events[next_event_].t <= t) {
     const engine::ControllerEvent& e = scenario_.events[next_event_++];
-    controller_->prepareParams(e.params)(*controller_);
-    params_ = e.params;
+    if (!e.params.empty()) {
+      controller_->prepareParams(e.params)(*controller_);
+      params_ = e.params;
+    }
+    if (!e.actuation.empty()) replaceActuation(e.actuation);
   }
+}
+
+std::vector<control::ParamSpec> SimLoop::actuationParamSpecs() const {
+  return control::actuationParamSpecs(control::loopChoice(actuation_params_),
+                                      control::sensingChoice(actuation_params_));
+}
+
+void SimLoop::replaceActuation(const control::ParamValues& params) {
+  const control::Model& model = *scenario_.model;
+  control::validateParams(control::actuationParamSpecs(control::loopChoice(params),
+                                                       control::sensingChoice(params)),
+                          params, model.nj);
+  control::TorqueLoopDef loop = control::torqueLoopFromParams(params, model.effortLimits());
+  control::JointSensingDef sensing =
+      control::jointSensingFromParams(params, 1.0 / scenario_.world.dt, scenario_.actuation.seed);
+  control::TorqueLoopState loop_state = control::makeTorqueLoopState(loop);
+  if (ticks_ > 0) control::resetTorqueLoop(loop, loop_state, record_.tau_applied);
+  loop_def_ = std::move(loop);
+  torque_loop_ = std::move(loop_state);
+  sensing_def_ = sensing;
+  joint_sensing_ = control::makeJointSensingState(sensing_def_, model.nj);
+  actuation_params_ = params;
+}
+
+void SimLoop::setActuationParams(const control::ParamValues& params) {
+  replaceActuation(params);
+  scenario_.events.push_back({time(), {}, params});
+  next_event_ = scenario_.events.size();
 }
 
 // the base state comes from an ideal estimator; the joints go through the sensing model
@@ -124,7 +159,7 @@ void SimLoop::sense() {
   sensors_.t = world_->time();
   sensors_.q = record_.q;
   sensors_.v = record_.v;
-  control::senseJoints(scenario_.actuation.joint_sensing, joint_sensing_, record_.q.tail(nj),
+  control::senseJoints(sensing_def_, joint_sensing_, record_.q.tail(nj),
                        record_.v.tail(nj));
   sensors_.q.tail(nj) = joint_sensing_.q;
   sensors_.v.tail(nj) = joint_sensing_.qdot;
@@ -167,7 +202,7 @@ void SimLoop::tick() {
   }
   record_.tau_desired = command_.tau;
   const int nj = scenario_.model->nj;
-  const control::TorqueLoopDef& loop = scenario_.actuation.torque_loop;
+  const control::TorqueLoopDef& loop = loop_def_;
   // the loop starts in the steady state that holds the first command, without a transient
   if (ticks_ == 0) control::resetTorqueLoop(loop, torque_loop_, command_.tau);
   control::stepTorqueLoop(loop, torque_loop_, command_.tau, record_.v.tail(nj),

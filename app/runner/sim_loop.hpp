@@ -62,6 +62,16 @@ class SimLoop {
   void setControllerParams(const control::ParamValues& params);
   /// The controller parameters in force now.
   const control::ParamValues& controllerParams() const { return params_; }
+
+  /// The torque-loop and sensing parameters in force now, and their specs (whose defaults
+  /// follow the current loop and sensing choices).
+  const control::ParamValues& actuationParams() const { return actuation_params_; }
+  std::vector<control::ParamSpec> actuationParamSpecs() const;
+  /// Replaces the torque loop and the sensing model between two ticks, and records the change
+  /// in scenario().events. The new loop starts in the steady state holding the torque applied
+  /// last; the new filters start from the next sample. Cheap: call it on the physics thread.
+  /// @throws std::invalid_argument (nothing changes) when the values are invalid.
+  void setActuationParams(const control::ParamValues& params);
   /// Simulated time now [s].
   double time() const { return world_->time(); }
   /// True once the duration is reached, or continue_after has passed since a fall, or the
@@ -93,6 +103,7 @@ class SimLoop {
  private:
   void sense();
   void applyDueEvents();
+  void replaceActuation(const control::ParamValues& params);
   void resolvePush(const engine::PushDef& push);
   void applyPushes(double t0, double t1);
   void measure();
@@ -122,6 +133,9 @@ class SimLoop {
   double max_wall_force_ = 0.0;
   std::string numerical_failure_;
   control::ParamValues params_;   // controller parameters in force
+  control::ParamValues actuation_params_;  // actuation parameters in force
+  control::TorqueLoopDef loop_def_;        // built from them
+  control::JointSensingDef sensing_def_;
   std::size_t next_event_ = 0;    // first scenario event not yet applied
 };
 

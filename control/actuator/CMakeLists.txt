@@ -1,4 +1,5 @@
 target_sources(pushsim_control PRIVATE
+  actuation_params.cpp
   butterworth.cpp
   joint_sensing.cpp
   sine_fit.cpp

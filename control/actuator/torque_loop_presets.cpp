@@ -3,9 +3,7 @@
 #include <stdexcept>
 
 namespace pushsim::control {
-namespace {
 
-// PI with its zero on the actuator pole and crossover w_c [rad/s]
 TorqueLoopGains crossoverGains(double crossover, const HydraulicPlant& plant) {
   if (!(plant.time_constant > 0.0)) {
     throw std::invalid_argument(
@@ -19,8 +17,6 @@ TorqueLoopGains crossoverGains(double crossover, const HydraulicPlant& plant) {
   g.bias = -plant.valve_offset;
   return g;
 }
-
-}  // namespace
 
 TorqueLoopDef eq21TorqueLoopDef(const Eigen::VectorXd& effort_limit, const HydraulicPlant& plant) {
   TorqueLoopGains g = crossoverGains(kEq21Crossover, plant);

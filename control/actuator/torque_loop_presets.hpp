@@ -28,6 +28,11 @@ inline constexpr double kEq21Crossover = 240.0;
 /// Crossover of the new, 5 kHz onboard loop [rad/s].
 inline constexpr double kEq22Crossover = 800.0;
 
+/// The design rule of both loops: a PI whose zero cancels the actuator pole, with crossover
+/// `crossover` [rad/s]: kp = crossover T_a, ki = crossover, b = -beta, no derivative.
+/// @throws std::invalid_argument if plant.time_constant <= 0.
+TorqueLoopGains crossoverGains(double crossover, const HydraulicPlant& plant);
+
 /// Old loop, eq. 2.1: tau = PID(F, F_des) + k_vc qdot + b at 1 kHz, 2 steps of delay.
 /// @throws std::invalid_argument if the def is invalid (e.g. effort_limit <= 0).
 TorqueLoopDef eq21TorqueLoopDef(const Eigen::VectorXd& effort_limit,

@@ -23,6 +23,8 @@ struct ParamSpec {
   std::string unit;           // e.g. "N m/rad"
   std::string help;           // one line for --help, README and GUI tooltips
   bool live = true;           // may change while the simulation runs
+  // when not empty, the value is an index into `choices`, and YAML names the choice
+  std::vector<std::string> choices = {};
 };
 
 /// Parameter values by key; scalars have size 1.

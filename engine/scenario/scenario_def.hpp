@@ -24,17 +24,18 @@ struct ControllerDef {
 
 /// The path from desired to applied torque, and what the controller senses (thesis ch. 2).
 struct ActuationDef {
-  std::string loop = "ideal";  // ideal | eq2_1 | eq2_2 (torque_loop_presets.hpp)
-  control::TorqueLoopDef torque_loop;  // built for the model's effort limits
-  std::string sensing = "ideal";  // ideal | robot (potentiometers, differentiation, filters)
-  control::JointSensingDef joint_sensing = control::idealJointSensingDef();
+  control::ParamValues params;         // complete, see control/actuator/actuation_params.hpp
+  control::TorqueLoopDef torque_loop;  // from params, for the model's effort limits
+  control::JointSensingDef joint_sensing = control::idealJointSensingDef();  // from params
+  std::uint64_t seed = 1;              // sensing noise seed, from the scenario seed
 };
 
-/// A change of the controller's parameters during the run (recorded by the GUI, replayed by
-/// the CLI). It takes effect at the first tick that starts at or after t.
+/// A change of parameters during the run (recorded by the GUI, replayed by the CLI). It takes
+/// effect at the first tick that starts at or after t. Empty maps change nothing.
 struct ControllerEvent {
-  double t = 0.0;               // [s]
-  control::ParamValues params;  // complete, validated
+  double t = 0.0;                  // [s]
+  control::ParamValues params;     // controller: complete and validated, or empty
+  control::ParamValues actuation;  // actuation: complete and validated, or empty
 };
 
 struct FallDef {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "control/actuator/torque_loop_presets.hpp"
+#include "control/actuator/actuation_params.hpp"
 #include "control/controller/controller_registry.hpp"
 #include "control/model/model_edit.hpp"
 #include "control/model/urdf_parser.hpp"
@@ -340,6 +340,18 @@ class Loader {
   static void parseParamInto(const control::ParamSpec& spec, const YamlNode& node,
                              const control::Model& model, Eigen::VectorXd& out) {
     const int n = control::paramSize(spec, model.nj);
+    if (!spec.choices.empty()) {
+      const std::string name = node.asString();
+      for (std::size_t i = 0; i < spec.choices.size(); ++i) {
+        if (spec.choices[i] == name) {
+          out.setConstant(static_cast<double>(i));
+          return;
+        }
+      }
+      std::string list;
+      for (const std::string& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
+      node.fail("expected one of " + list + ", got '" + name + "'");
+    }
     if (node.isScalar()) {
       out.setConstant(node.asDouble());
     } else if (node.isSequence()) {
@@ -373,32 +385,63 @@ class Loader {
 
   // an event lists only the parameters it changes; the rest keep the values in force before it
   ControllerEvent loadEvent(const YamlNode& e, const Scenario& s) {
-    e.expectMap({"t", "controller"});
+    e.expectMap({"t", "controller", "actuation"});
     ControllerEvent event;
     event.t = e.child("t").asDouble();
     if (event.t < 0.0) e.child("t").fail("must be >= 0 [s]");
     if (!s.events.empty() && event.t < s.events.back().t) {
       e.child("t").fail("events must be in time order");
     }
-    event.params = s.events.empty() ? s.controller.params : s.events.back().params;
-    const control::ControllerType* type = control::findControllerType(s.controller.type);
-    const std::vector<control::ParamSpec> specs = type->params();
-    const YamlNode c = e.child("controller");
-    std::vector<std::string> allowed;
-    for (const control::ParamSpec& spec : specs) allowed.push_back(spec.key);
-    c.expectMap(allowed);
-    for (const auto& [key, value] : c.entries()) {
-      const control::ParamSpec& spec = *control::findParam(specs, key);
-      Eigen::VectorXd v = event.params.at(key);
-      parseParamInto(spec, value, *s.model, v);
-      event.params[key] = v;
+    if (!e.has("controller") && !e.has("actuation")) e.fail("changes nothing");
+    // the values in force before this event
+    control::ParamValues controller = s.controller.params;
+    control::ParamValues actuation = s.actuation.params;
+    for (const ControllerEvent& prior : s.events) {
+      if (!prior.params.empty()) controller = prior.params;
+      if (!prior.actuation.empty()) actuation = prior.actuation;
     }
-    try {
-      control::validateParams(specs, event.params, s.model->nj);
-    } catch (const std::invalid_argument& err) {
-      c.fail(err.what());
+    if (e.has("controller")) {
+      const control::ControllerType* type = control::findControllerType(s.controller.type);
+      event.params = overrideParams(e.child("controller"), type->params(), controller, s);
+    }
+    if (e.has("actuation")) {
+      const YamlNode a = e.child("actuation");
+      control::ParamValues start = actuation;
+      for (const char* key : {"loop", "sensing"}) {
+        if (a.has(key)) {
+          const auto specs = control::actuationParamSpecs(control::loopChoice(actuation),
+                                                          control::sensingChoice(actuation));
+          parseParamInto(*control::findParam(specs, key), a.child(key), *s.model, start[key]);
+        }
+      }
+      const auto specs = control::actuationParamSpecs(control::loopChoice(start),
+                                                      control::sensingChoice(start));
+      event.actuation = overrideParams(a, specs, start, s);
+      try {
+        control::torqueLoopFromParams(event.actuation, s.model->effortLimits());
+        control::jointSensingFromParams(event.actuation, 1.0 / s.world.dt, s.actuation.seed);
+      } catch (const std::invalid_argument& err) {
+        a.fail(err.what());
+      }
     }
     return event;
+  }
+
+  static control::ParamValues overrideParams(const YamlNode& node,
+                                             const std::vector<control::ParamSpec>& specs,
+                                             control::ParamValues values, const Scenario& s) {
+    std::vector<std::string> allowed;
+    for (const control::ParamSpec& spec : specs) allowed.push_back(spec.key);
+    node.expectMap(allowed);
+    for (const auto& [key, value] : node.entries()) {
+      parseParamInto(*control::findParam(specs, key), value, *s.model, values[key]);
+    }
+    try {
+      control::validateParams(specs, values, s.model->nj);
+    } catch (const std::invalid_argument& err) {
+      node.fail(err.what());
+    }
+    return values;
   }
 
   static control::JointMotion loadMotion(const YamlNode& m, const Scenario& s) {
@@ -415,71 +458,38 @@ class Loader {
     return motion;
   }
 
+  // the loop and sensing choices come first: they set the defaults of the other keys
   static void loadActuation(const YamlNode* node, Scenario& s) {
     ActuationDef& a = s.actuation;
-    const Eigen::VectorXd effort = s.model->effortLimits();
-    a.joint_sensing.seed = s.seed * 6364136223846793005ull + 1442695040888963407ull;
-    if (node == nullptr) {
-      a.torque_loop = control::idealTorqueSourceDef(effort);
-      return;
-    }
-    const YamlNode& n = *node;
-    n.expectMap({"loop", "time_constant", "piston_gain", "valve_offset", "sensing",
-                 "position_noise", "velocity", "velocity_noise", "filter_position",
-                 "filter_velocity", "cutoff"});
-    control::HydraulicPlant plant;
-    plant.time_constant = n.getDouble("time_constant", plant.time_constant);
-    plant.piston_gain = n.getDouble("piston_gain", plant.piston_gain);
-    plant.valve_offset = n.getDouble("valve_offset", plant.valve_offset);
-    if (plant.time_constant < 0.0) n.child("time_constant").fail("must be >= 0 [s]");
-    if (plant.piston_gain < 0.0) n.child("piston_gain").fail("must be >= 0 [N m s/rad]");
-    a.loop = n.getString("loop", a.loop);
-    if (a.loop == "ideal") {
-      a.torque_loop = control::idealTorqueSourceDef(effort);
-      for (const char* k : {"time_constant", "piston_gain", "valve_offset"}) {
-        if (n.has(k)) n.child(k).fail("the ideal torque source has no actuator model");
+    a.seed = s.seed * 6364136223846793005ull + 1442695040888963407ull;
+    auto choiceOf = [&](const char* key, const std::vector<control::ParamSpec>& specs) {
+      Eigen::VectorXd v = Eigen::VectorXd::Zero(1);
+      if (node != nullptr && node->has(key)) {
+        parseParamInto(*control::findParam(specs, key), node->child(key), *s.model, v);
       }
-    } else if (a.loop == "eq2_1") {
-      a.torque_loop = control::eq21TorqueLoopDef(effort, plant);
-    } else if (a.loop == "eq2_2") {
-      a.torque_loop = control::eq22TorqueLoopDef(effort, plant);
-    } else {
-      n.child("loop").fail("expected ideal, eq2_1 or eq2_2, got '" + a.loop + "'");
-    }
-    a.sensing = n.getString("sensing", a.sensing);
-    control::JointSensingDef& js = a.joint_sensing;
-    const std::uint64_t seed = js.seed;
-    if (a.sensing == "ideal") {
-      js = control::idealJointSensingDef();
-    } else if (a.sensing == "robot") {
-      js = control::JointSensingDef{};
-    } else {
-      n.child("sensing").fail("expected ideal or robot, got '" + a.sensing + "'");
-    }
-    js.seed = seed;
-    js.rate = 1.0 / s.world.dt;
-    js.position_noise_std = n.getDouble("position_noise", js.position_noise_std);
-    if (js.position_noise_std < 0.0) n.child("position_noise").fail("must be >= 0 [rad]");
-    js.velocity_noise_std = n.getDouble("velocity_noise", js.velocity_noise_std);
-    if (js.velocity_noise_std < 0.0) n.child("velocity_noise").fail("must be >= 0 [rad/s]");
-    if (n.has("velocity")) {
-      const std::string v = n.child("velocity").asString();
-      if (v == "finite_difference") {
-        js.velocity_source = control::VelocitySource::FiniteDifference;
-      } else if (v == "measured") {
-        js.velocity_source = control::VelocitySource::Measured;
-      } else {
-        n.child("velocity").fail("expected finite_difference or measured, got '" + v + "'");
+      return static_cast<int>(v[0]);
+    };
+    const auto defaults =
+        control::actuationParamSpecs(control::LoopChoice::Ideal, control::SensingChoice::Ideal);
+    const auto specs = control::actuationParamSpecs(
+        static_cast<control::LoopChoice>(choiceOf("loop", defaults)),
+        static_cast<control::SensingChoice>(choiceOf("sensing", defaults)));
+    a.params = control::defaultParams(specs, s.model->nj);
+    if (node != nullptr) {
+      std::vector<std::string> allowed;
+      for (const control::ParamSpec& spec : specs) allowed.push_back(spec.key);
+      node->expectMap(allowed);
+      for (const auto& [key, value] : node->entries()) {
+        parseParamInto(*control::findParam(specs, key), value, *s.model, a.params[key]);
       }
     }
-    js.filter_position = n.getBool("filter_position", js.filter_position);
-    js.filter_velocity = n.getBool("filter_velocity", js.filter_velocity);
-    js.cutoff = n.getDouble("cutoff", js.cutoff);
     try {
-      control::validateJointSensingDef(js);
-      control::validateTorqueLoopDef(a.torque_loop);
+      control::validateParams(specs, a.params, s.model->nj);
+      a.torque_loop = control::torqueLoopFromParams(a.params, s.model->effortLimits());
+      a.joint_sensing = control::jointSensingFromParams(a.params, 1.0 / s.world.dt, a.seed);
     } catch (const std::invalid_argument& e) {
-      n.fail(e.what());
+      if (node == nullptr) throw ScenarioError(s.path + ": actuation: " + e.what());
+      node->fail(e.what());
     }
   }
 

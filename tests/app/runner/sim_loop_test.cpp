@@ -65,6 +65,31 @@ TEST(SimLoop, LivePushesAndParameterChangesReplayExactlyFromTheScenario) {
   EXPECT_NE(runToText(unchanged), live_log);
 }
 
+TEST(SimLoop, LiveActuationChangesReplayExactly) {
+  engine::Scenario s = engine::loadScenario(sourcePath("scenarios/stand.yaml"));
+  s.duration = 0.8;
+  SimLoop live(s);
+  const std::string live_log = runToText(live, [](SimLoop& loop) {
+    if (loop.ticks() == 200) {
+      control::ParamValues a = loop.actuationParams();
+      a["loop"][0] = 2;     // the eq. 2.2 loop
+      a["sensing"][0] = 1;  // the robot's sensing
+      a["position_noise"][0] = 2e-4;
+      a["filter_position"][0] = 1;
+      a["filter_velocity"][0] = 1;
+      loop.setActuationParams(a);
+    }
+  });
+  ASSERT_EQ(live.scenario().events.size(), 1u);
+  EXPECT_TRUE(live.scenario().events[0].params.empty());
+  EXPECT_DOUBLE_EQ(live.actuationParams().at("loop")[0], 2.0);
+  SimLoop replay(live.scenario());
+  EXPECT_EQ(runToText(replay), live_log);
+  control::ParamValues bad = live.actuationParams();
+  bad["cutoff"][0] = -1.0;
+  EXPECT_THROW(live.setActuationParams(bad), std::invalid_argument);
+}
+
 TEST(SimLoop, PushesCannotStartInThePast) {
   engine::Scenario s = engine::loadScenario(sourcePath("scenarios/stand.yaml"));
   SimLoop loop(s);

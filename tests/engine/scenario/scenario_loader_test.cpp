@@ -207,6 +207,30 @@ TEST(ScenarioLoader, HashChangesWithAnyReferencedFile) {
   EXPECT_NE(h1, loadScenario(dir.write("s.yaml", yaml)).hash);
 }
 
+TEST(ScenarioLoader, ActuationChoicesSetTheDefaultsOfTheOtherKeys) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write(
+      "s.yaml", robotBlock() + "actuation:\n  loop: eq2_1\n  sensing: robot\n  cutoff: 30\n"));
+  EXPECT_EQ(s.actuation.torque_loop.source, control::TorqueSource::Hydraulic);
+  EXPECT_DOUBLE_EQ(s.actuation.torque_loop.inner_rate, 1000.0);  // the eq. 2.1 loop
+  EXPECT_GT(s.actuation.torque_loop.k_vc[0], 0.0);
+  EXPECT_DOUBLE_EQ(s.actuation.joint_sensing.cutoff, 30.0);
+  EXPECT_TRUE(s.actuation.joint_sensing.filter_velocity);
+  EXPECT_GT(s.actuation.joint_sensing.position_noise_std, 0.0);
+
+  const Scenario ideal = loadScenario(dir.write("i.yaml", robotBlock()));
+  EXPECT_EQ(ideal.actuation.torque_loop.source, control::TorqueSource::Ideal);
+  EXPECT_FALSE(ideal.actuation.joint_sensing.filter_position);
+
+  std::string msg = loadError(dir, robotBlock() + "actuation: {loop: magic}\n");
+  EXPECT_NE(msg.find("actuation.loop"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("eq2_2"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "actuation: {cutoff: -3}\n");
+  EXPECT_NE(msg.find("actuation.cutoff"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "actuation: {filter_velocity: maybe}\n");
+  EXPECT_NE(msg.find("false, true"), std::string::npos) << msg;
+}
+
 TEST(ScenarioLoader, MalformedYamlNamesTheLine) {
   TempDir dir;
   const std::string msg = loadError(dir, robotBlock() + "world: {dt: 0.001\n");
