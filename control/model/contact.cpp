@@ -95,7 +95,11 @@ ContactSet makeContactSet(const Model& model, const std::vector<ContactDef>& def
   return set;
 }
 
-ContactData::ContactData(const Model& model, const ContactSet& set) : m(set.rows), nv(model.nv) {
+ContactData::ContactData(const Model& model, const ContactSet& set)
+    : m(set.rows),
+      nv(model.nv),
+      G_llt(set.rows),
+      K_ldlt(6 + std::max(static_cast<int>(set.contacts.size()) - 1, 0)) {
   const int n = static_cast<int>(set.contacts.size());
   chain_begin.push_back(0);
   std::vector<std::vector<int>> chains;
@@ -135,16 +139,21 @@ ContactData::ContactData(const Model& model, const ContactSet& set) : m(set.rows
   Y = RowMajorMatrix::Zero(nv, m);
   YD = RowMajorMatrix::Zero(nv, m);
   G = Eigen::MatrixXd::Zero(m, m);
-  G_llt = Eigen::LLT<Eigen::MatrixXd>(m);
   rhs = Eigen::VectorXd::Zero(m);
   A = Eigen::MatrixXd::Zero(balance_rows, m);
   AW = Eigen::MatrixXd::Zero(balance_rows, m);
   W_inv = Eigen::VectorXd::Zero(m);
   b = Eigen::VectorXd::Zero(balance_rows);
   K = Eigen::MatrixXd::Zero(balance_rows, balance_rows);
-  K_ldlt = Eigen::LDLT<Eigen::MatrixXd>(balance_rows);
   lambda = Eigen::VectorXd::Zero(balance_rows);
   gen_force = Eigen::VectorXd::Zero(nv);
+  // factorize once so that the factorizations' status is set and ContactData copies cleanly
+  G.setIdentity();
+  G_llt.compute(G);
+  G.setZero();
+  K.setIdentity();
+  K_ldlt.compute(K);
+  K.setZero();
 }
 
 void contactJacobian(const Model& model, const Data& data, const ContactSet& set, ContactData& cdata) {

@@ -2,6 +2,10 @@
 // exist. This executable replaces the global allocation functions with counting ones (so it
 // is its own test program): operator new/delete always, and - except under AddressSanitizer,
 // which owns malloc - the malloc family too, which is where Eigen allocates.
+// the replacement operator delete hands memory from the replacement operator new to free(),
+// which is their contract; once inlined GCC would flag the pairing
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
