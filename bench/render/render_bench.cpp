@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
     if (std::strncmp(argv[i], prefix, std::strlen(prefix)) == 0) {
       const std::string path = argv[i] + std::strlen(prefix);
       pushsim::engine::GlRenderer renderer;
-      pushsim::engine::writePng(path, renderer.renderImage(pushsim::bench::scenes()[12], 1280, 720));
+      pushsim::engine::writePng(path, renderer.renderImage(pushsim::bench::scenes()[59], 1280, 720));
       std::cout << "wrote " << path << " (" << context.rendererName() << ")\n";
       return 0;
     }

@@ -84,4 +84,14 @@ std::optional<Eigen::Vector2d> projectToPixel(const Camera& camera, int width, i
   return Eigen::Vector2d(0.5 * (ndc.x() + 1.0) * width, 0.5 * (1.0 - ndc.y()) * height);
 }
 
+Eigen::ParametrizedLine<double, 3> pixelRay(const Camera& camera, int width, int height, double x,
+                                            double y) {
+  const Eigen::Matrix4d inverse =
+      (projectionMatrix(camera, static_cast<double>(width) / height) * viewMatrix(camera)).inverse();
+  const Eigen::Vector4d ndc(2.0 * x / width - 1.0, 1.0 - 2.0 * y / height, 1.0, 1.0);
+  const Eigen::Vector4d far_W = inverse * ndc;
+  const Eigen::Vector3d direction = (far_W.head<3>() / far_W.w() - camera.p_WEye).normalized();
+  return Eigen::ParametrizedLine<double, 3>(camera.p_WEye, direction);
+}
+
 }  // namespace pushsim::engine

@@ -59,4 +59,9 @@ Eigen::Matrix4d projectionMatrix(const Camera& camera, double aspect);
 std::optional<Eigen::Vector2d> projectToPixel(const Camera& camera, int width, int height,
                                               const Eigen::Vector3d& p_W);
 
+/// The ray through pixel (x, y) (same convention as projectToPixel), e.g. for picking the
+/// body under the mouse: it starts at the eye and has a unit direction.
+Eigen::ParametrizedLine<double, 3> pixelRay(const Camera& camera, int width, int height, double x,
+                                            double y);
+
 }  // namespace pushsim::engine

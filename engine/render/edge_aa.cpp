@@ -21,27 +21,25 @@ struct Frame {
   const std::uint8_t* luma;  // top-down
   int w;
   int h;
-  int L(int x, int y) const { return luma[static_cast<std::size_t>(y) * w + x]; }
   const std::uint8_t* src(int x, int y) const {
     return rgba + (static_cast<std::size_t>(h - 1 - y) * w + x) * 4;
   }
 };
 
-// distance [px] from (x, y) along `step` to where the edge between (x, y) and its pair
-// pixel (offset `across`) ends, and the luma change found there
-void walk(const Frame& f, int x, int y, int sx, int sy, int ax, int ay, int edge_luma2,
+// distance [px] from the pixel at `p` along `step` to where the edge between it and its
+// pair pixel (offset `across`) ends, and the luma change found there; `room` steps stay
+// inside the frame
+void walk(const std::uint8_t* p, std::ptrdiff_t step, std::ptrdiff_t across, int room, int edge_luma2,
           int gradient2, int& distance, int& delta2) {
   for (int k : kWalk) {
-    const int px = x + k * sx;
-    const int py = y + k * sy;
-    if (px < 0 || py < 0 || px >= f.w || py >= f.h || px + ax < 0 || py + ay < 0 ||
-        px + ax >= f.w || py + ay >= f.h) {
+    if (k > room) {
       distance = k;
       delta2 = 0;
       return;
     }
-    // doubled lumas avoid halving: avg2 = L(p) + L(pair of p)
-    const int d = f.L(px, py) + f.L(px + ax, py + ay) - edge_luma2;
+    // doubled lumas avoid halving: avg2 = L(q) + L(pair of q)
+    const std::ptrdiff_t o = k * step;
+    const int d = p[o] + p[o + across] - edge_luma2;
     if (4 * std::abs(d) >= gradient2) {
       distance = k;
       delta2 = d;
@@ -53,20 +51,22 @@ void walk(const Frame& f, int x, int y, int sx, int sy, int ax, int ay, int edge
 }
 
 void filterPixel(const Frame& f, int x, int y, std::uint8_t* out) {
-  const int c = f.L(x, y);
-  const int n = f.L(x, y - 1);
-  const int s = f.L(x, y + 1);
-  const int w = f.L(x - 1, y);
-  const int e = f.L(x + 1, y);
+  const std::ptrdiff_t W = f.w;
+  const std::uint8_t* p = f.luma + static_cast<std::size_t>(y) * f.w + x;
+  const int c = p[0];
+  const int n = p[-W];
+  const int s = p[W];
+  const int w = p[-1];
+  const int e = p[1];
   const int hi = std::max({c, n, s, w, e});
   const int lo = std::min({c, n, s, w, e});
   const int range = hi - lo;
   if (range < std::max(kMinContrast, hi >> 3)) return;
 
-  const int nw = f.L(x - 1, y - 1);
-  const int ne = f.L(x + 1, y - 1);
-  const int sw = f.L(x - 1, y + 1);
-  const int se = f.L(x + 1, y + 1);
+  const int nw = p[-W - 1];
+  const int ne = p[-W + 1];
+  const int sw = p[W - 1];
+  const int se = p[W + 1];
   // second differences across rows and across columns tell the edge's orientation
   const int across_rows = 2 * std::abs(n + s - 2 * c) + std::abs(nw + sw - 2 * w) +
                           std::abs(ne + se - 2 * e);
@@ -91,14 +91,16 @@ void filterPixel(const Frame& f, int x, int y, std::uint8_t* out) {
   const int edge_luma2 = c + pair;
 
   // walk along the edge both ways to its ends
-  const int sx = horizontal ? 1 : 0;
-  const int sy = horizontal ? 0 : 1;
+  const std::ptrdiff_t step = horizontal ? 1 : W;
+  const std::ptrdiff_t across = ax + ay * W;
+  const int room_neg = horizontal ? x : y;
+  const int room_pos = horizontal ? f.w - 1 - x : f.h - 1 - y;
   int d_neg = 0;
   int d_pos = 0;
   int delta_neg = 0;
   int delta_pos = 0;
-  walk(f, x, y, -sx, -sy, ax, ay, edge_luma2, gradient2, d_neg, delta_neg);
-  walk(f, x, y, sx, sy, ax, ay, edge_luma2, gradient2, d_pos, delta_pos);
+  walk(p, -step, across, room_neg, edge_luma2, gradient2, d_neg, delta_neg);
+  walk(p, step, across, room_pos, edge_luma2, gradient2, d_pos, delta_pos);
   const bool nearer_neg = d_neg < d_pos;
   const int nearer = nearer_neg ? d_neg : d_pos;
   const int delta = nearer_neg ? delta_neg : delta_pos;

@@ -287,11 +287,11 @@ void buildFrameGeometry(const DrawList& list, MeshLibrary& meshes, const FrameVi
 
   const Eigen::Vector3f towards_light = towards_light_W.normalized().cast<float>();
   for (std::size_t i = 0; i < list.ground.size(); ++i) {
-    addReceiver(list.ground[i], ground_ids[i], towards_light, 1, true, out);
+    addReceiver(list.ground[i], ground_ids[i], towards_light, kGroundStencil, true, out);
   }
-  // stencil values are 8 bits: walls beyond the 253rd receive no shadows
-  for (std::size_t i = 0; i < list.walls.size() && i < 253; ++i) {
-    addReceiver(list.walls[i], wall_ids[i], towards_light, static_cast<int>(2 + i), false, out);
+  // stencil values are 8 bits: walls beyond the 125th receive no shadows
+  for (std::size_t i = 0; i < list.walls.size() && i < kMaxShadowedWalls; ++i) {
+    addReceiver(list.walls[i], wall_ids[i], towards_light, wallStencil(static_cast<int>(i)), false, out);
   }
 
   std::vector<std::vector<std::uint32_t>>& lists = out.scratch_casters;

@@ -34,6 +34,12 @@ struct IndexRange {
   std::uint32_t count = 0;  ///< number of indices
 };
 
+/// Stencil values that tag receiver pixels: even values name the receiver, and a shadow
+/// adds one, so no pixel is darkened twice. 0 is the sky (nothing drawn).
+inline constexpr int kGroundStencil = 2;
+inline constexpr int kMaxShadowedWalls = 125;
+inline constexpr int wallStencil(int wall) { return 4 + 2 * wall; }
+
 /// A face that receives planar shadows: the plane n_W . p = d, n_W pointing to the lit side,
 /// bounded by the rectangle centre_W +- half_u u_W +- half_v v_W.
 struct ShadowReceiver {
@@ -44,7 +50,7 @@ struct ShadowReceiver {
   Eigen::Vector3f v_W = Eigen::Vector3f::UnitY();
   float half_u = 0.0f;  ///< [m]
   float half_v = 0.0f;  ///< [m]
-  int stencil = 1;   ///< stencil value its pixels are marked with: 1 ground, 2 + i wall i
+  int stencil = kGroundStencil;  ///< stencil value of its pixels: kGroundStencil or wallStencil(i)
   bool ground = true;
   IndexRange closed;  ///< casters that are closed solids (their far sides can be culled)
   IndexRange open;    ///< casters drawn double-sided

@@ -468,7 +468,7 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   // goes on processing the receivers, shadows and overlays
   glFlush();
 
-  // receivers tag their visible pixels in the stencil buffer: 1 ground, 2 + i wall i
+  // receivers tag their visible pixels in the stencil buffer (frame_geometry.hpp)
   glUseProgram(receiver_program);
   setLight(u_receiver, lighting, view_proj, eye);
   setVec3(u_receiver_eye, eye);
@@ -490,11 +490,15 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   // 0.5, ground 0.25, shadowed receivers 0.75, sky 0
   glUniform1f(u_receiver_tag, 0.5f);
   for (std::size_t i = 0; i < geometry.wall_ranges.size(); ++i) {
-    glStencilFunc(GL_ALWAYS, static_cast<GLint>(std::min<std::size_t>(2 + i, 255)), 0xFF);
+    const int tag = i < static_cast<std::size_t>(kMaxShadowedWalls) ? wallStencil(static_cast<int>(i)) : 255;
+    glStencilFunc(GL_ALWAYS, tag, 0xFF);
     draw(geometry.wall_ranges[i]);
   }
+  // the ground is the farthest surface: nothing later needs its depth (the sky tests the
+  // stencil instead), and on llvmpipe a depth write costs more than the shading
   glUniform1f(u_receiver_tag, 0.25f);
-  glStencilFunc(GL_ALWAYS, 1, 0xFF);
+  glStencilFunc(GL_ALWAYS, kGroundStencil, 0xFF);
+  glDepthMask(GL_FALSE);
   draw(geometry.ground);
 
   // planar shadows: each receiver darkens, once, the pixels it owns under the casters
@@ -504,8 +508,7 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
     setVec3(u_shadow_light, lighting.towards_light);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ONE, GL_ZERO);
-    glDepthMask(GL_FALSE);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
     for (const ShadowReceiver& receiver : geometry.receivers) {
       glStencilFunc(GL_EQUAL, receiver.stencil, 0xFF);
       glUniform4f(u_shadow_plane, receiver.n_W.x(), receiver.n_W.y(), receiver.n_W.z(), receiver.d);
@@ -521,13 +524,12 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
       glDisable(GL_CULL_FACE);
       draw(receiver.open);
     }
-    glDepthMask(GL_TRUE);
   }
-  glDisable(GL_STENCIL_TEST);
   glDisable(GL_BLEND);
 
-  // sky where nothing was drawn
-  glDepthMask(GL_FALSE);
+  // sky where nothing was drawn: depth 1 and no receiver tag
+  glStencilFunc(GL_EQUAL, 0, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
   glDisable(GL_CULL_FACE);
   glUseProgram(sky_program);
   setMat4(u_sky_inverse, view_proj.inverse());
@@ -538,6 +540,7 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   glBindVertexArray(sky_vao);
   glDrawElements(GL_TRIANGLES, sky_index_count, GL_UNSIGNED_INT, nullptr);
   ++stats.draw_calls;
+  glDisable(GL_STENCIL_TEST);
 
   // translucent shapes, then the hidden parts of markers as ghosts
   glBindVertexArray(vao);

@@ -60,8 +60,9 @@ MeshLibrary::MeshLibrary() {
   quad.closed = false;
   add(std::move(quad));
 
-  // 16 x 16 cells put a vertex every 2.5 m on the default 40 m ground
-  constexpr int kReceiverCells = 16;
+  // 4 x 4 cells put a vertex every 10 m on the default 40 m ground: the fog varies slowly
+  // enough for that, and every extra triangle of a large face costs llvmpipe edge stamps
+  constexpr int kReceiverCells = 4;
   box_grid_ = unitBoxGrid(kReceiverCells);
   // the quad is the box's top face moved down to z = 0
   const std::size_t face = static_cast<std::size_t>((kReceiverCells + 1) * (kReceiverCells + 1));

@@ -80,5 +80,22 @@ TEST(Camera, PresetsLookFromTheirSides) {
   EXPECT_EQ(free.p_WTarget, def.p_WTarget);
 }
 
+TEST(Camera, PixelRayIsTheInverseOfProjection) {
+  const Camera c = orbitCamera(Eigen::Vector3d(0.2, -0.1, 0.8), -35.0, 14.0, 3.2);
+  for (const Eigen::Vector2d& pixel : {Eigen::Vector2d(640, 360), Eigen::Vector2d(10.5, 700.25), Eigen::Vector2d(1200, 33)}) {
+    const Eigen::ParametrizedLine<double, 3> ray = pixelRay(c, 1280, 720, pixel.x(), pixel.y());
+    EXPECT_LT((ray.origin() - c.p_WEye).norm(), 1e-12);
+    EXPECT_NEAR(ray.direction().norm(), 1.0, 1e-12);
+    for (double t : {0.5, 3.0, 20.0}) {
+      const auto back = projectToPixel(c, 1280, 720, ray.pointAt(t));
+      ASSERT_TRUE(back);
+      EXPECT_LT((*back - pixel).norm(), 1e-6);
+    }
+  }
+  // the centre ray points at the target
+  const auto centre = pixelRay(c, 1280, 720, 640, 360);
+  EXPECT_LT((centre.direction() - (c.p_WTarget - c.p_WEye).normalized()).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace pushsim::engine

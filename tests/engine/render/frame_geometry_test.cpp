@@ -126,13 +126,13 @@ TEST(FrameGeometry, GroundAndWallFacesFacingTheLightReceiveShadows) {
   ASSERT_EQ(g.receivers.size(), 2u);
   const ShadowReceiver& ground = g.receivers[0];
   EXPECT_TRUE(ground.ground);
-  EXPECT_EQ(ground.stencil, 1);
+  EXPECT_EQ(ground.stencil, kGroundStencil);
   EXPECT_LT((ground.n_W - Eigen::Vector3f::UnitZ()).norm(), 1e-6f);
   EXPECT_NEAR(ground.d, 0.05f, 1e-6f);
   // the wall's face towards -y (towards the light) at y = 1.0: n = -y, n . p = -1
   const ShadowReceiver& wall = g.receivers[1];
   EXPECT_FALSE(wall.ground);
-  EXPECT_EQ(wall.stencil, 2);
+  EXPECT_EQ(wall.stencil, wallStencil(0));
   EXPECT_LT((wall.n_W + Eigen::Vector3f::UnitY()).norm(), 1e-6f);
   EXPECT_NEAR(wall.d, -1.0f, 1e-6f);
   // lit from behind the wall, its front face receives nothing
