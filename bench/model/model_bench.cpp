@@ -116,19 +116,30 @@ void forwardDynamicsSparse(benchmark::State& state, const std::string& name) {
   }
 }
 
-// the same with a dense Cholesky of M, for comparison
-void forwardDynamicsDense(benchmark::State& state, const std::string& name) {
+// factorize M and solve one right-hand side: the sparse L^T D L against Eigen's dense
+// Cholesky of the same M
+void massSolveSparse(benchmark::State& state, const std::string& name) {
   Fixture& f = fixture(name);
-  Eigen::LLT<Eigen::MatrixXd> llt(f.tree.model.nv);
-  Eigen::VectorXd rhs(f.tree.model.nv);
+  crba(f.tree.model, f.data, f.q);
+  Eigen::VectorXd x(f.tree.model.nv);
   for (auto _ : state) {
-    crba(f.tree.model, f.data, f.q);
-    nonLinearEffects(f.tree.model, f.data, f.q, f.v);
+    benchmark::DoNotOptimize(factorizeMassMatrix(f.tree.model, f.data));
+    x = f.a;
+    solveMassInPlace(f.data, x);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+
+void massSolveDense(benchmark::State& state, const std::string& name) {
+  Fixture& f = fixture(name);
+  crba(f.tree.model, f.data, f.q);
+  Eigen::LLT<Eigen::MatrixXd> llt(f.tree.model.nv);
+  Eigen::VectorXd x(f.tree.model.nv);
+  for (auto _ : state) {
     llt.compute(f.data.M);
-    rhs = -f.data.h;
-    rhs.tail(f.tree.model.nj) += f.tau;
-    llt.solveInPlace(rhs);
-    benchmark::DoNotOptimize(rhs.data());
+    x = f.a;
+    llt.solveInPlace(x);
+    benchmark::DoNotOptimize(x.data());
   }
 }
 
@@ -166,7 +177,8 @@ void registerAll() {
     reg("NonLinearEffects", nonLinearEffectsBench);
     reg("ComputeAllTerms", computeAllTermsBench);
     reg("ForwardDynamicsSparseLTDL", forwardDynamicsSparse);
-    reg("ForwardDynamicsDenseLLT", forwardDynamicsDense);
+    reg("MassFactorizeSolveSparseLTDL", massSolveSparse);
+    reg("MassFactorizeSolveDenseLLT", massSolveDense);
     reg("FactorizeMassMatrix", factorizeBench);
     reg("GravityCompensationBothFeet", gravityCompensationBench);
     reg("CoriolisMatrix", coriolisBench);
