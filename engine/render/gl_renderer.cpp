@@ -162,10 +162,17 @@ struct GlRenderer::Impl {
   void draw(IndexRange range);
   void buildText(const Scene& scene, int width, int height);
   void drawText(int width, int height);
+  void drawSolids(const Lighting& lighting, const Eigen::Matrix4d& view_proj, const Eigen::Vector3f& eye);
+  void drawReceivers(const Scene& scene, const Lighting& lighting, const Eigen::Matrix4d& view_proj,
+                     const Eigen::Vector3f& eye);
+  void drawShadows(const Lighting& lighting, const Eigen::Matrix4d& view_proj);
+  void drawSky(const Scene& scene, const Eigen::Matrix4d& view_proj, const Eigen::Vector3f& eye);
+  void drawTranslucent(const Eigen::Matrix4d& view_proj);
   void renderFrame(const Scene& scene, int width, int height);
 };
 
 GlRenderer::Impl::Impl(const GlRendererDef& d) : def(d) {
+  if (def.resolve_threads < 1) throw std::invalid_argument("GlRendererDef.resolve_threads must be >= 1");
   if (def.antialiasing == AntiAliasing::Msaa4) {
     GLint max_samples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -414,6 +421,124 @@ void GlRenderer::Impl::drawText(int width, int height) {
   ++stats.draw_calls;
 }
 
+// solids and markers; nearer things first, so the big receivers lose the early depth test
+void GlRenderer::Impl::drawSolids(const Lighting& lighting, const Eigen::Matrix4d& view_proj,
+                                  const Eigen::Vector3f& eye) {
+  glBindVertexArray(vao);
+  glUseProgram(object_program);
+  setLight(u_object, lighting, view_proj, eye);
+  glDisable(GL_STENCIL_TEST);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  draw(geometry.closed);
+  draw(geometry.xray);
+  glDisable(GL_CULL_FACE);
+  draw(geometry.open);
+  // on a software rasterizer the worker threads start on the shapes now, while this thread
+  // goes on processing the receivers, shadows and overlays
+  glFlush();
+}
+
+// walls, then the ground, each tagging its visible pixels in the stencil buffer
+// (frame_geometry.hpp) and, for the edge filter, in the alpha channel (edge_aa.hpp):
+// solids 1, walls 0.5, ground 0.25, shadowed receivers 0.75, sky 0
+void GlRenderer::Impl::drawReceivers(const Scene& scene, const Lighting& lighting,
+                                     const Eigen::Matrix4d& view_proj, const Eigen::Vector3f& eye) {
+  glUseProgram(receiver_program);
+  setLight(u_receiver, lighting, view_proj, eye);
+  setVec3(u_receiver_eye, eye);
+  // far ground fades into the sky's below-horizon shade
+  setVec3(u_fog_color, 0.92f * Eigen::Vector3f(scene.sky_horizon.r, scene.sky_horizon.g, scene.sky_horizon.b));
+  float ground_extent = 40.0f;
+  if (!list.ground.empty()) {
+    const Eigen::Vector3f size = list.ground.front().M_WL.leftCols<3>().colwise().norm().transpose();
+    ground_extent = std::max(1.0f, std::min(size.x(), size.y()));
+  }
+  // the fog hides the ground's far edge, which lies half the extent from its centre
+  const float fog_start = 0.15f * ground_extent;
+  const float fog_end = 0.45f * ground_extent;
+  glUniform2f(u_fog_range, fog_start, 1.0f / (fog_end - fog_start));
+  glEnable(GL_STENCIL_TEST);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  glEnable(GL_CULL_FACE);
+  glUniform1f(u_receiver_tag, 0.5f);
+  for (std::size_t i = 0; i < geometry.wall_ranges.size(); ++i) {
+    const int tag = i < static_cast<std::size_t>(kMaxShadowedWalls) ? wallStencil(static_cast<int>(i)) : 255;
+    glStencilFunc(GL_ALWAYS, tag, 0xFF);
+    draw(geometry.wall_ranges[i]);
+  }
+  // the ground is the farthest surface: nothing later needs its depth (the sky tests the
+  // stencil instead), and on llvmpipe a depth write costs more than the shading
+  glUniform1f(u_receiver_tag, 0.25f);
+  glStencilFunc(GL_ALWAYS, kGroundStencil, 0xFF);
+  glDepthMask(GL_FALSE);
+  draw(geometry.ground);
+}
+
+// planar shadows: each receiver darkens, once, the pixels it owns under its casters
+void GlRenderer::Impl::drawShadows(const Lighting& lighting, const Eigen::Matrix4d& view_proj) {
+  if (geometry.receivers.empty()) return;
+  glUseProgram(shadow_program);
+  setMat4(u_shadow_view_proj, view_proj);
+  setVec3(u_shadow_light, lighting.towards_light);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ONE, GL_ZERO);
+  // a shadowed pixel's tag goes up by one, so an overlapping caster fails the test
+  glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  for (const ShadowReceiver& receiver : geometry.receivers) {
+    glStencilFunc(GL_EQUAL, receiver.stencil, 0xFF);
+    glUniform4f(u_shadow_plane, receiver.n_W.x(), receiver.n_W.y(), receiver.n_W.z(), receiver.d);
+    // shadowed / lit for this face, in display space (the face's colour cancels)
+    const Eigen::Vector3f ambient = lighting.ambient(receiver.n_W);
+    const float ndl = std::max(0.0f, receiver.n_W.dot(lighting.towards_light));
+    const Eigen::Vector3f lit = ambient + lighting.sun * ndl;
+    setVec3(u_shadow_factor, ambient.cwiseQuotient(lit.cwiseMax(Eigen::Vector3f::Constant(1e-6f))).cwiseSqrt());
+    // flattened along the light, a closed solid's far side lands under its near side, and
+    // seen from the lit side of the plane the near side stays counter-clockwise
+    glEnable(GL_CULL_FACE);
+    draw(receiver.closed);
+    glDisable(GL_CULL_FACE);
+    draw(receiver.open);
+  }
+  glDisable(GL_BLEND);
+}
+
+// the sky where nothing was drawn: depth 1 and no receiver tag
+void GlRenderer::Impl::drawSky(const Scene& scene, const Eigen::Matrix4d& view_proj, const Eigen::Vector3f& eye) {
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_EQUAL, 0, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(sky_program);
+  setMat4(u_sky_inverse, view_proj.inverse());
+  setVec3(u_sky_eye, eye);
+  glUniform3f(u_sky_top, scene.sky_top.r, scene.sky_top.g, scene.sky_top.b);
+  glUniform3f(u_sky_horizon, scene.sky_horizon.r, scene.sky_horizon.g, scene.sky_horizon.b);
+  glUniform1f(u_sky_bottom, skyBottom(scene.camera, view_proj));
+  glBindVertexArray(sky_vao);
+  glDrawElements(GL_TRIANGLES, sky_index_count, GL_UNSIGNED_INT, nullptr);
+  ++stats.draw_calls;
+  glDisable(GL_STENCIL_TEST);
+}
+
+// translucent shapes, then the hidden parts of markers as ghosts
+void GlRenderer::Impl::drawTranslucent(const Eigen::Matrix4d& view_proj) {
+  glBindVertexArray(vao);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glUseProgram(object_program);
+  draw(geometry.transparent);
+  glEnable(GL_CULL_FACE);
+  glUseProgram(ghost_program);
+  setMat4(u_ghost_view_proj, view_proj);
+  glUniform1f(u_ghost_alpha, kGhostAlpha);
+  glDepthFunc(GL_GREATER);
+  draw(geometry.xray);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+}
+
 void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -452,111 +577,12 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   glClearColor(0.92f * scene.sky_horizon.r, 0.92f * scene.sky_horizon.g, 0.92f * scene.sky_horizon.b, 0.0f);
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  glBindVertexArray(vao);
 
-  // solids and markers; nearer things first, so the big receivers lose the early depth test
-  glUseProgram(object_program);
-  setLight(u_object, lighting, view_proj, eye);
-  glDisable(GL_STENCIL_TEST);
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  draw(geometry.closed);
-  draw(geometry.xray);
-  glDisable(GL_CULL_FACE);
-  draw(geometry.open);
-  // on a software rasterizer the worker threads start on the shapes now, while this thread
-  // goes on processing the receivers, shadows and overlays
-  glFlush();
-
-  // receivers tag their visible pixels in the stencil buffer (frame_geometry.hpp)
-  glUseProgram(receiver_program);
-  setLight(u_receiver, lighting, view_proj, eye);
-  setVec3(u_receiver_eye, eye);
-  // far ground fades into the sky's below-horizon shade
-  setVec3(u_fog_color, 0.92f * Eigen::Vector3f(scene.sky_horizon.r, scene.sky_horizon.g, scene.sky_horizon.b));
-  float ground_extent = 40.0f;
-  if (!list.ground.empty()) {
-    const Eigen::Vector3f size = list.ground.front().M_WL.leftCols<3>().colwise().norm().transpose();
-    ground_extent = std::max(1.0f, std::min(size.x(), size.y()));
-  }
-  // the fog hides the ground's far edge, which lies half the extent from its centre
-  const float fog_start = 0.15f * ground_extent;
-  const float fog_end = 0.45f * ground_extent;
-  glUniform2f(u_fog_range, fog_start, 1.0f / (fog_end - fog_start));
-  glEnable(GL_STENCIL_TEST);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-  glEnable(GL_CULL_FACE);
-  // the alpha channel tags surfaces for the edge filter (edge_aa.hpp): solids 1, walls
-  // 0.5, ground 0.25, shadowed receivers 0.75, sky 0
-  glUniform1f(u_receiver_tag, 0.5f);
-  for (std::size_t i = 0; i < geometry.wall_ranges.size(); ++i) {
-    const int tag = i < static_cast<std::size_t>(kMaxShadowedWalls) ? wallStencil(static_cast<int>(i)) : 255;
-    glStencilFunc(GL_ALWAYS, tag, 0xFF);
-    draw(geometry.wall_ranges[i]);
-  }
-  // the ground is the farthest surface: nothing later needs its depth (the sky tests the
-  // stencil instead), and on llvmpipe a depth write costs more than the shading
-  glUniform1f(u_receiver_tag, 0.25f);
-  glStencilFunc(GL_ALWAYS, kGroundStencil, 0xFF);
-  glDepthMask(GL_FALSE);
-  draw(geometry.ground);
-
-  // planar shadows: each receiver darkens, once, the pixels it owns under the casters
-  if (def.shadows && !geometry.receivers.empty()) {
-    glUseProgram(shadow_program);
-    setMat4(u_shadow_view_proj, view_proj);
-    setVec3(u_shadow_light, lighting.towards_light);
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ONE, GL_ZERO);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-    for (const ShadowReceiver& receiver : geometry.receivers) {
-      glStencilFunc(GL_EQUAL, receiver.stencil, 0xFF);
-      glUniform4f(u_shadow_plane, receiver.n_W.x(), receiver.n_W.y(), receiver.n_W.z(), receiver.d);
-      // shadowed / lit for this face, in display space (the face's colour cancels)
-      const Eigen::Vector3f ambient = lighting.ambient(receiver.n_W);
-      const float ndl = std::max(0.0f, receiver.n_W.dot(lighting.towards_light));
-      const Eigen::Vector3f lit = ambient + lighting.sun * ndl;
-      setVec3(u_shadow_factor, ambient.cwiseQuotient(lit.cwiseMax(Eigen::Vector3f::Constant(1e-6f))).cwiseSqrt());
-      // flattened along the light, a closed solid's far side covers its near side exactly;
-      // seen from the lit side of the plane the near side stays counter-clockwise
-      glEnable(GL_CULL_FACE);
-      draw(receiver.closed);
-      glDisable(GL_CULL_FACE);
-      draw(receiver.open);
-    }
-  }
-  glDisable(GL_BLEND);
-
-  // sky where nothing was drawn: depth 1 and no receiver tag
-  glStencilFunc(GL_EQUAL, 0, 0xFF);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-  glDisable(GL_CULL_FACE);
-  glUseProgram(sky_program);
-  setMat4(u_sky_inverse, view_proj.inverse());
-  setVec3(u_sky_eye, eye);
-  glUniform3f(u_sky_top, scene.sky_top.r, scene.sky_top.g, scene.sky_top.b);
-  glUniform3f(u_sky_horizon, scene.sky_horizon.r, scene.sky_horizon.g, scene.sky_horizon.b);
-  glUniform1f(u_sky_bottom, skyBottom(scene.camera, view_proj));
-  glBindVertexArray(sky_vao);
-  glDrawElements(GL_TRIANGLES, sky_index_count, GL_UNSIGNED_INT, nullptr);
-  ++stats.draw_calls;
-  glDisable(GL_STENCIL_TEST);
-
-  // translucent shapes, then the hidden parts of markers as ghosts
-  glBindVertexArray(vao);
-  glEnable(GL_BLEND);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glUseProgram(object_program);
-  draw(geometry.transparent);
-  glEnable(GL_CULL_FACE);
-  glUseProgram(ghost_program);
-  setMat4(u_ghost_view_proj, view_proj);
-  glUniform1f(u_ghost_alpha, kGhostAlpha);
-  glDepthFunc(GL_GREATER);
-  draw(geometry.xray);
-  glDepthFunc(GL_LEQUAL);
-  glDisable(GL_CULL_FACE);
-
+  drawSolids(lighting, view_proj, eye);
+  drawReceivers(scene, lighting, view_proj, eye);
+  if (def.shadows) drawShadows(lighting, view_proj);
+  drawSky(scene, view_proj, eye);
+  drawTranslucent(view_proj);
   glDisable(GL_DEPTH_TEST);
   drawText(width, height);
   glDisable(GL_BLEND);

@@ -102,12 +102,12 @@ int MeshLibrary::idForPath(const std::string& path) {
   Entry entry;
   entry.levels.push_back(loadMeshFile(path));
   entry.closed = isClosedOutward(entry.levels[0]);
-  // a shadow only shows the silhouette: about 12 cells across the mesh keep its outline
+  // a shadow only shows the silhouette: about 8 cells across the mesh keep its outline
   Eigen::Vector3f lo;
   Eigen::Vector3f hi;
   bounds(entry.levels[0], lo, hi);
   const float extent = (hi - lo).maxCoeff();
-  entry.shadow = extent > 0.0f ? simplifyByClustering(entry.levels[0], extent / 12.0f) : entry.levels[0];
+  entry.shadow = extent > 0.0f ? simplifyByClustering(entry.levels[0], extent / 8.0f) : entry.levels[0];
   add(std::move(entry));
   const int id = static_cast<int>(meshes_.size() - 1);
   by_path_.emplace(path, id);
