@@ -115,7 +115,6 @@ ContactData::ContactData(const Model& model, const ContactSet& set)
     chains.push_back(chainOf(model, model.frames[c.frame].body));
     chain_dofs.insert(chain_dofs.end(), chains.back().begin(), chains.back().end());
     chain_begin.push_back(static_cast<int>(chain_dofs.size()));
-    row_contact.insert(row_contact.end(), c.rows, static_cast<int>(chains.size()) - 1);
   }
   if (rows != m) throw std::invalid_argument("ContactData: contact set rows do not add up");
   shared_dofs.assign(static_cast<std::size_t>(n) * n, 0);

@@ -74,7 +74,6 @@ struct ContactData {
   std::vector<int> chain_dofs;    // per contact, the dofs that move its frame, ascending
   std::vector<int> chain_begin;   // contact i's dofs: chain_dofs[chain_begin[i], chain_begin[i+1])
   std::vector<int> shared_dofs;   // n x n: number of leading dofs two contacts' chains share
-  std::vector<int> row_contact;   // contact of each row
   std::vector<int> contact_frames;  // frame of each contact, to recognise the set
   Eigen::VectorXd z;              // nv, D^-1 L^-T (S^T tau - h): M^-1 (S^T tau - h) = L^-1 z
   using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
