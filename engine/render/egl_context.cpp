@@ -103,13 +103,15 @@ std::string tryDisplay(EGLDisplay display, const EglContextDef& def, Created& ou
   // rendering goes to framebuffer objects, so the config only has to support desktop GL
   // (and a pbuffer, for drivers without surfaceless contexts)
   const char* display_extensions = eglQueryString(display, EGL_EXTENSIONS);
-  const bool surfaceless_ok = hasExtension(display_extensions, "EGL_KHR_surfaceless_context");
+  const bool want_pbuffer = def.pbuffer_width > 0 && def.pbuffer_height > 0;
+  const bool surfaceless_ok = hasExtension(display_extensions, "EGL_KHR_surfaceless_context") && !want_pbuffer;
   EGLConfig config = nullptr;
   EGLint num_configs = 0;
   for (EGLint surface_bits : {EGLint{EGL_PBUFFER_BIT}, EGLint{0}}) {
     if (surface_bits == 0 && !surfaceless_ok) break;
     const EGLint attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, surface_bits,
-                              EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
+                              EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
+                              EGL_ALPHA_SIZE, 8, EGL_NONE};
     if (eglChooseConfig(display, attribs, &config, 1, &num_configs) == EGL_TRUE && num_configs > 0) {
       break;
     }
@@ -129,12 +131,12 @@ std::string tryDisplay(EGLDisplay display, const EglContextDef& def, Created& ou
   }
   EGLSurface surface = EGL_NO_SURFACE;
   if (!surfaceless_ok) {
-    const EGLint pbuffer_attribs[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
+    const EGLint pbuffer_attribs[] = {EGL_WIDTH, want_pbuffer ? def.pbuffer_width : 1, EGL_HEIGHT,
+                                      want_pbuffer ? def.pbuffer_height : 1, EGL_NONE};
     surface = eglCreatePbufferSurface(display, config, pbuffer_attribs);
     if (surface == EGL_NO_SURFACE) {
       eglDestroyContext(display, context);
-      return fail("no surfaceless contexts and eglCreatePbufferSurface failed (" +
-                  eglErrorName(eglGetError()) + ")");
+      return fail("eglCreatePbufferSurface failed (" + eglErrorName(eglGetError()) + ")");
     }
   }
   if (eglMakeCurrent(display, surface, surface, context) != EGL_TRUE) {

@@ -15,14 +15,18 @@ struct EglContextDef {
   EglPlatform platform = EglPlatform::Auto;
   int gl_major = 3;  ///< requested core-profile version; the driver may give a newer one
   int gl_minor = 3;
+  /// > 0: give the context a pbuffer of this size [px] as its default framebuffer 0, as a
+  /// window would have (tests of GlRenderer::renderToFramebuffer(..., 0, ...) use it)
+  int pbuffer_width = 0;
+  int pbuffer_height = 0;
 };
 
 inline EglContextDef defaultEglContextDef() { return {}; }
 
 /// An OpenGL core-profile context created through EGL and made current on construction.
 ///
-/// The context has no default framebuffer: render into framebuffer objects (GlRenderer
-/// does). It is current on the constructing thread; call makeCurrent() to move it.
+/// Without a pbuffer the context has no default framebuffer: render into framebuffer objects
+/// (GlRenderer does). It is current on the constructing thread; call makeCurrent() to move it.
 class EglContext {
  public:
   /// Creates the context and makes it current on this thread.

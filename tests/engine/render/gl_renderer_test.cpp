@@ -410,6 +410,33 @@ TEST_F(GlRendererTest, RendersIntoAnotherFramebufferAsIntoItsOwn) {
   glDeleteFramebuffers(1, &fbo);
 }
 
+TEST(GlRendererWindow, RendersIntoTheDefaultFramebufferOfAWindowLikeContext) {
+  // a pbuffer stands in for the GUI's window: framebuffer 0 belongs to the surface
+  EglContextDef context_def;
+  context_def.pbuffer_width = kWidth;
+  context_def.pbuffer_height = kHeight;
+  EglContext window(context_def);
+  GlRendererDef def;
+  def.antialiasing = AntiAliasing::None;
+  GlRenderer renderer(def);
+  const Scene scene = wallScene();
+  const ImageRgb8 own = renderer.renderImage(scene, kWidth, kHeight);
+  renderer.renderToFramebuffer(scene, 0, kWidth, kHeight);
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(kWidth) * kHeight * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  int mismatches = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const std::uint8_t* gl = rgba.data() + (static_cast<std::size_t>(kHeight - 1 - y) * kWidth + x) * 4;
+      const std::uint8_t* mine = own.at(x, y);
+      if (gl[0] != mine[0] || gl[1] != mine[1] || gl[2] != mine[2]) ++mismatches;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
 TEST_F(GlRendererTest, RejectsBadSizes) {
   EXPECT_THROW(renderer.render(wallScene(), 0, 100), std::invalid_argument);
   EXPECT_THROW(renderer.render(wallScene(), 100, -1), std::invalid_argument);
