@@ -1,0 +1,37 @@
+#pragma once
+// The state-feedback gain matrix of the running controller, tau = tau0 - K x with the state
+// x = [q [-] q_ref (nv); v - v_ref (nv)], for the GUI's heatmap (thesis Fig. 4.2 layout:
+// rows are joints, columns are states grouped as base, then joints).
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/controller/controller.hpp"
+
+namespace pushsim::app {
+
+struct GainMatrix {
+  std::string title;              // e.g. "K of lqr_momentum"
+  Eigen::MatrixXd K;              // nj x 2 nv
+  std::vector<std::string> rows;  // joint names
+  std::vector<std::string> cols;  // base_x ... base_rz, joints; then the same as rates
+  std::vector<int> col_breaks;    // columns where a new group starts (for separators)
+  std::vector<int> row_breaks;    // rows where a new limb starts
+};
+
+/// The gains of `controller`, whose parameters in force are `params`, or nullptr if it has
+/// none. LQR controllers give their designed K; joint PD controllers (per-joint kp and kd)
+/// give the equivalent block-diagonal K = [0 diag(kp) 0 diag(kd)].
+std::shared_ptr<const GainMatrix> controllerGains(const control::Controller& controller,
+                                                  const control::Model& model,
+                                                  const control::ParamValues& params);
+
+/// Something that changes when the controller's gains change other than through its
+/// parameters (an LQR controller's current gain object); null if nothing does.
+const void* gainsIdentity(const control::Controller& controller);
+
+/// Column and row labels and group breaks for a model (used by controllerGains()).
+void labelGains(const control::Model& model, GainMatrix& gains);
+
+}  // namespace pushsim::app

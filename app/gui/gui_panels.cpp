@@ -1,0 +1,340 @@
+#include "app/gui/gui_panels.hpp"
+
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/gui/param_panel.hpp"
+#include "app/gui/plot_signals.hpp"
+#include "app/gui/plot_widget.hpp"
+
+namespace pushsim::app {
+namespace {
+
+constexpr float kLeftWidth = 360.0f;
+constexpr float kRightWidth = 430.0f;
+constexpr float kMargin = 6.0f;
+
+// the order of plotChannelSelection()
+enum Series { ComX, ZmpX, ComY, ZmpY, FnLeftFoot, FnRightFoot, FnLeftHand, FnRightHand, Push,
+              TauDesired, TauApplied, SeriesCount };
+
+const char* speedLabel(double s) {
+  static char buf[32];
+  if (s <= 0.0) return "max";
+  std::snprintf(buf, sizeof(buf), "%gx", s);
+  return buf;
+}
+
+bool inputPath(const char* label, std::string& path) {
+  char buf[512];
+  std::snprintf(buf, sizeof(buf), "%s", path.c_str());
+  const bool changed = ImGui::InputText(label, buf, sizeof(buf));
+  if (changed) path = buf;
+  return changed;
+}
+
+void simulationWindow(GuiState& st, GuiActions& act, int height) {
+  const SimSnapshot& s = *st.snapshot;
+  ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, 0.5f * height), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.88f);
+  if (!ImGui::Begin("pushsim")) {
+    ImGui::End();
+    return;
+  }
+  // scenario
+  const std::string current = std::filesystem::path(s.scenario_path).filename().string();
+  const char* preview = st.scenario_index >= 0 && st.scenario_index < static_cast<int>(st.scenario_files.size())
+                            ? st.scenario_files[st.scenario_index].c_str()
+                            : current.c_str();
+  ImGui::SetNextItemWidth(-70.0f);
+  if (ImGui::BeginCombo("##scenario", std::filesystem::path(preview).filename().c_str())) {
+    for (int i = 0; i < static_cast<int>(st.scenario_files.size()); ++i) {
+      const std::string name = std::filesystem::path(st.scenario_files[i]).filename().string();
+      if (ImGui::Selectable(name.c_str(), i == st.scenario_index)) st.scenario_index = i;
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Open") && st.scenario_index >= 0) act.open(st.scenario_files[st.scenario_index]);
+  ImGui::Text("%s  (%s%s%s)", s.scenario_name.c_str(), s.controller_type.c_str(),
+              s.controller_state.empty() ? "" : ": ", s.controller_state.c_str());
+
+  // transport
+  if (ImGui::Button(s.running ? "Pause" : "Play", ImVec2(60, 0))) act.setRunning(!s.running);
+  ImGui::SameLine();
+  if (ImGui::Button("Step")) act.step(1);
+  ImGui::SameLine();
+  if (ImGui::Button("Step 10 ms")) act.step(std::max(1, static_cast<int>(std::lround(0.01 / s.dt))));
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) act.reset();
+  ImGui::SetNextItemWidth(110.0f);
+  if (ImGui::BeginCombo("speed", speedLabel(st.speed))) {
+    for (const double c : speedChoices()) {
+      if (ImGui::Selectable(speedLabel(c), c == st.speed)) {
+        st.speed = c;
+        act.setSpeed(c);
+      }
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  ImGui::Text("RTF %.2f", s.real_time_factor);
+  ImGui::Text("t = %.3f s  (scenario %.1f s)  ticks %ld", s.t, s.scenario_duration, s.ticks);
+  ImGui::Text("%.0f fps, frame %.1f ms, physics load %.0f %%", st.fps, st.frame_ms,
+              100.0 * s.physics_load);
+  if (s.status == RunStatus::Fell) {
+    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "FELL: %s (Reset to start over)",
+                       s.fall_reason.c_str());
+  } else if (s.status == RunStatus::NumericalFailure) {
+    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "numerical failure");
+  } else if (!s.fall_reason.empty()) {
+    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "fell: %s", s.fall_reason.c_str());
+  }
+
+  // recording
+  ImGui::Separator();
+  ImGui::Text("recorded: %d pushes, %d parameter changes", s.pushes_recorded, s.events_recorded);
+  if (ImGui::Button("Save session")) act.saveSession(st.session_path);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1.0f);
+  inputPath("##session", st.session_path);
+  if (ImGui::Button("Save parameters")) act.saveParams(st.params_path);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1.0f);
+  inputPath("##params", st.params_path);
+
+  // pushing
+  if (ImGui::CollapsingHeader("Push", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::TextWrapped("Press on the robot and drag away to aim (Shift: aim up/down too), release "
+                       "to push. W/A/S/D or arrows: front/left/back/right at %.0f N.", st.push.force);
+    ImGui::Checkbox("force from drag length", &st.push.force_from_drag);
+    ImGui::SetNextItemWidth(80.0f);
+    ImGui::DragScalar("force [N]", ImGuiDataType_Double, &st.push.force, 1.0f, nullptr, nullptr, "%.0f");
+    st.push.force = std::clamp(st.push.force, 0.0, st.push.max_force);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(70.0f);
+    const double dmin = 0.001;
+    const double dmax = 2.0;
+    ImGui::DragScalar("duration [s]", ImGuiDataType_Double, &st.push.duration, 0.002f, &dmin, &dmax, "%.3f",
+                      ImGuiSliderFlags_AlwaysClamp);
+    ImGui::SetNextItemWidth(160.0f);
+    if (s.model && ImGui::BeginCombo("preset push link", st.push.preset_link.c_str())) {
+      for (const control::Geometry& g : s.model->collisions) {
+        if (ImGui::Selectable(g.link.c_str(), g.link == st.push.preset_link)) st.push.preset_link = g.link;
+      }
+      ImGui::EndCombo();
+    }
+    if (st.aim && st.aim->f_W) {
+      ImGui::Text("aiming at %s: %.0f N", st.aim->link.c_str(), st.aim->f_W->norm());
+    }
+  }
+
+  // view
+  if (ImGui::CollapsingHeader("View")) {
+    if (ImGui::Button("Side (1)")) act.cameraPreset(engine::CameraPreset::Side);
+    ImGui::SameLine();
+    if (ImGui::Button("Front (2)")) act.cameraPreset(engine::CameraPreset::Front);
+    ImGui::SameLine();
+    if (ImGui::Button("Follow (3)")) act.cameraPreset(engine::CameraPreset::FollowCom);
+    ImGui::SameLine();
+    if (ImGui::Button("Free (4)")) act.cameraPreset(engine::CameraPreset::Free);
+    ImGui::Checkbox("follow the CoM", &st.view.follow_com);
+    ImGui::SetNextItemWidth(120.0f);
+    const double fmin = 10.0;
+    const double fmax = 100.0;
+    ImGui::DragScalar("fov [deg]", ImGuiDataType_Double, &st.view.fovy_deg, 0.2f, &fmin, &fmax, "%.0f",
+                      ImGuiSliderFlags_AlwaysClamp);
+    ImGui::TextUnformatted("left drag: orbit, right/middle drag: pan, wheel: zoom");
+    bool changed = false;
+    SceneOverlays& o = st.overlays;
+    changed |= ImGui::Checkbox("robot", &o.robot);
+    ImGui::SameLine(110);
+    changed |= ImGui::Checkbox("wall", &o.wall);
+    ImGui::SameLine(220);
+    changed |= ImGui::Checkbox("candidates", &o.candidates);
+    changed |= ImGui::Checkbox("push arrows", &o.push_arrows);
+    ImGui::SameLine(110);
+    changed |= ImGui::Checkbox("contact arrows", &o.contact_arrows);
+    ImGui::SameLine(220);
+    changed |= ImGui::Checkbox("CoM", &o.com);
+    changed |= ImGui::Checkbox("ZMP, CoP", &o.zmp);
+    ImGui::SameLine(110);
+    changed |= ImGui::Checkbox("support polygon", &o.support_polygon);
+    ImGui::SameLine(220);
+    changed |= ImGui::Checkbox("text", &o.text);
+    if (changed) act.viewChanged();
+    ImGui::Checkbox("plots window (P)", &st.show_plots);
+    ImGui::SameLine();
+    ImGui::Checkbox("large gains window (G)", &st.show_gains);
+  }
+
+  // messages
+  ImGui::Separator();
+  for (const std::string& m : st.messages) ImGui::TextWrapped("%s", m.c_str());
+  ImGui::End();
+}
+
+void controllerWindow(GuiState& st, GuiActions& act, int height) {
+  const SimSnapshot& s = *st.snapshot;
+  ImGui::SetNextWindowPos(ImVec2(kMargin, 0.5f * height + 2.0f * kMargin), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, 0.5f * height - 3.0f * kMargin), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.88f);
+  const std::string title = "Controller: " + s.controller_type + "###controller";
+  if (!ImGui::Begin(title.c_str())) {
+    ImGui::End();
+    return;
+  }
+  ImGui::PushItemWidth(150.0f);
+  const TunerStatus tuner = act.tuner();
+  if (tuner.busy) {
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "preparing the change in the background...");
+  } else if (!tuner.error.empty()) {
+    ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "rejected: %s", tuner.error.c_str());
+  } else if (tuner.last_done > 0) {
+    ImGui::Text("last change prepared in %.1f ms, applied live", 1e3 * tuner.last_seconds);
+  } else {
+    ImGui::TextUnformatted("changes apply live and are recorded in the session");
+  }
+  if (s.model && paramPanel("controller", s.controller_specs, st.edit_params, *s.model)) {
+    act.paramsEdited();
+  }
+  if (s.gains && ImGui::CollapsingHeader("Gain matrix K", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const GainMatrix& g = *s.gains;
+    ImGui::Text("%s: %d x %d", g.title.c_str(), static_cast<int>(g.K.rows()), static_cast<int>(g.K.cols()));
+    ImGui::SameLine();
+    ImGui::Checkbox("log", &st.heatmap.log_scale);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("larger (G)")) st.show_gains = !st.show_gains;
+    heatmap("K_small", g.K, g.rows, g.cols, g.row_breaks, g.col_breaks, st.heatmap);
+  }
+  if (s.model && !s.actuation_specs.empty() &&
+      ImGui::CollapsingHeader("Torque loop and sensing (thesis ch. 2)")) {
+    const control::ParamValues before = st.edit_actuation;
+    if (paramPanel("actuation", s.actuation_specs, st.edit_actuation, *s.model)) {
+      if (st.edit_actuation.at("loop") != before.at("loop") ||
+          st.edit_actuation.at("sensing") != before.at("sensing")) {
+        adoptChoiceDefaults(before, st.edit_actuation, s.model->nj);
+      }
+      act.actuationEdited();
+    }
+  }
+  ImGui::PopItemWidth();
+  ImGui::End();
+}
+
+void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
+  if (!st.show_plots) return;
+  const SimSnapshot& s = *st.snapshot;
+  ImGui::SetNextWindowPos(ImVec2(width - kRightWidth - kMargin, kMargin), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kRightWidth, height - 2.0f * kMargin), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.88f);
+  if (!ImGui::Begin("Plots", &st.show_plots)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::SetNextItemWidth(120.0f);
+  if (ImGui::SliderFloat("window [s]", &st.plot_window, 1.0f, 10.0f, "%.0f")) act.viewChanged();
+  const PlotSeries& p = s.plots;
+  if (p.values.size() != SeriesCount) {
+    ImGui::TextUnformatted("waiting for data...");
+    ImGui::End();
+    return;
+  }
+  const float h = std::max(70.0f, (ImGui::GetContentRegionAvail().y - 5 * 24.0f) / 5.0f);
+  PlotStyle style;
+  style.height = h;
+  style.window = st.plot_window;
+  const ImU32 yellow = IM_COL32(255, 210, 40, 255);
+  const ImU32 red = IM_COL32(240, 70, 60, 255);
+  const ImU32 blue = IM_COL32(70, 150, 255, 255);
+  const ImU32 cyan = IM_COL32(60, 220, 220, 255);
+  const ImU32 green = IM_COL32(90, 220, 90, 255);
+  const ImU32 magenta = IM_COL32(240, 90, 200, 255);
+  style.unit = " m";
+  ImGui::TextUnformatted("CoM vs ZMP, x (forward)");
+  plotLines("x", p.t, {{"CoM", &p.values[ComX], yellow}, {"ZMP", &p.values[ZmpX], red}}, style);
+  ImGui::TextUnformatted("CoM vs ZMP, y (left)");
+  plotLines("y", p.t, {{"CoM", &p.values[ComY], yellow}, {"ZMP", &p.values[ZmpY], red}}, style);
+  style.unit = " N";
+  style.include_zero = true;
+  ImGui::TextUnformatted("normal contact forces");
+  plotLines("fn", p.t,
+            {{"l foot", &p.values[FnLeftFoot], blue}, {"r foot", &p.values[FnRightFoot], cyan},
+             {"l hand", &p.values[FnLeftHand], green}, {"r hand", &p.values[FnRightHand], magenta}},
+            style);
+  ImGui::TextUnformatted("push force");
+  plotLines("push", p.t, {{"|f|", &p.values[Push], red}}, style);
+  style.unit = " Nm";
+  style.include_zero = false;
+  if (s.model) {
+    const int nj = s.model->nj;
+    st.torque_joint = std::clamp(st.torque_joint, 0, nj - 1);
+    ImGui::SetNextItemWidth(160.0f);
+    if (ImGui::BeginCombo("joint torque", s.model->joint_names[st.torque_joint].c_str())) {
+      for (int j = 0; j < nj; ++j) {
+        if (ImGui::Selectable(s.model->joint_names[j].c_str(), j == st.torque_joint)) {
+          st.torque_joint = j;
+          act.viewChanged();
+        }
+      }
+      ImGui::EndCombo();
+    }
+  }
+  plotLines("tau", p.t, {{"desired", &p.values[TauDesired], yellow}, {"applied", &p.values[TauApplied], green}},
+            style);
+  ImGui::End();
+}
+
+void gainsWindow(GuiState& st, int width, int height) {
+  if (!st.show_gains) return;
+  const SimSnapshot& s = *st.snapshot;
+  const float w = std::max(300.0f, width - kLeftWidth - kRightWidth - 4.0f * kMargin);
+  ImGui::SetNextWindowPos(ImVec2(kLeftWidth + 2.0f * kMargin, height - 300.0f - kMargin), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(w, 300.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.88f);
+  if (!ImGui::Begin("Gains", &st.show_gains)) {
+    ImGui::End();
+    return;
+  }
+  if (!s.gains) {
+    ImGui::TextWrapped("The controller %s has no state-feedback gain matrix.", s.controller_type.c_str());
+    ImGui::End();
+    return;
+  }
+  const GainMatrix& g = *s.gains;
+  ImGui::Text("%s: %d joints x %d states", g.title.c_str(), static_cast<int>(g.K.rows()),
+              static_cast<int>(g.K.cols()));
+  ImGui::SameLine();
+  ImGui::Checkbox("log scale", &st.heatmap.log_scale);
+  HeatmapStyle big = st.heatmap;
+  big.cell = 12.0f;
+  heatmap("K", g.K, g.rows, g.cols, g.row_breaks, g.col_breaks, big);
+  ImGui::End();
+}
+
+}  // namespace
+
+const std::vector<double>& speedChoices() {
+  static const std::vector<double> choices = {0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 0.0};
+  return choices;
+}
+
+std::vector<int> plotChannelSelection(const control::Model& model, int torque_joint) {
+  const int j = std::clamp(torque_joint, 0, std::max(0, model.nj - 1));
+  // the order of enum Series
+  return {0, 2, 1, 3, 4, 5, 6, 7, 8, desiredTorqueChannel(j), appliedTorqueChannel(model, j)};
+}
+
+void drawPanels(GuiState& st, GuiActions& act, int width, int height) {
+  if (!st.snapshot) return;
+  simulationWindow(st, act, height);
+  controllerWindow(st, act, height);
+  plotsWindow(st, act, width, height);
+  gainsWindow(st, width, height);
+}
+
+}  // namespace pushsim::app

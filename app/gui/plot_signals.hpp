@@ -1,0 +1,36 @@
+#pragma once
+// The signals of the GUI's live plots, read from a SimLoop after each tick: CoM and ZMP
+// (x, y), the normal contact force of each foot and hand, the push force, and the desired
+// and applied torque of every joint.
+#include <string>
+#include <vector>
+
+#include "app/gui/plot_history.hpp"
+#include "app/runner/sim_loop.hpp"
+
+namespace pushsim::app {
+
+/// Channel names: com_x com_y zmp_x zmp_y fn_l_foot fn_r_foot fn_l_hand fn_r_hand push,
+/// then tau_des_<joint> and tau_<joint> for every joint, in joint order.
+std::vector<std::string> plotChannels(const control::Model& model);
+
+/// Index of the desired (applied) torque channel of joint j in plotChannels().
+int desiredTorqueChannel(int j);
+int appliedTorqueChannel(const control::Model& model, int j);
+
+class PlotSampler {
+ public:
+  /// The hands are the bodies of frames `left_hand` and `right_hand`; a missing frame
+  /// gives a channel of zeros.
+  explicit PlotSampler(const control::Model& model, const std::string& left_hand = "l_hand",
+                       const std::string& right_hand = "r_hand");
+  /// Appends the loop's current tick to `history` (made with plotChannels()). No allocation.
+  void sample(const SimLoop& loop, PlotHistory& history);
+
+ private:
+  int left_hand_body_ = -1;
+  int right_hand_body_ = -1;
+  std::vector<float> row_;
+};
+
+}  // namespace pushsim::app

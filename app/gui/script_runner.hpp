@@ -1,0 +1,69 @@
+#pragma once
+// Plays a GUI script (gui_script.hpp) frame by frame: mouse and key commands are injected
+// into ImGui's input state between the GLFW backend's update and ImGui::NewFrame(), so they
+// take the same path as real input; the other commands call the app through ScriptHost.
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+#include "app/gui/gui_script.hpp"
+
+namespace pushsim::app {
+
+/// What a script can ask of the app besides input.
+class ScriptHost {
+ public:
+  virtual ~ScriptHost() = default;
+  virtual void scriptPlay(bool play) = 0;
+  virtual void scriptReset() = 0;
+  virtual void scriptStep(int ticks) = 0;
+  virtual void scriptSpeed(double speed) = 0;
+  virtual void scriptParam(const std::string& key, double value) = 0;
+  virtual void scriptOverlay(const std::string& name, bool on) = 0;
+  virtual void scriptCamera(const std::string& preset) = 0;
+  virtual void scriptJoint(const std::string& name) = 0;
+  virtual void scriptOpen(const std::string& path) = 0;
+  virtual void scriptSaveSession(const std::string& path) = 0;
+  virtual void scriptSaveParams(const std::string& path) = 0;
+  virtual void scriptScreenshot(const std::string& path) = 0;  // after the frame is drawn
+  virtual void scriptQuit() = 0;
+  /// No parameter change or command is still on its way to the simulation.
+  virtual bool scriptIdle() const = 0;
+};
+
+class ScriptRunner {
+ public:
+  ScriptRunner(std::vector<ScriptCommand> commands, std::string file);
+
+  /// Call after the platform backend's NewFrame and before ImGui::NewFrame().
+  /// @throws std::invalid_argument naming the script line on a bad argument.
+  void beforeNewFrame(ImGuiIO& io, double sim_time, ScriptHost& host);
+  /// Call once the frame is drawn, before it is shown.
+  void afterRender(ScriptHost& host);
+  bool done() const { return next_ >= commands_.size() && phase_ == 0; }
+  /// The GLFW key code of a key name (A-Z, 0-9, SPACE, PERIOD, ESCAPE, UP, DOWN, LEFT, RIGHT,
+  /// ENTER, TAB), or -1.
+  static int keyCode(const std::string& name);
+
+ private:
+  void start(const ScriptCommand& c, ImGuiIO& io, ScriptHost& host);
+  void continueInput(ImGuiIO& io);
+
+  std::vector<ScriptCommand> commands_;
+  std::string file_;
+  std::size_t next_ = 0;
+  // a command that spans frames: 0 none, else frames done so far
+  int phase_ = 0;
+  const ScriptCommand* active_ = nullptr;
+  int frames_ = 0;         // drag: frames of motion; wait-frames: frames to wait
+  int button_ = 0;
+  bool shift_ = false;
+  ImVec2 from_, to_;
+  int key_ = -1;
+  std::string screenshot_;
+  bool idle_wait_ = false;
+  int idle_frames_ = 0;
+};
+
+}  // namespace pushsim::app

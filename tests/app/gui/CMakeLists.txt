@@ -1,0 +1,9 @@
+# pushsim-gui's logic (no window) and, under Xvfb, the app itself
+if(NOT TARGET pushsim_gui_app)
+  return()
+endif()
+pushsim_add_test(gui_tests
+  SOURCES gui_script_test.cpp param_panel_test.cpp param_tuner_test.cpp physics_thread_test.cpp
+          picking_test.cpp plot_history_test.cpp push_gesture_test.cpp sim_session_test.cpp
+          view_camera_test.cpp
+  LIBS pushsim_gui_app)
