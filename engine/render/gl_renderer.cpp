@@ -421,21 +421,24 @@ void GlRenderer::Impl::drawText(int width, int height) {
   ++stats.draw_calls;
 }
 
-// solids and markers; nearer things first, so the big receivers lose the early depth test
+// solids and markers, over the receivers: they stand above the ground (which wrote no
+// depth) and test against the walls; where they are drawn the receiver tag is cleared, so
+// no shadow darkens them
 void GlRenderer::Impl::drawSolids(const Lighting& lighting, const Eigen::Matrix4d& view_proj,
                                   const Eigen::Vector3f& eye) {
   glBindVertexArray(vao);
   glUseProgram(object_program);
   setLight(u_object, lighting, view_proj, eye);
-  glDisable(GL_STENCIL_TEST);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 0, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  glDepthMask(GL_TRUE);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   draw(geometry.closed);
   draw(geometry.xray);
   glDisable(GL_CULL_FACE);
   draw(geometry.open);
-  // on a software rasterizer the worker threads start on the shapes now, while this thread
-  // goes on processing the receivers, shadows and overlays
   glFlush();
 }
 
@@ -467,12 +470,15 @@ void GlRenderer::Impl::drawReceivers(const Scene& scene, const Lighting& lightin
     glStencilFunc(GL_ALWAYS, tag, 0xFF);
     draw(geometry.wall_ranges[i]);
   }
-  // the ground is the farthest surface: nothing later needs its depth (the sky tests the
-  // stencil instead), and on llvmpipe a depth write costs more than the shading
+  // the ground is the farthest surface: nothing needs its depth (solids stand above it,
+  // the sky tests the stencil), and on llvmpipe a depth write costs more than the shading
   glUniform1f(u_receiver_tag, 0.25f);
   glStencilFunc(GL_ALWAYS, kGroundStencil, 0xFF);
   glDepthMask(GL_FALSE);
   draw(geometry.ground);
+  // on a software rasterizer the worker threads start filling the receivers, the biggest
+  // part of the frame, while this thread goes on with the solids
+  glFlush();
 }
 
 // planar shadows: each receiver darkens, once, the pixels it owns under its casters
@@ -578,8 +584,8 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
-  drawSolids(lighting, view_proj, eye);
   drawReceivers(scene, lighting, view_proj, eye);
+  drawSolids(lighting, view_proj, eye);
   if (def.shadows) drawShadows(lighting, view_proj);
   drawSky(scene, view_proj, eye);
   drawTranslucent(view_proj);

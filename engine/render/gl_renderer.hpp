@@ -5,11 +5,12 @@
 //
 // Pipeline per frame, tuned for llvmpipe (software GL on machines without a GPU):
 //   Scene -> DrawList (unit-mesh instances) -> FrameGeometry (world-space vertices, CPU)
-//   -> one upload -> colour pass: closed and open solids (Blinn-Phong, hemisphere ambient),
-//      markers, walls and ground (lit per vertex, checker grid, fog; stencil-tagged)
-//   -> planar shadows: casters flattened onto each receiver plane, multiplied in where the
-//      stencil shows that receiver -> sky gradient -> translucent footsteps -> hidden parts
-//      of markers as ghosts -> text -> readback with the CPU edge filter (or MSAA resolve).
+//   -> one upload -> walls and ground (lit per vertex, checker grid, fog; stencil-tagged),
+//      flushed so the rasterizer threads start on them -> closed and open solids and
+//      markers (Blinn-Phong per vertex, hemisphere ambient) -> planar shadows: casters
+//      flattened onto each receiver plane, multiplied in where the stencil shows that
+//      receiver -> sky gradient -> translucent footsteps -> hidden parts of markers as
+//      ghosts -> text -> readback with the CPU edge filter (or MSAA resolve).
 // About ten draw calls per frame, whatever the number of shapes.
 #include <memory>
 #include <string>
