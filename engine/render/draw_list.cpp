@@ -120,7 +120,10 @@ void addPolyline(const std::vector<Eigen::Vector3d>& points, bool closed, double
   for (std::size_t i = 0; i < segments; ++i) {
     addSegment(points[i], points[(i + 1) % n], radius, color, 0.3f, false, pass);
   }
-  for (std::size_t i = 0; i < n; ++i) addSphere(points[i], radius, color, 0.3f, false, pass);
+  for (std::size_t i = 0; i < n; ++i) {
+    addSphere(points[i], radius, color, 0.3f, false, pass);
+    pass.back().min_radius_px = 1.5f;
+  }
 }
 
 // a flat disc on the ground whose top is `lift` above it

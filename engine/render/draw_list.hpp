@@ -24,6 +24,9 @@ struct DrawInstance {
   float emissive = 0.0f;   ///< share of the unlit colour in [0, 1]; markers stand out
   float specular = 0.25f;  ///< Blinn-Phong highlight strength
   bool casts_shadow = true;
+  /// > 0: left out when its radius covers fewer pixels than this on screen (the round
+  /// joints of thin polylines, invisible between their segments when small)
+  float min_radius_px = 0.0f;
 };
 
 /// A text label anchored at a world point, drawn in screen space by the renderer.

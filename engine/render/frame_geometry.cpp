@@ -117,10 +117,9 @@ IndexRange appendAll(const std::vector<DrawInstance>& instances, const int* ids,
   IndexRange range;
   range.first = static_cast<std::uint32_t>(out.indices.size());
   for (std::size_t i = 0; i < instances.size(); ++i) {
-    if (keep(ids[i])) {
-      appendInstance(instances[i], meshFor(instances[i], ids[i], meshes, view), out,
-                     eyeCull(meshes, ids[i], view));
-    }
+    if (!keep(ids[i])) continue;
+    if (instances[i].min_radius_px > 0.0f && radiusPx(instances[i], view) < instances[i].min_radius_px) continue;
+    appendInstance(instances[i], meshFor(instances[i], ids[i], meshes, view), out, eyeCull(meshes, ids[i], view));
   }
   range.count = static_cast<std::uint32_t>(out.indices.size()) - range.first;
   return range;

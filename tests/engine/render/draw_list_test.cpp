@@ -139,6 +139,10 @@ TEST(DrawList, SupportPolygonIsAClosedLoopOnTheGround) {
   }
   EXPECT_EQ(segments, 4);
   EXPECT_EQ(joints, 4);
+  // the joints may be left out when tiny on screen; the segments never
+  for (const DrawInstance& d : list.xray) {
+    EXPECT_EQ(d.min_radius_px > 0.0f, d.primitive == PrimitiveMesh::Sphere);
+  }
   EXPECT_NEAR(perimeter, 1.0, 1e-6);
 }
 

@@ -220,6 +220,23 @@ TEST(FrameGeometry, MirroredShapesStayCounterClockwise) {
   }
 }
 
+TEST(FrameGeometry, OptionalShapesTooSmallOnScreenAreLeftOut) {
+  DrawList list;
+  DrawInstance joint;
+  joint.primitive = PrimitiveMesh::Sphere;
+  joint.min_radius_px = 1.5f;
+  // 4 mm at 1 m is about 4 px; at 10 m about 0.4 px
+  joint.M_WL = unitMeshMatrix(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(0.004), Eigen::Vector3d(1, 0, 0));
+  list.xray.push_back(joint);
+  joint.M_WL = unitMeshMatrix(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(0.004), Eigen::Vector3d(10, 0, 0));
+  list.xray.push_back(joint);
+  MeshLibrary meshes;
+  FrameGeometry g;
+  buildFrameGeometry(list, meshes, viewFrom(Eigen::Vector3d::Zero()), Eigen::Vector3d::UnitZ(), g);
+  ASSERT_GT(g.xray.count, 0u);
+  for (const WorldVertex& v : g.vertices) EXPECT_NEAR(v.position[0], 1.0f, 0.01f);
+}
+
 TEST(FrameGeometry, DegenerateShapesAreSkipped) {
   Scene scene = bare();
   scene.bodies.push_back(makeSphere(0.0, Eigen::Vector3d::Zero(), Rgba{}));
