@@ -87,5 +87,38 @@ TEST(Cli, RunWritesTheOutputsAtomically) {
   EXPECT_EQ(files, 2);
 }
 
+TEST(Cli, RunWritesAVideoThatFfprobeReads) {
+  TempDir dir;
+  const std::string yaml = dir.write(
+      "short.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                        "\nduration: 0.5\n");
+  const std::string video = (dir.path() / "v.mp4").string();
+  const Outcome o = runPushsim("run " + yaml + " -q --out " + (dir.path() / "out").string() +
+                               " --video " + video + " --fps 20 --width 320 --height 180");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  FILE* probe = ::popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                         "stream=nb_read_frames,width,height,pix_fmt -of csv=p=0 " + video)
+                            .c_str(), "r");
+  ASSERT_NE(probe, nullptr);
+  char buf[256] = {};
+  const std::size_t n = std::fread(buf, 1, sizeof(buf) - 1, probe);
+  ::pclose(probe);
+  // frames at 0, 0.05, ..., 0.5 s
+  EXPECT_EQ(std::string(buf, n), "320,180,yuv420p,11\n");
+}
+
+TEST(Cli, ScreenshotWritesAPng) {
+  TempDir dir;
+  const std::string png = (dir.path() / "s.png").string();
+  const Outcome o = runPushsim("screenshot " + sourcePath("scenarios/wall_push.yaml") +
+                               " --at 0.1 --width 320 --height 180 --out " + png);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const std::string bytes = readFile(png);
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_EQ(runPushsim("screenshot " + sourcePath("scenarios/wall_push.yaml") +
+                       " --at 99 --out " + png).exit_code, 2);
+}
+
 }  // namespace
 }  // namespace pushsim
