@@ -60,8 +60,9 @@ MeshLibrary::MeshLibrary() {
   quad.closed = false;
   add(std::move(quad));
 
-  // 16 x 16 cells put a vertex every 2.5 m on the default 40 m ground
-  constexpr int kReceiverCells = 16;
+  // 4 x 4 cells put a vertex every 10 m on the default 40 m ground: the fog varies slowly
+  // enough for that, and every extra triangle of a large face costs llvmpipe edge stamps
+  constexpr int kReceiverCells = 4;
   box_grid_ = unitBoxGrid(kReceiverCells);
   // the quad is the box's top face moved down to z = 0
   const std::size_t face = static_cast<std::size_t>((kReceiverCells + 1) * (kReceiverCells + 1));
@@ -101,12 +102,12 @@ int MeshLibrary::idForPath(const std::string& path) {
   Entry entry;
   entry.levels.push_back(loadMeshFile(path));
   entry.closed = isClosedOutward(entry.levels[0]);
-  // a shadow only shows the silhouette: about 12 cells across the mesh keep its outline
+  // a shadow only shows the silhouette: about 8 cells across the mesh keep its outline
   Eigen::Vector3f lo;
   Eigen::Vector3f hi;
   bounds(entry.levels[0], lo, hi);
   const float extent = (hi - lo).maxCoeff();
-  entry.shadow = extent > 0.0f ? simplifyByClustering(entry.levels[0], extent / 12.0f) : entry.levels[0];
+  entry.shadow = extent > 0.0f ? simplifyByClustering(entry.levels[0], extent / 8.0f) : entry.levels[0];
   add(std::move(entry));
   const int id = static_cast<int>(meshes_.size() - 1);
   by_path_.emplace(path, id);
