@@ -19,7 +19,7 @@ struct Arity {
 const std::map<std::string, Arity>& commands() {
   static const std::map<std::string, Arity> table = {
       {"key", {1, 1, 0}},          {"click", {2, 2, 2}},       {"drag", {4, 7, 4}},
-      {"scroll", {3, 3, 3}},       {"play", {0, 0, 0}},        {"pause", {0, 0, 0}},
+      {"scroll", {3, 3, 3}},       {"move", {2, 2, 2}},       {"play", {0, 0, 0}},        {"pause", {0, 0, 0}},
       {"reset", {0, 0, 0}},        {"step", {1, 1, 1}},        {"speed", {1, 1, 1}},
       {"param", {2, 2, 0}},        {"overlay", {2, 2, 0}},     {"camera", {1, 1, 0}},
       {"joint", {1, 1, 0}},        {"open", {1, 1, 0}},        {"save-session", {1, 1, 0}},

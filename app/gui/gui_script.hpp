@@ -13,6 +13,8 @@
 //                                press at (X0, Y0), move to (X1, Y1) over FRAMES frames
 //                                (default 10), release; BUTTON left (default), right or middle
 //   scroll X Y STEPS             mouse wheel at (X, Y)
+//   move X Y                     moves the mouse (no button)
+// Once a script has used the mouse, the mouse stays where the script left it.
 //   play | pause | reset         as the buttons
 //   step N                       N single steps
 //   speed F                      simulated seconds per wall second (0: as fast as possible)

@@ -33,6 +33,11 @@ int ScriptRunner::keyCode(const std::string& name) {
 }
 
 void ScriptRunner::beforeNewFrame(ImGuiIO& io, double sim_time, ScriptHost& host) {
+  if (owns_mouse_) {
+    // the real cursor (e.g. Xvfb's, parked mid-screen) does not move the scripted one
+    io.MousePos = mouse_;
+    for (bool& down : io.MouseDown) down = false;
+  }
   if (phase_ > 0) {
     continueInput(io);
     return;
@@ -71,10 +76,14 @@ void ScriptRunner::start(const ScriptCommand& c, ImGuiIO& io, ScriptHost& host) 
     io.MousePos = from_;
     io.MouseDown[button_] = true;
     io.KeyShift = shift_;
+    owns_mouse_ = true;
+    mouse_ = from_;
     phase_ = 1;
-  } else if (n == "scroll") {
+  } else if (n == "scroll" || n == "move") {
     io.MousePos = ImVec2(static_cast<float>(num(0)), static_cast<float>(num(1)));
-    io.MouseWheel += static_cast<float>(num(2));
+    if (n == "scroll") io.MouseWheel += static_cast<float>(num(2));
+    owns_mouse_ = true;
+    mouse_ = io.MousePos;
   } else if (n == "play" || n == "pause") {
     host.scriptPlay(n == "play");
   } else if (n == "reset") {
@@ -122,11 +131,13 @@ void ScriptRunner::continueInput(ImGuiIO& io) {
     if (phase_ <= frames_) {
       const float s = static_cast<float>(phase_) / static_cast<float>(frames_);
       io.MousePos = ImVec2(from_.x + s * (to_.x - from_.x), from_.y + s * (to_.y - from_.y));
+      mouse_ = io.MousePos;
       io.MouseDown[button_] = true;
       io.KeyShift = shift_;
       ++phase_;
     } else {
       io.MousePos = to_;
+      mouse_ = to_;
       io.MouseDown[button_] = false;
       io.KeyShift = false;
       phase_ = 0;

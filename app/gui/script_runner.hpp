@@ -62,6 +62,8 @@ class ScriptRunner {
   ImVec2 from_, to_;
   int key_ = -1;
   std::string screenshot_;
+  bool owns_mouse_ = false;  // the script has used the mouse: it stays at mouse_
+  ImVec2 mouse_;
   bool idle_wait_ = false;
   int idle_frames_ = 0;
 };

@@ -7,3 +7,8 @@ pushsim_add_test(gui_tests
           picking_test.cpp plot_history_test.cpp push_gesture_test.cpp sim_session_test.cpp
           view_camera_test.cpp
   LIBS pushsim_gui_app)
+
+# the app under Xvfb (skips with a message when xvfb-run is missing)
+pushsim_add_test(gui_smoke_tests SOURCES gui_smoke_test.cpp LIBS pushsim_gui_core PkgConfig::STB)
+target_compile_definitions(gui_smoke_tests PRIVATE PUSHSIM_GUI_BINARY="$<TARGET_FILE:pushsim-gui>")
+add_dependencies(gui_smoke_tests pushsim-gui)
