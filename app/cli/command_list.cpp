@@ -1,6 +1,8 @@
 #include "app/cli/command_list.hpp"
 
 #include "app/cli/bench_hand_command.hpp"
+#include "app/cli/gains_command.hpp"
+#include "app/cli/maxpush_command.hpp"
 #include "app/cli/run_command.hpp"
 #include "app/cli/screenshot_command.hpp"
 #include "app/cli/torque_tracking_command.hpp"
@@ -12,6 +14,8 @@ void registerCommands(CLI::App& app) {
   registerScreenshotCommand(app);
   registerTorqueTrackingCommand(app);
   registerBenchHandCommand(app);
+  registerMaxPushCommand(app);
+  registerGainsCommand(app);
 }
 
 }  // namespace pushsim::app

@@ -166,6 +166,8 @@ void SimLoop::sense() {
   const engine::ContactReport& c = world_->contacts();
   sensors_.left_foot_normal_force = c.left_foot.normal_force;
   sensors_.right_foot_normal_force = c.right_foot.normal_force;
+  sensors_.left_foot_cop_W = c.left_foot.cop_W;
+  sensors_.right_foot_cop_W = c.right_foot.cop_W;
 }
 
 void SimLoop::applyPushes(double t0, double t1) {

@@ -3,6 +3,7 @@
 // telemetry out. Nothing here knows about logs, GUIs or the simulator (DESIGN.md).
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +21,10 @@ struct Sensors {
   Eigen::VectorXd v;    // generalized velocity estimate, size nv
   double left_foot_normal_force = 0.0;   // vertical ground force under the left sole [N]
   double right_foot_normal_force = 0.0;  // [N]
+  // centre of pressure under each sole (foot force/torque sensing), world frame; NaN when the
+  // foot does not touch the ground [m]
+  Eigen::Vector3d left_foot_cop_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d right_foot_cop_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 /// What the controller asks of the joints.

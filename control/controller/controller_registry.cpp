@@ -1,5 +1,7 @@
 #include "control/controller/controller_registry.hpp"
 
+#include "control/controller/lqr_controller.hpp"
+#include "control/controller/pd_diag_controller.hpp"
 #include "control/controller/posture_pd.hpp"
 
 namespace pushsim::control {
@@ -10,6 +12,22 @@ const std::vector<ControllerType>& controllerTypes() {
        [] { return PosturePd::paramSpecs(); },
        [](const ControllerContext& ctx, const ParamValues& p) -> std::unique_ptr<Controller> {
          return std::make_unique<PosturePd>(ctx, p);
+       }},
+      {"lqr", "contact-consistent full-dynamics LQR, cost on base pose and joints (thesis ch. 3)",
+       [] { return lqrParamSpecs(LqrCost::Plain); },
+       [](const ControllerContext& ctx, const ParamValues& p) -> std::unique_ptr<Controller> {
+         return std::make_unique<LqrController>(ctx, LqrCost::Plain, p);
+       }},
+      {"lqr_momentum",
+       "contact-consistent full-dynamics LQR, cost on CoM and centroidal momentum (eqs. 3.27-3.31)",
+       [] { return lqrParamSpecs(LqrCost::Momentum); },
+       [](const ControllerContext& ctx, const ParamValues& p) -> std::unique_ptr<Controller> {
+         return std::make_unique<LqrController>(ctx, LqrCost::Momentum, p);
+       }},
+      {"pd_diag", "independent-joint PD with the diagonal of the lqr_momentum gains (thesis baseline)",
+       [] { return PdDiagController::paramSpecs(); },
+       [](const ControllerContext& ctx, const ParamValues& p) -> std::unique_ptr<Controller> {
+         return std::make_unique<PdDiagController>(ctx, p);
        }},
   };
   return types;

@@ -1,0 +1,204 @@
+#include "app/cli/gains_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "control/controller/controller_registry.hpp"
+#include "control/controller/lqr_params.hpp"
+#include "control/controller/pd_diag_controller.hpp"
+#include "engine/log/atomic_file.hpp"
+#include "engine/log/csv_writer.hpp"
+#include "engine/log/plot_png.hpp"
+#include "engine/scenario/scenario_loader.hpp"
+
+namespace pushsim::app {
+namespace {
+
+struct GainsArgs {
+  std::string scenario;
+  std::string out;
+  std::string controller;
+  std::string compare_pd;
+};
+
+enum Group { kLeftLeg, kRightLeg, kTorso, kArms, kBase, kGroups };
+const char* kGroupNames[kGroups] = {"left leg", "right leg", "torso", "arms", "base"};
+
+// which limb a joint drives: the legs are the joints on the path to each sole, the torso
+// joints are named so, everything else hangs off the torso (arms, head)
+std::vector<int> jointGroups(const control::Model& model, const engine::Scenario& s) {
+  std::vector<int> group(model.nj, kArms);
+  for (int j = 0; j < model.nj; ++j) {
+    if (model.joint_names[j].rfind("torso", 0) == 0) group[j] = kTorso;
+  }
+  const std::pair<const std::string*, int> soles[] = {{&s.world.left_sole_frame, kLeftLeg},
+                                                      {&s.world.right_sole_frame, kRightLeg}};
+  for (const auto& [frame, g] : soles) {
+    for (int b = model.frames[model.frameIndex(*frame)].body; b > 0; b = model.bodies[b].parent) {
+      group[b - 1] = g;
+    }
+  }
+  return group;
+}
+
+control::ControllerContext contextOf(const engine::Scenario& s) {
+  control::ControllerContext ctx;
+  ctx.model = s.model.get();
+  ctx.q_ref = s.q0;
+  ctx.dt = s.world.dt;
+  ctx.left_support = s.left_support;
+  ctx.right_support = s.right_support;
+  ctx.left_sole_frame = s.world.left_sole_frame;
+  ctx.right_sole_frame = s.world.right_sole_frame;
+  ctx.motions = s.motions;
+  return ctx;
+}
+
+// the parameters of `type`: the scenario's where the keys agree, defaults elsewhere
+control::ParamValues paramsFor(const engine::Scenario& s, const std::string& type) {
+  const control::ControllerType* t = control::findControllerType(type);
+  if (t == nullptr) throw std::invalid_argument("--controller: unknown type '" + type + "'");
+  const std::vector<control::ParamSpec> specs = t->params();
+  control::ParamValues params = control::defaultParams(specs, s.model->nj);
+  for (auto& [key, value] : params) {
+    const auto old = s.controller.params.find(key);
+    if (old != s.controller.params.end() && old->second.size() == value.size()) value = old->second;
+  }
+  control::validateParams(specs, params, s.model->nj);
+  return params;
+}
+
+void writeHeatmap(const std::filesystem::path& path, const std::string& title,
+                  const Eigen::MatrixXd& values, const std::vector<engine::HeatmapGroup>& rows,
+                  const std::vector<engine::HeatmapGroup>& cols, const std::string& col_label) {
+  engine::HeatmapDef def;
+  def.title = title;
+  def.values = values;
+  def.row_groups = rows;
+  def.col_groups = cols;
+  def.row_axis_label = "joint torque";
+  def.col_axis_label = col_label;
+  def.colorbar_label = "gain";
+  def.width = 1100;
+  def.height = 820;
+  engine::writePlotPng(path, engine::renderHeatmap(def).image);
+}
+
+void runGainsCommand(const GainsArgs& args) {
+  const engine::Scenario s = engine::loadScenario(args.scenario);
+  const control::Model& model = *s.model;
+  std::string type = args.controller;
+  if (type.empty()) type = s.controller.type == "lqr" ? "lqr" : s.controller.type == "pd_diag" ? "pd_diag" : "lqr_momentum";
+  if (type != "lqr" && type != "lqr_momentum" && type != "pd_diag") {
+    throw std::invalid_argument("--controller: expected lqr, lqr_momentum or pd_diag, got '" + type + "'");
+  }
+  const control::LqrCost cost = type == "lqr" ? control::LqrCost::Plain : control::LqrCost::Momentum;
+  const control::ControllerContext ctx = contextOf(s);
+  const std::shared_ptr<const control::LqrGains> gains =
+      control::computeLqrGains(ctx, cost, paramsFor(s, type));
+  if (gains->status != control::LqrStatus::Ok) {
+    throw std::runtime_error("the LQR design failed (" + std::string(control::toString(gains->status)) +
+                             "): " + gains->message);
+  }
+  std::filesystem::create_directories(args.out);
+  const int nv = model.nv;
+  const int nj = model.nj;
+
+  // rows and columns sorted by group, stable within a group
+  const std::vector<int> group = jointGroups(model, s);
+  std::vector<int> row_order;
+  std::vector<engine::HeatmapGroup> row_groups, col_groups;
+  for (int g = 0; g < kBase; ++g) {
+    int count = 0;
+    for (int j = 0; j < nj; ++j) {
+      if (group[j] == g) {
+        row_order.push_back(j);
+        ++count;
+      }
+    }
+    if (count > 0) row_groups.push_back({kGroupNames[g], count});
+  }
+  col_groups = row_groups;
+  col_groups.push_back({kGroupNames[kBase], 6});
+  // K's columns: [dq_base (6), dq_joints (nj), v_base (6), v_joints (nj)]
+  auto reorder = [&](int offset) {
+    Eigen::MatrixXd M(nj, nj + 6);
+    for (int r = 0; r < nj; ++r) {
+      for (int c = 0; c < nj; ++c) M(r, c) = gains->K(row_order[r], offset + 6 + row_order[c]);
+      for (int c = 0; c < 6; ++c) M(r, nj + c) = gains->K(row_order[r], offset + c);
+    }
+    return M;
+  };
+  const Eigen::MatrixXd K_pos = reorder(0);
+  const Eigen::MatrixXd K_vel = reorder(nv);
+  const std::string support = s.left_support && s.right_support ? "double support"
+                              : s.left_support                  ? "left support"
+                                                                : "right support";
+  writeHeatmap(std::filesystem::path(args.out) / "K_position.png",
+               type + " gains, position part (" + support + ")", K_pos, row_groups, col_groups,
+               "joint angle and base pose errors");
+  writeHeatmap(std::filesystem::path(args.out) / "K_velocity.png",
+               type + " gains, velocity part (" + support + ")", K_vel, row_groups, col_groups,
+               "joint and base velocity errors");
+
+  // the CSV in the model's own order
+  const char* base_names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  std::string csv = "torque";
+  for (const char* prefix : {"dq_", "v_"}) {
+    for (const char* b : base_names) csv += std::string(",") + prefix + "base_" + b;
+    for (const std::string& j : model.joint_names) csv += "," + std::string(prefix) + j;
+  }
+  csv += "\n";
+  for (int r = 0; r < nj; ++r) {
+    csv += model.joint_names[r];
+    for (int c = 0; c < 2 * nv; ++c) {
+      csv += ",";
+      engine::appendNumber(csv, gains->K(r, c));
+    }
+    csv += "\n";
+  }
+  engine::writeFileAtomic(std::filesystem::path(args.out) / "K.csv", csv);
+
+  // norms: K, its position part, and the PD of its diagonal
+  const control::PdDiagGains pd = control::pdDiagGains(model, *gains);
+  const double pd_norm = std::sqrt(pd.kp.squaredNorm() + pd.kd.squaredNorm());
+  std::printf("%s gains of %s (%s): %d states, reduced %d, CARE residual %.2e, slowest "
+              "closed-loop mode %.3g rad/s, fastest %.3g rad/s, sampled spectral radius %.6f\n",
+              type.c_str(), s.name.c_str(), support.c_str(), 2 * nv,
+              static_cast<int>(gains->linearization.A_m.rows()), gains->care.residual,
+              -gains->care.max_real_eigenvalue, gains->fastest_mode, gains->sampled_spectral_radius);
+  std::printf("Frobenius norms: ||K|| = %.0f (position part %.0f, velocity part %.0f), "
+              "PD-diag ||[kp kd]|| = %.0f\n",
+              gains->K.norm(), gains->K.leftCols(nv).norm(), gains->K.rightCols(nv).norm(), pd_norm);
+  if (!args.compare_pd.empty()) {
+    const engine::Scenario p = engine::loadScenario(args.compare_pd);
+    if (p.controller.type != "pd_posture") {
+      throw std::invalid_argument("--compare-pd: '" + args.compare_pd + "' does not use pd_posture");
+    }
+    const double norm = std::sqrt(p.controller.params.at("kp").squaredNorm() +
+                                  p.controller.params.at("kd").squaredNorm());
+    std::printf("independent-joint PD of %s: ||[kp kd]|| = %.0f\n", p.name.c_str(), norm);
+  }
+  std::printf("thesis sec. 4.2: LQR ~650, independent-joint PD ~1500 (lower-body robot)\n");
+  std::printf("wrote %s/K.csv, K_position.png, K_velocity.png\n", args.out.c_str());
+}
+
+}  // namespace
+
+void registerGainsCommand(CLI::App& app) {
+  auto args = std::make_shared<GainsArgs>();
+  CLI::App* cmd = app.add_subcommand("gains", "Write the LQR gain matrix as CSV and Fig. 4.2-style heatmaps");
+  cmd->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", args->out, "output folder")->required();
+  cmd->add_option("--controller", args->controller,
+                  "lqr, lqr_momentum or pd_diag (default: the scenario's if it is one, else lqr_momentum)");
+  cmd->add_option("--compare-pd", args->compare_pd,
+                  "a pd_posture scenario whose joint PD norm to print alongside")->check(CLI::ExistingFile);
+  cmd->callback([args] { runGainsCommand(*args); });
+}
+
+}  // namespace pushsim::app

@@ -1,0 +1,368 @@
+#include "app/cli/maxpush_command.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "app/runner/headless_run.hpp"
+#include "control/controller/controller_registry.hpp"
+#include "control/model/kinematics.hpp"
+#include "control/model/momentum.hpp"
+#include "engine/log/atomic_file.hpp"
+#include "engine/log/csv_writer.hpp"
+#include "engine/scenario/scenario_loader.hpp"
+
+namespace pushsim::app {
+namespace {
+
+// the convex hull of 2D points, counter-clockwise (Andrew's monotone chain)
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  if (p.size() < 3) return p;
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 1e-15) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 1e-15) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+// the bottom-face corners of the collision boxes on the body of a sole frame, in world
+void soleCorners(const control::Model& model, const control::Data& data, const std::string& frame,
+                 std::vector<Eigen::Vector2d>& out) {
+  const int body = model.frames[model.frameIndex(frame)].body;
+  std::vector<Eigen::Vector3d> corners;
+  for (const control::Geometry& g : model.collisions) {
+    if (g.body != body || g.shape.type != control::Shape::Type::Box) continue;
+    const Eigen::Isometry3d X_WG = data.X_WB[body] * g.X_BG;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d half = 0.5 * g.shape.size;
+      const Eigen::Vector3d p_G((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                                (c & 4 ? 1 : -1) * half.z());
+      corners.push_back(X_WG * p_G);
+    }
+  }
+  if (corners.empty()) {
+    throw std::invalid_argument("maxpush: the foot of '" + frame +
+                                "' has no collision box to take the support polygon from");
+  }
+  double z_min = corners.front().z();
+  for (const Eigen::Vector3d& c : corners) z_min = std::min(z_min, c.z());
+  for (const Eigen::Vector3d& c : corners) {
+    if (c.z() < z_min + 1e-4) out.push_back(c.head<2>());
+  }
+}
+
+const char* directionName(const Eigen::Vector3d& d) {
+  if (d.isApprox(Eigen::Vector3d::UnitX())) return "+x";
+  if (d.isApprox(-Eigen::Vector3d::UnitX())) return "-x";
+  if (d.isApprox(Eigen::Vector3d::UnitY())) return "+y";
+  if (d.isApprox(-Eigen::Vector3d::UnitY())) return "-y";
+  return "custom";
+}
+
+// what the thesis reports for this push direction
+const char* thesisNote(const Eigen::Vector3d& d) {
+  if (std::abs(d.x()) > 0.9) return "sim: 15 Ns recovered by LQR, PD-diag fell (Fig. 3.4)";
+  return "robot: 8.1-8.6 Ns lateral (lower body)";
+}
+
+std::vector<PushTrial> runTrials(const engine::Scenario& base, const MaxPushDef& def,
+                                 const std::vector<double>& impulses, int threads) {
+  std::vector<PushTrial> out(impulses.size());
+  std::atomic<std::size_t> next{0};
+  std::vector<std::string> errors(impulses.size());
+  auto work = [&] {
+    for (std::size_t i = next++; i < impulses.size(); i = next++) {
+      try {
+        out[i] = runPushTrial(base, def, impulses[i]);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+    }
+  };
+  const int n = std::max(1, std::min<int>(threads, static_cast<int>(impulses.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (const std::string& e : errors) {
+    if (!e.empty()) throw std::runtime_error("maxpush trial: " + e);
+  }
+  return out;
+}
+
+}  // namespace
+
+engine::Scenario pushTrialScenario(const engine::Scenario& base, const MaxPushDef& def,
+                                   double impulse) {
+  engine::Scenario s = base;
+  if (s.model->findFrame(def.link) < 0) {
+    throw std::invalid_argument("maxpush: the robot has no link '" + def.link + "'");
+  }
+  if (!(def.duration > 0.0) || def.start < 0.0 || !(def.settle > 0.0)) {
+    throw std::invalid_argument("maxpush: duration and settle must be > 0 and start >= 0");
+  }
+  engine::PushDef push;
+  push.name = "maxpush";
+  push.link = def.link;
+  push.p_L = def.point_L;
+  push.direction_W = def.direction_W.normalized();
+  push.start = def.start;
+  push.profile = engine::PushProfileType::Constant;
+  push.force = impulse / def.duration;
+  push.duration = def.duration;
+  s.pushes = {push};
+  s.duration = def.start + def.duration + def.settle;
+  s.fall.continue_after = 0.0;
+  s.output.log = false;
+  if (!def.controller.empty() && def.controller != s.controller.type) {
+    const control::ControllerType* type = control::findControllerType(def.controller);
+    if (type == nullptr) {
+      throw std::invalid_argument("maxpush: unknown controller '" + def.controller +
+                                  "' (available: " + control::controllerTypeNames() + ")");
+    }
+    const std::vector<control::ParamSpec> specs = type->params();
+    control::ParamValues params = control::defaultParams(specs, s.model->nj);
+    // the scenario's tuning carries over where the keys mean the same
+    for (auto& [key, value] : params) {
+      const auto old = s.controller.params.find(key);
+      if (old != s.controller.params.end() && old->second.size() == value.size()) value = old->second;
+    }
+    control::validateParams(specs, params, s.model->nj);
+    s.controller.type = def.controller;
+    s.controller.params = params;
+  }
+  return s;
+}
+
+PushTrial runPushTrial(const engine::Scenario& base, const MaxPushDef& def, double impulse) {
+  SimLoop loop(pushTrialScenario(base, def, impulse));
+  const RunResult r = runHeadless(loop, RunOptions{});
+  PushTrial t;
+  t.impulse = impulse;
+  t.fell = r.fell || r.status == RunStatus::NumericalFailure;
+  t.fall_time = r.fall_time;
+  t.final_com_deviation = r.final_com_deviation;
+  t.max_com_deviation = r.max_com_deviation;
+  t.recovered = !t.fell && r.status == RunStatus::Completed &&
+                r.final_com_deviation < def.com_tolerance;
+  return t;
+}
+
+void capturePointBound(const engine::Scenario& scenario, const Eigen::Vector3d& direction_W,
+                       double& bound, double& distance) {
+  const control::Model& model = *scenario.model;
+  control::Data data(model);
+  const Eigen::Vector3d p_WCom = control::centerOfMass(model, data, scenario.q0);
+  control::forwardKinematics(model, data, scenario.q0);
+  std::vector<Eigen::Vector2d> corners;
+  if (scenario.left_support) soleCorners(model, data, scenario.world.left_sole_frame, corners);
+  if (scenario.right_support) soleCorners(model, data, scenario.world.right_sole_frame, corners);
+  const std::vector<Eigen::Vector2d> hull = convexHull(corners);
+  const Eigen::Vector2d c = p_WCom.head<2>();
+  const Eigen::Vector2d d = direction_W.head<2>().normalized();
+  // the ray c + t d leaves the hull where it crosses the first edge it points out of
+  distance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d a = hull[i];
+    const Eigen::Vector2d e = hull[(i + 1) % hull.size()] - a;
+    const Eigen::Vector2d n(e.y(), -e.x());  // outward for a counter-clockwise hull
+    const double nd = n.dot(d);
+    if (nd > 1e-12) distance = std::min(distance, n.dot(a - c) / nd);
+  }
+  if (!std::isfinite(distance) || distance < 0.0) distance = 0.0;
+  const double g = scenario.world.gravity_W.norm();
+  const double z_c = p_WCom.z();
+  bound = data.mass * std::sqrt(g / z_c) * distance;
+}
+
+MaxPushResult findMaxPush(const engine::Scenario& scenario, const MaxPushDef& def) {
+  if (!(def.max_impulse > 0.0) || !(def.tolerance > 0.0)) {
+    throw std::invalid_argument("maxpush: max impulse and tolerance must be > 0");
+  }
+  // check the set-up once before starting threads
+  pushTrialScenario(scenario, def, 0.0);
+  const int threads = def.threads > 0 ? def.threads
+                                      : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  MaxPushResult out;
+  capturePointBound(scenario, def.direction_W, out.capture_point_bound, out.support_distance);
+
+  // round 0: standing still (J = 0) and `threads` impulses up to the maximum
+  std::vector<double> impulses = {0.0};
+  for (int k = 1; k <= threads; ++k) impulses.push_back(def.max_impulse * k / threads);
+  double lo = 0.0, hi = def.max_impulse;
+  bool zero_failed = false;
+  while (true) {
+    const std::vector<PushTrial> round = runTrials(scenario, def, impulses, threads);
+    out.trials.insert(out.trials.end(), round.begin(), round.end());
+    // the bracket: the smallest failure, and the largest success below it
+    std::vector<PushTrial> all = out.trials;
+    std::sort(all.begin(), all.end(),
+              [](const PushTrial& a, const PushTrial& b) { return a.impulse < b.impulse; });
+    hi = def.max_impulse;
+    out.bracketed = false;
+    for (const PushTrial& t : all) {
+      if (!t.recovered) {
+        hi = t.impulse;
+        out.bracketed = true;
+        break;
+      }
+    }
+    lo = 0.0;
+    for (const PushTrial& t : all) {
+      if (t.recovered && t.impulse < hi) lo = std::max(lo, t.impulse);
+    }
+    zero_failed = out.bracketed && hi == 0.0;
+    if (zero_failed || !out.bracketed || hi - lo <= def.tolerance) break;
+    impulses.clear();
+    for (int k = 1; k <= threads; ++k) impulses.push_back(lo + (hi - lo) * k / (threads + 1));
+  }
+  out.recovered = zero_failed ? 0.0 : lo;
+  out.failed = hi;
+  return out;
+}
+
+namespace {
+
+struct MaxPushArgs {
+  std::string scenario;
+  std::vector<std::string> dirs = {"x"};
+  MaxPushDef def;
+  std::vector<double> point = {0.0, 0.0, 0.2};
+  std::string out;
+  std::string trials_out;
+  bool quiet = false;
+};
+
+Eigen::Vector3d parseDirection(const std::string& s) {
+  if (s == "x" || s == "+x") return Eigen::Vector3d::UnitX();
+  if (s == "-x") return -Eigen::Vector3d::UnitX();
+  if (s == "y" || s == "+y") return Eigen::Vector3d::UnitY();
+  if (s == "-y") return -Eigen::Vector3d::UnitY();
+  throw std::invalid_argument("--dir: expected x, -x, y, -y or all, got '" + s + "'");
+}
+
+void runMaxPushCommand(const MaxPushArgs& args) {
+  const engine::Scenario scenario = engine::loadScenario(args.scenario);
+  std::vector<Eigen::Vector3d> dirs;
+  for (const std::string& d : args.dirs) {
+    if (d == "all") {
+      for (const char* a : {"x", "-x", "y", "-y"}) dirs.push_back(parseDirection(a));
+    } else {
+      dirs.push_back(parseDirection(d));
+    }
+  }
+  if (args.point.size() != 3) throw std::invalid_argument("--point: expected three numbers x,y,z");
+  for (const std::string& file : {args.out, args.trials_out}) {
+    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+    if (!file.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
+      throw std::invalid_argument("output folder '" + folder.string() + "' does not exist");
+    }
+  }
+  MaxPushDef def = args.def;
+  def.point_L = Eigen::Vector3d(args.point[0], args.point[1], args.point[2]);
+  const std::string controller = def.controller.empty() ? scenario.controller.type : def.controller;
+  if (!args.quiet) {
+    std::printf("maxpush: %s, controller %s, %.3g s constant push on %s (%.3g, %.3g, %.3g) m at t = %.3g s;\n"
+                "recovered = no fall and CoM within %.3g m of its start %.3g s after the push\n\n",
+                scenario.name.c_str(), controller.c_str(), def.duration, def.link.c_str(),
+                def.point_L.x(), def.point_L.y(), def.point_L.z(), def.start, def.com_tolerance,
+                def.settle);
+    std::printf("%-4s %15s %12s %15s %12s %7s  %s\n", "dir", "recovered [Ns]", "failed [Ns]",
+                "peak force [N]", "LIPM CP [Ns]", "ratio", "thesis");
+    std::fflush(stdout);
+  }
+  std::string csv =
+      "scenario,controller,direction,duration,impulse_recovered,impulse_failed,bracketed,"
+      "peak_force_recovered,capture_point_bound,support_distance,ratio,trials\n";
+  std::string trials_csv = "scenario,controller,direction,impulse,recovered,fell,fall_time,"
+                           "final_com_deviation,max_com_deviation\n";
+  for (const Eigen::Vector3d& dir : dirs) {
+    def.direction_W = dir;
+    const MaxPushResult r = findMaxPush(scenario, def);
+    const double ratio = r.capture_point_bound > 0.0 ? r.recovered / r.capture_point_bound : 0.0;
+    const char* name = directionName(dir);
+    if (!args.quiet) {
+      std::printf("%-4s %15.2f %11.2f%s %15.0f %12.1f %7.2f  %s\n", name, r.recovered, r.failed,
+                  r.bracketed ? " " : "+", r.recovered / def.duration, r.capture_point_bound,
+                  ratio, thesisNote(dir));
+      std::fflush(stdout);
+    }
+    const std::string prefix = scenario.name + "," + controller + "," + name + ",";
+    csv += prefix;
+    for (double x : {def.duration, r.recovered, r.failed}) {
+      engine::appendNumber(csv, x);
+      csv += ",";
+    }
+    csv += r.bracketed ? "1," : "0,";
+    for (double x : {r.recovered / def.duration, r.capture_point_bound, r.support_distance, ratio,
+                     static_cast<double>(r.trials.size())}) {
+      engine::appendNumber(csv, x);
+      csv += ",";
+    }
+    csv.back() = '\n';
+    for (const PushTrial& t : r.trials) {
+      trials_csv += prefix;
+      for (double x : {t.impulse, t.recovered ? 1.0 : 0.0, t.fell ? 1.0 : 0.0, t.fall_time,
+                       t.final_com_deviation, t.max_com_deviation}) {
+        engine::appendNumber(trials_csv, x);
+        trials_csv += ",";
+      }
+      trials_csv.back() = '\n';
+    }
+  }
+  if (!args.quiet && !args.out.empty()) std::printf("\nwrote %s\n", args.out.c_str());
+  if (!args.out.empty()) engine::writeFileAtomic(args.out, csv);
+  if (!args.trials_out.empty()) engine::writeFileAtomic(args.trials_out, trials_csv);
+}
+
+}  // namespace
+
+void registerMaxPushCommand(CLI::App& app) {
+  auto args = std::make_shared<MaxPushArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "maxpush", "Largest recoverable torso impulse by parallel bisection of full simulations");
+  cmd->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--dir", args->dirs, "push direction(s): x, -x, y, -y or all")->capture_default_str();
+  cmd->add_option("--duration", args->def.duration, "push duration [s]")->capture_default_str();
+  cmd->add_option("--controller", args->def.controller,
+                  "controller type instead of the scenario's (its parameters carry over by key)");
+  cmd->add_option("--out,-o", args->out, "CSV of the results, one row per direction");
+  cmd->add_option("--trials", args->trials_out, "CSV of every trial");
+  cmd->add_option("--start", args->def.start, "push start [s]")->capture_default_str();
+  cmd->add_option("--settle", args->def.settle, "time after the push before the CoM check [s]")
+      ->capture_default_str();
+  cmd->add_option("--com-tolerance", args->def.com_tolerance, "recovered CoM distance [m]")
+      ->capture_default_str();
+  cmd->add_option("--link", args->def.link, "pushed link")->capture_default_str();
+  cmd->add_option("--point", args->point, "application point in the link frame [m]")
+      ->expected(3)->delimiter(',');
+  cmd->add_option("--max-impulse", args->def.max_impulse, "upper end of the search [N s]")
+      ->capture_default_str();
+  cmd->add_option("--tolerance", args->def.tolerance, "bracket width to stop at [N s]")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->def.threads, "parallel trials (0: all cores)")
+      ->capture_default_str();
+  cmd->add_flag("--quiet,-q", args->quiet, "no table");
+  cmd->callback([args] { runMaxPushCommand(*args); });
+}
+
+}  // namespace pushsim::app

@@ -1,0 +1,59 @@
+#pragma once
+// The contact-consistent full-dynamics LQR balance controller of thesis ch. 3, types `lqr`
+// (plain cost on base pose and joints) and `lqr_momentum` (CoM and centroidal momentum,
+// eqs. 3.27-3.31). Each tick:
+//     q_ref, v_ref = referenceAt(t)   (scripted motions of the posture, or the posture)
+//     tau = tau0 - K [q [-] q_ref; v - v_ref]                                   (3.20)
+// with K and tau0 designed for the context's posture and supporting feet (double or single
+// support). Live tuning: prepareParams() designs new gains (milliseconds, any thread) and
+// returns the update that swaps them in between two ticks.
+#include <memory>
+#include <vector>
+
+#include "control/controller/controller.hpp"
+#include "control/controller/lqr_params.hpp"
+#include "control/lqr/lqr_law.hpp"
+
+namespace pushsim::control {
+
+class LqrController final : public Controller {
+ public:
+  /// @throws std::invalid_argument on bad parameters or when the design fails (the message
+  ///   names the status: infeasible posture, CARE failure, sampled instability).
+  LqrController(const ControllerContext& ctx, LqrCost cost, const ParamValues& params);
+
+  std::string_view type() const override { return cost_ == LqrCost::Plain ? "lqr" : "lqr_momentum"; }
+  /// Designs the gains of `params` (computeLqrGains); the update installs them.
+  /// @throws std::invalid_argument on bad parameters or a failed design.
+  ParamUpdate prepareParams(const ParamValues& params) const override;
+  void step(const Sensors& sensors, Command& cmd) override;
+  const Telemetry& telemetry() const override { return telemetry_; }
+
+  /// Between ticks: use these gains from the next tick on (e.g. from computeLqrGains()).
+  /// @throws std::invalid_argument if they are not Ok or were designed for another model.
+  void setGains(std::shared_ptr<const LqrGains> gains);
+  const LqrGains& gains() const { return *gains_; }
+  const CopGuard& copGuard() const { return guard_; }
+  LqrCost cost() const { return cost_; }
+
+ private:
+  ControllerContext ctx_;  // what the gains are designed from
+  const Model& model_;
+  LqrCost cost_;
+  std::shared_ptr<const LqrGains> gains_;
+  CopGuard guard_;
+  CopGuardState guard_state_;
+  FootReading feet_[2];  // readings of the guard's feet
+  std::vector<JointMotion> motions_;
+  Eigen::VectorXd q_ref_, v_ref_;
+  LqrLawWorkspace ws_;
+  Telemetry telemetry_;
+  int sig_dq_ = 0, sig_v_ = 0, sig_fb_ = 0, sig_updates_ = 0, sig_clamps_ = 0;
+  int updates_ = 0;
+};
+
+/// Checks that gains can drive `model`: status Ok and the sizes of K and tau0.
+/// @throws std::invalid_argument naming the controller type and the problem.
+void checkGainsFor(const Model& model, const LqrGains& gains, std::string_view type);
+
+}  // namespace pushsim::control

@@ -1,0 +1,125 @@
+#include "control/controller/lqr_params.hpp"
+
+#include <stdexcept>
+
+namespace pushsim::control {
+namespace {
+
+using PShape = ParamSpec::Shape;
+
+Eigen::Vector3d vec3(const ParamValues& p, const char* key) { return p.at(key).head<3>(); }
+
+}  // namespace
+
+std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
+  std::vector<ParamSpec> specs;
+  if (cost == LqrCost::Momentum) {
+    specs = {
+        {"Q_com", PShape::Vector, 3, 1e4, 0.0, 1e9, "1/m^2",
+         "weight of the CoM displacement x, y, z (diagonal of Q_com, eq. 3.27)"},
+        {"Q_G_linear", PShape::Vector, 3, 0.025, 0.0, 1e6, "1/(kg m/s)^2",
+         "weight of the linear momentum x, y, z (diagonal of Q_G, eq. 3.29)"},
+        {"Q_G_angular", PShape::Vector, 3, 0.04, 0.0, 1e6, "1/(kg m^2/s)^2",
+         "weight of the angular momentum about the CoM x, y, z (diagonal of Q_G, eq. 3.29)"},
+        {"Q_R_q", PShape::PerJoint, 1, 1.0, 0.0, 1e8, "1/rad^2",
+         "joint angle regularisation (Q_R, eq. 3.31); keeps the posture"},
+        {"Q_R_v", PShape::PerJoint, 1, 1e-4, 0.0, 1e6, "1/(rad/s)^2",
+         "joint rate regularisation (Q_R, eq. 3.31)"},
+    };
+  } else {
+    specs = {
+        {"Q_base_position", PShape::Vector, 3, 1e4, 0.0, 1e9, "1/m^2",
+         "weight of the base position error x, y, z (base axes)"},
+        {"Q_base_orientation", PShape::Vector, 3, 1e3, 0.0, 1e9, "1/rad^2",
+         "weight of the base orientation error (rotation vector)"},
+        {"Q_joint_position", PShape::PerJoint, 1, 1.0, 0.0, 1e8, "1/rad^2",
+         "weight of the joint angle errors"},
+        {"Q_base_linear_velocity", PShape::Vector, 3, 10.0, 0.0, 1e8, "1/(m/s)^2",
+         "weight of the base linear velocity"},
+        {"Q_base_angular_velocity", PShape::Vector, 3, 1.0, 0.0, 1e8, "1/(rad/s)^2",
+         "weight of the base angular velocity"},
+        {"Q_joint_velocity", PShape::PerJoint, 1, 1e-4, 0.0, 1e6, "1/(rad/s)^2",
+         "weight of the joint rates"},
+    };
+  }
+  specs.push_back({"R", PShape::PerJoint, 1, 1.0, 1e-9, 1e9, "-",
+                   "torque cost relative to the joint's effort limit: R_jj = R / effort^2"});
+  specs.push_back({"left_load_share", PShape::Scalar, 1, 0.5, 0.0, 1.0, "-",
+                   "share of the weight on the left foot in double support (feed-forward tau0)"});
+  specs.push_back({"cop_guard", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
+                   "1: clamp the ankle torques of supporting feet so that their CoP stays in the sole"});
+  specs.push_back({"cop_margin", PShape::Scalar, 1, 0.01, 0.0, 0.05, "m",
+                   "CoP guard: the sole shrunk by this on every side"});
+  return specs;
+}
+
+void supportContacts(const ControllerContext& ctx, double left_share,
+                     std::vector<ContactDef>& contacts, Eigen::VectorXd& load_share) {
+  contacts.clear();
+  std::vector<double> shares;
+  if (ctx.left_support) {
+    contacts.push_back({ctx.left_sole_frame, ContactType::Flat});
+    shares.push_back(ctx.right_support ? left_share : 1.0);
+  }
+  if (ctx.right_support) {
+    contacts.push_back({ctx.right_sole_frame, ContactType::Flat});
+    shares.push_back(ctx.left_support ? 1.0 - left_share : 1.0);
+  }
+  load_share = Eigen::Map<const Eigen::VectorXd>(shares.data(),
+                                                 static_cast<Eigen::Index>(shares.size()));
+}
+
+LqrProblem lqrProblemFromParams(const ControllerContext& ctx, LqrCost cost,
+                                const ParamValues& params) {
+  if (ctx.model == nullptr) throw std::invalid_argument("LQR: the context has no model");
+  const Model& model = *ctx.model;
+  validateParams(lqrParamSpecs(cost), params, model.nj);
+  if (!ctx.left_support && !ctx.right_support) {
+    throw std::invalid_argument("LQR: the posture has no supporting foot to balance on");
+  }
+  if (ctx.q_ref.size() != model.nq) {
+    throw std::invalid_argument("LQR: the reference posture has the wrong size");
+  }
+  LqrProblem p;
+  p.q0 = ctx.q_ref;
+  supportContacts(ctx, params.at("left_load_share")[0], p.contacts, p.load_share);
+  p.cost = cost;
+  if (cost == LqrCost::Momentum) {
+    p.momentum.Q_com = vec3(params, "Q_com").asDiagonal();
+    p.momentum.Q_G.setZero();
+    p.momentum.Q_G.diagonal() << vec3(params, "Q_G_linear"), vec3(params, "Q_G_angular");
+    p.momentum.Q_R.joint_position = params.at("Q_R_q");
+    p.momentum.Q_R.joint_velocity = params.at("Q_R_v");
+  } else {
+    p.plain.base_position = vec3(params, "Q_base_position");
+    p.plain.base_orientation = vec3(params, "Q_base_orientation");
+    p.plain.joint_position = params.at("Q_joint_position");
+    p.plain.base_linear_velocity = vec3(params, "Q_base_linear_velocity");
+    p.plain.base_angular_velocity = vec3(params, "Q_base_angular_velocity");
+    p.plain.joint_velocity = params.at("Q_joint_velocity");
+  }
+  const Eigen::VectorXd effort = model.effortLimits();
+  if (!(effort.array() > 0.0).all()) {
+    throw std::invalid_argument("LQR: every joint needs an effort limit > 0 in the URDF to scale R");
+  }
+  p.R = params.at("R").cwiseQuotient(effort.cwiseAbs2());
+  p.control_period = ctx.dt;
+  return p;
+}
+
+CopGuard copGuardFromParams(const ControllerContext& ctx, const ParamValues& params) {
+  CopGuard guard;
+  guard.enabled = params.at("cop_guard")[0] >= 0.5;
+  guard.margin = params.at("cop_margin")[0];
+  if (ctx.left_support) guard.feet.push_back(makeFootGuard(*ctx.model, ctx.q_ref, ctx.left_sole_frame));
+  if (ctx.right_support) guard.feet.push_back(makeFootGuard(*ctx.model, ctx.q_ref, ctx.right_sole_frame));
+  return guard;
+}
+
+std::shared_ptr<const LqrGains> computeLqrGains(const ControllerContext& ctx, LqrCost cost,
+                                                const ParamValues& params) {
+  return std::make_shared<const LqrGains>(
+      designLqr(*ctx.model, lqrProblemFromParams(ctx, cost, params)));
+}
+
+}  // namespace pushsim::control

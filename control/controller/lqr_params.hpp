@@ -1,0 +1,51 @@
+#pragma once
+// Parameters of the LQR controllers (`lqr`, `lqr_momentum`, `pd_diag`) as ParamSpecs, and the
+// pure function from a controller context and parameter values to gains. A GUI worker thread
+// calls computeLqrGains() while a slider moves and hands the result to the running
+// controller's setGains(); nothing here touches a running controller.
+//
+// Costs (control/lqr/lqr_cost.hpp) are diagonal here: every Vector/PerJoint parameter is the
+// diagonal of its weight matrix. R is given relative to each joint's effort limit (Bryson's
+// rule): R_jj = R[j] / effort_j^2, so R[j] = 1 makes the full torque of any joint cost 1.
+#include <memory>
+#include <vector>
+
+#include "control/controller/controller.hpp"
+#include "control/controller/cop_guard.hpp"
+#include "control/controller/param_spec.hpp"
+#include "control/lqr/lqr_design.hpp"
+
+namespace pushsim::control {
+
+/// The parameters of `lqr` (LqrCost::Plain) or `lqr_momentum` (LqrCost::Momentum).
+std::vector<ParamSpec> lqrParamSpecs(LqrCost cost);
+
+/// The contacts (flat soles) and load shares of the context's supporting feet; in double
+/// support `left_share` of the weight is on the left foot.
+void supportContacts(const ControllerContext& ctx, double left_share,
+                     std::vector<ContactDef>& contacts, Eigen::VectorXd& load_share);
+
+/// The design problem for the context's posture and supports.
+/// @throws std::invalid_argument on parameters that fail validateParams(), or no support.
+LqrProblem lqrProblemFromParams(const ControllerContext& ctx, LqrCost cost,
+                                const ParamValues& params);
+
+/// The CoP guard of the context's supporting feet with the `cop_guard` and `cop_margin`
+/// parameters. @throws std::invalid_argument as makeFootGuard().
+CopGuard copGuardFromParams(const ControllerContext& ctx, const ParamValues& params);
+
+/// The foot readings of the context's supporting feet in CopGuard order (left first);
+/// `out` has room for two.
+inline void supportFootReadings(const ControllerContext& ctx, const Sensors& s, FootReading* out) {
+  int i = 0;
+  if (ctx.left_support) out[i++] = {s.left_foot_normal_force, s.left_foot_cop_W};
+  if (ctx.right_support) out[i] = {s.right_foot_normal_force, s.right_foot_cop_W};
+}
+
+/// params -> gains (gravity compensation, linearization, CARE). Takes ~10-30 ms.
+/// The status of the result says whether the gains can be used.
+/// @throws std::invalid_argument as lqrProblemFromParams().
+std::shared_ptr<const LqrGains> computeLqrGains(const ControllerContext& ctx, LqrCost cost,
+                                                const ParamValues& params);
+
+}  // namespace pushsim::control

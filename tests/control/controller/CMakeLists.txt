@@ -1,0 +1,13 @@
+pushsim_add_test(control_controller_tests
+  SOURCES lqr_controller_test.cpp
+  LIBS pushsim_engine)
+
+# full simulations through SimLoop (Bullet)
+pushsim_add_test(control_controller_push_tests
+  SOURCES lqr_push_recovery_test.cpp
+  LIBS pushsim_runner)
+
+# replaces the global allocation functions, so it is a program of its own
+pushsim_add_test(control_controller_no_allocation_tests
+  SOURCES controller_no_allocation_test.cpp
+  LIBS pushsim_engine)

@@ -1,0 +1,35 @@
+// Full simulations (Bullet, SimLoop) of the thesis' Fig. 3.4 experiment: a 150 N, 0.1 s torso
+// push (15 N s) from behind and from the front is recovered by LQR-momentum in double support.
+#include <gtest/gtest.h>
+
+#include "app/runner/headless_run.hpp"
+#include "engine/scenario/scenario_loader.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace pushsim::app {
+namespace {
+
+TEST(LqrPushRecovery, LqrMomentumRecoversFifteenNewtonSecondsFromBehindAndFront) {
+  const engine::Scenario s =
+      engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_double_support.yaml"));
+  ASSERT_EQ(s.controller.type, "lqr_momentum");
+  ASSERT_EQ(s.pushes.size(), 2u);
+  SimLoop loop(s);
+  double max_dev_after_first = 0.0;
+  RunOptions options;
+  options.on_tick = [&](const SimLoop& l) {
+    if (l.time() < s.pushes[1].start) max_dev_after_first = l.maxComDeviation();
+  };
+  const RunResult r = runHeadless(loop, options);
+  EXPECT_EQ(r.status, RunStatus::Completed);
+  EXPECT_FALSE(r.fell) << loop.fall().reason;
+  EXPECT_NEAR(loop.pushImpulses()[0].x(), 15.0, 1e-9);
+  EXPECT_NEAR(loop.pushImpulses()[1].x(), -15.0, 1e-9);
+  // a real disturbance, and a recovery: the CoM is back within 2 cm 3 s after the last push
+  EXPECT_GT(max_dev_after_first, 0.01);
+  EXPECT_LT(r.final_com_deviation, 0.02);
+  EXPECT_LT(loop.maxSoleSlide().maxCoeff(), 0.01);
+}
+
+}  // namespace
+}  // namespace pushsim::app
