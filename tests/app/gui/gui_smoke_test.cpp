@@ -128,7 +128,10 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
   // a neutral place for the mouse: on the ground below the robot, between the panels
   const std::string park = std::to_string(cx) + " " + std::to_string(kHeight - 15);
   std::ostringstream script;
+  // paused while the two start screenshots are taken: the script's times are the earliest
+  // simulated times a command runs at, and the frames in between take wall time
   script << "0.1 move " << park << "\n"
+         << "0.15 pause\n"
          << "0.15 wait-idle\n"
          << "0.15 screenshot " << (d / "start.png").string() << "\n"
          << "0.15 overlay robot off\n"
@@ -136,7 +139,8 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
          << "0.15 screenshot " << (d / "no_robot.png").string() << "\n"
          << "0.15 overlay robot on\n"
          // slow motion while aiming, so that the robot stays where the test computed it
-         << "0.2 speed 0.1\n"
+         << "0.15 speed 0.1\n"
+         << "0.15 play\n"
          // press on the chest and pull 180 px to the right and a little down: a push to the
          // left and away from the camera, released after 12 frames
          << "0.25 drag " << cx << " " << cy << " " << cx + 180 << " " << cy + 25 << " 12\n"
@@ -165,7 +169,6 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
     ASSERT_TRUE(fs::is_regular_file(d / f)) << f << "\n" << readFile((d / "gui.log").string());
   }
 
-  if (const char* keep = std::getenv("TMP_KEEP")) fs::copy(d, keep, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   const Image start = loadPng(d / "start.png");
   const Image no_robot = loadPng(d / "no_robot.png");
   const Image gui = loadPng(d / "gui.png");
