@@ -14,7 +14,6 @@
 //                                (default 10), release; BUTTON left (default), right or middle
 //   scroll X Y STEPS             mouse wheel at (X, Y)
 //   move X Y                     moves the mouse (no button)
-// Once a script has used the mouse, the mouse stays where the script left it.
 //   play | pause | reset         as the buttons
 //   step N                       N single steps
 //   speed F                      simulated seconds per wall second (0: as fast as possible)
@@ -30,6 +29,8 @@
 //   wait-frames N                lets N frames pass
 //   wait-idle                    waits until parameter changes and commands have applied
 //   quit                         closes the window
+// Once a script has used the mouse, the mouse stays where the script left it (the real
+// cursor, e.g. Xvfb's, no longer moves it).
 #include <string>
 #include <vector>
 
