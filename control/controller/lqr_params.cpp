@@ -42,8 +42,11 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
          "weight of the joint rates"},
     };
   }
-  specs.push_back({"R", PShape::PerJoint, 1, 1.0, 1e-9, 1e9, "-",
+  specs.push_back({"R", PShape::PerJoint, 1, 100.0, 1e-9, 1e9, "-",
                    "torque cost relative to the joint's effort limit: R_jj = R / effort^2"});
+  specs.push_back({"R_acc", PShape::Scalar, 1, 0.0, 0.0, 1e3, "1/(rad/s^2)^2",
+                   "cost of the acceleration a joint's torque causes on its own under the contacts: "
+                   "R_jj += R_acc Phi_jj^2; bounds the bandwidth of light links"});
   specs.push_back({"left_load_share", PShape::Scalar, 1, 0.5, 0.0, 1.0, "-",
                    "share of the weight on the left foot in double support (feed-forward tau0)"});
   specs.push_back({"cop_guard", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
@@ -103,6 +106,7 @@ LqrProblem lqrProblemFromParams(const ControllerContext& ctx, LqrCost cost,
     throw std::invalid_argument("LQR: every joint needs an effort limit > 0 in the URDF to scale R");
   }
   p.R = params.at("R").cwiseQuotient(effort.cwiseAbs2());
+  p.R_acceleration = params.at("R_acc")[0];
   p.control_period = ctx.dt;
   return p;
 }

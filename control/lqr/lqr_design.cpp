@@ -1,5 +1,6 @@
 #include "control/lqr/lqr_design.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "control/lqr/sampled_closed_loop.hpp"
@@ -62,7 +63,16 @@ LqrGains designLqr(const Model& model, const LqrProblem& problem) {
   const Eigen::MatrixXd& N = g.linearization.N;
   g.Q_m = N.transpose() * g.Q * N;
   g.Q_m = 0.5 * (g.Q_m + g.Q_m.transpose());
-  g.R = problem.R.asDiagonal();
+  if (!(problem.R_acceleration >= 0.0) || !std::isfinite(problem.R_acceleration)) {
+    throw std::invalid_argument("designLqr: R_acceleration must be finite and >= 0");
+  }
+  // R_jj + R_acc Phi_jj^2 (see lqr_design.hpp); Phi_jj = d qdd_j / d tau_j with the contacts
+  Eigen::VectorXd r = problem.R;
+  for (int j = 0; j < nj; ++j) {
+    const double phi = g.linearization.PhiSt(nv - nj + j, j);
+    r[j] += problem.R_acceleration * phi * phi;
+  }
+  g.R = r.asDiagonal();
   g.care = solveCare(g.linearization.A_m, g.linearization.B_m, g.Q_m, g.R, problem.care);
   if (g.care.status != CareStatus::Ok) {
     g.status = LqrStatus::CareFailed;

@@ -29,6 +29,11 @@ struct LqrProblem {
   PlainLqrWeights plain;               // cost == Plain
   MomentumLqrWeights momentum;         // cost == Momentum
   Eigen::VectorXd R;                   // diagonal of R, nj [1/(N m)^2], > 0 to be valid
+  // cost of the joint acceleration each torque causes on its own under the contacts:
+  // R_jj += R_acceleration * (S Phi S^T)_jj^2 [1/(rad/s^2)^2], >= 0. It makes light distal
+  // links (wrists, hip rotation) pay for their high mobility, which bounds the bandwidth of
+  // their local loops so that the law also works sampled at control_period (see below).
+  double R_acceleration = 0.0;
   double control_period = 0.0;         // dt of the sampled law [s]; > 0 checks the sampled
                                        // closed loop (sampled_closed_loop.hpp), 0 skips it
   ContactLinearizationDef linearization;

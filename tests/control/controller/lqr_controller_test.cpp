@@ -18,6 +18,14 @@ ParamValues defaults(LqrCost cost, const Model& model) {
   return defaultParams(lqrParamSpecs(cost), model.nj);
 }
 
+// the scenario's parameters with the CoP guard off: the tests of the linear law do not feed
+// foot readings, and with no normal force the guard would clamp the ankles to the foot weight
+ParamValues withoutGuard(const engine::Scenario& s) {
+  ParamValues p = s.controller.params;
+  p["cop_guard"].setZero();
+  return p;
+}
+
 TEST(LqrController, RegistryKnowsTheThreeTypesWithValidDefaults) {
   for (const char* name : {"lqr", "lqr_momentum", "pd_diag"}) {
     const ControllerType* t = findControllerType(name);
@@ -57,7 +65,7 @@ TEST(LqrController, GainsForDoubleAndSingleSupportAreStableAndAccurate) {
 TEST(LqrController, StepIsTheLinearLawAboutTheHeldPosture) {
   const engine::Scenario& s = shippedScenario("stand");
   const Model& model = *s.model;
-  LqrController c(contextOf(s), LqrCost::Momentum, s.controller.params);
+  LqrController c(contextOf(s), LqrCost::Momentum, withoutGuard(s));
   EXPECT_EQ(c.type(), "lqr_momentum");
   Sensors sensors;
   sensors.q = s.q0;
@@ -92,7 +100,7 @@ TEST(LqrController, TracksTheMovingReferenceOfScriptedMotions) {
   const engine::Scenario& s = shippedScenario("sagittal");
   const Model& model = *s.model;
   ASSERT_EQ(s.motions.size(), 1u);
-  LqrController c(contextOf(s), LqrCost::Momentum, s.controller.params);
+  LqrController c(contextOf(s), LqrCost::Momentum, withoutGuard(s));
   Sensors sensors;
   sensors.t = 1.9;
   sensors.q = s.q0;
@@ -143,7 +151,8 @@ TEST(LqrController, PrepareParamsSwapsGainsOnlyWhenApplied) {
 TEST(LqrController, PdDiagUsesTheClippedDiagonalOfTheLqrMomentumGains) {
   const engine::Scenario& s = shippedScenario("stand");
   const Model& model = *s.model;
-  const ParamValues p = defaults(LqrCost::Momentum, model);
+  ParamValues p = defaults(LqrCost::Momentum, model);
+  p["cop_guard"].setZero();
   const auto g = computeLqrGains(contextOf(s), LqrCost::Momentum, p);
   PdDiagController pd(contextOf(s), p);
   const int nv = model.nv;
@@ -173,8 +182,8 @@ TEST(LqrController, DesignFailuresAreClearErrors) {
   EXPECT_THROW(LqrController(ctx, LqrCost::Momentum, s.controller.params), std::invalid_argument);
   // a sampled loop that cannot work at 1 kHz is refused with the reason
   ParamValues p = s.controller.params;
-  p["R"].setConstant(1e-8);
-  p["Q_R_v"].setConstant(10.0);
+  p["R"].setConstant(1.0);
+  p["Q_R_v"].setConstant(0.01);
   try {
     LqrController c(contextOf(s), LqrCost::Momentum, p);
     ADD_FAILURE() << "an unsampleable design was accepted";

@@ -72,15 +72,40 @@ TEST(LqrDesign, NonPositiveRIsAStatusNotACrash) {
 TEST(LqrDesign, FastModesAreCaughtByTheSampledCheck) {
   const PendulumCase c = pendulumCase(0.1, -0.3);
   LqrProblem p = pendulumProblem(c);
-  p.R = Eigen::Vector2d(1e-9, 1e-9);  // nearly free torque: a closed loop far beyond 1 kHz
+  p.R = Eigen::Vector2d(1e-6, 1e-6);  // cheap torque: a closed loop far beyond 1 kHz
   p.plain.joint_velocity = Eigen::Vector2d(10.0, 10.0);
   LqrGains g = designLqr(c.model, p);
   EXPECT_EQ(g.status, LqrStatus::SampledUnstable) << g.message;
+  EXPECT_LT(g.care.residual, 1e-9);  // the CARE itself is fine
   EXPECT_GT(g.fastest_mode, 2000.0);
   EXPECT_GE(g.sampled_spectral_radius, 1.0);
   p.control_period = 0.0;  // a continuous-time design alone is fine
   g = designLqr(c.model, p);
   EXPECT_EQ(g.status, LqrStatus::Ok) << g.message;
+  EXPECT_LT(g.care.max_real_eigenvalue, 0.0);
+}
+
+// R_jj += R_acc Phi_jj^2 charges each torque for the acceleration it causes, which slows the
+// fast local loops down until the sampled law is stable again
+TEST(LqrDesign, AccelerationCostMakesTheSampledLoopStable) {
+  const PendulumCase c = pendulumCase(0.1, -0.3);
+  LqrProblem p = pendulumProblem(c);
+  p.R = Eigen::Vector2d(1e-6, 1e-6);
+  p.plain.joint_velocity = Eigen::Vector2d(10.0, 10.0);
+  const LqrGains fast = designLqr(c.model, p);
+  ASSERT_EQ(fast.status, LqrStatus::SampledUnstable);
+  p.R_acceleration = 1e-4;
+  const LqrGains g = designLqr(c.model, p);
+  ASSERT_EQ(g.status, LqrStatus::Ok) << g.message;
+  const auto& L = g.linearization;
+  for (int j = 0; j < 2; ++j) {
+    const double phi = L.PhiSt(L.nv - 2 + j, j);
+    EXPECT_NEAR(g.R(j, j), 1e-6 + 1e-4 * phi * phi, 1e-12 * g.R(j, j));
+  }
+  EXPECT_LT(g.fastest_mode, fast.fastest_mode);
+  EXPECT_LT(g.sampled_spectral_radius, 1.0);
+  p.R_acceleration = -1.0;
+  EXPECT_THROW(designLqr(c.model, p), std::invalid_argument);
 }
 
 TEST(LqrDesign, PostureNoContactCanHoldIsInfeasible) {
