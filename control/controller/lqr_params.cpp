@@ -44,7 +44,7 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
   }
   specs.push_back({"R", PShape::PerJoint, 1, 100.0, 1e-9, 1e9, "-",
                    "torque cost relative to the joint's effort limit: R_jj = R / effort^2"});
-  specs.push_back({"R_acc", PShape::Scalar, 1, 0.0, 0.0, 1e3, "1/(rad/s^2)^2",
+  specs.push_back({"R_acc", PShape::Scalar, 1, 1e-5, 0.0, 1e3, "1/(rad/s^2)^2",
                    "cost of the acceleration a joint's torque causes on its own under the contacts: "
                    "R_jj += R_acc Phi_jj^2; bounds the bandwidth of light links"});
   specs.push_back({"left_load_share", PShape::Scalar, 1, 0.5, 0.0, 1.0, "-",

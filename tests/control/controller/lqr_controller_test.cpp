@@ -183,6 +183,7 @@ TEST(LqrController, DesignFailuresAreClearErrors) {
   // a sampled loop that cannot work at 1 kHz is refused with the reason
   ParamValues p = s.controller.params;
   p["R"].setConstant(1.0);
+  p["R_acc"].setZero();
   p["Q_R_v"].setConstant(0.01);
   try {
     LqrController c(contextOf(s), LqrCost::Momentum, p);

@@ -248,7 +248,13 @@ TEST(ScenarioWriter, LiveChangesAndProfilesWithoutSourceAreWritten) {
                            Eigen::Vector3d::Zero()};
   s.pushes.push_back(recorded);
   ControllerEvent e{0.7000000000000001, s.controller.params, {}};
-  e.params["kd"] *= 1.1;
+  // two per-joint parameters of whatever controller the scenario uses
+  std::vector<std::string> per_joint;
+  for (const auto& [key, value] : s.controller.params) {
+    if (value.size() == s.model->nj) per_joint.push_back(key);
+  }
+  ASSERT_GE(per_joint.size(), 2u);
+  e.params[per_joint[1]] *= 1.1;
   s.events.push_back(e);
   ControllerEvent torque_loop{1.0, {}, s.actuation.params};
   torque_loop.actuation["loop"][0] = 2.0;  // eq2_2
@@ -256,7 +262,7 @@ TEST(ScenarioWriter, LiveChangesAndProfilesWithoutSourceAreWritten) {
   torque_loop.actuation["filter_velocity"][0] = 0.0;
   s.events.push_back(torque_loop);
   e.t = 1.3;
-  e.params["kp"][3] = 1234.5;
+  e.params[per_joint[0]][3] = 1234.5;
   s.events.push_back(e);
   s.duration = 3.2170000000000001;
 
