@@ -26,12 +26,14 @@ FootGuard makeFootGuard(const Model& model, const Eigen::VectorXd& q, const std:
   int b = foot;
   for (int k = 0; k < 3 && b > 0; ++k, b = model.bodies[b].parent) {
     const Eigen::Vector3d u_S = X_WS.linear().transpose() * (data.X_WB[b].linear() * model.bodies[b].axis_B);
-    if (g.pitch_joint < 0 && std::abs(u_S.y()) > 0.99) {
+    // the axes may be tilted by the other ankle joint (a one-foot posture rolls the ankle):
+    // the sign is then the axis component along the sole axis, which scales the moment
+    if (g.pitch_joint < 0 && std::abs(u_S.y()) > 0.9) {
       g.pitch_joint = b - 1;
-      g.pitch_sign = u_S.y() > 0 ? 1.0 : -1.0;
-    } else if (g.roll_joint < 0 && std::abs(u_S.x()) > 0.99) {
+      g.pitch_sign = u_S.y();
+    } else if (g.roll_joint < 0 && std::abs(u_S.x()) > 0.9) {
       g.roll_joint = b - 1;
-      g.roll_sign = u_S.x() > 0 ? 1.0 : -1.0;
+      g.roll_sign = u_S.x();
     }
   }
   if (g.pitch_joint < 0 || g.roll_joint < 0) {
@@ -79,9 +81,10 @@ namespace {
 double pitchWeight(const FootGuard& f) { return -(f.p_SFoot.x() - f.p_SAnkle.x()) * f.foot_weight; }
 double rollWeight(const FootGuard& f) { return (f.p_SFoot.y() - f.p_SAnkle.y()) * f.foot_weight; }
 
-// joint torque interval of a moment-component interval [m0, m1] for axis sign s
+// joint torque interval of a moment-component interval [m0, m1] for the axis component s
+// (|s| in [0.9, 1]): tau s in [m0, m1]
 Eigen::Vector2d torqueInterval(double m0, double m1, double s) {
-  return s > 0 ? Eigen::Vector2d(m0, m1) : Eigen::Vector2d(-m1, -m0);
+  return s > 0 ? Eigen::Vector2d(m0 / s, m1 / s) : Eigen::Vector2d(m1 / s, m0 / s);
 }
 
 }  // namespace

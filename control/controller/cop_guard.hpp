@@ -33,8 +33,8 @@ struct FootGuard {
   std::string sole_frame;
   int pitch_joint = -1;       // joint whose axis is the sole's y axis (ankle_fe)
   int roll_joint = -1;        // joint whose axis is the sole's x axis (ankle_aa)
-  double pitch_sign = 1.0;    // u_pitch . e_y (+-1)
-  double roll_sign = 1.0;     // u_roll . e_x (+-1)
+  double pitch_sign = 1.0;    // u_pitch . e_y (|.| >= 0.9; +-1 when the axes are aligned)
+  double roll_sign = 1.0;     // u_roll . e_x (|.| >= 0.9)
   Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();  // sole pose at the posture (the
                                                            // foot stays there while it holds)
   Eigen::Vector3d p_SAnkle = Eigen::Vector3d::Zero();  // ankle centre in the sole frame [m]

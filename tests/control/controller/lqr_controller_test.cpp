@@ -56,6 +56,10 @@ TEST(LqrController, GainsForDoubleAndSingleSupportAreStableAndAccurate) {
       EXPECT_LT(g->linearization.qdd0.norm(), 1e-9) << which;
       // the linearized contacts hold: torques never accelerate a sole
       EXPECT_LT((g->linearization.Jc * g->linearization.PhiSt).norm(), 1e-9) << which;
+      // and the controller with its CoP guard builds for the posture (a one-foot posture
+      // tilts the ankle axes against the sole)
+      const LqrController c(contextOf(s), cost, defaults(cost, model));
+      EXPECT_EQ(c.copGuard().feet.size(), m / 6u) << which;
     }
   }
 }
