@@ -23,7 +23,7 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
          "weight of the angular momentum about the CoM x, y, z (diagonal of Q_G, eq. 3.29)"},
         {"Q_R_q", PShape::PerJoint, 1, 1.0, 0.0, 1e8, "1/rad^2",
          "joint angle regularisation (Q_R, eq. 3.31); keeps the posture"},
-        {"Q_R_v", PShape::PerJoint, 1, 1e-4, 0.0, 1e6, "1/(rad/s)^2",
+        {"Q_R_v", PShape::PerJoint, 1, 1e-3, 0.0, 1e6, "1/(rad/s)^2",
          "joint rate regularisation (Q_R, eq. 3.31)"},
     };
   } else {
