@@ -1,8 +1,8 @@
 // Full simulations (Bullet, SimLoop) of the thesis' Fig. 3.4 experiment: a 150 N, 0.1 s torso
 // push (15 N s) from behind and a 100 N, 0.1 s push (10 N s) from the front are recovered by
 // LQR-momentum in double support (15 N s from the front is beyond what our feet allow: see
-// scenarios/lqr_push_double_support.yaml). PD-diag, the diagonal of the same gains, falls
-// under the 15 N s push.
+// scenarios/lqr_push_double_support.yaml). PD-diag, the diagonal of the same gains, does not
+// recover from the 15 N s push.
 #include <gtest/gtest.h>
 
 #include "app/runner/headless_run.hpp"
@@ -35,7 +35,9 @@ TEST(LqrPushRecovery, LqrMomentumRecoversTorsoPushesFromBehindAndFront) {
 }
 
 // the thesis' baseline: the independent-joint PD with the diagonal of the same gains does not
-// recover from the 15 N s push from behind (it falls, or its CoM does not come back)
+// recover from the 15 N s push from behind (it falls, or its CoM does not come back). With our
+// default costs it does not even hold the standing posture still (docs/lqr.md), so this
+// checks the comparison, not a margin.
 TEST(LqrPushRecovery, PdDiagDoesNotRecoverTheSamePush) {
   engine::Scenario s =
       engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_double_support.yaml"));
