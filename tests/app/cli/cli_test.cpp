@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "tests/support/temp_dir.hpp"
 
@@ -118,6 +120,50 @@ TEST(Cli, ScreenshotWritesAPng) {
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
   EXPECT_EQ(runPushsim("screenshot " + sourcePath("scenarios/wall_push.yaml") +
                        " --at 99 --out " + png).exit_code, 2);
+}
+
+// `gains`: K as CSV (one row per joint, 2 nv gain columns) and the two heatmaps, with the norms
+TEST(Cli, GainsWritesTheMatrixTheHeatmapsAndTheNorms) {
+  const TempDir dir;
+  const Outcome o = runPushsim("gains " + sourcePath("scenarios/lqr_stand.yaml") + " --out " +
+                               (dir.path() / "g").string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("Frobenius norms: ||K|| = "), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("PD-diag ||[kp kd]|| = "), std::string::npos) << o.output;
+  const std::string csv = readFile((dir.path() / "g" / "K.csv").string());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 31);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 2 * 37);
+  for (const char* png : {"K_position.png", "K_velocity.png"}) {
+    EXPECT_EQ(readFile((dir.path() / "g" / png).string()).substr(1, 3), "PNG") << png;
+  }
+}
+
+// `maxpush`: a coarse bisection from behind brackets the limit above the 15 N s the push test
+// recovers, below the capture-point bound it prints; a bad direction is bad input
+TEST(Cli, MaxPushBracketsTheLimitAndWritesCsv) {
+  const TempDir dir;
+  const std::string csv_path = (dir.path() / "mp.csv").string();
+  const Outcome o = runPushsim("maxpush " + sourcePath("scenarios/lqr_push_double_support.yaml") +
+                               " --dir x --duration 0.1 --max-impulse 40 --tolerance 10 --threads 2 --out " +
+                               csv_path);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const std::string csv = readFile(csv_path);
+  const std::string row = csv.substr(csv.find('\n') + 1);
+  ASSERT_EQ(row.rfind("lqr_push_double_support,lqr_momentum,+x,0.1,", 0), 0u) << csv;
+  std::vector<double> v;
+  std::size_t pos = 0;
+  for (int k = 0; k < 12; ++k) {
+    const std::size_t next = row.find_first_of(",\n", pos);
+    v.push_back(k < 3 ? 0.0 : std::stod(row.substr(pos, next - pos)));
+    pos = next + 1;
+  }
+  EXPECT_GE(v[4], 15.0);               // recovered
+  EXPECT_GT(v[5], v[4]);               // failed above it
+  EXPECT_LE(v[5] - v[4], 10.0 + 1e-9); // bracket within the tolerance
+  EXPECT_NEAR(v[8], 33.2, 0.1);        // m omega d, d = 0.15 m to the toes
+  EXPECT_EQ(runPushsim("maxpush " + sourcePath("scenarios/lqr_push_double_support.yaml") +
+                       " --dir z").exit_code, 2);
 }
 
 }  // namespace
