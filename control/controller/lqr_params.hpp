@@ -6,7 +6,9 @@
 //
 // Costs (control/lqr/lqr_cost.hpp) are diagonal here: every Vector/PerJoint parameter is the
 // diagonal of its weight matrix. R is given relative to each joint's effort limit (Bryson's
-// rule): R_jj = R[j] / effort_j^2, so R[j] = 1 makes the full torque of any joint cost 1.
+// rule): R_jj = R[j] / effort_j^2, so R[j] = 1 makes the full torque of any joint cost 1;
+// `R_acc` adds R_acc * Phi_jj^2 (LqrProblem::R_acceleration), the cost of the acceleration the
+// torque causes, so that light links stay slow enough for the 1 ms sampled law (docs/lqr.md).
 #include <memory>
 #include <vector>
 
