@@ -23,7 +23,7 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
          "weight of the angular momentum about the CoM x, y, z (diagonal of Q_G, eq. 3.29)"},
         {"Q_R_q", PShape::PerJoint, 1, 1.0, 0.0, 1e8, "1/rad^2",
          "joint angle regularisation (Q_R, eq. 3.31); keeps the posture"},
-        {"Q_R_v", PShape::PerJoint, 1, 1e-4, 0.0, 1e6, "1/(rad/s)^2",
+        {"Q_R_v", PShape::PerJoint, 1, 1e-3, 0.0, 1e6, "1/(rad/s)^2",
          "joint rate regularisation (Q_R, eq. 3.31)"},
     };
   } else {
@@ -42,8 +42,11 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
          "weight of the joint rates"},
     };
   }
-  specs.push_back({"R", PShape::PerJoint, 1, 1.0, 1e-9, 1e9, "-",
+  specs.push_back({"R", PShape::PerJoint, 1, 100.0, 1e-9, 1e9, "-",
                    "torque cost relative to the joint's effort limit: R_jj = R / effort^2"});
+  specs.push_back({"R_acc", PShape::Scalar, 1, 1e-5, 0.0, 1e3, "1/(rad/s^2)^2",
+                   "cost of the acceleration a joint's torque causes on its own under the contacts: "
+                   "R_jj += R_acc Phi_jj^2; bounds the bandwidth of light links"});
   specs.push_back({"left_load_share", PShape::Scalar, 1, 0.5, 0.0, 1.0, "-",
                    "share of the weight on the left foot in double support (feed-forward tau0)"});
   specs.push_back({"cop_guard", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
@@ -103,6 +106,7 @@ LqrProblem lqrProblemFromParams(const ControllerContext& ctx, LqrCost cost,
     throw std::invalid_argument("LQR: every joint needs an effort limit > 0 in the URDF to scale R");
   }
   p.R = params.at("R").cwiseQuotient(effort.cwiseAbs2());
+  p.R_acceleration = params.at("R_acc")[0];
   p.control_period = ctx.dt;
   return p;
 }
