@@ -1,11 +1,16 @@
 // Speed of the headless video path at 720p on this machine's software GL (llvmpipe):
-//   BM_RenderReadback   render + readback of the humanoid-beside-a-wall frame (goal >= 100 fps)
+//   BM_RenderReadback   render + readback of the humanoid-beside-a-wall frame (goal >= 100 fps);
+//                       cpu_ms_all_threads is the CPU time of every thread per frame
+//   BM_FirstFrame       a new renderer's first frame (shader compilation, mesh loading)
+//   BM_FrameGeometry    the CPU part before any GL call (DrawList, world-space streams)
+//   BM_ResolveFrame     the readback conversion: flip, RGBA -> RGB, edge filter
 //   BM_FfmpegSink       H.264 encoding throughput of the ffmpeg pipe at 720p, 30 fps
 //   BM_ExportVideo      render + readback + encode, the whole video export
 // Run: build/bench/render/render_bench --benchmark_repetitions=5
 //      --benchmark_report_aggregates_only=true     (the median row is the figure to quote)
 // Write a sample frame instead: render_bench --write_sample=frame.png
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cstring>
 #include <filesystem>
@@ -15,7 +20,10 @@
 
 #include "bench/render/bench_scene.hpp"
 #include "engine/render/egl_context.hpp"
+#include "engine/render/draw_list.hpp"
 #include "engine/render/ffmpeg_video_sink.hpp"
+#include "engine/render/frame_geometry.hpp"
+#include "engine/render/edge_aa.hpp"
 #include "engine/render/gl_renderer.hpp"
 
 namespace pushsim::bench {
@@ -24,6 +32,14 @@ namespace {
 constexpr int kWidth = 1280;
 constexpr int kHeight = 720;
 constexpr int kSceneFrames = 60;  // two seconds of motion at 30 fps, cycled
+
+// CPU time of the whole process, every thread (llvmpipe's rasterizer threads too) [ms]
+double processCpuMs() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto ms = [](const timeval& t) { return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec); };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
 
 std::vector<engine::Scene>& scenes() {
   static std::vector<engine::Scene> all = [] {
@@ -55,12 +71,18 @@ void BM_RenderReadback(benchmark::State& state) {
   engine::GlRenderer renderer(defFor(state));
   engine::ImageRgb8 image;
   const std::vector<engine::Scene>& frames = scenes();
+  // one frame first: loading the mesh files and llvmpipe's shader compilation stay out of the figure
+  renderer.render(frames[0], kWidth, kHeight);
+  renderer.readRgb(image);
   std::size_t k = 0;
+  const double cpu_start = processCpuMs();
   for (auto _ : state) {
     renderer.render(frames[k++ % frames.size()], kWidth, kHeight);
     renderer.readRgb(image);
     benchmark::DoNotOptimize(image.rgb.data());
   }
+  // the whole process's CPU per frame: what the frame costs on a shared machine
+  state.counters["cpu_ms_all_threads"] = (processCpuMs() - cpu_start) / static_cast<double>(state.iterations());
   state.SetItemsProcessed(state.iterations());
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["draw_calls"] = renderer.stats().draw_calls;
@@ -75,6 +97,58 @@ BENCHMARK(BM_RenderReadback)
     ->Args({static_cast<int>(engine::AntiAliasing::Msaa4), 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// a renderer's first frame: shader compilation (GL and llvmpipe's JIT), mesh files loaded
+// from disk. Before BM_RenderReadback rendered a frame ahead of its timed loop, this one-off
+// cost was spread over that loop's few dozen iterations and inflated its figure.
+void BM_FirstFrame(benchmark::State& state) {
+  engine::ImageRgb8 image;
+  for (auto _ : state) {
+    engine::GlRenderer renderer;
+    renderer.render(scenes()[0], kWidth, kHeight);
+    renderer.readRgb(image);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+}
+BENCHMARK(BM_FirstFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// the CPU part of a frame before any GL call: DrawList and the world-space vertex streams
+void BM_FrameGeometry(benchmark::State& state) {
+  engine::MeshLibrary meshes;
+  engine::DrawList list;
+  engine::FrameGeometry geometry;
+  const std::vector<engine::Scene>& frames = scenes();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const engine::Scene& scene = frames[k++ % frames.size()];
+    engine::buildDrawList(scene, list);
+    engine::buildFrameGeometry(list, meshes, engine::frameView(scene.camera, kHeight), scene.light.towards_light_W,
+                               geometry);
+    benchmark::DoNotOptimize(geometry.vertices.data());
+  }
+  state.counters["vertices"] = static_cast<double>(geometry.vertices.size());
+  state.counters["triangles"] = static_cast<double>(geometry.indices.size() / 3);
+}
+BENCHMARK(BM_FrameGeometry)->Unit(benchmark::kMillisecond);
+
+// the readback conversion of a rendered 720p frame: flip, RGBA -> RGB, and the edge filter
+void BM_ResolveFrame(benchmark::State& state) {
+  engine::GlRenderer renderer;
+  renderer.render(scenes()[59], kWidth, kHeight);
+  engine::ImageRgb8 image;
+  renderer.readRgb(image);
+  // back to the bottom-up RGBA that glReadPixels gives, with the surface tags of a real frame
+  std::vector<std::uint8_t> rgba = renderer.lastReadback();
+  std::vector<std::uint8_t> luma;
+  const bool antialias = state.range(0) != 0;
+  const int threads = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    engine::resolveFrame(rgba.data(), kWidth, kHeight, antialias, {}, image, luma, threads);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  state.SetLabel(std::string(antialias ? "edge filter" : "convert only") + ", " + std::to_string(threads) + " threads");
+}
+BENCHMARK(BM_ResolveFrame)->Args({0, 1})->Args({1, 1})->Args({0, 2})->Args({1, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 std::filesystem::path videoPath(const char* name) {
   return std::filesystem::temp_directory_path() / name;

@@ -651,4 +651,6 @@ const RenderStats& GlRenderer::stats() const { return impl_->stats; }
 
 int GlRenderer::msaaSamples() const { return impl_->samples; }
 
+const std::vector<std::uint8_t>& GlRenderer::lastReadback() const { return impl_->readback; }
+
 }  // namespace pushsim::engine

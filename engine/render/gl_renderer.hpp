@@ -13,7 +13,9 @@
 //      ghosts -> text -> readback with the CPU edge filter (or MSAA resolve).
 // About ten draw calls per frame, whatever the number of shapes.
 #include <memory>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "engine/render/image.hpp"
 #include "engine/render/scene.hpp"
@@ -84,6 +86,9 @@ class GlRenderer {
   const RenderStats& stats() const;
   /// The MSAA samples in use: 0, or 4 (fewer if the driver offers fewer).
   int msaaSamples() const;
+  /// The raw frame of the last readRgb(): RGBA8 rows bottom-up, alpha = surface tags
+  /// (edge_aa.hpp), e.g. to benchmark resolveFrame on a real frame.
+  const std::vector<std::uint8_t>& lastReadback() const;
 
  private:
   struct Impl;
