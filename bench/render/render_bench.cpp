@@ -99,7 +99,7 @@ BENCHMARK(BM_RenderReadback)
     ->UseRealTime();
 
 // a renderer's first frame: shader compilation (GL and llvmpipe's JIT), mesh files loaded
-// from disk. Before BM_RenderReadback rendered a frame ahead of its timed loop, this one-off
+// from disk (100-210 ms measured). Before BM_RenderReadback rendered a frame ahead of its timed loop, this one-off
 // cost was spread over that loop's few dozen iterations and inflated its figure.
 void BM_FirstFrame(benchmark::State& state) {
   engine::ImageRgb8 image;
