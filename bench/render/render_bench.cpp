@@ -37,7 +37,9 @@ constexpr int kSceneFrames = 60;  // two seconds of motion at 30 fps, cycled
 double processCpuMs() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  auto ms = [](const timeval& t) { return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec); };
+  auto ms = [](const timeval& t) {
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec);
+  };
   return ms(usage.ru_utime) + ms(usage.ru_stime);
 }
 
@@ -99,8 +101,9 @@ BENCHMARK(BM_RenderReadback)
     ->UseRealTime();
 
 // a renderer's first frame: shader compilation (GL and llvmpipe's JIT), mesh files loaded
-// from disk (100-210 ms measured). Before BM_RenderReadback rendered a frame ahead of its timed loop, this one-off
-// cost was spread over that loop's few dozen iterations and inflated its figure.
+// from disk (100-210 ms measured). Before BM_RenderReadback rendered a frame ahead of its
+// timed loop, this one-off cost was spread over that loop's few dozen iterations and
+// inflated its figure.
 void BM_FirstFrame(benchmark::State& state) {
   engine::ImageRgb8 image;
   for (auto _ : state) {
