@@ -1,5 +1,5 @@
 // pushsim-gui as a person would use it, under Xvfb: a scripted session drags a push onto the
-// robot, presses a preset key, moves a tuning value, saves the session and takes screenshots
+// robot, presses a preset key, changes the LQR torque cost, saves the session and takes screenshots
 // through the app. The screenshots are checked by colour regions (robot, panels, plots, the
 // push arrow), and the saved session is replayed headless to the same log bytes.
 //
@@ -141,17 +141,18 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
          // slow motion while aiming, so that the robot stays where the test computed it
          << "0.15 speed 0.1\n"
          << "0.15 play\n"
-         // press on the chest and pull 180 px to the right and a little down: a push to the
-         // left and away from the camera, released after 12 frames
-         << "0.25 drag " << cx << " " << cy << " " << cx + 180 << " " << cy + 25 << " 12\n"
+         // press on the chest and pull 110 px to the right and a little down: a push of about
+         // 8 N s to the left and away from the camera, which lqr_momentum recovers; released
+         // after 12 frames
+         << "0.25 drag " << cx << " " << cy << " " << cx + 110 << " " << cy + 15 << " 12\n"
          << "0.25 move " << park << "\n"
          << "0.25 joint l_knee\n"
          << "0.25 speed 1\n"
          << "1.3 speed 0.05\n"
-         << "1.35 key A\n"  // the preset push to the left, at the dragged push's magnitude
+         << "1.35 key S\n"  // the preset push backwards, at the dragged push's magnitude
          << "1.37 screenshot " << (d / "gui.png").string() << "\n"
          << "1.45 speed 1\n"
-         << "1.6 param kd 14\n"
+         << "1.6 param R 130\n"  // lqr_momentum's torque cost: new gains, designed live
          << "1.6 wait-idle\n"
          << "2.0 pause\n"
          << "2.0 save-session " << (d / "saved" / "session.yaml").string() << "\n"
@@ -211,22 +212,23 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
   // and the dragged push came before it, early as scripted
   EXPECT_LT(engine::loadScenario((d / "saved" / "session.yaml").string()).pushes.at(1).start, 0.45);
 
-  // the saved session: the scenario's push, the dragged one and the key's, the change of kd
+  // the saved session: the scenario's push, the dragged one and the key's, the change of R
   const engine::Scenario saved = engine::loadScenario((d / "saved" / "session.yaml").string());
   ASSERT_EQ(saved.pushes.size(), 3u);
   EXPECT_EQ(saved.pushes[1].name, "gui1");
   EXPECT_GT(saved.pushes[1].force, 50.0);
-  EXPECT_NEAR(saved.pushes[2].direction_W.y(), 1.0, 1e-12);  // A: to the left
+  EXPECT_NEAR(saved.pushes[2].direction_W.x(), -1.0, 1e-12);  // S: backwards
   EXPECT_NEAR(saved.pushes[2].force, saved.pushes[1].force, 1e-9);  // at the last magnitude
   ASSERT_EQ(saved.events.size(), 1u);
-  EXPECT_DOUBLE_EQ(saved.events[0].params.at("kd")[0], 14.0);
+  EXPECT_DOUBLE_EQ(saved.events[0].params.at("R")[0], 130.0);
   EXPECT_GE(saved.duration, 2.0);
 
   // `pushsim run` on the saved session gives the session's log byte for byte
   SimLoop replay(saved);
   RunOptions options;
   options.out_dir = d / "replay";
-  runHeadless(replay, options);
+  const RunResult replayed = runHeadless(replay, options);
+  EXPECT_FALSE(replayed.fell) << "lqr_momentum should recover the session's pushes";
   const std::string session_log = readFile((d / "log" / "log.csv").string());
   EXPECT_GT(session_log.size(), 100000u);
   EXPECT_TRUE(session_log == readFile((d / "replay" / "log.csv").string()))

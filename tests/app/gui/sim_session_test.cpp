@@ -85,8 +85,10 @@ TEST(SimSession, AScriptedSessionReplaysFromTheSavedFileToTheSameLogBytes) {
         session.push({"chest", Eigen::Vector3d(0.05, -0.1, 0.18), *f, 0.08});
       }
       if (k == 600) {
+        // wall_push balances with lqr_momentum: a new torque cost means new gains, designed
+        // on the tuner's thread while the session goes on
         control::ParamValues p = session.loop().controllerParams();
-        p["kd"] *= 1.3;
+        p.at("R") *= 1.3;
         tuned.request(p);
       }
       if (k == 900) session.push({"pelvis", Eigen::Vector3d::Zero(), presetDirection(PresetDirection::Left) * 40.0, 0.1});
@@ -98,8 +100,8 @@ TEST(SimSession, AScriptedSessionReplaysFromTheSavedFileToTheSameLogBytes) {
         }
         waited = true;
         control::ParamValues p = session.loop().controllerParams();
-        p["kp"] *= 0.8;
-        p["gravity_compensation"][0] = 0.9;
+        p.at("Q_R_q") *= 0.8;
+        p.at("left_load_share")[0] = 0.45;
         tuned.request(p);
       }
       session.tick();
