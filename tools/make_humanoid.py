@@ -52,6 +52,7 @@ HAND_Z = -0.065            # hand box centre below the wrist
 
 STANCE_HALF = HIP_Y        # sole frames at y = +-STANCE_HALF in the stand posture
 SWING_LIFT = 0.07          # swing sole height in the one-foot postures
+CENTRE_X = FOOT_L / 2.0 - HEEL  # sole centre ahead of the ankle [m]: the stand_centered CoM x
 ARM_ABD = 0.15             # shoulder abduction in every posture (arms clear of the body)
 ELBOW_STAND = -0.30        # slight elbow flexion (flexion is negative about +y)
 
@@ -933,8 +934,12 @@ def upper_body(q):
     return q
 
 
-def solve_stand(model):
-    """Both soles flat at (0, +-STANCE_HALF, 0); CoM over the ankles at COM_HEIGHT."""
+def solve_stand(model, com_x=0.0):
+    """Both soles flat at (0, +-STANCE_HALF, 0); CoM at COM_HEIGHT, com_x [m] ahead of the ankles.
+
+    com_x = 0 is `stand` (CoM over the ankles); com_x = CENTRE_X is `stand_centered` (CoM over
+    the centre of the support polygon).
+    """
     soles = {"l_": (0.0, STANCE_HALF, 0.0), "r_": (0.0, -STANCE_HALF, 0.0)}
     q = upper_body({n: 0.0 for n in model.revolute})
 
@@ -946,12 +951,13 @@ def solve_stand(model):
 
     def residual(x):
         c = model.com(model.fk(pose(x), IDENTITY, q))
-        return [c[0] - 0.0, c[2] - COM_HEIGHT]
+        return [c[0] - com_x, c[2] - COM_HEIGHT]
 
     # start with the knees bent about 0.4 rad (cos 0.2 = 0.98)
     hip = model.joint("l_hip_fe")["xyz"]
     leg = -sum(model.joint("l_" + n)["xyz"][2] for n in ("knee", "ankle_rot", "sole_joint"))
-    x = newton(residual, [0.0, 0.98 * leg - hip[2]], tol=1e-12, step=1e-6, what="stand")
+    x = newton(residual, [com_x, 0.98 * leg - hip[2]], tol=1e-12, step=1e-6,
+               what="stand" if com_x == 0.0 else "stand com_x %.3f" % com_x)
     return pose(x), IDENTITY, dict(q), ["l_sole", "r_sole"]
 
 
@@ -1199,6 +1205,17 @@ def check_postures(model, postures, infos):
         assert foot_box_min_z(model, info["X"], sw) > 0.05, name + ": swing foot too low"
         assert v_norm(v_sub(info[sup + "sole"][0], st[sup + "sole"][0])) < 1e-6, \
             name + ": support sole moved from stand"
+    # stand_centered: the soles of stand, the CoM over the sole centres at the stand height
+    sc = infos["stand_centered"]
+    c = sc["com"]
+    assert abs(c[2] - COM_HEIGHT) < 1e-6, "stand_centered CoM height %.6f" % c[2]
+    for p in ("l_", "r_"):
+        assert v_norm(v_sub(sc[p + "sole"][0], st[p + "sole"][0])) < 1e-6, \
+            "stand_centered: %ssole moved from stand" % p
+        assert abs(c[0] - (sc[p + "sole"][0][0] + CENTRE_X)) < 1e-6, \
+            "stand_centered: CoM not over the sole centre"
+    assert abs(c[1] - (sc["l_ankle"][1] + sc["r_ankle"][1]) / 2.0) < 1e-9, \
+        "stand_centered: CoM not midway between the feet"
     # the two one-foot postures mirror each other
     L, R = postures["one_foot_left"], postures["one_foot_right"]
     assert abs(L[0][1] + R[0][1]) < 1e-8 and abs(L[0][2] - R[0][2]) < 1e-8
@@ -1217,6 +1234,8 @@ POSTURE_NOTES = {
     "stand": "double support, knees bent, torso upright, CoM over the ankles",
     "one_foot_left": "standing on the LEFT foot, right foot lifted, CoM over the left ankle",
     "one_foot_right": "standing on the RIGHT foot, left foot lifted, CoM over the right ankle",
+    "stand_centered": "double support, soles as in stand, CoM over the centre of the support "
+                      "polygon (%.2f m ahead of the ankles)" % CENTRE_X,
 }
 
 
@@ -1452,7 +1471,8 @@ def generate():
     stand = solve_stand(model)
     solved = {"stand": stand,
               "one_foot_left": solve_one_foot(model, stand[0], stand[2], "l_", "r_"),
-              "one_foot_right": solve_one_foot(model, stand[0], stand[2], "r_", "l_")}
+              "one_foot_right": solve_one_foot(model, stand[0], stand[2], "r_", "l_"),
+              "stand_centered": solve_stand(model, CENTRE_X)}
     # verify the numbers as they are written, not as they were solved
     postures = {n: rounded_posture(model, p) for n, p in solved.items()}
     infos = {n: evaluate(model, n, p) for n, p in postures.items()}

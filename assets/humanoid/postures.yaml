@@ -140,3 +140,47 @@ postures:
       r_wrist_rot: 0.0
       r_wrist_fe: 0.0
       r_wrist_aa: 0.0
+  stand_centered:
+    # double support, soles as in stand, CoM over the centre of the support polygon (0.04 m ahead of the ankles)
+    # CoM in world [m]: [0.040000, 0.000000, 0.780000]; CoM height 0.780000 m
+    # l_sole in world [m]: [0.000000, 0.100000, 0.000000], rpy [0.000000, 0.000000, 0.000000]
+    # r_sole in world [m]: [0.000000, -0.100000, 0.000000], rpy [0.000000, 0.000000, 0.000000]
+    # l_ankle centre in world [m]: [0.000000, 0.100000, 0.080000]
+    # r_ankle centre in world [m]: [0.000000, -0.100000, 0.080000]
+    # l_palm in world [m]: [0.124918, 0.304117, 0.644561], normal [0.000000, 0.988771, 0.149438]
+    # r_palm in world [m]: [0.124918, -0.304117, 0.644561], normal [0.000000, -0.988771, 0.149438]
+    support: [left, right]  # feet on the ground
+    base_position: [0.0318293808, 0.0, 0.8163539927]
+    base_orientation: [1.0, 0.0, 0.0, 0.0]  # [w, x, y, z]
+    joints:
+      l_hip_fe: -0.1459993545
+      l_hip_aa: 0.0
+      l_hip_rot: 0.0
+      l_knee: 0.3846814734
+      l_ankle_rot: 0.0
+      l_ankle_fe: -0.238682119
+      l_ankle_aa: 0.0
+      r_hip_fe: -0.1459993545
+      r_hip_aa: 0.0
+      r_hip_rot: 0.0
+      r_knee: 0.3846814734
+      r_ankle_rot: 0.0
+      r_ankle_fe: -0.238682119
+      r_ankle_aa: 0.0
+      torso_fe: 0.0
+      torso_aa: 0.0
+      torso_rot: 0.0
+      l_shoulder_fe: 0.0
+      l_shoulder_aa: 0.15
+      l_shoulder_rot: 0.0
+      l_elbow: -0.3
+      l_wrist_rot: 0.0
+      l_wrist_fe: 0.0
+      l_wrist_aa: 0.0
+      r_shoulder_fe: 0.0
+      r_shoulder_aa: -0.15
+      r_shoulder_rot: 0.0
+      r_elbow: -0.3
+      r_wrist_rot: 0.0
+      r_wrist_fe: 0.0
+      r_wrist_aa: 0.0
