@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -145,7 +146,7 @@ TEST(Cli, MaxPushBracketsTheLimitAndWritesCsv) {
   const TempDir dir;
   const std::string csv_path = (dir.path() / "mp.csv").string();
   const Outcome o = runPushsim("maxpush " + sourcePath("scenarios/lqr_push_double_support.yaml") +
-                               " --dir x --duration 0.1 --max-impulse 40 --tolerance 10 --threads 2 --out " +
+                               " --dir x --duration 0.1 --max-impulse 30 --tolerance 8 --threads 2 --out " +
                                csv_path);
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const std::string csv = readFile(csv_path);
@@ -160,8 +161,11 @@ TEST(Cli, MaxPushBracketsTheLimitAndWritesCsv) {
   }
   EXPECT_GE(v[4], 15.0);               // recovered
   EXPECT_GT(v[5], v[4]);               // failed above it
-  EXPECT_LE(v[5] - v[4], 10.0 + 1e-9); // bracket within the tolerance
-  EXPECT_NEAR(v[8], 33.2, 0.1);        // m omega d, d = 0.15 m to the toes
+  EXPECT_LE(v[5] - v[4], 8.0 + 1e-9);  // bracket within the tolerance
+  // posture stand_centered: the CoM projects 0.04 m ahead of the ankles, the toe edge is
+  // 0.15 m ahead of them, so d = 0.11 m and the bound is m sqrt(g / z_c) d
+  EXPECT_NEAR(v[9], 0.11, 1e-6);
+  EXPECT_NEAR(v[8], 62.5 * std::sqrt(9.81 / 0.78) * 0.11, 1e-3);
   EXPECT_EQ(runPushsim("maxpush " + sourcePath("scenarios/lqr_push_double_support.yaml") +
                        " --dir z").exit_code, 2);
 }

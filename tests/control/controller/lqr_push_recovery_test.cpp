@@ -1,8 +1,8 @@
 // Full simulations (Bullet, SimLoop) of the thesis' Fig. 3.4 experiment: a 150 N, 0.1 s torso
-// push (15 N s) from behind and a 100 N, 0.1 s push (10 N s) from the front are recovered by
-// LQR-momentum in double support (15 N s from the front is beyond what our feet allow: see
-// scenarios/lqr_push_double_support.yaml). PD-diag, the diagonal of the same gains, does not
-// recover from the 15 N s push.
+// push (15 N s) from behind and the same push from the front are both recovered by
+// LQR-momentum in double support, standing in `stand_centered` (CoM over the centre of the
+// support polygon: see scenarios/lqr_push_double_support.yaml). PD-diag, the diagonal of the
+// same gains, does not recover from the 15 N s push.
 #include <gtest/gtest.h>
 
 #include "app/runner/headless_run.hpp"
@@ -16,6 +16,7 @@ TEST(LqrPushRecovery, LqrMomentumRecoversTorsoPushesFromBehindAndFront) {
   const engine::Scenario s =
       engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_double_support.yaml"));
   ASSERT_EQ(s.controller.type, "lqr_momentum");
+  ASSERT_EQ(s.posture_name, "stand_centered");
   ASSERT_EQ(s.pushes.size(), 2u);
   SimLoop loop(s);
   double max_dev_after_first = 0.0;
@@ -27,7 +28,7 @@ TEST(LqrPushRecovery, LqrMomentumRecoversTorsoPushesFromBehindAndFront) {
   EXPECT_EQ(r.status, RunStatus::Completed);
   EXPECT_FALSE(r.fell) << loop.fall().reason;
   EXPECT_NEAR(loop.pushImpulses()[0].x(), 15.0, 1e-9);
-  EXPECT_NEAR(loop.pushImpulses()[1].x(), -10.0, 1e-9);
+  EXPECT_NEAR(loop.pushImpulses()[1].x(), -15.0, 1e-9);
   // a real disturbance, and a recovery: the CoM is back within 2 cm 3 s after the last push
   EXPECT_GT(max_dev_after_first, 0.01);
   EXPECT_LT(r.final_com_deviation, 0.02);
