@@ -10,4 +10,5 @@ pushsim_add_test(control_controller_push_tests
 # replaces the global allocation functions, so it is a program of its own
 pushsim_add_test(control_controller_no_allocation_tests
   SOURCES controller_no_allocation_test.cpp
+          ${PROJECT_SOURCE_DIR}/tests/support/counting_allocator.cpp
   LIBS pushsim_engine)

@@ -15,4 +15,5 @@ pushsim_add_test(control_model_tests
 # replaces the global allocation functions, so it is a program of its own
 pushsim_add_test(control_model_no_allocation_tests
   SOURCES no_allocation_test.cpp
+          ${PROJECT_SOURCE_DIR}/tests/support/counting_allocator.cpp
   LIBS pushsim_control)

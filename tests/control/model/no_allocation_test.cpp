@@ -1,14 +1,8 @@
 // Every control/model algorithm runs without touching the heap once Data and ContactData
-// exist. This executable replaces the global allocation functions with counting ones (so it
-// is its own test program): operator new/delete always, and - except under AddressSanitizer,
-// which owns malloc - the malloc family too, which is where Eigen allocates.
-// the replacement operator delete hands memory from the replacement operator new to free(),
-// which is their contract; once inlined GCC would flag the pairing
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
+// exist.
+// Its executable links tests/support/counting_allocator.cpp, which counts heap allocations.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <new>
 #include <random>
@@ -22,92 +16,12 @@
 #include "control/model/mass_factorization.hpp"
 #include "control/model/momentum.hpp"
 #include "tests/control/model/test_models.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-
-#if defined(__SANITIZE_ADDRESS__)
-#define PUSHSIM_COUNT_MALLOC 0
-#else
-#define PUSHSIM_COUNT_MALLOC 1
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-void __libc_free(void* p);
-
-void* malloc(std::size_t size) noexcept {
-  count();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) noexcept {
-  count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) noexcept {
-  count();
-  return __libc_realloc(p, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
-  count();
-  return __libc_memalign(alignment, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) noexcept {
-  count();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
-  count();
-  *out = __libc_memalign(alignment, size);
-  return *out == nullptr ? 12 /* ENOMEM */ : 0;
-}
-void free(void* p) noexcept { __libc_free(p); }
-}
-#endif
-
-void* operator new(std::size_t size) {
-  count();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, std::align_val_t alignment) {
-  count();
-  void* p = nullptr;
-  const std::size_t a = static_cast<std::size_t>(alignment);
-  if (posix_memalign(&p, a < sizeof(void*) ? sizeof(void*) : a, size == 0 ? 1 : size) != 0) {
-    throw std::bad_alloc();
-  }
-  return p;
-}
-void* operator new[](std::size_t size, std::align_val_t alignment) { return operator new(size, alignment); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#include "tests/support/counting_allocator.hpp"
 
 namespace pushsim::control {
 namespace {
 
-// counts the allocations made while `work` runs
-template <typename Work>
-long allocationsDuring(Work&& work) {
-  g_allocations.store(0);
-  g_counting.store(true);
-  work();
-  g_counting.store(false);
-  return g_allocations.load();
-}
+using pushsim::testing::allocationsDuring;
 
 TEST(NoAllocation, TheCounterSeesHeapAllocations) {
   std::vector<double>* grown = nullptr;
