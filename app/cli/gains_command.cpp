@@ -13,6 +13,7 @@
 #include "engine/log/atomic_file.hpp"
 #include "engine/log/csv_writer.hpp"
 #include "engine/log/plot_png.hpp"
+#include "engine/scenario/controller_context.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
 namespace pushsim::app {
@@ -43,19 +44,6 @@ std::vector<int> jointGroups(const control::Model& model, const engine::Scenario
     }
   }
   return group;
-}
-
-control::ControllerContext contextOf(const engine::Scenario& s) {
-  control::ControllerContext ctx;
-  ctx.model = s.model.get();
-  ctx.q_ref = s.q0;
-  ctx.dt = s.world.dt;
-  ctx.left_support = s.left_support;
-  ctx.right_support = s.right_support;
-  ctx.left_sole_frame = s.world.left_sole_frame;
-  ctx.right_sole_frame = s.world.right_sole_frame;
-  ctx.motions = s.motions;
-  return ctx;
 }
 
 // the parameters of `type`: the scenario's where the keys agree, defaults elsewhere
@@ -97,7 +85,7 @@ void runGainsCommand(const GainsArgs& args) {
     throw std::invalid_argument("--controller: expected lqr, lqr_momentum or pd_diag, got '" + type + "'");
   }
   const control::LqrCost cost = type == "lqr" ? control::LqrCost::Plain : control::LqrCost::Momentum;
-  const control::ControllerContext ctx = contextOf(s);
+  const control::ControllerContext ctx = engine::controllerContext(s);
   const std::shared_ptr<const control::LqrGains> gains =
       control::computeLqrGains(ctx, cost, paramsFor(s, type));
   if (gains->status != control::LqrStatus::Ok) {

@@ -7,6 +7,7 @@
 #include "control/controller/controller_registry.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
+#include "engine/scenario/controller_context.hpp"
 
 namespace pushsim::app {
 namespace {
@@ -40,15 +41,7 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   world_ = std::make_unique<engine::PhysicsWorld>(model, scenario_.world);
   world_->setState(scenario_.q0, Eigen::VectorXd::Zero(model.nv));
 
-  control::ControllerContext ctx;
-  ctx.model = scenario_.model.get();
-  ctx.q_ref = scenario_.q0;
-  ctx.dt = scenario_.world.dt;
-  ctx.left_support = scenario_.left_support;
-  ctx.right_support = scenario_.right_support;
-  ctx.left_sole_frame = scenario_.world.left_sole_frame;
-  ctx.right_sole_frame = scenario_.world.right_sole_frame;
-  ctx.motions = scenario_.motions;
+  const control::ControllerContext ctx = engine::controllerContext(scenario_);
   const control::ControllerType* type = control::findControllerType(scenario_.controller.type);
   if (type == nullptr) {
     throw std::invalid_argument("unknown controller '" + scenario_.controller.type + "'");

@@ -14,6 +14,7 @@
 #include "control/lqr/care.hpp"
 #include "control/actuator/torque_loop_presets.hpp"
 #include "control/lqr/lqr_law.hpp"
+#include "engine/scenario/controller_context.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
 namespace pushsim {
@@ -27,16 +28,6 @@ const engine::Scenario& scenario(const std::string& name) {
   return name == "double" ? stand : one_foot;
 }
 
-control::ControllerContext contextOf(const engine::Scenario& s) {
-  control::ControllerContext ctx;
-  ctx.model = s.model.get();
-  ctx.q_ref = s.q0;
-  ctx.dt = s.world.dt;
-  ctx.left_support = s.left_support;
-  ctx.right_support = s.right_support;
-  return ctx;
-}
-
 control::ParamValues momentumParams(const engine::Scenario& s) {
   // the scenario's tuning if it is an lqr_momentum scenario, else the defaults
   if (s.controller.type == "lqr_momentum") return s.controller.params;
@@ -47,7 +38,7 @@ control::ParamValues momentumParams(const engine::Scenario& s) {
 // contact-dynamics evaluations), null-space reduction, cost, CARE, sampled-loop check
 void BM_LqrDesign(benchmark::State& state, const std::string& support) {
   const engine::Scenario& s = scenario(support);
-  const control::ControllerContext ctx = contextOf(s);
+  const control::ControllerContext ctx = engine::controllerContext(s);
   const control::ParamValues params = momentumParams(s);
   double residual = 0.0, states = 0.0;
   for (auto _ : state) {
@@ -65,7 +56,7 @@ BENCHMARK_CAPTURE(BM_LqrDesign, single_support, std::string("single"))->Unit(ben
 // the pieces of the double-support design
 void BM_Linearization(benchmark::State& state) {
   const engine::Scenario& s = scenario("double");
-  const control::ControllerContext ctx = contextOf(s);
+  const control::ControllerContext ctx = engine::controllerContext(s);
   const control::LqrProblem p =
       control::lqrProblemFromParams(ctx, control::LqrCost::Momentum, momentumParams(s));
   const control::ContactSet set = control::makeContactSet(*s.model, p.contacts);
@@ -80,7 +71,7 @@ BENCHMARK(BM_Linearization)->Unit(benchmark::kMillisecond);
 
 void BM_Care(benchmark::State& state) {
   const engine::Scenario& s = scenario("double");
-  const auto g = control::computeLqrGains(contextOf(s), control::LqrCost::Momentum, momentumParams(s));
+  const auto g = control::computeLqrGains(engine::controllerContext(s), control::LqrCost::Momentum, momentumParams(s));
   int sign = 0, newton = 0;
   for (auto _ : state) {
     const control::CareResult r = control::solveCare(g->linearization.A_m, g->linearization.B_m, g->Q_m, g->R);
@@ -97,7 +88,7 @@ BENCHMARK(BM_Care)->Unit(benchmark::kMillisecond);
 void BM_LqrLaw(benchmark::State& state) {
   const engine::Scenario& s = scenario("double");
   const control::Model& m = *s.model;
-  const auto g = control::computeLqrGains(contextOf(s), control::LqrCost::Momentum, momentumParams(s));
+  const auto g = control::computeLqrGains(engine::controllerContext(s), control::LqrCost::Momentum, momentumParams(s));
   control::LqrLawWorkspace ws(m);
   Eigen::VectorXd q = s.q0, v = Eigen::VectorXd::Constant(m.nv, 0.01), tau(m.nj);
   q[7] += 0.01;
@@ -112,7 +103,7 @@ BENCHMARK(BM_LqrLaw)->Unit(benchmark::kMicrosecond);
 void BM_LqrControllerStep(benchmark::State& state) {
   const engine::Scenario& s = scenario("double");
   const control::Model& m = *s.model;
-  control::LqrController c(contextOf(s), control::LqrCost::Momentum, momentumParams(s));
+  control::LqrController c(engine::controllerContext(s), control::LqrCost::Momentum, momentumParams(s));
   control::Sensors sensors;
   sensors.q = s.q0;
   sensors.v = Eigen::VectorXd::Constant(m.nv, 0.01);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "control/controller/controller.hpp"
+#include "engine/scenario/controller_context.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -21,17 +22,6 @@ inline const engine::Scenario& shippedScenario(const std::string& name) {
   return sagittal;
 }
 
-inline ControllerContext contextOf(const engine::Scenario& s) {
-  ControllerContext ctx;
-  ctx.model = s.model.get();
-  ctx.q_ref = s.q0;
-  ctx.dt = s.world.dt;
-  ctx.left_support = s.left_support;
-  ctx.right_support = s.right_support;
-  ctx.left_sole_frame = s.world.left_sole_frame;
-  ctx.right_sole_frame = s.world.right_sole_frame;
-  ctx.motions = s.motions;
-  return ctx;
-}
+inline ControllerContext contextOf(const engine::Scenario& s) { return engine::controllerContext(s); }
 
 }  // namespace pushsim::control::testing

@@ -1,0 +1,18 @@
+#include "engine/scenario/controller_context.hpp"
+
+namespace pushsim::engine {
+
+control::ControllerContext controllerContext(const Scenario& scenario) {
+  control::ControllerContext ctx;
+  ctx.model = scenario.model.get();
+  ctx.q_ref = scenario.q0;
+  ctx.dt = scenario.world.dt;
+  ctx.left_support = scenario.left_support;
+  ctx.right_support = scenario.right_support;
+  ctx.left_sole_frame = scenario.world.left_sole_frame;
+  ctx.right_sole_frame = scenario.world.right_sole_frame;
+  ctx.motions = scenario.motions;
+  return ctx;
+}
+
+}  // namespace pushsim::engine
