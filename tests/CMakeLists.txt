@@ -1,12 +1,18 @@
 # pushsim_add_test(<name> SOURCES <files...> LIBS <targets...>)
 # One executable per tested folder; every TEST becomes its own ctest entry.
+# SERIAL: ctest runs the program's tests alone (for tests that drive a real-time app, whose
+# scripted timing suffers when other tests load the cores)
 function(pushsim_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main pushsim_options)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL ${serial})
 endfunction()
 
 foreach(sub

@@ -9,6 +9,6 @@ pushsim_add_test(gui_tests
   LIBS pushsim_gui_app)
 
 # the app under Xvfb (skips with a message when xvfb-run is missing)
-pushsim_add_test(gui_smoke_tests SOURCES gui_smoke_test.cpp LIBS pushsim_gui_core PkgConfig::STB)
+pushsim_add_test(gui_smoke_tests SERIAL SOURCES gui_smoke_test.cpp LIBS pushsim_gui_core PkgConfig::STB)
 target_compile_definitions(gui_smoke_tests PRIVATE PUSHSIM_GUI_BINARY="$<TARGET_FILE:pushsim-gui>")
 add_dependencies(gui_smoke_tests pushsim-gui)

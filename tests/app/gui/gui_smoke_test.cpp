@@ -81,6 +81,23 @@ int count(const Image& img, Box b, const std::function<bool(int, int, int)>& tes
 
 int area(Box b) { return (b.x1 - b.x0) * (b.y1 - b.y0); }
 
+// "line L: <a's line> vs <b's line>" for the first line where two texts differ
+std::string firstDifference(const std::string& a, const std::string& b) {
+  std::istringstream sa(a);
+  std::istringstream sb(b);
+  std::string la;
+  std::string lb;
+  for (int line = 1;; ++line) {
+    const bool ra = static_cast<bool>(std::getline(sa, la));
+    const bool rb = static_cast<bool>(std::getline(sb, lb));
+    if (!ra && !rb) return "nowhere";
+    if (ra != rb || la != lb) {
+      return "line " + std::to_string(line) + ":\n  " + (ra ? la.substr(0, 300) : "<end>") + "\nvs\n  " +
+             (rb ? lb.substr(0, 300) : "<end>");
+    }
+  }
+}
+
 bool dark(int r, int g, int b) { return std::max({r, g, b}) < 70; }
 bool text(int r, int g, int b) { return std::min({r, g, b}) > 200; }
 // the push arrow's red, lit and shaded: (230, 31, 26) in full light, about (115, 17, 15) aside
@@ -128,8 +145,10 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
   // a neutral place for the mouse: on the ground below the robot, between the panels
   const std::string park = std::to_string(cx) + " " + std::to_string(kHeight - 15);
   std::ostringstream script;
-  // paused while the two start screenshots are taken: the script's times are the earliest
-  // simulated times a command runs at, and the frames in between take wall time
+  // Paused from 0.15 s until the push is aimed and released: the script's times are the
+  // earliest simulated times a command runs at, and frames take wall time (more on a loaded
+  // machine). Aimed while paused, the robot stays where the test computed it and the push
+  // starts at the paused time whatever the frame rate.
   script << "0.1 move " << park << "\n"
          << "0.15 pause\n"
          << "0.15 wait-idle\n"
@@ -138,16 +157,14 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
          << "0.15 wait-idle\n"
          << "0.15 screenshot " << (d / "no_robot.png").string() << "\n"
          << "0.15 overlay robot on\n"
-         // slow motion while aiming, so that the robot stays where the test computed it
-         << "0.15 speed 0.1\n"
-         << "0.15 play\n"
          // press on the chest and pull 110 px to the right and a little down: a push of about
          // 8 N s to the left and away from the camera, which lqr_momentum recovers; released
          // after 12 frames
-         << "0.25 drag " << cx << " " << cy << " " << cx + 110 << " " << cy + 15 << " 12\n"
-         << "0.25 move " << park << "\n"
-         << "0.25 joint l_knee\n"
-         << "0.25 speed 1\n"
+         << "0.15 drag " << cx << " " << cy << " " << cx + 110 << " " << cy + 15 << " 12\n"
+         << "0.15 move " << park << "\n"
+         << "0.15 joint l_knee\n"
+         << "0.15 wait-idle\n"
+         << "0.15 play\n"
          << "1.3 speed 0.05\n"
          << "1.35 key S\n"  // the preset push backwards, at the dragged push's magnitude
          << "1.37 screenshot " << (d / "gui.png").string() << "\n"
@@ -209,7 +226,7 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
   // the preset push acts in the last screenshot: its red arrow, absent at the start
   const Box view{350, 0, 850, kHeight};
   EXPECT_GT(count(gui, view, redArrow), count(start, view, redArrow) + 400);
-  // and the dragged push came before it, early as scripted
+  // and the dragged push came before it, at the paused time
   EXPECT_LT(engine::loadScenario((d / "saved" / "session.yaml").string()).pushes.at(1).start, 0.45);
 
   // the saved session: the scenario's push, the dragged one and the key's, the change of R
@@ -231,8 +248,10 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
   EXPECT_FALSE(replayed.fell) << "lqr_momentum should recover the session's pushes";
   const std::string session_log = readFile((d / "log" / "log.csv").string());
   EXPECT_GT(session_log.size(), 100000u);
-  EXPECT_TRUE(session_log == readFile((d / "replay" / "log.csv").string()))
-      << "the replayed log differs from the session's";
+  const std::string replay_log = readFile((d / "replay" / "log.csv").string());
+  EXPECT_TRUE(session_log == replay_log)
+      << "the replayed log differs from the session's, first at " << firstDifference(session_log, replay_log)
+      << "\n" << readFile((d / "saved" / "session.yaml").string());
 
   if (const char* update = std::getenv("PUSHSIM_UPDATE_SCREENSHOTS"); update && std::string(update) == "1") {
     fs::copy_file(d / "gui.png", sourcePath("screenshots/gui.png"), fs::copy_options::overwrite_existing);
