@@ -14,8 +14,7 @@ packages=(
   libimgui-dev libglfw3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libstb-dev ffmpeg
-  libslicot-dev liblapack-dev libblas-dev
-  xvfb xauth
+  xvfb xauth                              # the GUI smoke test
 )
 
 missing=()
