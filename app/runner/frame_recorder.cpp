@@ -1,5 +1,8 @@
 #include "app/runner/frame_recorder.hpp"
 
+#include <filesystem>
+#include <system_error>
+
 #include "engine/render/ffmpeg_video_sink.hpp"
 #include "engine/render/png_sequence_sink.hpp"
 
@@ -19,6 +22,11 @@ FrameRecorder::FrameRecorder(const SimLoop& loop, const VideoOptions& options)
     : options_(options), clock_(options.fps, loop.scenario().world.dt) {
   preloadMeshes(renderer_, loop.model());
   if (!options_.video.empty()) {
+    // as --out and --frames, the video's folder is made when missing (`run --out DIR --video
+    // DIR/video.mp4` on a fresh DIR); the sink reports a folder that cannot be made
+    const std::filesystem::path folder = options_.video.parent_path();
+    std::error_code ec;
+    if (!folder.empty()) std::filesystem::create_directories(folder, ec);
     engine::FfmpegVideoDef def;
     def.width = options_.width;
     def.height = options_.height;

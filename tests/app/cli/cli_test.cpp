@@ -95,7 +95,8 @@ TEST(Cli, RunWritesAVideoThatFfprobeReads) {
   const std::string yaml = dir.write(
       "short.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
                         "\nduration: 0.5\n");
-  const std::string video = (dir.path() / "v.mp4").string();
+  // inside the run's output folder, which does not exist yet, as scripts/run.sh does
+  const std::string video = (dir.path() / "out" / "video.mp4").string();
   const Outcome o = runPushsim("run " + yaml + " -q --out " + (dir.path() / "out").string() +
                                " --video " + video + " --fps 20 --width 320 --height 180");
   ASSERT_EQ(o.exit_code, 0) << o.output;
