@@ -50,14 +50,7 @@ std::vector<int> jointGroups(const control::Model& model, const engine::Scenario
 control::ParamValues paramsFor(const engine::Scenario& s, const std::string& type) {
   const control::ControllerType* t = control::findControllerType(type);
   if (t == nullptr) throw std::invalid_argument("--controller: unknown type '" + type + "'");
-  const std::vector<control::ParamSpec> specs = t->params();
-  control::ParamValues params = control::defaultParams(specs, s.model->nj);
-  for (auto& [key, value] : params) {
-    const auto old = s.controller.params.find(key);
-    if (old != s.controller.params.end() && old->second.size() == value.size()) value = old->second;
-  }
-  control::validateParams(specs, params, s.model->nj);
-  return params;
+  return control::carryOverParams(t->params(), s.controller.params, s.model->nj);
 }
 
 void writeHeatmap(const std::filesystem::path& path, const std::string& title,

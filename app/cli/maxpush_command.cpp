@@ -139,16 +139,9 @@ engine::Scenario pushTrialScenario(const engine::Scenario& base, const MaxPushDe
       throw std::invalid_argument("maxpush: unknown controller '" + def.controller +
                                   "' (available: " + control::controllerTypeNames() + ")");
     }
-    const std::vector<control::ParamSpec> specs = type->params();
-    control::ParamValues params = control::defaultParams(specs, s.model->nj);
     // the scenario's tuning carries over where the keys mean the same
-    for (auto& [key, value] : params) {
-      const auto old = s.controller.params.find(key);
-      if (old != s.controller.params.end() && old->second.size() == value.size()) value = old->second;
-    }
-    control::validateParams(specs, params, s.model->nj);
+    s.controller.params = control::carryOverParams(type->params(), s.controller.params, s.model->nj);
     s.controller.type = def.controller;
-    s.controller.params = params;
   }
   return s;
 }

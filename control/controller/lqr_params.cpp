@@ -56,22 +56,6 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
   return specs;
 }
 
-void supportContacts(const ControllerContext& ctx, double left_share,
-                     std::vector<ContactDef>& contacts, Eigen::VectorXd& load_share) {
-  contacts.clear();
-  std::vector<double> shares;
-  if (ctx.left_support) {
-    contacts.push_back({ctx.left_sole_frame, ContactType::Flat});
-    shares.push_back(ctx.right_support ? left_share : 1.0);
-  }
-  if (ctx.right_support) {
-    contacts.push_back({ctx.right_sole_frame, ContactType::Flat});
-    shares.push_back(ctx.left_support ? 1.0 - left_share : 1.0);
-  }
-  load_share = Eigen::Map<const Eigen::VectorXd>(shares.data(),
-                                                 static_cast<Eigen::Index>(shares.size()));
-}
-
 LqrProblem lqrProblemFromParams(const ControllerContext& ctx, LqrCost cost,
                                 const ParamValues& params) {
   if (ctx.model == nullptr) throw std::invalid_argument("LQR: the context has no model");

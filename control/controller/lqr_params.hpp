@@ -15,17 +15,13 @@
 #include "control/controller/controller.hpp"
 #include "control/controller/cop_guard.hpp"
 #include "control/controller/param_spec.hpp"
+#include "control/controller/support_contacts.hpp"
 #include "control/lqr/lqr_design.hpp"
 
 namespace pushsim::control {
 
 /// The parameters of `lqr` (LqrCost::Plain) or `lqr_momentum` (LqrCost::Momentum).
 std::vector<ParamSpec> lqrParamSpecs(LqrCost cost);
-
-/// The contacts (flat soles) and load shares of the context's supporting feet; in double
-/// support `left_share` of the weight is on the left foot.
-void supportContacts(const ControllerContext& ctx, double left_share,
-                     std::vector<ContactDef>& contacts, Eigen::VectorXd& load_share);
 
 /// The design problem for the context's posture and supports.
 /// @throws std::invalid_argument on parameters that fail validateParams(), or no support.

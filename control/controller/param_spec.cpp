@@ -46,4 +46,14 @@ const ParamSpec* findParam(const std::vector<ParamSpec>& specs, const std::strin
   return nullptr;
 }
 
+ParamValues carryOverParams(const std::vector<ParamSpec>& specs, const ParamValues& from, int nj) {
+  ParamValues params = defaultParams(specs, nj);
+  for (auto& [key, value] : params) {
+    const auto old = from.find(key);
+    if (old != from.end() && old->second.size() == value.size()) value = old->second;
+  }
+  validateParams(specs, params, nj);
+  return params;
+}
+
 }  // namespace pushsim::control

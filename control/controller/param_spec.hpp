@@ -43,6 +43,11 @@ inline int paramSize(const ParamSpec& spec, int nj) {
 /// Values of every spec at its default.
 ParamValues defaultParams(const std::vector<ParamSpec>& specs, int nj);
 
+/// Values for `specs` (another controller type's, say): the defaults, with each entry of
+/// `from` whose key and size match carried over, so that shared tuning (R, left_load_share,
+/// ...) survives a change of type. @throws std::invalid_argument as validateParams.
+ParamValues carryOverParams(const std::vector<ParamSpec>& specs, const ParamValues& from, int nj);
+
 /// Checks sizes, finiteness and bounds of `values` against `specs`.
 /// @throws std::invalid_argument naming the key and entry.
 void validateParams(const std::vector<ParamSpec>& specs, const ParamValues& values, int nj);

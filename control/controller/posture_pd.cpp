@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "control/controller/support_contacts.hpp"
 #include "control/model/gravity_compensation.hpp"
 
 namespace pushsim::control {
@@ -58,21 +59,13 @@ void PosturePd::step(const Sensors& s, Command& cmd) {
 Eigen::VectorXd gravityCompensationTorque(const ControllerContext& ctx, double left_share) {
   const Model& model = *ctx.model;
   std::vector<ContactDef> feet;
-  std::vector<double> shares;
-  if (ctx.left_support) {
-    feet.push_back({ctx.left_sole_frame, ContactType::Flat});
-    shares.push_back(ctx.right_support ? left_share : 1.0);
-  }
-  if (ctx.right_support) {
-    feet.push_back({ctx.right_sole_frame, ContactType::Flat});
-    shares.push_back(ctx.left_support ? 1.0 - left_share : 1.0);
-  }
+  Eigen::VectorXd shares;
+  supportContacts(ctx, left_share, feet, shares);
   const ContactSet set = makeContactSet(model, feet);
   Data data(model);
   ContactData cdata(model, set);
   const GravityCompensationResult r = gravityCompensation(
-      model, data, set, cdata, ctx.q_ref,
-      Eigen::Map<const Eigen::VectorXd>(shares.data(), static_cast<Eigen::Index>(shares.size())));
+      model, data, set, cdata, ctx.q_ref, shares);
   if (!r.feasible) {
     throw std::invalid_argument("the supporting feet cannot hold the reference posture "
                                 "(balance residual " + std::to_string(r.residual) + ")");

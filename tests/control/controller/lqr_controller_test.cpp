@@ -197,5 +197,24 @@ TEST(LqrController, DesignFailuresAreClearErrors) {
   }
 }
 
+TEST(LqrController, ChangingTheTypeCarriesOverTheSharedParameters) {
+  const Model& model = *shippedScenario("stand").model;
+  ParamValues momentum = defaults(LqrCost::Momentum, model);
+  momentum.at("R").setConstant(130.0);
+  momentum.at("left_load_share")[0] = 0.4;
+  const ParamValues plain = carryOverParams(lqrParamSpecs(LqrCost::Plain), momentum, model.nj);
+  EXPECT_EQ(plain.at("R"), Eigen::VectorXd::Constant(model.nj, 130.0));
+  EXPECT_DOUBLE_EQ(plain.at("left_load_share")[0], 0.4);
+  EXPECT_EQ(plain.count("Q_com"), 0u);  // momentum-only keys stay behind
+  EXPECT_EQ(plain.at("Q_base_position"), defaults(LqrCost::Plain, model).at("Q_base_position"));
+  // a value of the wrong size is not carried over, and out-of-bounds values are refused
+  ParamValues odd = momentum;
+  odd.at("R").resize(3);
+  EXPECT_EQ(carryOverParams(lqrParamSpecs(LqrCost::Plain), odd, model.nj).at("R"),
+            defaults(LqrCost::Plain, model).at("R"));
+  odd.at("left_load_share")[0] = 2.0;
+  EXPECT_THROW(carryOverParams(lqrParamSpecs(LqrCost::Plain), odd, model.nj), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace pushsim::control
