@@ -1,4 +1,5 @@
 target_sources(pushsim_control PRIVATE controller_registry.cpp param_spec.cpp posture_pd.cpp reference_motion.cpp
   support_contacts.cpp)
 # LQR balance controllers (thesis ch. 3)
-target_sources(pushsim_control PRIVATE lqr_params.cpp lqr_controller.cpp pd_diag_controller.cpp cop_guard.cpp)
+target_sources(pushsim_control PRIVATE lqr_params.cpp lqr_controller.cpp pd_diag_controller.cpp cop_guard.cpp
+  foot_load_guard.cpp)

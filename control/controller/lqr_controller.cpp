@@ -26,13 +26,16 @@ LqrController::LqrController(const ControllerContext& ctx, LqrCost cost, const P
       motions_(ctx.motions),
       q_ref_(ctx.q_ref),
       v_ref_(Eigen::VectorXd::Zero(ctx.model->nv)),
-      ws_(*ctx.model) {
+      ws_(*ctx.model),
+      load_guard_(loadGuardFromParams(ctx, params)),
+      load_data_(*ctx.model, load_guard_) {
   checkGainsFor(model_, *gains_, type());
   sig_dq_ = telemetry_.add("lqr_position_error");
   sig_v_ = telemetry_.add("lqr_velocity_error");
   sig_fb_ = telemetry_.add("lqr_feedback_torque");
   sig_updates_ = telemetry_.add("lqr_gain_updates");
   sig_clamps_ = telemetry_.add("cop_guard_clamps");
+  sig_load_ = telemetry_.add("load_guard_feet");
   telemetry_.state = "balancing";
 }
 
@@ -40,10 +43,12 @@ Controller::ParamUpdate LqrController::prepareParams(const ParamValues& params) 
   std::shared_ptr<const LqrGains> gains = computeLqrGains(ctx_, cost_, params);
   checkGainsFor(model_, *gains, type());
   CopGuard guard = copGuardFromParams(ctx_, params);
-  return [gains, guard = std::move(guard)](Controller& c) {
+  FootLoadGuard load_guard = loadGuardFromParams(ctx_, params);
+  return [gains, guard = std::move(guard), load_guard = std::move(load_guard)](Controller& c) {
     auto& lqr = static_cast<LqrController&>(c);
     lqr.setGains(gains);
     lqr.guard_ = guard;
+    lqr.load_guard_ = load_guard;  // same feet and sizes: load_data_ stays valid
   };
 }
 
@@ -60,6 +65,8 @@ void LqrController::step(const Sensors& s, Command& cmd) {
   lqrLaw(model_, g.K, g.tau0, q_ref_, v_ref_, s.q, s.v, ws_, cmd.tau);
   const int nv = model_.nv;
   telemetry_.values[sig_fb_] = (cmd.tau - g.tau0).norm();
+  telemetry_.values[sig_load_] =
+      applyFootLoadGuard(model_, load_guard_, load_data_, s.q, s.v, cmd.tau);
   supportFootReadings(ctx_, s, feet_);
   telemetry_.values[sig_clamps_] = applyCopGuard(guard_, feet_, guard_state_, cmd.tau);
   telemetry_.values[sig_dq_] = ws_.x.head(nv).norm();

@@ -53,6 +53,11 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
                    "1: clamp the ankle torques of supporting feet so that their CoP stays in the sole"});
   specs.push_back({"cop_margin", PShape::Scalar, 1, 0.01, 0.0, 0.05, "m",
                    "CoP guard: the sole shrunk by this on every side"});
+  specs.push_back({"load_guard", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
+                   "1: in double support, correct the torques so that neither foot is pulled off "
+                   "the ground (foot_load_guard.hpp)"});
+  specs.push_back({"min_foot_force", PShape::Scalar, 1, 20.0, 0.0, 1e4, "N",
+                   "load guard: the normal force each foot keeps at least, by the model"});
   return specs;
 }
 
@@ -102,6 +107,12 @@ CopGuard copGuardFromParams(const ControllerContext& ctx, const ParamValues& par
   if (ctx.left_support) guard.feet.push_back(makeFootGuard(*ctx.model, ctx.q_ref, ctx.left_sole_frame));
   if (ctx.right_support) guard.feet.push_back(makeFootGuard(*ctx.model, ctx.q_ref, ctx.right_sole_frame));
   return guard;
+}
+
+FootLoadGuard loadGuardFromParams(const ControllerContext& ctx, const ParamValues& params) {
+  return makeFootLoadGuard(*ctx.model, ctx.left_sole_frame, ctx.right_sole_frame,
+                           ctx.left_support && ctx.right_support && params.at("load_guard")[0] >= 0.5,
+                           params.at("min_foot_force")[0]);
 }
 
 std::shared_ptr<const LqrGains> computeLqrGains(const ControllerContext& ctx, LqrCost cost,

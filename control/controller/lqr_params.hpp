@@ -14,6 +14,7 @@
 
 #include "control/controller/controller.hpp"
 #include "control/controller/cop_guard.hpp"
+#include "control/controller/foot_load_guard.hpp"
 #include "control/controller/param_spec.hpp"
 #include "control/controller/support_contacts.hpp"
 #include "control/lqr/lqr_design.hpp"
@@ -32,12 +33,20 @@ LqrProblem lqrProblemFromParams(const ControllerContext& ctx, LqrCost cost,
 /// parameters. @throws std::invalid_argument as makeFootGuard().
 CopGuard copGuardFromParams(const ControllerContext& ctx, const ParamValues& params);
 
+/// The foot load guard of a double-support context with the `load_guard` and
+/// `min_foot_force` parameters; disabled on one foot (nothing to pull off).
+/// @throws std::invalid_argument as makeFootLoadGuard().
+FootLoadGuard loadGuardFromParams(const ControllerContext& ctx, const ParamValues& params);
+
 /// The foot readings of the context's supporting feet in CopGuard order (left first);
 /// `out` has room for two.
-inline void supportFootReadings(const ControllerContext& ctx, const Sensors& s, FootReading* out) {
+inline void supportFootReadings(bool left, bool right, const Sensors& s, FootReading* out) {
   int i = 0;
-  if (ctx.left_support) out[i++] = {s.left_foot_normal_force, s.left_foot_cop_W};
-  if (ctx.right_support) out[i] = {s.right_foot_normal_force, s.right_foot_cop_W};
+  if (left) out[i++] = {s.left_foot_normal_force, s.left_foot_cop_W};
+  if (right) out[i] = {s.right_foot_normal_force, s.right_foot_cop_W};
+}
+inline void supportFootReadings(const ControllerContext& ctx, const Sensors& s, FootReading* out) {
+  supportFootReadings(ctx.left_support, ctx.right_support, s, out);
 }
 
 /// params -> gains (gravity compensation, linearization, CARE). Takes ~10-30 ms.

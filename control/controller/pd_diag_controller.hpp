@@ -3,7 +3,8 @@
 // whose gains are the diagonal of the LQR-momentum gain matrix,
 //     kp_j = K(j, dq_j),   kd_j = K(j, v_j),
 //     tau  = tau0 + kp (q_ref - q) + kd (v_ref - v)        (joints only, no base feedback)
-// with the same feed-forward tau0 and the same CoP guard (cop_guard.hpp). It takes the parameters of `lqr_momentum`, so the two can
+// with the same feed-forward tau0, the same CoP guard (cop_guard.hpp) and foot load guard
+// (foot_load_guard.hpp). It takes the parameters of `lqr_momentum`, so the two can
 // be compared on one scenario. A negative diagonal entry (the LQR can couple a joint against
 // itself through the base) is clipped to 0: on its own it would destabilise the joint.
 #include <memory>
@@ -43,6 +44,8 @@ class PdDiagController final : public Controller {
   CopGuardState guard_state_;
   FootReading feet_[2];
   Eigen::VectorXd q_ref_, v_ref_;
+  FootLoadGuard load_guard_;
+  FootLoadGuardData load_data_;
   Telemetry telemetry_;
   int sig_max_error_ = 0, sig_clamps_ = 0;
 };
