@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "control/actuator/joint_sensing.hpp"
 #include "control/controller/param_spec.hpp"
 #include "control/controller/reference_motion.hpp"
 #include "control/model/model.hpp"
@@ -58,6 +59,9 @@ struct ControllerContext {
   std::string left_sole_frame = "l_sole";   // flat-foot contact frames
   std::string right_sole_frame = "r_sole";
   std::vector<JointMotion> motions;  // scripted motions of q_ref (reference_motion.hpp)
+  // how the controller reads the joints (filters, finite differences); designs that are
+  // checked in the sampled loop (the LQR) include it
+  JointSensingDef joint_sensing = idealJointSensingDef();
 };
 
 class Controller {

@@ -97,6 +97,7 @@ LqrProblem lqrProblemFromParams(const ControllerContext& ctx, LqrCost cost,
   p.R = params.at("R").cwiseQuotient(effort.cwiseAbs2());
   p.R_acceleration = params.at("R_acc")[0];
   p.control_period = ctx.dt;
+  p.sensing = ctx.joint_sensing;
   return p;
 }
 

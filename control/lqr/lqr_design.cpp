@@ -82,14 +82,23 @@ LqrGains designLqr(const Model& model, const LqrProblem& problem) {
   g.K = g.care.K * N.transpose();
   g.fastest_mode = g.care.closed_loop_eigenvalues.cwiseAbs().maxCoeff();
   if (problem.control_period > 0.0) {
-    g.sampled_spectral_radius = sampledSpectralRadius(g.linearization.A_m, g.linearization.B_m,
-                                                      g.care.K, problem.control_period);
+    const bool through_sensing = !passesTrueJointState(problem.sensing);
+    const SampledLoopMode mode =
+        through_sensing
+            ? sampledDominantModeWithSensing(g.linearization.A_m, g.linearization.B_m, g.care.K,
+                                             N, problem.control_period, problem.sensing)
+            : sampledDominantMode(g.linearization.A_m, g.linearization.B_m, g.care.K,
+                                  problem.control_period);
+    g.sampled_spectral_radius = mode.spectral_radius;
+    g.sampled_dominant_frequency = mode.frequency;
     if (!(g.sampled_spectral_radius < 1.0)) {
       g.status = LqrStatus::SampledUnstable;
       g.message = "the closed loop is stable in continuous time but not sampled every " +
-                  std::to_string(problem.control_period) + " s (spectral radius " +
-                  std::to_string(g.sampled_spectral_radius) + ", fastest mode " +
-                  std::to_string(g.fastest_mode) + " rad/s): raise R or lower the velocity costs";
+                  std::to_string(problem.control_period) + " s" +
+                  (through_sensing ? " through the joint sensing filters" : "") +
+                  " (spectral radius " + std::to_string(g.sampled_spectral_radius) +
+                  " of a " + std::to_string(g.sampled_dominant_frequency) + " Hz mode; fastest mode " + std::to_string(g.fastest_mode) +
+                  " rad/s): raise R_acc or R, or lower the velocity costs";
       return g;
     }
   }

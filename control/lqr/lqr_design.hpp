@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "control/actuator/joint_sensing.hpp"
+
 #include "control/lqr/care.hpp"
 #include "control/lqr/contact_linearization.hpp"
 #include "control/lqr/lqr_cost.hpp"
@@ -36,6 +38,9 @@ struct LqrProblem {
   double R_acceleration = 0.0;
   double control_period = 0.0;         // dt of the sampled law [s]; > 0 checks the sampled
                                        // closed loop (sampled_closed_loop.hpp), 0 skips it
+  // how the law reads the joints; the sampled check includes its filters and finite
+  // differences unless it passes the true state
+  JointSensingDef sensing = idealJointSensingDef();
   ContactLinearizationDef linearization;
   GravityCompensationDef gravity;
   CareDef care;
@@ -68,6 +73,7 @@ struct LqrGains {
   Eigen::MatrixXd K;           // nj x 2nv full-state gain K_m N^T [N m/rad, N m s/rad, ...]
   double fastest_mode = 0.0;   // largest |eigenvalue| of the closed loop [rad/s]
   double sampled_spectral_radius = 0.0;  // of the sampled closed loop; 0 if not checked
+  double sampled_dominant_frequency = 0.0;  // [Hz] of its largest mode (sampled_closed_loop.hpp)
 };
 
 /// Designs the gains. Never throws on numerical trouble (status says what failed).

@@ -8,11 +8,44 @@
 // which is stable when its spectral radius is below 1.
 #include <Eigen/Core>
 
+#include "control/actuator/joint_sensing.hpp"
+
 namespace pushsim::control {
 
-/// Spectral radius of Phi - Gamma_d K for x' = A x + B u, u = -K x held over dt [s].
+/// The eigenvalue of largest modulus of a sampled closed loop.
+struct SampledLoopMode {
+  double spectral_radius = 0.0;  // its modulus; < 1: stable
+  double frequency = 0.0;        // its frequency arg(lambda) / (2 pi dt), 0 for a real mode [Hz]
+};
+
+/// The dominant mode of Phi - Gamma_d K for x' = A x + B u, u = -K x held over dt [s].
 /// @throws std::invalid_argument on inconsistent sizes or dt <= 0.
-double sampledSpectralRadius(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+SampledLoopMode sampledDominantMode(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                              const Eigen::MatrixXd& K, double dt);
+
+/// Whether `sensing` hands the controller the true joint state (no filter, measured
+/// velocity), so that the plain check above applies.
+bool passesTrueJointState(const JointSensingDef& sensing);
+
+/// The same check with the joint sensing chain of the robot between the plant and the law
+/// (joint_sensing.hpp; its linear part: noise left out). The base state is read exactly (ideal
+/// estimator), the joints through finite differences and Butterworth filters, one sample per
+/// control period. With the reduced system (A_m, B_m, K_m), its basis N (x = N x_m, full state
+/// [dq; v], 2 nv rows, joints from row 6) and the full gain K = K_m N^T:
+///     p = joint rows of N x_m,  pd = joint-rate rows of N x_m
+///     p_hat = H(p),  pd_hat = H(rate (p - p_prev))  (or H(pd) for a measured velocity)
+///     u = -K_m x_m + K_p (p - p_hat) + K_v (pd - pd_hat)
+/// with K_p, K_v the joint columns of K, and the filter and p_prev states appended to x_m:
+/// z = [x_m; s1_p; s2_p; p_prev; s1_v; s2_v] (biquads in transposed direct form II).
+/// Returns M of z_{k+1} = M z_k.
+/// @throws std::invalid_argument on inconsistent sizes, dt <= 0 or an invalid sensing def.
+Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,
+                                             const Eigen::MatrixXd& K_m, const Eigen::MatrixXd& N,
+                                             double dt, const JointSensingDef& sensing);
+
+/// The dominant mode of sampledClosedLoopWithSensing().
+SampledLoopMode sampledDominantModeWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,
+                                        const Eigen::MatrixXd& K_m, const Eigen::MatrixXd& N,
+                                        double dt, const JointSensingDef& sensing);
 
 }  // namespace pushsim::control

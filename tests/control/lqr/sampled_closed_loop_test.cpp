@@ -1,0 +1,118 @@
+// The sampled closed-loop checks: the plain one against a scalar closed form, and the one
+// through the joint sensing chain against a step-by-step simulation that runs the real
+// sensing code (senseJoints) on the same discretized plant.
+#include "control/lqr/sampled_closed_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/QR>
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace pushsim::control {
+namespace {
+
+TEST(SampledClosedLoop, ScalarSystemMatchesItsClosedForm) {
+  const double a = 3.0, b = 2.0, k = 5.0, dt = 0.01;
+  const double phi = std::exp(a * dt);
+  const double gamma = (phi - 1.0) / a * b;
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Constant(1, 1, a);
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Constant(1, 1, b);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Constant(1, 1, k);
+  EXPECT_NEAR(sampledDominantMode(A, B, K, dt).spectral_radius, std::abs(phi - gamma * k), 1e-12);
+  EXPECT_EQ(sampledDominantMode(A, B, K, dt).frequency, 0.0);  // a real pole
+  // a gain that is stabilizing in continuous time (a - b k < 0) but too high for the period
+  K(0, 0) = 150.0;
+  const SampledLoopMode fast = sampledDominantMode(A, B, K, dt);
+  EXPECT_GT(fast.spectral_radius, 1.0);
+  EXPECT_NEAR(fast.frequency, 0.5 / dt, 1e-9);  // a negative real pole alternates: Nyquist
+}
+
+struct Plant {
+  int nv = 4, nj = 2, n = 6;  // a 2-dof "base", 2 joints; reduced to 6 of the 8 states
+  Eigen::MatrixXd A, B, K_m, N, Phi, Gamma;
+  double dt = 1e-3;
+
+  Plant() {
+    std::srand(7);
+    A = Eigen::MatrixXd::Random(n, n) * 20.0;
+    B = Eigen::MatrixXd::Random(n, nj) * 10.0;
+    K_m = Eigen::MatrixXd::Random(nj, n) * 3.0;
+    const Eigen::MatrixXd R = Eigen::MatrixXd::Random(2 * nv, n);
+    N = Eigen::HouseholderQR<Eigen::MatrixXd>(R).householderQ() * Eigen::MatrixXd::Identity(2 * nv, n);
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + nj, n + nj);
+    M.topLeftCorner(n, n) = A * dt;
+    M.topRightCorner(n, nj) = B * dt;
+    const Eigen::MatrixXd E = M.exp();
+    Phi = E.topLeftCorner(n, n);
+    Gamma = E.topRightCorner(n, nj);
+  }
+};
+
+// the reduced state after `steps` samples of the loop that reads the joints through
+// senseJoints; the first sample (which initialises the filters) is taken at rest
+Eigen::VectorXd simulate(const Plant& p, const JointSensingDef& def, const Eigen::VectorXd& x0, int steps) {
+  JointSensingState sensing = makeJointSensingState(def, p.nj);
+  senseJoints(def, sensing, Eigen::VectorXd::Zero(p.nj), Eigen::VectorXd::Zero(p.nj));
+  const Eigen::MatrixXd K = p.K_m * p.N.transpose();
+  const int base = p.nv - p.nj;
+  Eigen::VectorXd x = x0;
+  for (int k = 0; k < steps; ++k) {
+    Eigen::VectorXd full = p.N * x;
+    senseJoints(def, sensing, full.segment(base, p.nj), full.segment(p.nv + base, p.nj));
+    full.segment(base, p.nj) = sensing.q;
+    full.segment(p.nv + base, p.nj) = sensing.qdot;
+    const Eigen::VectorXd u = -K * full;
+    x = p.Phi * x + p.Gamma * u;
+  }
+  return x;
+}
+
+void expectMatchesSimulation(const JointSensingDef& def) {
+  const Plant p;
+  const Eigen::MatrixXd M = sampledClosedLoopWithSensing(p.A, p.B, p.K_m, p.N, p.dt, def);
+  ASSERT_EQ(M.rows(), p.n + 5 * p.nj);
+  const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(p.n, -1.0, 1.0);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(M.rows());
+  z.head(p.n) = x0;
+  for (const int steps : {1, 2, 5, 40}) {
+    Eigen::VectorXd zk = z;
+    for (int k = 0; k < steps; ++k) zk = M * zk;
+    const Eigen::VectorXd x = simulate(p, def, x0, steps);
+    EXPECT_LT((zk.head(p.n) - x).norm(), 1e-9 * (1.0 + x.norm())) << steps << " steps";
+  }
+}
+
+TEST(SampledClosedLoop, ThroughFilteredFiniteDifferencesMatchesTheSensingCode) {
+  JointSensingDef def;  // the robot's: finite differences, both filters at 25 Hz
+  def.position_noise_std = 0.0;
+  expectMatchesSimulation(def);
+  def.cutoff = 80.0;
+  def.filter_position = false;
+  expectMatchesSimulation(def);
+  def.velocity_source = VelocitySource::Measured;
+  def.filter_position = true;
+  expectMatchesSimulation(def);
+}
+
+TEST(SampledClosedLoop, TrueStateSensingGivesThePlainRadius) {
+  const Plant p;
+  const JointSensingDef ideal = idealJointSensingDef();
+  EXPECT_TRUE(passesTrueJointState(ideal));
+  EXPECT_FALSE(passesTrueJointState(JointSensingDef{}));
+  const SampledLoopMode with = sampledDominantModeWithSensing(p.A, p.B, p.K_m, p.N, p.dt, ideal);
+  const SampledLoopMode plain = sampledDominantMode(p.A, p.B, p.K_m, p.dt);
+  EXPECT_NEAR(with.spectral_radius, plain.spectral_radius, 1e-9);
+  EXPECT_NEAR(with.frequency, plain.frequency, 1e-6);
+}
+
+TEST(SampledClosedLoop, RejectsInconsistentSizes) {
+  const Plant p;
+  EXPECT_THROW(sampledClosedLoopWithSensing(p.A, p.B, p.K_m, p.N.topRows(7), p.dt, JointSensingDef{}),
+               std::invalid_argument);
+  EXPECT_THROW(sampledClosedLoopWithSensing(p.A, p.B, p.K_m, p.N, 0.0, JointSensingDef{}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pushsim::control
