@@ -27,15 +27,15 @@ LqrController::LqrController(const ControllerContext& ctx, LqrCost cost, const P
       q_ref_(ctx.q_ref),
       v_ref_(Eigen::VectorXd::Zero(ctx.model->nv)),
       ws_(*ctx.model),
-      load_guard_(loadGuardFromParams(ctx, params)),
-      load_data_(*ctx.model, load_guard_) {
+      wrench_guard_(wrenchGuardFromParams(ctx, params)),
+      wrench_data_(*ctx.model, wrench_guard_) {
   checkGainsFor(model_, *gains_, type());
   sig_dq_ = telemetry_.add("lqr_position_error");
   sig_v_ = telemetry_.add("lqr_velocity_error");
   sig_fb_ = telemetry_.add("lqr_feedback_torque");
   sig_updates_ = telemetry_.add("lqr_gain_updates");
   sig_clamps_ = telemetry_.add("cop_guard_clamps");
-  sig_load_ = telemetry_.add("load_guard_feet");
+  sig_wrench_ = telemetry_.add("wrench_guard");  // WrenchGuardOutcome: 0 off ... 4 model error
   telemetry_.state = "balancing";
 }
 
@@ -43,12 +43,12 @@ Controller::ParamUpdate LqrController::prepareParams(const ParamValues& params) 
   std::shared_ptr<const LqrGains> gains = computeLqrGains(ctx_, cost_, params);
   checkGainsFor(model_, *gains, type());
   CopGuard guard = copGuardFromParams(ctx_, params);
-  FootLoadGuard load_guard = loadGuardFromParams(ctx_, params);
-  return [gains, guard = std::move(guard), load_guard = std::move(load_guard)](Controller& c) {
+  ContactWrenchGuard wrench_guard = wrenchGuardFromParams(ctx_, params);
+  return [gains, guard = std::move(guard), wrench_guard = std::move(wrench_guard)](Controller& c) {
     auto& lqr = static_cast<LqrController&>(c);
     lqr.setGains(gains);
     lqr.guard_ = guard;
-    lqr.load_guard_ = load_guard;  // same feet and sizes: load_data_ stays valid
+    lqr.wrench_guard_ = wrench_guard;  // same feet and sizes: wrench_data_ stays valid
   };
 }
 
@@ -65,10 +65,10 @@ void LqrController::step(const Sensors& s, Command& cmd) {
   lqrLaw(model_, g.K, g.tau0, q_ref_, v_ref_, s.q, s.v, ws_, cmd.tau);
   const int nv = model_.nv;
   telemetry_.values[sig_fb_] = (cmd.tau - g.tau0).norm();
-  telemetry_.values[sig_load_] =
-      applyFootLoadGuard(model_, load_guard_, load_data_, s.q, s.v, cmd.tau);
-  supportFootReadings(ctx_, s, feet_);
-  telemetry_.values[sig_clamps_] = applyCopGuard(guard_, feet_, guard_state_, cmd.tau);
+  const FootGuardsOutcome guarded =
+      applyFootGuards(model_, ctx_, wrench_guard_, wrench_data_, guard_, guards_state_, s, cmd.tau);
+  telemetry_.values[sig_clamps_] = guarded.ankle_clamps;
+  telemetry_.values[sig_wrench_] = static_cast<double>(guarded.wrench);
   telemetry_.values[sig_dq_] = ws_.x.head(nv).norm();
   telemetry_.values[sig_v_] = ws_.x.tail(nv).norm();
   telemetry_.values[sig_updates_] = updates_;

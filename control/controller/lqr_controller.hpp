@@ -5,14 +5,15 @@
 //     q_ref, v_ref = referenceAt(t)   (scripted motions of the posture, or the posture)
 //     tau = tau0 - K [q [-] q_ref; v - v_ref]                                   (3.20)
 // with K and tau0 designed for the context's posture and supporting feet (double or single
-// support). In double support a foot load guard (foot_load_guard.hpp) then keeps the torques
-// from pulling either foot off the ground, and the CoP guard keeps each foot flat. Live tuning: prepareParams() designs new gains (milliseconds, any thread) and
+// support). The feet are then guarded: in double support by the contact wrench guard
+// (contact_wrench_guard.hpp), on one foot, or when that guard is infeasible, by the CoP clamp
+// (cop_guard.hpp). Live tuning: prepareParams() designs new gains (milliseconds, any thread) and
 // returns the update that swaps them in between two ticks.
 #include <memory>
 #include <vector>
 
 #include "control/controller/controller.hpp"
-#include "control/controller/foot_load_guard.hpp"
+#include "control/controller/foot_guards.hpp"
 #include "control/controller/lqr_params.hpp"
 #include "control/lqr/lqr_law.hpp"
 
@@ -36,7 +37,7 @@ class LqrController final : public Controller {
   void setGains(std::shared_ptr<const LqrGains> gains);
   const LqrGains& gains() const { return *gains_; }
   const CopGuard& copGuard() const { return guard_; }
-  const FootLoadGuard& loadGuard() const { return load_guard_; }
+  const ContactWrenchGuard& wrenchGuard() const { return wrench_guard_; }
   LqrCost cost() const { return cost_; }
 
  private:
@@ -45,15 +46,14 @@ class LqrController final : public Controller {
   LqrCost cost_;
   std::shared_ptr<const LqrGains> gains_;
   CopGuard guard_;
-  CopGuardState guard_state_;
-  FootReading feet_[2];  // readings of the guard's feet
+  FootGuardsState guards_state_;
   std::vector<JointMotion> motions_;
   Eigen::VectorXd q_ref_, v_ref_;
   LqrLawWorkspace ws_;
-  FootLoadGuard load_guard_;
-  FootLoadGuardData load_data_;
+  ContactWrenchGuard wrench_guard_;
+  ContactWrenchGuardData wrench_data_;
   Telemetry telemetry_;
-  int sig_dq_ = 0, sig_v_ = 0, sig_fb_ = 0, sig_updates_ = 0, sig_clamps_ = 0, sig_load_ = 0;
+  int sig_dq_ = 0, sig_v_ = 0, sig_fb_ = 0, sig_updates_ = 0, sig_clamps_ = 0, sig_wrench_ = 0;
   int updates_ = 0;
 };
 

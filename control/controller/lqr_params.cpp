@@ -50,14 +50,14 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
   specs.push_back({"left_load_share", PShape::Scalar, 1, 0.5, 0.0, 1.0, "-",
                    "share of the weight on the left foot in double support (feed-forward tau0)"});
   specs.push_back({"cop_guard", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
-                   "1: clamp the ankle torques of supporting feet so that their CoP stays in the sole"});
+                   "1: guard the supporting feet: in double support the contact wrench guard "
+                   "(model-predicted wrenches: each foot pushes with >= min_foot_force, its CoP "
+                   "inside the sole shrunk by cop_margin); on one foot, and when the guard is "
+                   "infeasible, clamp the ankle torques by the measured CoP"});
   specs.push_back({"cop_margin", PShape::Scalar, 1, 0.01, 0.0, 0.05, "m",
-                   "CoP guard: the sole shrunk by this on every side"});
-  specs.push_back({"load_guard", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
-                   "1: in double support, correct the torques so that neither foot is pulled off "
-                   "the ground (foot_load_guard.hpp)"});
-  specs.push_back({"min_foot_force", PShape::Scalar, 1, 20.0, 0.0, 1e4, "N",
-                   "load guard: the normal force each foot keeps at least, by the model"});
+                   "foot guards: the sole shrunk by this on every side"});
+  specs.push_back({"min_foot_force", PShape::Scalar, 1, 50.0, 0.0, 1e4, "N",
+                   "contact wrench guard: the normal force each foot keeps at least, by the model"});
   return specs;
 }
 
@@ -110,10 +110,13 @@ CopGuard copGuardFromParams(const ControllerContext& ctx, const ParamValues& par
   return guard;
 }
 
-FootLoadGuard loadGuardFromParams(const ControllerContext& ctx, const ParamValues& params) {
-  return makeFootLoadGuard(*ctx.model, ctx.left_sole_frame, ctx.right_sole_frame,
-                           ctx.left_support && ctx.right_support && params.at("load_guard")[0] >= 0.5,
-                           params.at("min_foot_force")[0]);
+ContactWrenchGuard wrenchGuardFromParams(const ControllerContext& ctx, const ParamValues& params) {
+  std::vector<std::string> soles;
+  if (ctx.left_support) soles.push_back(ctx.left_sole_frame);
+  if (ctx.right_support) soles.push_back(ctx.right_sole_frame);
+  return makeContactWrenchGuard(*ctx.model, ctx.q_ref, soles,
+                                ctx.left_support && ctx.right_support && params.at("cop_guard")[0] >= 0.5,
+                                params.at("min_foot_force")[0], params.at("cop_margin")[0]);
 }
 
 std::shared_ptr<const LqrGains> computeLqrGains(const ControllerContext& ctx, LqrCost cost,

@@ -14,7 +14,7 @@
 
 #include "control/controller/controller.hpp"
 #include "control/controller/cop_guard.hpp"
-#include "control/controller/foot_load_guard.hpp"
+#include "control/controller/contact_wrench_guard.hpp"
 #include "control/controller/param_spec.hpp"
 #include "control/controller/support_contacts.hpp"
 #include "control/lqr/lqr_design.hpp"
@@ -33,10 +33,11 @@ LqrProblem lqrProblemFromParams(const ControllerContext& ctx, LqrCost cost,
 /// parameters. @throws std::invalid_argument as makeFootGuard().
 CopGuard copGuardFromParams(const ControllerContext& ctx, const ParamValues& params);
 
-/// The foot load guard of a double-support context with the `load_guard` and
-/// `min_foot_force` parameters; disabled on one foot (nothing to pull off).
-/// @throws std::invalid_argument as makeFootLoadGuard().
-FootLoadGuard loadGuardFromParams(const ControllerContext& ctx, const ParamValues& params);
+/// The contact wrench guard of the context's supporting feet with the `cop_guard`,
+/// `cop_margin` and `min_foot_force` parameters. Enabled in double support only: on one foot
+/// the measured-CoP clamp of copGuardFromParams() recovered more (docs/lqr.md).
+/// @throws std::invalid_argument as makeContactWrenchGuard().
+ContactWrenchGuard wrenchGuardFromParams(const ControllerContext& ctx, const ParamValues& params);
 
 /// The foot readings of the context's supporting feet in CopGuard order (left first);
 /// `out` has room for two.

@@ -28,8 +28,8 @@ PdDiagController::PdDiagController(const ControllerContext& ctx, const ParamValu
       guard_(copGuardFromParams(ctx, params)),
       q_ref_(ctx.q_ref),
       v_ref_(Eigen::VectorXd::Zero(ctx.model->nv)),
-      load_guard_(loadGuardFromParams(ctx, params)),
-      load_data_(*ctx.model, load_guard_) {
+      wrench_guard_(wrenchGuardFromParams(ctx, params)),
+      wrench_data_(*ctx.model, wrench_guard_) {
   sig_max_error_ = telemetry_.add("pd_max_joint_error");
   sig_clamps_ = telemetry_.add("cop_guard_clamps");
   telemetry_.state = "balancing";
@@ -38,13 +38,13 @@ PdDiagController::PdDiagController(const ControllerContext& ctx, const ParamValu
 Controller::ParamUpdate PdDiagController::prepareParams(const ParamValues& params) const {
   PdDiagGains gains = pdDiagGains(model_, *computeLqrGains(ctx_, LqrCost::Momentum, params));
   CopGuard guard = copGuardFromParams(ctx_, params);
-  FootLoadGuard load_guard = loadGuardFromParams(ctx_, params);
+  ContactWrenchGuard wrench_guard = wrenchGuardFromParams(ctx_, params);
   return [gains = std::move(gains), guard = std::move(guard),
-          load_guard = std::move(load_guard)](Controller& c) {
+          wrench_guard = std::move(wrench_guard)](Controller& c) {
     auto& pd = static_cast<PdDiagController&>(c);
     pd.gains_ = gains;
     pd.guard_ = guard;
-    pd.load_guard_ = load_guard;
+    pd.wrench_guard_ = wrench_guard;
   };
 }
 
@@ -56,9 +56,9 @@ void PdDiagController::step(const Sensors& s, Command& cmd) {
   const auto ed = v_ref_.tail(nj) - s.v.tail(nj);
   cmd.tau = g.tau0 + g.kp.cwiseProduct(e) + g.kd.cwiseProduct(ed);
   telemetry_.values[sig_max_error_] = e.cwiseAbs().maxCoeff();
-  applyFootLoadGuard(model_, load_guard_, load_data_, s.q, s.v, cmd.tau);
-  supportFootReadings(ctx_, s, feet_);
-  telemetry_.values[sig_clamps_] = applyCopGuard(guard_, feet_, guard_state_, cmd.tau);
+  telemetry_.values[sig_clamps_] =
+      applyFootGuards(model_, ctx_, wrench_guard_, wrench_data_, guard_, guards_state_, s, cmd.tau)
+          .ankle_clamps;
 }
 
 }  // namespace pushsim::control

@@ -3,14 +3,14 @@
 // whose gains are the diagonal of the LQR-momentum gain matrix,
 //     kp_j = K(j, dq_j),   kd_j = K(j, v_j),
 //     tau  = tau0 + kp (q_ref - q) + kd (v_ref - v)        (joints only, no base feedback)
-// with the same feed-forward tau0, the same CoP guard (cop_guard.hpp) and foot load guard
-// (foot_load_guard.hpp). It takes the parameters of `lqr_momentum`, so the two can
+// with the same feed-forward tau0 and the same foot guards (foot_guards.hpp). It takes the parameters of `lqr_momentum`, so the two can
 // be compared on one scenario. A negative diagonal entry (the LQR can couple a joint against
 // itself through the base) is clipped to 0: on its own it would destabilise the joint.
 #include <memory>
 #include <vector>
 
 #include "control/controller/controller.hpp"
+#include "control/controller/foot_guards.hpp"
 #include "control/controller/lqr_params.hpp"
 
 namespace pushsim::control {
@@ -41,11 +41,10 @@ class PdDiagController final : public Controller {
   const Model& model_;
   PdDiagGains gains_;
   CopGuard guard_;
-  CopGuardState guard_state_;
-  FootReading feet_[2];
+  FootGuardsState guards_state_;
   Eigen::VectorXd q_ref_, v_ref_;
-  FootLoadGuard load_guard_;
-  FootLoadGuardData load_data_;
+  ContactWrenchGuard wrench_guard_;
+  ContactWrenchGuardData wrench_data_;
   Telemetry telemetry_;
   int sig_max_error_ = 0, sig_clamps_ = 0;
 };

@@ -3,6 +3,8 @@
 // Its executable links tests/support/counting_allocator.cpp, which counts heap allocations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstdlib>
 #include <new>
 #include <random>
@@ -54,6 +56,38 @@ TEST(ControllerNoAllocation, LqrAndPdDiagStepsDoNotAllocate) {
       EXPECT_TRUE(cmd.tau.allFinite());
     }
   }
+}
+
+// a state far enough from the posture that the contact wrench guard has to correct the torques
+// (its QP path), in double support
+TEST(ControllerNoAllocation, TheContactWrenchGuardCorrectsWithoutAllocating) {
+  const engine::Scenario& s = testing::shippedScenario("stand");
+  const Model& model = *s.model;
+  LqrController c(testing::contextOf(s), LqrCost::Momentum, s.controller.params);
+  const auto& names = c.telemetry().names;
+  const auto it = std::find(names.begin(), names.end(), "wrench_guard");
+  ASSERT_NE(it, names.end());
+  const auto signal = it - names.begin();
+  Sensors sensors;
+  sensors.q = s.q0;
+  sensors.q[1] += 0.08;  // base 8 cm to the left of the posture
+  sensors.v = Eigen::VectorXd::Zero(model.nv);
+  sensors.v[3] = 2.0;    // rolling [rad/s]
+  Command cmd;
+  cmd.tau.resize(model.nj);
+  c.step(sensors, cmd);
+  ASSERT_EQ(c.telemetry().values[signal], static_cast<double>(WrenchGuardOutcome::Corrected));
+  int corrected = 0;
+  const long n = allocationsDuring([&] {
+    for (int k = 0; k < 100; ++k) {
+      sensors.t = 1.0 + 0.001 * k;
+      c.step(sensors, cmd);
+      corrected += c.telemetry().values[signal] == static_cast<double>(WrenchGuardOutcome::Corrected);
+    }
+  });
+  EXPECT_EQ(n, 0);
+  EXPECT_EQ(corrected, 100);
+  EXPECT_TRUE(cmd.tau.allFinite());
 }
 
 }  // namespace

@@ -35,22 +35,23 @@ TEST(LqrPushRecovery, LqrMomentumRecoversTorsoPushesFromBehindAndFront) {
   EXPECT_LT(loop.maxSoleSlide().maxCoeff(), 0.01);
 }
 
-// sideways the push unloads the far foot; with the foot load guard (the default) the welded-foot
-// gains no longer pull it up, and 10 N s from either side (100 N for 0.1 s, above the
-// thesis' 8.1-8.6 N s lateral) is recovered
-TEST(LqrPushRecovery, LqrMomentumRecoversSidewaysPushesWithTheLoadGuard) {
+// sideways the push unloads the far foot; with the contact wrench guard (the default) the
+// welded-foot gains no longer pull it up, and 15 N s from either side (150 N for 0.1 s; the
+// thesis' robot took 8.1-8.6 N s lateral) is recovered. Without the guard the robot fell from
+// 10 N s on (docs/lqr.md).
+TEST(LqrPushRecovery, LqrMomentumRecoversSidewaysPushesWithTheContactWrenchGuard) {
   for (const double side : {1.0, -1.0}) {
     engine::Scenario s =
         engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_double_support.yaml"));
-    ASSERT_GE(s.controller.params.at("load_guard")[0], 0.5);
+    ASSERT_GE(s.controller.params.at("cop_guard")[0], 0.5);
     s.pushes.resize(1);
     s.pushes[0].direction_W = Eigen::Vector3d(0.0, side, 0.0);
-    s.pushes[0].force = 100.0;
+    s.pushes[0].force = 150.0;
     s.duration = s.pushes[0].start + s.pushes[0].duration + 3.0;
     SimLoop loop(s);
     const RunResult r = runHeadless(loop, RunOptions{});
     EXPECT_FALSE(r.fell) << "side " << side << ": " << loop.fall().reason;
-    EXPECT_NEAR(loop.pushImpulses()[0].y(), 10.0 * side, 1e-9);
+    EXPECT_NEAR(loop.pushImpulses()[0].y(), 15.0 * side, 1e-9);
     EXPECT_LT(r.final_com_deviation, 0.02) << "side " << side;
   }
 }
