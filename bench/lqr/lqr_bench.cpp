@@ -53,6 +53,24 @@ void BM_LqrDesign(benchmark::State& state, const std::string& support) {
 BENCHMARK_CAPTURE(BM_LqrDesign, double_support, std::string("double"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LqrDesign, single_support, std::string("single"))->Unit(benchmark::kMillisecond);
 
+// the double-support design checked through the robot's joint sensing (filters and finite
+// differences in the sampled loop: 205 states instead of 50), with an R_acc it passes
+void BM_LqrDesignRobotSensing(benchmark::State& state) {
+  const engine::Scenario& s = scenario("double");
+  control::ControllerContext ctx = engine::controllerContext(s);
+  ctx.joint_sensing = control::JointSensingDef{};  // the robot's defaults
+  control::ParamValues params = momentumParams(s);
+  params["R_acc"].setConstant(2e-4);
+  double radius = 0.0;
+  for (auto _ : state) {
+    const auto gains = control::computeLqrGains(ctx, control::LqrCost::Momentum, params);
+    radius = gains->sampled_spectral_radius;
+    benchmark::DoNotOptimize(gains->K.data());
+  }
+  state.counters["sampled_radius"] = radius;
+}
+BENCHMARK(BM_LqrDesignRobotSensing)->Unit(benchmark::kMillisecond);
+
 // the pieces of the double-support design
 void BM_Linearization(benchmark::State& state) {
   const engine::Scenario& s = scenario("double");
@@ -116,8 +134,28 @@ void BM_LqrControllerStep(benchmark::State& state) {
 }
 BENCHMARK(BM_LqrControllerStep)->Unit(benchmark::kMicrosecond);
 
+// the same step in a state where the contact wrench guard has to correct the torques (its QP)
+void BM_LqrControllerStepGuardCorrecting(benchmark::State& state) {
+  const engine::Scenario& s = scenario("double");
+  const control::Model& m = *s.model;
+  control::LqrController c(engine::controllerContext(s), control::LqrCost::Momentum, momentumParams(s));
+  control::Sensors sensors;
+  sensors.q = s.q0;
+  sensors.q[1] += 0.08;  // base 8 cm to the left
+  sensors.v = Eigen::VectorXd::Zero(m.nv);
+  sensors.v[3] = 2.0;    // rolling [rad/s]
+  control::Command cmd;
+  cmd.tau.resize(m.nj);
+  for (auto _ : state) {
+    c.step(sensors, cmd);
+    benchmark::DoNotOptimize(cmd.tau.data());
+  }
+}
+BENCHMARK(BM_LqrControllerStepGuardCorrecting)->Unit(benchmark::kMicrosecond);
+
 // whole headless runs (Bullet, sensing, torque loop, LQR, no log), as a real-time factor:
-// arg 0 the ideal torque source, arg 1 the 5 kHz eq. 2.2 torque loop with robot sensing
+// arg 0 the ideal torque source, arg 1 the 5 kHz eq. 2.2 torque loop (joint sensing ideal:
+// the default gains are not stable through the robot's sensing filters, docs/lqr.md)
 void BM_HeadlessLqrStack(benchmark::State& state) {
   engine::Scenario s = scenario("double");
   s.duration = 5.0;
