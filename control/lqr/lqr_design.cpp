@@ -85,8 +85,8 @@ LqrGains designLqr(const Model& model, const LqrProblem& problem) {
     const bool through_sensing = !passesTrueJointState(problem.sensing);
     const SampledLoopMode mode =
         through_sensing
-            ? sampledDominantModeWithSensing(g.linearization.A_m, g.linearization.B_m, g.care.K,
-                                             N, problem.control_period, problem.sensing)
+            ? sampledDominantModeWithSensing(g.linearization.A_m, g.linearization.B_m, g.K, N,
+                                             problem.control_period, problem.sensing)
             : sampledDominantMode(g.linearization.A_m, g.linearization.B_m, g.care.K,
                                   problem.control_period);
     g.sampled_spectral_radius = mode.spectral_radius;

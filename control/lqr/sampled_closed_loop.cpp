@@ -51,15 +51,15 @@ bool passesTrueJointState(const JointSensingDef& sensing) {
 }
 
 Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,
-                                             const Eigen::MatrixXd& K_m, const Eigen::MatrixXd& N,
+                                             const Eigen::MatrixXd& K, const Eigen::MatrixXd& N,
                                              double dt, const JointSensingDef& sensing) {
   const Eigen::Index n = A_m.rows();
   const Eigen::Index nj = B_m.cols();
   const Eigen::Index nv = N.rows() / 2;
-  if (A_m.cols() != n || B_m.rows() != n || K_m.rows() != nj || K_m.cols() != n ||
-      N.cols() != n || N.rows() != 2 * nv || nv < nj) {
+  if (A_m.cols() != n || B_m.rows() != n || N.cols() != n || N.rows() != 2 * nv || nv < nj ||
+      K.rows() != nj || K.cols() != 2 * nv) {
     throw std::invalid_argument(
-        "sampledClosedLoopWithSensing: expected A_m n x n, B_m n x nj, K_m nj x n, N 2nv x n");
+        "sampledClosedLoopWithSensing: expected A_m n x n, B_m n x nj, K nj x 2nv, N 2nv x n");
   }
   if (!(dt > 0.0)) throw std::invalid_argument("sampledClosedLoopWithSensing: dt must be > 0");
   validateJointSensingDef(sensing);
@@ -71,7 +71,7 @@ Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const E
 
   Eigen::MatrixXd Phi, Gamma;
   discretize(A_m, B_m, dt, Phi, Gamma);
-  const Eigen::MatrixXd K = K_m * N.transpose();
+  const Eigen::MatrixXd K_m = K * N;
   const auto K_p = K.middleCols(base, nj);
   const auto K_v = K.middleCols(nv + base, nj);
 
@@ -113,9 +113,9 @@ Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const E
 }
 
 SampledLoopMode sampledDominantModeWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,
-                                              const Eigen::MatrixXd& K_m, const Eigen::MatrixXd& N,
+                                              const Eigen::MatrixXd& K, const Eigen::MatrixXd& N,
                                               double dt, const JointSensingDef& sensing) {
-  return dominantMode(sampledClosedLoopWithSensing(A_m, B_m, K_m, N, dt, sensing), dt);
+  return dominantMode(sampledClosedLoopWithSensing(A_m, B_m, K, N, dt, sensing), dt);
 }
 
 }  // namespace pushsim::control

@@ -30,8 +30,10 @@ bool passesTrueJointState(const JointSensingDef& sensing);
 /// The same check with the joint sensing chain of the robot between the plant and the law
 /// (joint_sensing.hpp; its linear part: noise left out). The base state is read exactly (ideal
 /// estimator), the joints through finite differences and Butterworth filters, one sample per
-/// control period. With the reduced system (A_m, B_m, K_m), its basis N (x = N x_m, full state
-/// [dq; v], 2 nv rows, joints from row 6) and the full gain K = K_m N^T:
+/// control period. With the reduced system (A_m, B_m), its basis N (x = N x_m, full state
+/// [dq; v], 2 nv rows, joints from row 6) and the full gain K the law applies (K_m = K N; only
+/// K's values on the subspace enter the design, but the sensing errors are joint errors, off
+/// the subspace, so the check takes the applied K):
 ///     p = joint rows of N x_m,  pd = joint-rate rows of N x_m
 ///     p_hat = H(p),  pd_hat = H(rate (p - p_prev))  (or H(pd) for a measured velocity)
 ///     u = -K_m x_m + K_p (p - p_hat) + K_v (pd - pd_hat)
@@ -40,12 +42,12 @@ bool passesTrueJointState(const JointSensingDef& sensing);
 /// Returns M of z_{k+1} = M z_k.
 /// @throws std::invalid_argument on inconsistent sizes, dt <= 0 or an invalid sensing def.
 Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,
-                                             const Eigen::MatrixXd& K_m, const Eigen::MatrixXd& N,
+                                             const Eigen::MatrixXd& K, const Eigen::MatrixXd& N,
                                              double dt, const JointSensingDef& sensing);
 
 /// The dominant mode of sampledClosedLoopWithSensing().
 SampledLoopMode sampledDominantModeWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,
-                                        const Eigen::MatrixXd& K_m, const Eigen::MatrixXd& N,
-                                        double dt, const JointSensingDef& sensing);
+                                              const Eigen::MatrixXd& K, const Eigen::MatrixXd& N,
+                                              double dt, const JointSensingDef& sensing);
 
 }  // namespace pushsim::control

@@ -70,7 +70,7 @@ Eigen::VectorXd simulate(const Plant& p, const JointSensingDef& def, const Eigen
 
 void expectMatchesSimulation(const JointSensingDef& def) {
   const Plant p;
-  const Eigen::MatrixXd M = sampledClosedLoopWithSensing(p.A, p.B, p.K_m, p.N, p.dt, def);
+  const Eigen::MatrixXd M = sampledClosedLoopWithSensing(p.A, p.B, p.K_m * p.N.transpose(), p.N, p.dt, def);
   ASSERT_EQ(M.rows(), p.n + 5 * p.nj);
   const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(p.n, -1.0, 1.0);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(M.rows());
@@ -100,7 +100,7 @@ TEST(SampledClosedLoop, TrueStateSensingGivesThePlainRadius) {
   const JointSensingDef ideal = idealJointSensingDef();
   EXPECT_TRUE(passesTrueJointState(ideal));
   EXPECT_FALSE(passesTrueJointState(JointSensingDef{}));
-  const SampledLoopMode with = sampledDominantModeWithSensing(p.A, p.B, p.K_m, p.N, p.dt, ideal);
+  const SampledLoopMode with = sampledDominantModeWithSensing(p.A, p.B, p.K_m * p.N.transpose(), p.N, p.dt, ideal);
   const SampledLoopMode plain = sampledDominantMode(p.A, p.B, p.K_m, p.dt);
   EXPECT_NEAR(with.spectral_radius, plain.spectral_radius, 1e-9);
   EXPECT_NEAR(with.frequency, plain.frequency, 1e-6);
@@ -108,9 +108,9 @@ TEST(SampledClosedLoop, TrueStateSensingGivesThePlainRadius) {
 
 TEST(SampledClosedLoop, RejectsInconsistentSizes) {
   const Plant p;
-  EXPECT_THROW(sampledClosedLoopWithSensing(p.A, p.B, p.K_m, p.N.topRows(7), p.dt, JointSensingDef{}),
+  EXPECT_THROW(sampledClosedLoopWithSensing(p.A, p.B, p.K_m * p.N.transpose(), p.N.topRows(6), p.dt, JointSensingDef{}),
                std::invalid_argument);
-  EXPECT_THROW(sampledClosedLoopWithSensing(p.A, p.B, p.K_m, p.N, 0.0, JointSensingDef{}),
+  EXPECT_THROW(sampledClosedLoopWithSensing(p.A, p.B, p.K_m * p.N.transpose(), p.N, 0.0, JointSensingDef{}),
                std::invalid_argument);
 }
 
