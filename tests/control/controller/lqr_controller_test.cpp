@@ -64,6 +64,31 @@ TEST(LqrController, GainsForDoubleAndSingleSupportAreStableAndAccurate) {
   }
 }
 
+// the sampled check runs through the context's joint sensing: the robot's filters and finite
+// differences make the default gains unstable (docs/lqr.md), which the design reports instead
+// of letting the robot fall; a larger R_acc passes
+TEST(LqrController, TheSampledCheckRunsThroughTheJointSensing) {
+  const engine::Scenario& s = shippedScenario("stand");
+  ControllerContext ctx = contextOf(s);
+  ctx.joint_sensing = JointSensingDef{};  // the robot's sensing
+  ParamValues p = defaults(LqrCost::Momentum, *s.model);
+  try {
+    const LqrController c(ctx, LqrCost::Momentum, p);
+    ADD_FAILURE() << "the default R_acc must fail through the robot's sensing";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("sampled_unstable"), std::string::npos) << what;
+    EXPECT_NE(what.find("sensing"), std::string::npos) << what;
+    EXPECT_NE(what.find(" Hz mode"), std::string::npos) << what;
+  }
+  // the same gains pass the check of the ideal sensing
+  EXPECT_LT(computeLqrGains(contextOf(s), LqrCost::Momentum, p)->sampled_spectral_radius, 1.0);
+  p["R_acc"].setConstant(2e-4);
+  const auto g = computeLqrGains(ctx, LqrCost::Momentum, p);
+  ASSERT_EQ(g->status, LqrStatus::Ok) << g->message;
+  EXPECT_LT(g->sampled_spectral_radius, 1.0);
+}
+
 // at the posture the controller outputs tau0, which holds the posture (qdd = 0 with the
 // contacts); off it, tau0 - K x
 TEST(LqrController, StepIsTheLinearLawAboutTheHeldPosture) {

@@ -56,6 +56,21 @@ TEST(LqrPushRecovery, LqrMomentumRecoversSidewaysPushesWithTheContactWrenchGuard
   }
 }
 
+// through the robot's joint sensing (noise, finite differences, 25 Hz filters) with the
+// R_acc the sampled check accepts, 6 N s from behind and then from the front are recovered
+TEST(LqrPushRecovery, RecoversThroughTheRobotsJointSensing) {
+  const engine::Scenario s =
+      engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_robot_sensing.yaml"));
+  ASSERT_GT(s.actuation.joint_sensing.cutoff, 0.0);
+  ASSERT_TRUE(s.actuation.joint_sensing.filter_velocity);
+  SimLoop loop(s);
+  const RunResult r = runHeadless(loop, RunOptions{});
+  EXPECT_FALSE(r.fell) << loop.fall().reason;
+  EXPECT_NEAR(loop.pushImpulses()[0].x(), 6.0, 1e-9);
+  EXPECT_NEAR(loop.pushImpulses()[1].x(), -6.0, 1e-9);
+  EXPECT_LT(r.final_com_deviation, 0.02);
+}
+
 // the thesis' baseline: the independent-joint PD with the diagonal of the same gains does not
 // recover from the 15 N s push from behind (it falls, or its CoM does not come back). With our
 // default costs it does not even hold the standing posture still (docs/lqr.md), so this
