@@ -118,6 +118,8 @@ void BM_LqrLaw(benchmark::State& state) {
 }
 BENCHMARK(BM_LqrLaw)->Unit(benchmark::kMicrosecond);
 
+// arg 0: a state near the posture, where the contact wrench guard only checks its rows (one
+// contact-dynamics solve); arg 1: a state where it has to correct the torques (its QP)
 void BM_LqrControllerStep(benchmark::State& state) {
   const engine::Scenario& s = scenario("double");
   const control::Model& m = *s.model;
@@ -125,6 +127,11 @@ void BM_LqrControllerStep(benchmark::State& state) {
   control::Sensors sensors;
   sensors.q = s.q0;
   sensors.v = Eigen::VectorXd::Constant(m.nv, 0.01);
+  if (state.range(0) == 1) {
+    sensors.q[1] += 0.08;  // base 8 cm to the left
+    sensors.v.setZero();
+    sensors.v[3] = 2.0;    // rolling [rad/s]
+  }
   control::Command cmd;
   cmd.tau.resize(m.nj);
   for (auto _ : state) {
@@ -132,26 +139,7 @@ void BM_LqrControllerStep(benchmark::State& state) {
     benchmark::DoNotOptimize(cmd.tau.data());
   }
 }
-BENCHMARK(BM_LqrControllerStep)->Unit(benchmark::kMicrosecond);
-
-// the same step in a state where the contact wrench guard has to correct the torques (its QP)
-void BM_LqrControllerStepGuardCorrecting(benchmark::State& state) {
-  const engine::Scenario& s = scenario("double");
-  const control::Model& m = *s.model;
-  control::LqrController c(engine::controllerContext(s), control::LqrCost::Momentum, momentumParams(s));
-  control::Sensors sensors;
-  sensors.q = s.q0;
-  sensors.q[1] += 0.08;  // base 8 cm to the left
-  sensors.v = Eigen::VectorXd::Zero(m.nv);
-  sensors.v[3] = 2.0;    // rolling [rad/s]
-  control::Command cmd;
-  cmd.tau.resize(m.nj);
-  for (auto _ : state) {
-    c.step(sensors, cmd);
-    benchmark::DoNotOptimize(cmd.tau.data());
-  }
-}
-BENCHMARK(BM_LqrControllerStepGuardCorrecting)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LqrControllerStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // whole headless runs (Bullet, sensing, torque loop, LQR, no log), as a real-time factor:
 // arg 0 the ideal torque source, arg 1 the 5 kHz eq. 2.2 torque loop (joint sensing ideal:

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <Eigen/QR>
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -40,12 +41,10 @@ struct Plant {
     K_m = Eigen::MatrixXd::Random(nj, n) * 3.0;
     const Eigen::MatrixXd R = Eigen::MatrixXd::Random(2 * nv, n);
     N = Eigen::HouseholderQR<Eigen::MatrixXd>(R).householderQ() * Eigen::MatrixXd::Identity(2 * nv, n);
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + nj, n + nj);
-    M.topLeftCorner(n, n) = A * dt;
-    M.topRightCorner(n, nj) = B * dt;
-    const Eigen::MatrixXd E = M.exp();
-    Phi = E.topLeftCorner(n, n);
-    Gamma = E.topRightCorner(n, nj);
+    // zero-order hold by its closed form (A is invertible here), not the block exponential
+    // the implementation uses: Gamma = A^-1 (Phi - I) B
+    Phi = (A * dt).exp();
+    Gamma = A.fullPivLu().solve((Phi - Eigen::MatrixXd::Identity(n, n)) * B);
   }
 };
 
