@@ -1,6 +1,10 @@
 // Speed of the headless video path at 720p on this machine's software GL (llvmpipe):
-//   BM_RenderReadback   render + readback of the humanoid-beside-a-wall frame (goal >= 100 fps);
+//   BM_RenderReadback   render + readback of the humanoid-beside-a-wall frame (goal >= 100 fps),
+//                       fixed camera (as the Side and Front presets of videos), so from the
+//                       second frame on the background cache serves the walls, ground and sky;
 //                       cpu_ms_all_threads is the CPU time of every thread per frame
+//   BM_RenderReadbackMovingCamera  the same with the camera following the CoM, which moves
+//                       every frame: the whole frame is drawn every time
 //   BM_FirstFrame       a new renderer's first frame (shader compilation, mesh loading)
 //   BM_FrameGeometry    the CPU part before any GL call (DrawList, world-space streams)
 //   BM_ResolveFrame     the readback conversion: flip, RGBA -> RGB, edge filter
@@ -19,6 +23,7 @@
 #include <vector>
 
 #include "bench/render/bench_scene.hpp"
+#include "engine/render/camera.hpp"
 #include "engine/render/egl_context.hpp"
 #include "engine/render/draw_list.hpp"
 #include "engine/render/ffmpeg_video_sink.hpp"
@@ -53,6 +58,18 @@ std::vector<engine::Scene>& scenes() {
   return all;
 }
 
+// the same frames seen from the FollowCom camera, which moves with the CoM every frame
+std::vector<engine::Scene>& movingCameraScenes() {
+  static std::vector<engine::Scene> all = [] {
+    std::vector<engine::Scene> v = scenes();
+    engine::CameraPresetDef follow = engine::defaultCameraPresetDef();
+    follow.preset = engine::CameraPreset::FollowCom;
+    for (engine::Scene& scene : v) scene.camera = engine::presetCamera(follow, scene.p_WCom.value());
+    return v;
+  }();
+  return all;
+}
+
 engine::GlRendererDef defFor(const benchmark::State& state) {
   engine::GlRendererDef def;
   def.antialiasing = static_cast<engine::AntiAliasing>(state.range(0));
@@ -69,10 +86,9 @@ const char* aaName(std::int64_t mode) {
   return "?";
 }
 
-void BM_RenderReadback(benchmark::State& state) {
+void renderReadback(benchmark::State& state, const std::vector<engine::Scene>& frames) {
   engine::GlRenderer renderer(defFor(state));
   engine::ImageRgb8 image;
-  const std::vector<engine::Scene>& frames = scenes();
   // one frame first: loading the mesh files and llvmpipe's shader compilation stay out of the figure
   renderer.render(frames[0], kWidth, kHeight);
   renderer.readRgb(image);
@@ -92,11 +108,21 @@ void BM_RenderReadback(benchmark::State& state) {
   state.counters["shapes"] = renderer.stats().instances;
   state.SetLabel(std::string(aaName(state.range(0))) + (state.range(1) ? ", shadows" : ", no shadows"));
 }
+
+void BM_RenderReadback(benchmark::State& state) { renderReadback(state, scenes()); }
 BENCHMARK(BM_RenderReadback)
     ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1})
     ->Args({static_cast<int>(engine::AntiAliasing::None), 1})
     ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 0})
     ->Args({static_cast<int>(engine::AntiAliasing::Msaa4), 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_RenderReadbackMovingCamera(benchmark::State& state) { renderReadback(state, movingCameraScenes()); }
+BENCHMARK(BM_RenderReadbackMovingCamera)
+    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1})
+    ->Args({static_cast<int>(engine::AntiAliasing::None), 1})
+    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -111,6 +112,31 @@ float skyBottom(const Camera& camera, const Eigen::Matrix4d& view_proj) {
   return static_cast<float>(std::clamp(clip.y() / clip.w() - 0.08, -1.0, 1.0));
 }
 
+template <typename T>
+void appendBytes(std::vector<std::uint8_t>& key, const T* data, std::size_t count) {
+  const std::size_t size = key.size();
+  key.resize(size + count * sizeof(T));
+  std::memcpy(key.data() + size, data, count * sizeof(T));
+}
+
+template <typename T>
+void appendValue(std::vector<std::uint8_t>& key, const T& value) {
+  appendBytes(key, &value, 1);
+}
+
+// fog of the receivers [m]: start and 1 / (end - start)
+Eigen::Vector2f fogRange(const DrawList& list) {
+  float ground_extent = 40.0f;
+  if (!list.ground.empty()) {
+    const Eigen::Vector3f size = list.ground.front().M_WL.leftCols<3>().colwise().norm().transpose();
+    ground_extent = std::max(1.0f, std::min(size.x(), size.y()));
+  }
+  // the fog hides the ground's far edge, which lies half the extent from its centre
+  const float fog_start = 0.15f * ground_extent;
+  const float fog_end = 0.45f * ground_extent;
+  return Eigen::Vector2f(fog_start, 1.0f / (fog_end - fog_start));
+}
+
 }  // namespace
 
 struct GlRenderer::Impl {
@@ -146,6 +172,14 @@ struct GlRenderer::Impl {
   Target resolve;  // single-sampled; read back and copied from
   bool has_frame = false;
 
+  // the background cache (GlRendererDef::cache_background): the receivers and the sky of
+  // a frame, and everything their pixels depend on as bytes
+  Target background;
+  bool background_valid = false;
+  std::vector<std::uint8_t> background_key;  // of the cached pixels
+  std::vector<std::uint8_t> previous_key;    // of the frame before
+  std::vector<std::uint8_t> key;             // of this frame
+
   // per-frame working memory, kept between frames
   MeshLibrary meshes;
   DrawList list;
@@ -168,6 +202,9 @@ struct GlRenderer::Impl {
   void drawShadows(const Lighting& lighting, const Eigen::Matrix4d& view_proj);
   void drawSky(const Scene& scene, const Eigen::Matrix4d& view_proj, const Eigen::Vector3f& eye);
   void drawTranslucent(const Eigen::Matrix4d& view_proj);
+  void buildBackgroundKey(const Scene& scene, int width, int height, const Eigen::Matrix4d& view_proj,
+                          const Lighting& lighting);
+  void copyFramebuffer(GLuint from, GLuint to, int width, int height);
   void renderFrame(const Scene& scene, int width, int height);
 };
 
@@ -269,7 +306,7 @@ GlRenderer::Impl::Impl(const GlRendererDef& d) : def(d) {
 }
 
 GlRenderer::Impl::~Impl() {
-  for (Target* target : {&msaa, &resolve}) {
+  for (Target* target : {&msaa, &resolve, &background}) {
     glDeleteFramebuffers(1, &target->fbo);
     glDeleteRenderbuffers(1, &target->color);
     glDeleteRenderbuffers(1, &target->depth);
@@ -452,15 +489,8 @@ void GlRenderer::Impl::drawReceivers(const Scene& scene, const Lighting& lightin
   setVec3(u_receiver_eye, eye);
   // far ground fades into the sky's below-horizon shade
   setVec3(u_fog_color, 0.92f * Eigen::Vector3f(scene.sky_horizon.r, scene.sky_horizon.g, scene.sky_horizon.b));
-  float ground_extent = 40.0f;
-  if (!list.ground.empty()) {
-    const Eigen::Vector3f size = list.ground.front().M_WL.leftCols<3>().colwise().norm().transpose();
-    ground_extent = std::max(1.0f, std::min(size.x(), size.y()));
-  }
-  // the fog hides the ground's far edge, which lies half the extent from its centre
-  const float fog_start = 0.15f * ground_extent;
-  const float fog_end = 0.45f * ground_extent;
-  glUniform2f(u_fog_range, fog_start, 1.0f / (fog_end - fog_start));
+  const Eigen::Vector2f fog = fogRange(list);
+  glUniform2f(u_fog_range, fog.x(), fog.y());
   glEnable(GL_STENCIL_TEST);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   glEnable(GL_CULL_FACE);
@@ -545,6 +575,50 @@ void GlRenderer::Impl::drawTranslucent(const Eigen::Matrix4d& view_proj) {
   glDisable(GL_CULL_FACE);
 }
 
+// everything the receivers' and the sky's pixels depend on, as bytes: the frame's size
+// and samples, the camera, the lights and sky colours, the receivers' vertices and indices
+void GlRenderer::Impl::buildBackgroundKey(const Scene& scene, int width, int height,
+                                          const Eigen::Matrix4d& view_proj, const Lighting& lighting) {
+  key.clear();
+  appendValue(key, width);
+  appendValue(key, height);
+  appendValue(key, samples);
+  const Camera& c = scene.camera;
+  for (const Eigen::Vector3d* v : {&c.p_WEye, &c.p_WTarget, &c.up_W}) appendBytes(key, v->data(), 3);
+  for (double v : {c.fovy_deg, c.z_near, c.z_far}) appendValue(key, v);
+  const Eigen::Matrix4f vp = view_proj.cast<float>();
+  appendBytes(key, vp.data(), 16);
+  for (const Eigen::Vector3f* v : {&lighting.towards_light, &lighting.sun, &lighting.sky_ambient, &lighting.ground_ambient}) {
+    appendBytes(key, v->data(), 3);
+  }
+  appendValue(key, scene.sky_top);
+  appendValue(key, scene.sky_horizon);
+  const Eigen::Vector2f fog = fogRange(list);
+  appendBytes(key, fog.data(), 2);
+  // the walls' ranges (each has its own stencil tag), then the ground's, which follow them
+  appendValue(key, geometry.wall_ranges.size());
+  for (const IndexRange& range : geometry.wall_ranges) appendValue(key, range.count);
+  appendValue(key, geometry.ground.count);
+  const std::uint32_t first = geometry.walls.first;
+  const std::uint32_t end = geometry.ground.first + geometry.ground.count;
+  if (first < end) {
+    const auto begin_it = geometry.indices.begin() + first;
+    const auto end_it = geometry.indices.begin() + end;
+    const auto [lo, hi] = std::minmax_element(begin_it, end_it);
+    const std::uint32_t base = *lo;
+    for (auto it = begin_it; it != end_it; ++it) appendValue(key, *it - base);
+    appendBytes(key, geometry.vertices.data() + base, static_cast<std::size_t>(*hi - base) + 1);
+  }
+}
+
+// colour, depth and stencil of one framebuffer into another of the same size and samples
+void GlRenderer::Impl::copyFramebuffer(GLuint from, GLuint to, int width, int height) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+}
+
 void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -580,14 +654,41 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glStencilMask(0xFF);
   // the sky's colour below the horizon, where the sky pass does not draw
-  glClearColor(0.92f * scene.sky_horizon.r, 0.92f * scene.sky_horizon.g, 0.92f * scene.sky_horizon.b, 0.0f);
-  glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  const GLuint target = samples > 1 ? msaa.fbo : resolve.fbo;
+  // the background: receivers, then the sky where they left the stencil at 0. The solids
+  // only ever replace its pixels (opaque, no blending), so drawing the sky before them
+  // gives the same frame as drawing it after them where they left it uncovered.
+  bool cached = false;
+  if (def.cache_background) {
+    buildBackgroundKey(scene, width, height, view_proj, lighting);
+    cached = background_valid && key == background_key;
+  }
+  stats.background_cached = cached;
+  if (cached) {
+    copyFramebuffer(background.fbo, target, width, height);
+  } else {
+    glClearColor(0.92f * scene.sky_horizon.r, 0.92f * scene.sky_horizon.g, 0.92f * scene.sky_horizon.b, 0.0f);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    drawReceivers(scene, lighting, view_proj, eye);
+    drawSky(scene, view_proj, eye);
+    // the same view twice in a row: likely a fixed camera, so keep this background (a
+    // moving camera never pays for the copy)
+    if (def.cache_background && key == previous_key) {
+      ensureTarget(background, width, height, samples);
+      copyFramebuffer(target, background.fbo, width, height);
+      background_key = key;
+      background_valid = true;
+    }
+  }
+  if (def.cache_background) previous_key.swap(key);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
 
-  drawReceivers(scene, lighting, view_proj, eye);
   drawSolids(lighting, view_proj, eye);
   if (def.shadows) drawShadows(lighting, view_proj);
-  drawSky(scene, view_proj, eye);
+  // translucent shapes and ghosts write no depth
+  glDisable(GL_STENCIL_TEST);
+  glDepthMask(GL_FALSE);
   drawTranslucent(view_proj);
   glDisable(GL_DEPTH_TEST);
   drawText(width, height);

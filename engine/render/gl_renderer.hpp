@@ -34,6 +34,12 @@ struct GlRendererDef {
   AntiAliasing antialiasing = AntiAliasing::EdgeFilter;
   bool shadows = true;  ///< planar shadows of all casters on the ground and on the walls
   int resolve_threads = 2;  ///< threads of the readback conversion and edge filter, >= 1
+  /// Keep the walls, the ground and the sky (colour, depth, stencil tags) of a frame whose
+  /// view of them did not change since the frame before, and copy them in on the next
+  /// frames in place of drawing them again, for as long as that view stays the same (the
+  /// fixed Side and Front cameras of videos). The frames are identical to those drawn
+  /// without it; the shadows are still drawn onto the copy every frame.
+  bool cache_background = true;
 };
 
 inline GlRendererDef defaultGlRendererDef() { return {}; }
@@ -44,6 +50,7 @@ struct RenderStats {
   int instances = 0;   ///< shapes (unit-mesh instances) in the frame
   long vertices = 0;   ///< world-space vertices uploaded
   long triangles = 0;  ///< triangles of the colour pass
+  bool background_cached = false;  ///< walls, ground and sky copied from the background cache
 };
 
 class GlRenderer {

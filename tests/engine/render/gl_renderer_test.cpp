@@ -479,5 +479,64 @@ TEST_F(GlRendererTest, BoxInFrontOfTheWallShadowsIt) {
   EXPECT_LT(dark.b, 0.8 * lit.b) << "shadowed " << dark.b << ", lit " << lit.b;
 }
 
+
+// A fixed camera reuses the walls, ground and sky of the frames before: every frame must
+// still be the one drawn from scratch, with the moving box's shadows on the cached ground
+// and wall, and a changed camera, light or wall must not be served from the cache.
+TEST_F(GlRendererTest, BackgroundCacheGivesTheFramesDrawnFromScratch) {
+  struct Step {
+    double box_x;          // [m]
+    bool other_camera;
+    bool other_light;
+    bool other_wall;
+    bool expect_cached;
+  };
+  const std::vector<Step> steps = {
+      {-0.4, false, false, false, false},  // first frame
+      {-0.2, false, false, false, false},  // same view twice: the cache is filled
+      {0.0, false, false, false, true},
+      {0.2, false, false, false, true},
+      {0.2, true, false, false, false},    // the camera moved
+      {0.3, false, false, false, true},    // back to the cached view
+      {0.3, false, true, false, false},    // the sun moved
+      {0.4, false, true, false, false},
+      {0.5, false, true, false, true},
+      {0.5, false, true, true, false},     // the wall changed colour
+  };
+  auto sceneOf = [](const Step& step) {
+    Scene scene = wallScene();
+    scene.light.towards_light_W = step.other_light ? Eigen::Vector3d(0.4, -1.0, 0.9) : Eigen::Vector3d(-0.3, -1.0, 0.6);
+    if (step.other_camera) scene.camera.p_WEye = Eigen::Vector3d(0.5, -2.0, 1.3);
+    if (step.other_wall) scene.walls[0].color = Rgba{0.8f, 0.3f, 0.2f, 1.0f};
+    scene.bodies.push_back(makeBox(Eigen::Vector3d(0.3, 0.3, 0.3), at(step.box_x, 0.5, 1.0), Rgba{0.9f, 0.9f, 0.1f, 1.0f}));
+    scene.p_WCom = Eigen::Vector3d(step.box_x, 0.5, 1.0);
+    SceneFootstep footstep;
+    footstep.X_WF = at(step.box_x, 0.2, 0.0);
+    scene.footsteps.push_back(footstep);
+    scene.overlay_lines = {"x = " + std::to_string(step.box_x)};
+    return scene;
+  };
+  for (AntiAliasing aa : {AntiAliasing::EdgeFilter, AntiAliasing::Msaa4}) {
+    GlRendererDef cached_def;
+    cached_def.antialiasing = aa;
+    GlRendererDef scratch_def = cached_def;
+    scratch_def.cache_background = false;
+    GlRenderer cached(cached_def);
+    GlRenderer scratch(scratch_def);
+    std::vector<std::uint8_t> previous;
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      const Scene scene = sceneOf(steps[k]);
+      const ImageRgb8 a = cached.renderImage(scene, kWidth, kHeight);
+      EXPECT_EQ(cached.stats().background_cached, steps[k].expect_cached) << "frame " << k;
+      const ImageRgb8 b = scratch.renderImage(scene, kWidth, kHeight);
+      EXPECT_FALSE(scratch.stats().background_cached);
+      EXPECT_TRUE(a.rgb == b.rgb) << "frame " << k << (aa == AntiAliasing::Msaa4 ? ", MSAA" : "");
+      // every frame shows something new (the box moved or the view changed)
+      EXPECT_FALSE(a.rgb == previous) << "frame " << k;
+      previous = a.rgb;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pushsim::engine
