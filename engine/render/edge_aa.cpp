@@ -1,6 +1,7 @@
 #include "engine/render/edge_aa.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdlib>
 #include <cstring>
 #include <thread>
@@ -132,21 +133,27 @@ void filterPixel(const Frame& f, int x, int y, std::uint8_t* out) {
 // flip, drop alpha and compute luma (Rec. 709 weights) and tags for rows [y0, y1)
 void convertRows(const std::uint8_t* rgba, int width, int height, int y0, int y1, ImageRgb8& out,
                  std::uint8_t* luma, std::uint8_t* alpha) {
+  static_assert(std::endian::native == std::endian::little, "pixels are read as little-endian words");
   const auto w = static_cast<std::size_t>(width);
+  if (w == 0) return;
   for (int y = y0; y < y1; ++y) {
     const std::uint8_t* src = rgba + static_cast<std::size_t>(height - 1 - y) * w * 4;
     std::uint8_t* dst = out.at(0, y);
     std::uint8_t* l = luma + static_cast<std::size_t>(y) * w;
     std::uint8_t* a = alpha + static_cast<std::size_t>(y) * w;
+    // RGB: each pixel's four bytes are stored at its three, the next pixel overwrites the
+    // fourth (alpha); the last pixel of the row copies three bytes so nothing spills
+    for (std::size_t x = 0; x + 1 < w; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 4);
+    std::memcpy(dst + 3 * (w - 1), src + 4 * (w - 1), 3);
     for (std::size_t x = 0; x < w; ++x) {
-      const unsigned r = src[4 * x];
-      const unsigned g = src[4 * x + 1];
-      const unsigned b = src[4 * x + 2];
-      dst[3 * x] = static_cast<std::uint8_t>(r);
-      dst[3 * x + 1] = static_cast<std::uint8_t>(g);
-      dst[3 * x + 2] = static_cast<std::uint8_t>(b);
+      std::uint32_t v = 0;
+      std::memcpy(&v, src + 4 * x, 4);
+      // little endian: r in the low byte
+      const std::uint32_t r = v & 0xFFu;
+      const std::uint32_t g = (v >> 8) & 0xFFu;
+      const std::uint32_t b = (v >> 16) & 0xFFu;
       l[x] = static_cast<std::uint8_t>((54 * r + 183 * g + 19 * b) >> 8);
-      a[x] = src[4 * x + 3];
+      a[x] = static_cast<std::uint8_t>(v >> 24);
     }
   }
 }
