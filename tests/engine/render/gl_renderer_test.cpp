@@ -480,9 +480,11 @@ TEST_F(GlRendererTest, BoxInFrontOfTheWallShadowsIt) {
 }
 
 
-// A fixed camera reuses the walls, ground and sky of the frames before: every frame must
-// still be the one drawn from scratch, with the moving box's shadows on the cached ground
-// and wall, and a changed camera, light or wall must not be served from the cache.
+// A fixed camera reuses the walls, ground and sky of the frames before, and restores only
+// where the frame before drew over them: every frame must still be the one drawn from
+// scratch, with the moving box's shadows on the cached ground and wall, the wall's shadow on
+// the ground, text and labels that come and go, and a changed camera, light or wall must not
+// be served from the cache.
 TEST_F(GlRendererTest, BackgroundCacheGivesTheFramesDrawnFromScratch) {
   struct Step {
     double box_x;          // [m]
@@ -501,19 +503,38 @@ TEST_F(GlRendererTest, BackgroundCacheGivesTheFramesDrawnFromScratch) {
       {0.3, false, true, false, false},    // the sun moved
       {0.4, false, true, false, false},
       {0.5, false, true, false, true},
+      {-0.6, false, true, false, true},    // a jump
       {0.5, false, true, true, false},     // the wall changed colour
+      {0.5, false, true, true, false},
+      {-0.2, false, true, true, true},
   };
-  auto sceneOf = [](const Step& step) {
+  auto sceneOf = [](const Step& step, std::size_t k) {
     Scene scene = wallScene();
-    scene.light.towards_light_W = step.other_light ? Eigen::Vector3d(0.4, -1.0, 0.9) : Eigen::Vector3d(-0.3, -1.0, 0.6);
-    if (step.other_camera) scene.camera.p_WEye = Eigen::Vector3d(0.5, -2.0, 1.3);
+    // seen from above, ground and wall, and no markers but the box's: the shadows fall
+    // where nothing else is drawn
+    scene.candidates.clear();
+    scene.camera.p_WEye = Eigen::Vector3d(0.0, -2.5, 1.8);
+    scene.camera.p_WTarget = Eigen::Vector3d(0.0, 0.5, 0.4);
+    // the other sun shines from behind the wall, low from the side: the wall's shadow falls
+    // on the ground in view, and the box's beside the box, where nothing else is drawn
+    scene.light.towards_light_W = step.other_light ? Eigen::Vector3d(0.6, 0.15, 0.8) : Eigen::Vector3d(-0.3, -1.0, 0.6);
+    if (step.other_camera) scene.camera.p_WEye = Eigen::Vector3d(0.5, -2.5, 1.6);
     if (step.other_wall) scene.walls[0].color = Rgba{0.8f, 0.3f, 0.2f, 1.0f};
-    scene.bodies.push_back(makeBox(Eigen::Vector3d(0.3, 0.3, 0.3), at(step.box_x, 0.5, 1.0), Rgba{0.9f, 0.9f, 0.1f, 1.0f}));
+    const Eigen::Vector3d p_WBox = step.other_light ? Eigen::Vector3d(step.box_x, 0.0, 0.5) : Eigen::Vector3d(step.box_x, 0.5, 1.0);
+    scene.bodies.push_back(makeBox(Eigen::Vector3d(0.3, 0.3, 0.3), at(p_WBox.x(), p_WBox.y(), p_WBox.z()), Rgba{0.9f, 0.9f, 0.1f, 1.0f}));
     scene.p_WCom = Eigen::Vector3d(step.box_x, 0.5, 1.0);
     SceneFootstep footstep;
     footstep.X_WF = at(step.box_x, 0.2, 0.0);
     scene.footsteps.push_back(footstep);
     scene.overlay_lines = {"x = " + std::to_string(step.box_x)};
+    for (std::size_t i = 0; i < k % 3; ++i) scene.overlay_lines.push_back("a longer line of text, number " + std::to_string(i));
+    if (k % 2 == 0) {
+      SceneArrow push;
+      push.p_W = Eigen::Vector3d(step.box_x, 0.3, 1.2);
+      push.f_W = Eigen::Vector3d(0.0, 100.0 + 10.0 * static_cast<double>(k), 0.0);
+      push.label = formatForce(push.f_W.norm());
+      scene.push_arrows.push_back(push);
+    }
     return scene;
   };
   for (AntiAliasing aa : {AntiAliasing::EdgeFilter, AntiAliasing::Msaa4}) {
@@ -525,7 +546,7 @@ TEST_F(GlRendererTest, BackgroundCacheGivesTheFramesDrawnFromScratch) {
     GlRenderer scratch(scratch_def);
     std::vector<std::uint8_t> previous;
     for (std::size_t k = 0; k < steps.size(); ++k) {
-      const Scene scene = sceneOf(steps[k]);
+      const Scene scene = sceneOf(steps[k], k);
       const ImageRgb8 a = cached.renderImage(scene, kWidth, kHeight);
       EXPECT_EQ(cached.stats().background_cached, steps[k].expect_cached) << "frame " << k;
       const ImageRgb8 b = scratch.renderImage(scene, kWidth, kHeight);
