@@ -472,7 +472,17 @@ void GlRenderer::Impl::drawSolids(const Lighting& lighting, const Eigen::Matrix4
   glDepthMask(GL_TRUE);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
-  draw(geometry.closed);
+  // in a few pieces, each flushed: llvmpipe's rasterizer threads start on the first pieces
+  // while this thread transforms and bins the next ones (with the background cache nothing
+  // else is queued before the solids)
+  constexpr std::uint32_t kPieces = 3;
+  const std::uint32_t triangles = geometry.closed.count / 3;
+  for (std::uint32_t i = 0; i < kPieces; ++i) {
+    const std::uint32_t t0 = triangles * i / kPieces;
+    const std::uint32_t t1 = triangles * (i + 1) / kPieces;
+    draw(IndexRange{geometry.closed.first + 3 * t0, 3 * (t1 - t0)});
+    if (i + 1 < kPieces) glFlush();
+  }
   draw(geometry.xray);
   glDisable(GL_CULL_FACE);
   draw(geometry.open);
