@@ -549,7 +549,8 @@ void GlRenderer::Impl::drawShadows(const Lighting& lighting, const Eigen::Matrix
   glDisable(GL_BLEND);
 }
 
-// the sky where nothing was drawn: depth 1 and no receiver tag
+// the sky where no receiver was drawn (stencil 0), at depth 1; before the solids, which
+// replace its pixels where they cover it
 void GlRenderer::Impl::drawSky(const Scene& scene, const Eigen::Matrix4d& view_proj, const Eigen::Vector3f& eye) {
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_EQUAL, 0, 0xFF);

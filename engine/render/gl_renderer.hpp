@@ -5,12 +5,14 @@
 //
 // Pipeline per frame, tuned for llvmpipe (software GL on machines without a GPU):
 //   Scene -> DrawList (unit-mesh instances) -> FrameGeometry (world-space vertices, CPU)
-//   -> one upload -> walls and ground (lit per vertex, checker grid, fog; stencil-tagged),
-//      flushed so the rasterizer threads start on them -> closed and open solids and
-//      markers (Blinn-Phong per vertex, hemisphere ambient) -> planar shadows: casters
-//      flattened onto each receiver plane, multiplied in where the stencil shows that
-//      receiver -> sky gradient -> translucent footsteps -> hidden parts of markers as
-//      ghosts -> text -> readback with the CPU edge filter (or MSAA resolve).
+//   -> one upload -> background: walls and ground (lit per vertex, checker grid, fog;
+//      stencil-tagged), flushed so the rasterizer threads start on them, then the sky
+//      gradient where they left the stencil clear -- or, while the view of them is the same
+//      as in the frames before, that background (colour, depth, stencil) copied from a cache
+//      -> closed and open solids and markers (Blinn-Phong per vertex, hemisphere ambient)
+//      -> planar shadows: casters flattened onto each receiver plane, multiplied in where
+//      the stencil shows that receiver -> translucent footsteps -> hidden parts of markers
+//      as ghosts -> text -> readback with the CPU edge filter (or MSAA resolve).
 // About ten draw calls per frame, whatever the number of shapes.
 #include <memory>
 #include <cstdint>
