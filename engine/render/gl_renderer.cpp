@@ -664,7 +664,6 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   glDepthMask(GL_TRUE);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glStencilMask(0xFF);
-  // the sky's colour below the horizon, where the sky pass does not draw
   const GLuint target = samples > 1 ? msaa.fbo : resolve.fbo;
   // the background: receivers, then the sky where they left the stencil at 0. The solids
   // only ever replace its pixels (opaque, no blending), so drawing the sky before them
@@ -678,6 +677,7 @@ void GlRenderer::Impl::renderFrame(const Scene& scene, int width, int height) {
   if (cached) {
     copyFramebuffer(background.fbo, target, width, height);
   } else {
+    // the sky's colour below the horizon, where the sky pass does not draw
     glClearColor(0.92f * scene.sky_horizon.r, 0.92f * scene.sky_horizon.g, 0.92f * scene.sky_horizon.b, 0.0f);
     glClearStencil(0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
