@@ -36,6 +36,26 @@ TEST(EdgeAa, WithoutFilteringTheFrameIsFlippedAndAlphaDropped) {
   }
 }
 
+TEST(EdgeAa, ConversionKeepsEveryChannelOfEveryPixelWhateverTheWidth) {
+  // the RGB copy stores 4 bytes per pixel and lets the next pixel overwrite the 4th: the
+  // last pixel of each row, and rows of one pixel, must still come out whole
+  for (int w : {1, 2, 3, 7}) {
+    const int h = 3;
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
+    for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = static_cast<std::uint8_t>(11 + 7 * i);
+    ImageRgb8 out;
+    std::vector<std::uint8_t> luma;
+    resolveFrame(rgba.data(), w, h, false, {}, out, luma);
+    ASSERT_EQ(out.rgb.size(), static_cast<std::size_t>(w) * h * 3);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const std::uint8_t* src = rgba.data() + (static_cast<std::size_t>(h - 1 - y) * w + x) * 4;
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(out.at(x, y)[k], src[k]) << w << ": " << x << "," << y << "," << k;
+      }
+    }
+  }
+}
+
 TEST(EdgeAa, FlatAreasAndStraightEdgesStayExact) {
   // a vertical edge on pixel boundaries has no stair steps: nothing to smooth
   const auto rgba = bottomUp(40, 30, [](int x, int) { return x < 20 ? 30 : 220; });
