@@ -5,12 +5,14 @@
 //
 // Pipeline per frame, tuned for llvmpipe (software GL on machines without a GPU):
 //   Scene -> DrawList (unit-mesh instances) -> FrameGeometry (world-space vertices, CPU)
-//   -> one upload -> walls and ground (lit per vertex, checker grid, fog; stencil-tagged),
-//      flushed so the rasterizer threads start on them -> closed and open solids and
-//      markers (Blinn-Phong per vertex, hemisphere ambient) -> planar shadows: casters
-//      flattened onto each receiver plane, multiplied in where the stencil shows that
-//      receiver -> sky gradient -> translucent footsteps -> hidden parts of markers as
-//      ghosts -> text -> readback with the CPU edge filter (or MSAA resolve).
+//   -> one upload -> background: walls and ground (lit per vertex, checker grid, fog;
+//      stencil-tagged), flushed so the rasterizer threads start on them, then the sky
+//      gradient where they left the stencil clear -- or, while the view of them is the same
+//      as in the frames before, that background (colour, depth, stencil) copied from a cache
+//      -> closed and open solids and markers (Blinn-Phong per vertex, hemisphere ambient)
+//      -> planar shadows: casters flattened onto each receiver plane, multiplied in where
+//      the stencil shows that receiver -> translucent footsteps -> hidden parts of markers
+//      as ghosts -> text -> readback with the CPU edge filter (or MSAA resolve).
 // About ten draw calls per frame, whatever the number of shapes.
 #include <memory>
 #include <cstdint>
@@ -34,6 +36,12 @@ struct GlRendererDef {
   AntiAliasing antialiasing = AntiAliasing::EdgeFilter;
   bool shadows = true;  ///< planar shadows of all casters on the ground and on the walls
   int resolve_threads = 2;  ///< threads of the readback conversion and edge filter, >= 1
+  /// Keep the walls, the ground and the sky (colour, depth, stencil tags) of a frame whose
+  /// view of them did not change since the frame before, and copy them in on the next
+  /// frames in place of drawing them again, for as long as that view stays the same (the
+  /// fixed Side and Front cameras of videos). The frames are identical to those drawn
+  /// without it; the shadows are still drawn onto the copy every frame.
+  bool cache_background = true;
 };
 
 inline GlRendererDef defaultGlRendererDef() { return {}; }
@@ -44,6 +52,7 @@ struct RenderStats {
   int instances = 0;   ///< shapes (unit-mesh instances) in the frame
   long vertices = 0;   ///< world-space vertices uploaded
   long triangles = 0;  ///< triangles of the colour pass
+  bool background_cached = false;  ///< walls, ground and sky copied from the background cache
 };
 
 class GlRenderer {
