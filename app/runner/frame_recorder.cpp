@@ -19,7 +19,13 @@ void preloadMeshes(engine::GlRenderer& renderer, const control::Model& model) {
 }  // namespace
 
 FrameRecorder::FrameRecorder(const SimLoop& loop, const VideoOptions& options)
-    : options_(options), clock_(options.fps, loop.scenario().world.dt) {
+    : options_(options),
+      clock_(options.fps, loop.scenario().world.dt),
+      pipeline_([this](const engine::ImageRgb8& image, int copies) {
+        for (int i = 0; i < copies; ++i) {
+          for (auto& sink : sinks_) sink->write(image);
+        }
+      }) {
   preloadMeshes(renderer_, loop.model());
   if (!options_.video.empty()) {
     // as --out and --frames, the video's folder is made when missing (`run --out DIR --video
@@ -45,11 +51,9 @@ void FrameRecorder::renderFrames(const SimLoop& loop, int count) {
   if (count <= 0) return;
   buildScene(loop, options_.camera, options_.overlays, scene_);
   renderer_.render(scene_, options_.width, options_.height);
-  renderer_.readRgb(image_);
-  for (int i = 0; i < count; ++i) {
-    for (auto& sink : sinks_) sink->write(image_);
-    ++frames_;
-  }
+  renderer_.readRaw(raw_);
+  pipeline_.push(raw_, count);
+  frames_ += count;
 }
 
 void FrameRecorder::onTick(const SimLoop& loop) {
@@ -57,6 +61,7 @@ void FrameRecorder::onTick(const SimLoop& loop) {
 }
 
 void FrameRecorder::finish() {
+  pipeline_.finish();
   for (auto& sink : sinks_) sink->finish();
 }
 

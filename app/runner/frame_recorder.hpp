@@ -1,6 +1,7 @@
 #pragma once
 // Renders a SimLoop to video frames headless: an EGL context, the GL renderer, a frame
-// clock decoupled from the physics rate, and the PNG and MP4 sinks.
+// clock decoupled from the physics rate, and the PNG and MP4 sinks. Each frame's conversion
+// and sink writes run on a FramePipeline worker while the next frame renders.
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -9,6 +10,7 @@
 #include "engine/render/camera.hpp"
 #include "engine/render/egl_context.hpp"
 #include "engine/render/frame_clock.hpp"
+#include "engine/render/frame_pipeline.hpp"
 #include "engine/render/frame_sink.hpp"
 #include "engine/render/gl_renderer.hpp"
 
@@ -34,7 +36,8 @@ class FrameRecorder {
 
   /// Writes the frames due at the loop's current tick.
   void onTick(const SimLoop& loop);
-  /// Completes every output (renames them into place).
+  /// Waits for the frames in flight and completes every output (renames them into place).
+  /// @throws what a sink threw while writing a frame.
   void finish();
   std::int64_t framesWritten() const { return frames_; }
 
@@ -47,8 +50,9 @@ class FrameRecorder {
   engine::FrameClock clock_;
   std::vector<std::unique_ptr<engine::FrameSink>> sinks_;
   engine::Scene scene_;
-  engine::ImageRgb8 image_;
+  engine::RawFrame raw_;
   std::int64_t frames_ = 0;
+  engine::FramePipeline pipeline_;  // after sinks_: its worker writes to them, so it stops first
 };
 
 /// Renders one image of the loop's current state.

@@ -29,6 +29,7 @@
 #include "engine/render/ffmpeg_video_sink.hpp"
 #include "engine/render/frame_geometry.hpp"
 #include "engine/render/edge_aa.hpp"
+#include "engine/render/frame_pipeline.hpp"
 #include "engine/render/gl_renderer.hpp"
 
 namespace pushsim::bench {
@@ -109,12 +110,55 @@ void renderReadback(benchmark::State& state, const std::vector<engine::Scene>& f
   state.SetLabel(std::string(aaName(state.range(0))) + (state.range(1) ? ", shadows" : ", no shadows"));
 }
 
+// the same frames with the conversion on a FramePipeline worker, as the video export runs
+// them: each iteration renders and reads back frame k while the worker converts frame k-1;
+// the figure is the time between frames (throughput), the latency is one frame more
+void renderReadbackPipelined(benchmark::State& state, const std::vector<engine::Scene>& frames) {
+  engine::GlRenderer renderer(defFor(state));
+  engine::RawFrame raw;
+  long delivered = 0;
+  engine::FramePipeline pipeline([&](const engine::ImageRgb8& image, int) {
+    benchmark::DoNotOptimize(image.rgb.data());
+    ++delivered;
+  });
+  renderer.render(frames[0], kWidth, kHeight);
+  renderer.readRaw(raw);
+  pipeline.push(raw);
+  pipeline.finish();
+  std::size_t k = 0;
+  const double cpu_start = processCpuMs();
+  for (auto _ : state) {
+    renderer.render(frames[k++ % frames.size()], kWidth, kHeight);
+    renderer.readRaw(raw);
+    pipeline.push(raw);
+  }
+  pipeline.finish();
+  state.counters["cpu_ms_all_threads"] = (processCpuMs() - cpu_start) / static_cast<double>(state.iterations());
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(aaName(state.range(0))) + (state.range(1) ? ", shadows" : ", no shadows") +
+                 ", pipelined");
+}
+
 void BM_RenderReadback(benchmark::State& state) { renderReadback(state, scenes()); }
 BENCHMARK(BM_RenderReadback)
     ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1})
     ->Args({static_cast<int>(engine::AntiAliasing::None), 1})
     ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 0})
     ->Args({static_cast<int>(engine::AntiAliasing::Msaa4), 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_RenderReadbackPipelined(benchmark::State& state) { renderReadbackPipelined(state, scenes()); }
+BENCHMARK(BM_RenderReadbackPipelined)
+    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_RenderReadbackPipelinedMovingCamera(benchmark::State& state) {
+  renderReadbackPipelined(state, movingCameraScenes());
+}
+BENCHMARK(BM_RenderReadbackPipelinedMovingCamera)
+    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

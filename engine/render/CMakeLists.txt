@@ -8,6 +8,7 @@ target_sources(pushsim_engine PRIVATE
   ffmpeg_video_sink.cpp
   frame_clock.cpp
   frame_geometry.cpp
+  frame_pipeline.cpp
   gl_program.cpp
   gl_renderer.cpp
   gl_shaders.cpp

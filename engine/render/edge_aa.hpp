@@ -34,4 +34,21 @@ void resolveFrame(const std::uint8_t* rgba, int width, int height, bool antialia
                   const std::vector<PixelRect>& keep_sharp, ImageRgb8& out,
                   std::vector<std::uint8_t>& luma, int threads = 1);
 
+/// A frame read back but not yet converted, owning everything resolveFrame() needs, so that
+/// the conversion can run on another thread while the next frame renders (frame_pipeline.hpp).
+struct RawFrame {
+  std::vector<std::uint8_t> rgba;    // bottom-up RGBA8, alpha = surface tags
+  int width = 0;
+  int height = 0;
+  bool antialias = false;
+  std::vector<PixelRect> keep_sharp;  // text rectangles, rows from the top
+};
+
+/// resolveFrame() of a RawFrame.
+inline void resolveRawFrame(const RawFrame& raw, ImageRgb8& out, std::vector<std::uint8_t>& luma,
+                            int threads = 1) {
+  resolveFrame(raw.rgba.data(), raw.width, raw.height, raw.antialias, raw.keep_sharp, out, luma,
+               threads);
+}
+
 }  // namespace pushsim::engine

@@ -726,19 +726,37 @@ void GlRenderer::render(const Scene& scene, int width, int height) {
   impl_->renderFrame(scene, width, height);
 }
 
+namespace {
+
+void readPixels(unsigned fbo, int w, int h, std::vector<std::uint8_t>& rgba) {
+  rgba.resize(static_cast<std::size_t>(w) * h * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+}
+
+}  // namespace
+
 void GlRenderer::readRgb(ImageRgb8& image) {
   Impl& d = *impl_;
   if (!d.has_frame) throw std::logic_error("GlRenderer::readRgb before any render()");
   const int w = d.resolve.width;
   const int h = d.resolve.height;
-  d.readback.resize(static_cast<std::size_t>(w) * h * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, d.resolve.fbo);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, d.readback.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  readPixels(d.resolve.fbo, w, h, d.readback);
   resolveFrame(d.readback.data(), w, h, d.def.antialiasing == AntiAliasing::EdgeFilter, d.text_rects,
                image, d.luma, d.def.resolve_threads);
+}
+
+void GlRenderer::readRaw(RawFrame& raw) {
+  Impl& d = *impl_;
+  if (!d.has_frame) throw std::logic_error("GlRenderer::readRaw before any render()");
+  raw.width = d.resolve.width;
+  raw.height = d.resolve.height;
+  raw.antialias = d.def.antialiasing == AntiAliasing::EdgeFilter;
+  raw.keep_sharp = d.text_rects;
+  readPixels(d.resolve.fbo, raw.width, raw.height, raw.rgba);
 }
 
 ImageRgb8 GlRenderer::renderImage(const Scene& scene, int width, int height) {

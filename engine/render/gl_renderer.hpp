@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/render/edge_aa.hpp"
 #include "engine/render/image.hpp"
 #include "engine/render/scene.hpp"
 
@@ -77,6 +78,11 @@ class GlRenderer {
   /// AntiAliasing::EdgeFilter. Reuses `image`'s allocation.
   /// @throws std::logic_error if render() was never called.
   void readRgb(ImageRgb8& image);
+
+  /// The last render() read back without the conversion: for resolveRawFrame() on another
+  /// thread (FramePipeline). Reuses `raw`'s allocations; resolving it gives readRgb()'s image.
+  /// @throws std::logic_error if render() was never called.
+  void readRaw(RawFrame& raw);
 
   /// render() then readRgb() into a new image.
   ImageRgb8 renderImage(const Scene& scene, int width, int height);

@@ -7,6 +7,7 @@ pushsim_add_test(engine_render_tests
     ffmpeg_video_sink_test.cpp
     frame_clock_test.cpp
     frame_geometry_test.cpp
+    frame_pipeline_test.cpp
     gl_renderer_test.cpp
     image_test.cpp
     mesh_data_test.cpp
