@@ -117,10 +117,13 @@ void renderReadbackPipelined(benchmark::State& state, const std::vector<engine::
   engine::GlRenderer renderer(defFor(state));
   engine::RawFrame raw;
   long delivered = 0;
-  engine::FramePipeline pipeline([&](const engine::ImageRgb8& image, int) {
-    benchmark::DoNotOptimize(image.rgb.data());
-    ++delivered;
-  });
+  const int threads = state.range(2) > 0 ? static_cast<int>(state.range(2)) : 1;
+  engine::FramePipeline pipeline(
+      [&](const engine::ImageRgb8& image, int) {
+        benchmark::DoNotOptimize(image.rgb.data());
+        ++delivered;
+      },
+      threads);
   renderer.render(frames[0], kWidth, kHeight);
   renderer.readRaw(raw);
   pipeline.push(raw);
@@ -136,7 +139,7 @@ void renderReadbackPipelined(benchmark::State& state, const std::vector<engine::
   state.counters["cpu_ms_all_threads"] = (processCpuMs() - cpu_start) / static_cast<double>(state.iterations());
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(std::string(aaName(state.range(0))) + (state.range(1) ? ", shadows" : ", no shadows") +
-                 ", pipelined");
+                 ", pipelined, " + std::to_string(threads) + " conversion thread(s)");
 }
 
 void BM_RenderReadback(benchmark::State& state) { renderReadback(state, scenes()); }
@@ -150,7 +153,8 @@ BENCHMARK(BM_RenderReadback)
 
 void BM_RenderReadbackPipelined(benchmark::State& state) { renderReadbackPipelined(state, scenes()); }
 BENCHMARK(BM_RenderReadbackPipelined)
-    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1})
+    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1, 1})
+    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -158,7 +162,7 @@ void BM_RenderReadbackPipelinedMovingCamera(benchmark::State& state) {
   renderReadbackPipelined(state, movingCameraScenes());
 }
 BENCHMARK(BM_RenderReadbackPipelinedMovingCamera)
-    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1})
+    ->Args({static_cast<int>(engine::AntiAliasing::EdgeFilter), 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
