@@ -56,6 +56,9 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
                    "infeasible, clamp the ankle torques by the measured CoP"});
   specs.push_back({"cop_margin", PShape::Scalar, 1, 0.01, 0.0, 0.05, "m",
                    "foot guards: the sole shrunk by this on every side"});
+  specs.push_back({"wrench_guard", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
+                   "1: in double support the contact wrench guard; 0: the measured-CoP ankle clamp "
+                   "there too (it did better under robot sensing, docs/lqr.md)"});
   specs.push_back({"min_foot_force", PShape::Scalar, 1, 50.0, 0.0, 1e4, "N",
                    "contact wrench guard: the normal force each foot keeps at least, by the model"});
   return specs;
@@ -115,7 +118,8 @@ ContactWrenchGuard wrenchGuardFromParams(const ControllerContext& ctx, const Par
   if (ctx.left_support) soles.push_back(ctx.left_sole_frame);
   if (ctx.right_support) soles.push_back(ctx.right_sole_frame);
   return makeContactWrenchGuard(*ctx.model, ctx.q_ref, soles,
-                                ctx.left_support && ctx.right_support && params.at("cop_guard")[0] >= 0.5,
+                                ctx.left_support && ctx.right_support &&
+                                    params.at("cop_guard")[0] >= 0.5 && params.at("wrench_guard")[0] >= 0.5,
                                 params.at("min_foot_force")[0], params.at("cop_margin")[0]);
 }
 

@@ -34,7 +34,7 @@ LqrProblem lqrProblemFromParams(const ControllerContext& ctx, LqrCost cost,
 CopGuard copGuardFromParams(const ControllerContext& ctx, const ParamValues& params);
 
 /// The contact wrench guard of the context's supporting feet with the `cop_guard`,
-/// `cop_margin` and `min_foot_force` parameters. Enabled in double support only: on one foot
+/// `wrench_guard`, `cop_margin` and `min_foot_force` parameters. Enabled in double support only: on one foot
 /// the measured-CoP clamp of copGuardFromParams() recovered more (docs/lqr.md).
 /// @throws std::invalid_argument as makeContactWrenchGuard().
 ContactWrenchGuard wrenchGuardFromParams(const ControllerContext& ctx, const ParamValues& params);

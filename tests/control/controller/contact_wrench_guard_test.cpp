@@ -96,6 +96,9 @@ TEST(ContactWrenchGuard, IsOnlyOnInDoubleSupportAndRejectsAMarginThatLeavesNoSol
   EXPECT_FALSE(wrenchGuardFromParams(contextOf(one), p).enabled);
   const engine::Scenario& stand = shippedScenario("stand");
   EXPECT_TRUE(wrenchGuardFromParams(contextOf(stand), p).enabled);
+  p["wrench_guard"].setZero();
+  EXPECT_FALSE(wrenchGuardFromParams(contextOf(stand), p).enabled);
+  p["wrench_guard"].setOnes();
   p["cop_guard"].setZero();
   EXPECT_FALSE(wrenchGuardFromParams(contextOf(stand), p).enabled);
   Fixture f;
