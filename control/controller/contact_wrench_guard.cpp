@@ -115,7 +115,6 @@ WrenchGuardOutcome applyContactWrenchGuard(const Model& model, const ContactWren
   }
   gd.n_warm = gd.result.n_active;
   gd.warm.head(gd.n_warm) = gd.result.active.head(gd.n_warm);
-  gd.active_rows = gd.result.n_active;
   tau += gd.result.x.cwiseProduct(guard.effort);
   return WrenchGuardOutcome::Corrected;
 }

@@ -73,7 +73,6 @@ struct ContactWrenchGuardData {
   QpResult result;
   Eigen::VectorXi warm;         // active set of the last solve
   int n_warm = 0;
-  int active_rows = 0;          // rows active at the last correction
 };
 
 /// The guard of the soles `soles` at posture q: their rectangles from the feet's collision
