@@ -1,8 +1,16 @@
 #include "control/controller/foot_guards.hpp"
 
-#include "control/controller/lqr_params.hpp"
-
 namespace pushsim::control {
+namespace {
+
+// the foot readings of the context's supporting feet in CopGuard order (left first)
+void supportFootReadings(const ControllerContext& ctx, const Sensors& s, FootReading* out) {
+  int i = 0;
+  if (ctx.left_support) out[i++] = {s.left_foot_normal_force, s.left_foot_cop_W};
+  if (ctx.right_support) out[i] = {s.right_foot_normal_force, s.right_foot_cop_W};
+}
+
+}  // namespace
 
 FootGuardsOutcome applyFootGuards(const Model& model, const ControllerContext& ctx,
                                   const ContactWrenchGuard& wrench_guard,

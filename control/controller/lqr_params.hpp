@@ -39,17 +39,6 @@ CopGuard copGuardFromParams(const ControllerContext& ctx, const ParamValues& par
 /// @throws std::invalid_argument as makeContactWrenchGuard().
 ContactWrenchGuard wrenchGuardFromParams(const ControllerContext& ctx, const ParamValues& params);
 
-/// The foot readings of the context's supporting feet in CopGuard order (left first);
-/// `out` has room for two.
-inline void supportFootReadings(bool left, bool right, const Sensors& s, FootReading* out) {
-  int i = 0;
-  if (left) out[i++] = {s.left_foot_normal_force, s.left_foot_cop_W};
-  if (right) out[i] = {s.right_foot_normal_force, s.right_foot_cop_W};
-}
-inline void supportFootReadings(const ControllerContext& ctx, const Sensors& s, FootReading* out) {
-  supportFootReadings(ctx.left_support, ctx.right_support, s, out);
-}
-
 /// params -> gains (gravity compensation, linearization, CARE). Takes ~10-30 ms.
 /// The status of the result says whether the gains can be used.
 /// @throws std::invalid_argument as lqrProblemFromParams().
