@@ -1,5 +1,6 @@
 #include "app/runner/sim_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -67,6 +68,8 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   };
   p_WLeftSole0_ = solePosition(left_sole_frame_);
   p_WRightSole0_ = solePosition(right_sole_frame_);
+  record_.p_WLeftSole = p_WLeftSole0_;
+  record_.p_WRightSole = p_WRightSole0_;
   p_WCom0_ = control::centerOfMass(model, data_, record_.q);
   record_.p_WCom = p_WCom0_;
 }
@@ -227,17 +230,26 @@ void SimLoop::measure() {
   max_com_deviation_ = std::max(max_com_deviation_, comDeviation());
 
   const control::Model& model = *scenario_.model;
-  auto solePosition = [&](int f) {
+  auto solePose = [&](int f) {
     const control::Frame& frame = model.frames[f];
-    return Eigen::Vector3d(world_->bodyPose(frame.body) * frame.X_BF.translation());
+    return Eigen::Isometry3d(world_->bodyPose(frame.body) * frame.X_BF);
   };
+  auto tilt = [](const Eigen::Isometry3d& X_WS) {
+    return std::acos(std::clamp(X_WS.linear()(2, 2), -1.0, 1.0));
+  };
+  const Eigen::Isometry3d X_WLeftSole = solePose(left_sole_frame_);
+  const Eigen::Isometry3d X_WRightSole = solePose(right_sole_frame_);
+  record_.p_WLeftSole = X_WLeftSole.translation();
+  record_.p_WRightSole = X_WRightSole.translation();
+  record_.left_sole_tilt = tilt(X_WLeftSole);
+  record_.right_sole_tilt = tilt(X_WRightSole);
   if (scenario_.left_support) {
     max_sole_slide_[0] = std::max(max_sole_slide_[0],
-                                  horizontalDistance(solePosition(left_sole_frame_), p_WLeftSole0_));
+                                  horizontalDistance(record_.p_WLeftSole, p_WLeftSole0_));
   }
   if (scenario_.right_support) {
-    max_sole_slide_[1] = std::max(
-        max_sole_slide_[1], horizontalDistance(solePosition(right_sole_frame_), p_WRightSole0_));
+    max_sole_slide_[1] = std::max(max_sole_slide_[1],
+                                  horizontalDistance(record_.p_WRightSole, p_WRightSole0_));
   }
   const engine::ContactReport& c = world_->contacts();
   if (c.wall_contact && first_wall_contact_ < 0.0) first_wall_contact_ = record_.t;

@@ -23,6 +23,10 @@ struct TickRecord {
   Eigen::VectorXd tau_applied;    // torque reaching the joints [N m]
   Eigen::Vector3d p_WCom = Eigen::Vector3d::Zero();   // [m]
   Eigen::Vector3d v_WCom = Eigen::Vector3d::Zero();   // [m/s]
+  // the sole frames of the left and right foot: origin [m] and tilt, the angle between the
+  // sole's normal and the vertical [rad] (a foot rolling on an edge shows as tilt > 0)
+  Eigen::Vector3d p_WLeftSole = Eigen::Vector3d::Zero(), p_WRightSole = Eigen::Vector3d::Zero();
+  double left_sole_tilt = 0.0, right_sole_tilt = 0.0;
   Eigen::Vector3d push_force_W = Eigen::Vector3d::Zero();    // sum of pushes this tick [N]
   Eigen::Vector3d push_impulse_W = Eigen::Vector3d::Zero();  // sum delivered so far [N s]
   struct ActivePush {

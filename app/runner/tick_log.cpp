@@ -12,6 +12,8 @@ std::vector<std::string> logColumns(const SimLoop& loop) {
                                 "zmp_x", "zmp_y",
                                 "cop_l_x", "cop_l_y", "fz_l",
                                 "cop_r_x", "cop_r_y", "fz_r",
+                                "sole_l_x", "sole_l_y", "sole_l_z", "sole_l_tilt",
+                                "sole_r_x", "sole_r_y", "sole_r_z", "sole_r_tilt",
                                 "wall_fn",
                                 "push_fx", "push_fy", "push_fz",
                                 "push_ix", "push_iy", "push_iz"};
@@ -40,6 +42,10 @@ void fillLogRow(const SimLoop& loop, Eigen::VectorXd& row) {
   put(c.right_foot.cop_W.x());
   put(c.right_foot.cop_W.y());
   put(c.right_foot.normal_force);
+  for (int k = 0; k < 3; ++k) put(r.p_WLeftSole[k]);
+  put(r.left_sole_tilt);
+  for (int k = 0; k < 3; ++k) put(r.p_WRightSole[k]);
+  put(r.right_sole_tilt);
   put(c.wall_normal_force);
   for (int k = 0; k < 3; ++k) put(r.push_force_W[k]);
   for (int k = 0; k < 3; ++k) put(r.push_impulse_W[k]);

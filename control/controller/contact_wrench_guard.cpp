@@ -1,5 +1,6 @@
 #include "control/controller/contact_wrench_guard.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "control/model/mass_factorization.hpp"
@@ -19,7 +20,7 @@ const char* toString(WrenchGuardOutcome outcome) {
 
 namespace {
 
-constexpr int kRowsPerSole = 5;
+constexpr int kRowsPerSole = 11;
 
 QpDims guardDims(const Model& model, const ContactWrenchGuard& guard) {
   return {model.nj, 0, kRowsPerSole * static_cast<int>(guard.soles.size())};
@@ -29,11 +30,19 @@ QpDims guardDims(const Model& model, const ContactWrenchGuard& guard) {
 
 ContactWrenchGuard makeContactWrenchGuard(const Model& model, const Eigen::VectorXd& q,
                                           const std::vector<std::string>& soles, bool enabled,
-                                          double min_force, double margin) {
+                                          const WrenchGuardLimits& limits) {
+  const double margin = limits.margin, mu = limits.friction, rho = limits.torsion;
+  if (!(mu > 0.0) || !std::isfinite(mu)) {
+    throw std::invalid_argument("contact wrench guard: the friction coefficient must be > 0, got " +
+                                std::to_string(mu));
+  }
+  if (!(rho >= 0.0) || !std::isfinite(rho)) {
+    throw std::invalid_argument("contact wrench guard: the torsion radius must be >= 0, got " +
+                                std::to_string(rho));
+  }
   ContactWrenchGuard g;
   g.enabled = enabled;
-  g.min_force = min_force;
-  g.margin = margin;
+  g.limits = limits;
   std::vector<ContactDef> defs;
   for (const std::string& sole : soles) {
     defs.push_back({sole, ContactType::Flat});
@@ -62,7 +71,7 @@ ContactWrenchGuard makeContactWrenchGuard(const Model& model, const Eigen::Vecto
     const int f = g.feet.contacts[i].row;  // force rows; the moment follows
     const int r = kRowsPerSole * static_cast<int>(i);
     g.C.block(r, f, 1, 3) = s_z;  // f_z >= min_force
-    g.d[r] = min_force;
+    g.d[r] = limits.min_force;
     g.C.block(r + 1, f, 1, 3) = -x_lo * s_z;  // -n_y - x_lo f_z >= 0
     g.C.block(r + 1, f + 3, 1, 3) = -s_y;
     g.C.block(r + 2, f, 1, 3) = x_hi * s_z;   //  n_y + x_hi f_z >= 0
@@ -71,6 +80,14 @@ ContactWrenchGuard makeContactWrenchGuard(const Model& model, const Eigen::Vecto
     g.C.block(r + 3, f + 3, 1, 3) = s_x;
     g.C.block(r + 4, f, 1, 3) = y_hi * s_z;   // -n_x + y_hi f_z >= 0
     g.C.block(r + 4, f + 3, 1, 3) = -s_x;
+    g.C.block(r + 5, f, 1, 3) = mu * s_z - s_x;  // mu f_z -/+ f_x >= 0
+    g.C.block(r + 6, f, 1, 3) = mu * s_z + s_x;
+    g.C.block(r + 7, f, 1, 3) = mu * s_z - s_y;  // mu f_z -/+ f_y >= 0
+    g.C.block(r + 8, f, 1, 3) = mu * s_z + s_y;
+    g.C.block(r + 9, f, 1, 3) = rho * s_z;  // rho f_z -/+ n_z >= 0
+    g.C.block(r + 9, f + 3, 1, 3) = -s_z;
+    g.C.block(r + 10, f, 1, 3) = rho * s_z;
+    g.C.block(r + 10, f + 3, 1, 3) = s_z;
   }
   return g;
 }

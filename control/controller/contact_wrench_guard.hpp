@@ -17,8 +17,14 @@
 //     s_z . f >= min_force                              (the foot keeps pushing)
 //     x_lo (s_z . f) <= -s_y . n <= x_hi (s_z . f)      (CoP x = -n_y / f_z inside the sole)
 //     y_lo (s_z . f) <=  s_x . n <= y_hi (s_z . f)      (CoP y =  n_x / f_z)
-// with the sole rectangle shrunk by `margin`: 5 linear rows C (fc(tau_cmd) + F dtau) >= d per
-// foot. It applies the smallest change in the effort-scaled metric (the scaling of R),
+//     |s_x . f| <= mu (s_z . f),  |s_y . f| <= mu (s_z . f)   (the sole does not slide)
+//     |s_z . n| <= rho (s_z . f)                        (nor twist about its normal)
+// with the sole rectangle shrunk by `margin`: 11 linear rows C (fc(tau_cmd) + F dtau) >= d per
+// foot. The friction and torsion rows matter sideways: the push leaves the far foot with about
+// min_force, its CoP in a corner of the sole, and the welded-foot law still asks it for a
+// lateral force and a yaw moment; without the rows that foot slides and twists under the robot
+// and the support polygon shrinks (docs/lqr.md). The guard applies the smallest change in the
+// effort-scaled metric (the scaling of R),
 //     min |E^-1 dtau|^2   subject to those rows,   E = diag(effort limits),
 // solved as a dense QP (control/qp, Goldfarb-Idnani, warm-started from the last tick's active
 // set). When the commanded torques already satisfy every row it changes nothing; when no
@@ -37,14 +43,21 @@
 
 namespace pushsim::control {
 
+/// What each sole is asked to keep, by the model.
+struct WrenchGuardLimits {
+  double min_force = 0.0;  // normal force each sole keeps at least [N]
+  double margin = 0.0;     // the soles shrunk by this on every side [m]
+  double friction = 1.0;   // Coulomb coefficient mu of the friction pyramid's rows [-]
+  double torsion = 1.0;    // rho of |n_z| <= rho f_z, the yaw moment a sole may take [m]
+};
+
 struct ContactWrenchGuard {
   bool enabled = false;
-  double min_force = 0.0;        // normal force each sole keeps at least, by the model [N]
-  double margin = 0.0;           // the soles shrunk by this on every side [m]
+  WrenchGuardLimits limits;
   ContactSet feet;               // the supporting soles, flat contacts, in `soles` order
   std::vector<FootGuard> soles;  // their rectangles and poses at the posture
   Eigen::VectorXd effort;        // joint effort limits E [N m], nj
-  Eigen::MatrixXd C;             // 5 rows per sole on the stacked contact wrench (constant)
+  Eigen::MatrixXd C;             // 11 rows per sole on the stacked contact wrench (constant)
   Eigen::VectorXd d;             // their right-hand sides [N]
 };
 
@@ -78,10 +91,10 @@ struct ContactWrenchGuardData {
 /// The guard of the soles `soles` at posture q: their rectangles from the feet's collision
 /// boxes (as makeFootGuard) and the constraint rows.
 /// @throws std::invalid_argument as makeFootGuard(), for an unknown frame, a margin that
-///   leaves no sole, or a joint without an effort limit.
+///   leaves no sole, a friction coefficient that is not > 0, a torsion radius < 0, or a joint without an effort limit.
 ContactWrenchGuard makeContactWrenchGuard(const Model& model, const Eigen::VectorXd& q,
                                           const std::vector<std::string>& soles, bool enabled,
-                                          double min_force, double margin);
+                                          const WrenchGuardLimits& limits);
 
 /// Corrects tau (size nj) in place for the state (q, v). No allocation.
 WrenchGuardOutcome applyContactWrenchGuard(const Model& model, const ContactWrenchGuard& guard,

@@ -61,6 +61,12 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
                    "there too (it did better under robot sensing, docs/lqr.md)"});
   specs.push_back({"min_foot_force", PShape::Scalar, 1, 50.0, 0.0, 1e4, "N",
                    "contact wrench guard: the normal force each foot keeps at least, by the model"});
+  specs.push_back({"foot_friction", PShape::Scalar, 1, 0.1, 0.01, 100.0, "-",
+                   "contact wrench guard: |f_t| <= foot_friction f_z for each sole, in its axes; "
+                   "far below the ground's 1.0 because the model's tangential forces on a lightly "
+                   "loaded foot are off by about that much (docs/lqr.md)"});
+  specs.push_back({"foot_torsion", PShape::Scalar, 1, 0.01, 0.0, 10.0, "m",
+                   "contact wrench guard: |n_z| <= foot_torsion f_z, the yaw moment each sole may take"});
   return specs;
 }
 
@@ -120,7 +126,8 @@ ContactWrenchGuard wrenchGuardFromParams(const ControllerContext& ctx, const Par
   return makeContactWrenchGuard(*ctx.model, ctx.q_ref, soles,
                                 ctx.left_support && ctx.right_support &&
                                     params.at("cop_guard")[0] >= 0.5 && params.at("wrench_guard")[0] >= 0.5,
-                                params.at("min_foot_force")[0], params.at("cop_margin")[0]);
+                                {params.at("min_foot_force")[0], params.at("cop_margin")[0],
+                                 params.at("foot_friction")[0], params.at("foot_torsion")[0]});
 }
 
 std::shared_ptr<const LqrGains> computeLqrGains(const ControllerContext& ctx, LqrCost cost,

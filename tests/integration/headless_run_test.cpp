@@ -58,7 +58,7 @@ TEST(HeadlessRun, LogHasOneRowPerTickAndTheDocumentedColumns) {
   runHeadless(loop, options);
   const std::string log = readFile((dir.path() / "log.csv").string());
   const std::string header = log.substr(0, log.find('\n'));
-  for (const char* column : {"t,base_x", "com_x", "zmp_x", "cop_l_x", "fz_r", "push_fy",
+  for (const char* column : {"t,base_x", "com_x", "zmp_x", "cop_l_x", "fz_r", "sole_l_tilt", "sole_r_y", "push_fy",
                              "push_iy", "q_l_knee", "qd_l_knee", "tau_des_l_knee", "tau_l_knee"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }

@@ -1,6 +1,7 @@
 // The contact wrench guard's correction is the solution of its QP: afterwards the model
-// predicts that both feet push with at least min_foot_force and keep their CoP inside the
-// shrunk soles, the active rows hold with equality, the change satisfies the QP's optimality
+// predicts that both feet push with at least min_foot_force, keep their CoP inside the
+// shrunk soles and their tangential force and yaw moment inside the friction limits, the
+// active rows hold with equality, the change satisfies the QP's optimality
 // conditions, and torques that already meet every row pass unchanged.
 #include "control/controller/contact_wrench_guard.hpp"
 
@@ -19,7 +20,7 @@ struct Fixture {
   const engine::Scenario& s = shippedScenario("stand");
   const Model& model = *s.model;
   ContactWrenchGuard guard =
-      makeContactWrenchGuard(model, s.q0, {"l_sole", "r_sole"}, true, 50.0, 0.01);
+      makeContactWrenchGuard(model, s.q0, {"l_sole", "r_sole"}, true, {50.0, 0.01, 0.1, 0.01});
   ContactWrenchGuardData gd{model, guard};
   Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nv);
   Eigen::VectorXd tau0 = computeLqrGains(contextOf(s), LqrCost::Momentum,
@@ -49,10 +50,11 @@ TEST(ContactWrenchGuard, LeavesTorquesTheFeetCanTransmitUnchanged) {
   EXPECT_GT(f.slack(tau).minCoeff(), 0.0);
 }
 
-void expectOptimalCorrection(Fixture& f, const Eigen::VectorXd& tau_cmd) {
-  ASSERT_LT(f.slack(tau_cmd).minCoeff(), -1.0) << "the test torques must violate a row";
+// the corrected torques
+Eigen::VectorXd expectOptimalCorrection(Fixture& f, const Eigen::VectorXd& tau_cmd) {
   Eigen::VectorXd tau = tau_cmd;
-  ASSERT_EQ(applyContactWrenchGuard(f.model, f.guard, f.gd, f.s.q0, f.v, tau),
+  EXPECT_LT(f.slack(tau_cmd).minCoeff(), -1.0) << "the test torques must violate a row";
+  EXPECT_EQ(applyContactWrenchGuard(f.model, f.guard, f.gd, f.s.q0, f.v, tau),
             WrenchGuardOutcome::Corrected);
   const Eigen::VectorXd slack = f.slack(tau);
   EXPECT_GT(slack.minCoeff(), -1e-6) << slack.transpose();
@@ -70,6 +72,7 @@ void expectOptimalCorrection(Fixture& f, const Eigen::VectorXd& tau_cmd) {
     }
   }
   EXPECT_GE(active, 1);
+  return tau;
 }
 
 TEST(ContactWrenchGuard, StopsTheTorquesFromPullingAFootUp) {
@@ -88,6 +91,31 @@ TEST(ContactWrenchGuard, KeepsTheCentreOfPressureInsideTheSole) {
   Eigen::VectorXd tau = f.tau0;
   tau[f.joint("l_ankle_fe")] += 90.0;  // rolls the left foot onto its toes or heel
   expectOptimalCorrection(f, tau);
+}
+
+TEST(ContactWrenchGuard, KeepsTheFeetFromSlidingAndTwisting) {
+  Fixture f;
+  // the hips rolling the legs apart: the feet are pushed outwards along y
+  Eigen::VectorXd tau = f.tau0;
+  tau[f.joint("l_hip_aa")] += 200.0;
+  tau[f.joint("r_hip_aa")] -= 200.0;
+  Eigen::VectorXd w = f.wrenches(tau);
+  const double mu = f.guard.limits.friction;
+  ASSERT_GT(std::abs(w[1]), 2.0 * mu * w[2]) << "the test torques must ask for sliding";
+  w = f.wrenches(expectOptimalCorrection(f, tau));
+  for (int foot : {0, 6}) {
+    EXPECT_LE(std::abs(w[foot + 0]), mu * w[foot + 2] + 1e-6);
+    EXPECT_LE(std::abs(w[foot + 1]), mu * w[foot + 2] + 1e-6);
+  }
+  // the ankles turning the soles about the vertical: a yaw moment on both
+  tau = f.tau0;
+  tau[f.joint("l_ankle_rot")] += 20.0;
+  tau[f.joint("r_ankle_rot")] -= 20.0;
+  w = f.wrenches(tau);
+  const double rho = f.guard.limits.torsion;
+  ASSERT_GT(std::abs(w[5]), 2.0 * rho * w[2]) << "the test torques must ask for twisting";
+  w = f.wrenches(expectOptimalCorrection(f, tau));
+  for (int foot : {0, 6}) EXPECT_LE(std::abs(w[foot + 5]), rho * w[foot + 2] + 1e-6);
 }
 
 TEST(ContactWrenchGuard, IsOnlyOnInDoubleSupportAndRejectsAMarginThatLeavesNoSole) {
@@ -109,11 +137,15 @@ TEST(ContactWrenchGuard, IsOnlyOnInDoubleSupportAndRejectsAMarginThatLeavesNoSol
   EXPECT_EQ(applyContactWrenchGuard(f.model, f.guard, f.gd, f.s.q0, f.v, tau), WrenchGuardOutcome::Off);
   EXPECT_EQ((tau - tau_cmd).norm(), 0.0);
   try {
-    makeContactWrenchGuard(*stand.model, stand.q0, {"l_sole"}, true, 50.0, 0.06);
+    makeContactWrenchGuard(*stand.model, stand.q0, {"l_sole"}, true, {50.0, 0.06, 0.1, 0.01});
     ADD_FAILURE() << "a 6 cm margin leaves nothing of a 10 cm wide sole";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("l_sole"), std::string::npos) << e.what();
   }
+  EXPECT_THROW(makeContactWrenchGuard(*stand.model, stand.q0, {"l_sole"}, true, {50.0, 0.01, 0.0, 0.01}),
+               std::invalid_argument);
+  EXPECT_THROW(makeContactWrenchGuard(*stand.model, stand.q0, {"l_sole"}, true, {50.0, 0.01, 0.1, -0.01}),
+               std::invalid_argument);
 }
 
 }  // namespace
