@@ -91,7 +91,8 @@ struct ContactWrenchGuardData {
 /// The guard of the soles `soles` at posture q: their rectangles from the feet's collision
 /// boxes (as makeFootGuard) and the constraint rows.
 /// @throws std::invalid_argument as makeFootGuard(), for an unknown frame, a margin that
-///   leaves no sole, a friction coefficient that is not > 0, a torsion radius < 0, or a joint without an effort limit.
+///   leaves no sole, a friction coefficient that is not > 0, a torsion radius < 0, or a joint
+///   without an effort limit.
 ContactWrenchGuard makeContactWrenchGuard(const Model& model, const Eigen::VectorXd& q,
                                           const std::vector<std::string>& soles, bool enabled,
                                           const WrenchGuardLimits& limits);

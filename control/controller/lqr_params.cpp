@@ -63,8 +63,8 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
                    "contact wrench guard: the normal force each foot keeps at least, by the model"});
   specs.push_back({"foot_friction", PShape::Scalar, 1, 0.1, 0.01, 100.0, "-",
                    "contact wrench guard: |f_t| <= foot_friction f_z for each sole, in its axes; "
-                   "far below the ground's 1.0 because the model's tangential forces on a lightly "
-                   "loaded foot are off by about that much (docs/lqr.md)"});
+                   "far below the ground's 1.0: on a foot left with ~50 N the model's tangential "
+                   "force differs from the real one by 10-20 N (docs/lqr.md)"});
   specs.push_back({"foot_torsion", PShape::Scalar, 1, 0.01, 0.0, 10.0, "m",
                    "contact wrench guard: |n_z| <= foot_torsion f_z, the yaw moment each sole may take"});
   return specs;
