@@ -38,12 +38,19 @@ std::vector<ParamSpec> actuationParamSpecs(LoopChoice loop, SensingChoice sensin
       scalar("crossover", eq21 ? kEq21Crossover : kEq22Crossover, 1.0, 1e4, "rad/s",
              "crossover of the PI design rule: kp = crossover T_a, ki = crossover"),
       scalar("k_vc", eq21 ? plant.piston_gain : 0.0, 0.0, 1e3, "N m s/rad",
-             "velocity compensation k_vc of eq. 2.1"),
-      scalar("bias", -plant.valve_offset, -1e3, 1e3, "N m", "bias b of eqs. 2.1 and 2.2"),
+             "velocity compensation k_vc of eq. 2.1, at reference_effort (scaled as piston_gain)"),
+      scalar("bias", -plant.valve_offset, -1e3, 1e3, "N m",
+             "bias b of eqs. 2.1 and 2.2, at reference_effort (scaled as valve_offset)"),
       scalar("time_constant", plant.time_constant, 1e-5, 1.0, "s", "actuator bandwidth T_a"),
       scalar("piston_gain", plant.piston_gain, 0.0, 1e3, "N m s/rad",
-             "torque lost per unit joint velocity (moving piston)"),
-      scalar("valve_offset", plant.valve_offset, -1e3, 1e3, "N m", "torque of a centred valve"),
+             "torque lost per unit joint velocity (moving piston) of an actuator of "
+             "reference_effort; a joint's is this x (effort / reference_effort)^2"),
+      scalar("valve_offset", plant.valve_offset, -1e3, 1e3, "N m",
+             "torque of a centred valve of an actuator of reference_effort; a joint's is this "
+             "x effort / reference_effort"),
+      scalar("reference_effort", plant.reference_effort, 1.0, 1e5, "N m",
+             "effort limit of the actuator that piston_gain, valve_offset, k_vc and bias are "
+             "given for"),
       choice("sensing", static_cast<int>(sensing), {"ideal", "robot"},
              "joint sensing: the true state, or potentiometers, differentiation and filters"),
       scalar("position_noise", sense.position_noise_std, 0.0, 0.1, "rad",
@@ -74,10 +81,11 @@ TorqueLoopDef torqueLoopFromParams(const ParamValues& values, const Eigen::Vecto
   plant.time_constant = get(values, "time_constant");
   plant.piston_gain = get(values, "piston_gain");
   plant.valve_offset = get(values, "valve_offset");
+  plant.reference_effort = get(values, "reference_effort");
   TorqueLoopGains gains = crossoverGains(get(values, "crossover"), plant);
   gains.k_vc = get(values, "k_vc");
   gains.bias = get(values, "bias");
-  TorqueLoopDef def = makeUniformTorqueLoopDef(effort, gains, plant);
+  TorqueLoopDef def = makeTorqueLoopDef(effort, gains, plant);
   def.inner_rate = get(values, "inner_rate");
   def.delay_steps = static_cast<int>(get(values, "delay_steps"));
   validateTorqueLoopDef(def);

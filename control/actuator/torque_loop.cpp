@@ -42,7 +42,7 @@ void checkInputSize(const char* what, Eigen::Index got, Eigen::Index n) {
 
 }  // namespace
 
-TorqueLoopDef makeUniformTorqueLoopDef(const Eigen::VectorXd& effort_limit,
+TorqueLoopDef makeTorqueLoopDef(const Eigen::VectorXd& effort_limit,
                                        const TorqueLoopGains& gains,
                                        const HydraulicPlant& plant) {
   const Eigen::Index n = effort_limit.size();
@@ -52,11 +52,16 @@ TorqueLoopDef makeUniformTorqueLoopDef(const Eigen::VectorXd& effort_limit,
   def.ki = Eigen::VectorXd::Constant(n, gains.ki);
   def.kd = Eigen::VectorXd::Constant(n, gains.kd);
   def.k_ff = Eigen::VectorXd::Constant(n, gains.k_ff);
-  def.k_vc = Eigen::VectorXd::Constant(n, gains.k_vc);
-  def.bias = Eigen::VectorXd::Constant(n, gains.bias);
+  if (!(plant.reference_effort > 0.0) || !std::isfinite(plant.reference_effort)) {
+    throw std::invalid_argument("HydraulicPlant.reference_effort must be > 0 N m, got " +
+                                std::to_string(plant.reference_effort));
+  }
+  const Eigen::ArrayXd size = effort_limit.array() / plant.reference_effort;
+  def.k_vc = (gains.k_vc * size.square()).matrix();
+  def.bias = (gains.bias * size).matrix();
   def.time_constant = Eigen::VectorXd::Constant(n, plant.time_constant);
-  def.piston_gain = Eigen::VectorXd::Constant(n, plant.piston_gain);
-  def.valve_offset = Eigen::VectorXd::Constant(n, plant.valve_offset);
+  def.piston_gain = (plant.piston_gain * size.square()).matrix();
+  def.valve_offset = (plant.valve_offset * size).matrix();
   return def;
 }
 

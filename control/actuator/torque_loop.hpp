@@ -59,15 +59,23 @@ struct TorqueLoopGains {
   double ki = 800.0;   // integral gain [1/s]
   double kd = 0.0;     // derivative gain, on the measured torque [s]
   double k_ff = 0.0;   // feed-forward of the desired torque [-] (0 in eqs. 2.1, 2.2)
-  double k_vc = 0.0;   // velocity compensation k_vc of eq. 2.1 [N m s/rad]
-  double bias = -2.0;  // bias b of eqs. 2.1, 2.2 [N m]
+  double k_vc = 0.0;   // velocity compensation k_vc of eq. 2.1, at the reference effort [N m s/rad]
+  double bias = -2.0;  // bias b of eqs. 2.1, 2.2, at the reference effort [N m]
 };
 
-/// Per-joint parameters of the hydraulic actuator model, used to fill a TorqueLoopDef.
+/// Parameters of the hydraulic actuator model, used to fill a TorqueLoopDef. piston_gain and
+/// valve_offset are those of an actuator of reference_effort; makeTorqueLoopDef() scales
+/// them to each joint's actuator, as if every actuator ran at the same supply pressure with
+/// a piston sized to its effort limit e: torque per pressure grows with e, so the offset
+/// (a pressure) scales with s = e / reference_effort and the piston's flow loss, a torque per
+/// velocity, with s^2. Sized once for all joints, k_p = 15 N m s/rad against the inertia of a
+/// hand (5e-4 kg m^2) put the wrists' oil-column mode at 280 Hz, which the 1 kHz coupling to
+/// the physics made unstable (tests/control/actuator/humanoid_torque_loop_test.cpp).
 struct HydraulicPlant {
-  double time_constant = 0.005;  // T_a, first-order actuator bandwidth [s] (32 Hz)
-  double piston_gain = 15.0;     // k_p, torque lost per unit joint velocity [N m s/rad]
-  double valve_offset = 2.0;     // beta, torque produced by a centred valve [N m]
+  double time_constant = 0.005;    // T_a, first-order actuator bandwidth [s] (32 Hz)
+  double piston_gain = 15.0;       // k_p, torque lost per unit joint velocity [N m s/rad]
+  double valve_offset = 2.0;       // beta, torque produced by a centred valve [N m]
+  double reference_effort = 150.0; // effort limit of the actuator the two above are for [N m]
 };
 
 /// Immutable description of the torque loop of n joints. Every vector has one entry per
@@ -89,9 +97,12 @@ struct TorqueLoopDef {
   Eigen::VectorXd valve_offset;     // beta [N m]
 };
 
-/// A def for effort_limit.size() joints with the same gains and plant on every joint; the
-/// scalar settings keep their defaults (hydraulic, 5 kHz, 1 step of delay).
-TorqueLoopDef makeUniformTorqueLoopDef(const Eigen::VectorXd& effort_limit,
+/// A def for effort_limit.size() joints with the same PID gains on every joint; the plant's
+/// piston gain and valve offset, and with them k_vc and the bias that compensate them, are
+/// scaled to each joint's effort limit (see HydraulicPlant). The scalar settings keep their
+/// defaults (hydraulic, 5 kHz, 1 step of delay).
+/// @throws std::invalid_argument unless plant.reference_effort > 0.
+TorqueLoopDef makeTorqueLoopDef(const Eigen::VectorXd& effort_limit,
                                        const TorqueLoopGains& gains = {},
                                        const HydraulicPlant& plant = {});
 

@@ -21,7 +21,7 @@ TorqueLoopGains crossoverGains(double crossover, const HydraulicPlant& plant) {
 TorqueLoopDef eq21TorqueLoopDef(const Eigen::VectorXd& effort_limit, const HydraulicPlant& plant) {
   TorqueLoopGains g = crossoverGains(kEq21Crossover, plant);
   g.k_vc = plant.piston_gain;
-  TorqueLoopDef def = makeUniformTorqueLoopDef(effort_limit, g, plant);
+  TorqueLoopDef def = makeTorqueLoopDef(effort_limit, g, plant);
   def.inner_rate = 1000.0;
   def.delay_steps = 2;
   validateTorqueLoopDef(def);
@@ -31,7 +31,7 @@ TorqueLoopDef eq21TorqueLoopDef(const Eigen::VectorXd& effort_limit, const Hydra
 TorqueLoopDef eq22TorqueLoopDef(const Eigen::VectorXd& effort_limit, const HydraulicPlant& plant) {
   TorqueLoopGains g = crossoverGains(kEq22Crossover, plant);
   g.k_vc = 0.0;
-  TorqueLoopDef def = makeUniformTorqueLoopDef(effort_limit, g, plant);
+  TorqueLoopDef def = makeTorqueLoopDef(effort_limit, g, plant);
   def.inner_rate = 5000.0;
   def.delay_steps = 1;
   validateTorqueLoopDef(def);
@@ -39,7 +39,7 @@ TorqueLoopDef eq22TorqueLoopDef(const Eigen::VectorXd& effort_limit, const Hydra
 }
 
 TorqueLoopDef idealTorqueSourceDef(const Eigen::VectorXd& effort_limit) {
-  TorqueLoopDef def = makeUniformTorqueLoopDef(effort_limit);
+  TorqueLoopDef def = makeTorqueLoopDef(effort_limit);
   def.source = TorqueSource::Ideal;
   validateTorqueLoopDef(def);
   return def;

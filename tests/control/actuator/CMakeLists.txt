@@ -10,6 +10,11 @@ pushsim_add_test(actuator_tests
     torque_tracking_test.cpp
   LIBS pushsim_control)
 
+# the loops on the shipped humanoid's joints
+pushsim_add_test(actuator_humanoid_tests
+  SOURCES humanoid_torque_loop_test.cpp
+  LIBS pushsim_control)
+
 # its own executable: malloc_counter.cpp replaces malloc for the whole program
 pushsim_add_test(actuator_alloc_tests
   SOURCES

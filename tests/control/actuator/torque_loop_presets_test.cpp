@@ -12,6 +12,7 @@ TEST(TorqueLoopPresets, FollowTheCrossoverRuleAndTheThesisStructure) {
   plant.time_constant = 0.004;
   plant.piston_gain = 9.0;
   plant.valve_offset = -1.5;
+  plant.reference_effort = 80.0;  // the joints' own size: k_vc and bias are the plant's
   const Eigen::VectorXd limit = Eigen::VectorXd::Constant(4, 80.0);
 
   const TorqueLoopDef old_loop = eq21TorqueLoopDef(limit, plant);
@@ -37,7 +38,7 @@ TEST(TorqueLoopPresets, FollowTheCrossoverRuleAndTheThesisStructure) {
 
 TEST(TorqueLoopPresets, DefaultGainsAreTheNewLoopForTheDefaultPlant) {
   const Eigen::VectorXd limit = Eigen::VectorXd::Constant(1, 80.0);
-  const TorqueLoopDef uniform = makeUniformTorqueLoopDef(limit);
+  const TorqueLoopDef uniform = makeTorqueLoopDef(limit);
   const TorqueLoopDef preset = eq22TorqueLoopDef(limit);
   EXPECT_DOUBLE_EQ(uniform.kp[0], preset.kp[0]);
   EXPECT_DOUBLE_EQ(uniform.ki[0], preset.ki[0]);

@@ -125,7 +125,7 @@ TEST(TorqueLoopResponse, BandwidthOfASlowFirstOrderActuatorIsItsCornerFrequency)
   g.k_ff = 1.0;
   HydraulicPlant p;
   p.time_constant = 0.05;
-  TorqueLoopDef def = makeUniformTorqueLoopDef(Eigen::VectorXd::Constant(1, 100.0), g, p);
+  TorqueLoopDef def = makeTorqueLoopDef(Eigen::VectorXd::Constant(1, 100.0), g, p);
   def.inner_rate = 1000.0;
   def.delay_steps = 0;
   JointLoad locked;

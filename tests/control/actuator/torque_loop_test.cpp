@@ -25,7 +25,7 @@ TorqueLoopDef openLoopDef(int n, double time_constant, int delay_steps) {
   p.time_constant = time_constant;
   p.piston_gain = 0.0;
   p.valve_offset = 0.0;
-  TorqueLoopDef def = makeUniformTorqueLoopDef(Eigen::VectorXd::Constant(n, 100.0), g, p);
+  TorqueLoopDef def = makeTorqueLoopDef(Eigen::VectorXd::Constant(n, 100.0), g, p);
   def.delay_steps = delay_steps;
   return def;
 }
@@ -96,19 +96,40 @@ TEST(TorqueLoop, FirstOrderActuatorStepResponseIsExact) {
 TEST(TorqueLoop, VelocityCompensationCancelsThePistonFlow) {
   // open loop with b = -beta: the steady torque is tau_des - k_p qd + k_vc qd_meas
   HydraulicPlant p;  // k_p = 15, beta = 2
+  p.reference_effort = 100.0;  // the joint's own size: no scaling
   TorqueLoopGains g;
   g.kp = g.ki = g.kd = 0.0;
   g.k_ff = 1.0;
   g.bias = -p.valve_offset;
   for (double kvc : {0.0, p.piston_gain}) {
     g.k_vc = kvc;
-    const TorqueLoopDef def = makeUniformTorqueLoopDef(Eigen::VectorXd::Constant(1, 100.0), g, p);
+    const TorqueLoopDef def = makeTorqueLoopDef(Eigen::VectorXd::Constant(1, 100.0), g, p);
     TorqueLoopState s = makeTorqueLoopState(def);
     const Eigen::VectorXd des = Eigen::VectorXd::Constant(1, 20.0);
     const Eigen::VectorXd qd = Eigen::VectorXd::Constant(1, 0.8);
     for (int k = 0; k < 1000; ++k) stepTorqueLoop(def, s, des, qd, qd, 1e-3);
     EXPECT_NEAR(s.tau[0], 20.0 - (p.piston_gain - kvc) * 0.8, 1e-9) << "k_vc " << kvc;
   }
+}
+
+TEST(TorqueLoop, ThePlantAndItsCompensationScaleWithTheActuatorSize) {
+  HydraulicPlant p;  // k_p = 15, beta = 2 for a 150 N m actuator
+  TorqueLoopGains g;
+  g.k_vc = 15.0;
+  g.bias = -2.0;
+  Eigen::VectorXd limit(3);
+  limit << 75.0, 150.0, 300.0;
+  const TorqueLoopDef def = makeTorqueLoopDef(limit, g, p);
+  for (int j = 0; j < 3; ++j) {
+    const double s = limit[j] / 150.0;
+    EXPECT_DOUBLE_EQ(def.piston_gain[j], 15.0 * s * s);  // a flow loss: area squared
+    EXPECT_DOUBLE_EQ(def.k_vc[j], 15.0 * s * s);         // cancels it at every size
+    EXPECT_DOUBLE_EQ(def.valve_offset[j], 2.0 * s);      // a pressure times the area
+    EXPECT_DOUBLE_EQ(def.bias[j], -2.0 * s);
+    EXPECT_DOUBLE_EQ(def.kp[j], g.kp);                   // the PID acts on torque: unscaled
+  }
+  p.reference_effort = 0.0;
+  EXPECT_THROW(makeTorqueLoopDef(limit, g, p), std::invalid_argument);
 }
 
 TEST(TorqueLoop, PidTracksAConstantTorqueWithoutSteadyStateError) {
@@ -129,7 +150,9 @@ TEST(TorqueLoop, PidTracksAConstantTorqueWithoutSteadyStateError) {
 
 TEST(TorqueLoop, SaturationBoundsTheTorqueAndAntiWindupAvoidsOvershoot) {
   const Eigen::VectorXd limit = Eigen::VectorXd::Constant(1, 100.0);
-  const TorqueLoopDef def = eq22TorqueLoopDef(limit);
+  HydraulicPlant plant;
+  plant.reference_effort = 100.0;  // k_p = 15 on this joint
+  const TorqueLoopDef def = eq22TorqueLoopDef(limit, plant);
   TorqueLoopState s = makeTorqueLoopState(def);
   Eigen::VectorXd des = Eigen::VectorXd::Constant(1, 1e6), qd = Eigen::VectorXd::Zero(1);
   double peak = 0.0;
