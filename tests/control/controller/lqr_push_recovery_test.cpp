@@ -71,6 +71,23 @@ TEST(LqrPushRecovery, RecoversThroughTheRobotsJointSensing) {
   EXPECT_LT(r.final_com_deviation, 0.02);
 }
 
+// the same through the eq. 2.2 torque loop as well (the robot's whole actuation chain): 10 N s
+// from behind and then from the front are recovered. Before each joint's plant was sized to
+// its actuator the wrists chattered in this loop and the robot fell within 5 s standing.
+TEST(LqrPushRecovery, RecoversThroughTheTorqueLoopAndTheJointSensing) {
+  const engine::Scenario s = engine::loadScenario(
+      pushsim::testing::sourcePath("scenarios/lqr_push_robot_actuation.yaml"));
+  ASSERT_EQ(s.actuation.torque_loop.source, control::TorqueSource::Hydraulic);
+  ASSERT_EQ(s.actuation.torque_loop.inner_rate, 5000.0);
+  ASSERT_TRUE(s.actuation.joint_sensing.filter_velocity);
+  SimLoop loop(s);
+  const RunResult r = runHeadless(loop, RunOptions{});
+  EXPECT_FALSE(r.fell) << loop.fall().reason;
+  EXPECT_NEAR(loop.pushImpulses()[0].x(), 10.0, 1e-9);
+  EXPECT_NEAR(loop.pushImpulses()[1].x(), -10.0, 1e-9);
+  EXPECT_LT(r.final_com_deviation, 0.02);
+}
+
 // the thesis' baseline: the independent-joint PD with the diagonal of the same gains does not
 // recover from the 15 N s push from behind (it falls, or its CoM does not come back). With our
 // default costs it does not even hold the standing posture still (docs/lqr.md), so this
