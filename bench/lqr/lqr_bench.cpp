@@ -9,10 +9,10 @@
 #include <string>
 
 #include "app/runner/headless_run.hpp"
+#include "control/actuator/torque_loop_presets.hpp"
 #include "control/controller/controller_registry.hpp"
 #include "control/controller/lqr_controller.hpp"
 #include "control/lqr/care.hpp"
-#include "control/actuator/torque_loop_presets.hpp"
 #include "control/lqr/lqr_law.hpp"
 #include "engine/scenario/controller_context.hpp"
 #include "engine/scenario/scenario_loader.hpp"
@@ -70,6 +70,25 @@ void BM_LqrDesignRobotSensing(benchmark::State& state) {
   state.counters["sampled_radius"] = radius;
 }
 BENCHMARK(BM_LqrDesignRobotSensing)->Unit(benchmark::kMillisecond);
+
+// the same with the eq. 2.2 torque loop as well: the sampled check runs through both
+// (329 states), as for scenarios/lqr_push_robot_actuation.yaml
+void BM_LqrDesignRobotActuation(benchmark::State& state) {
+  const engine::Scenario& s = scenario("double");
+  control::ControllerContext ctx = engine::controllerContext(s);
+  ctx.joint_sensing = control::JointSensingDef{};
+  ctx.torque_loop = control::eq22TorqueLoopDef(s.model->effortLimits());
+  control::ParamValues params = momentumParams(s);
+  params["R_acc"].setConstant(2e-4);
+  double radius = 0.0;
+  for (auto _ : state) {
+    const auto gains = control::computeLqrGains(ctx, control::LqrCost::Momentum, params);
+    radius = gains->sampled_spectral_radius;
+    benchmark::DoNotOptimize(gains->K.data());
+  }
+  state.counters["sampled_radius"] = radius;
+}
+BENCHMARK(BM_LqrDesignRobotActuation)->Unit(benchmark::kMillisecond);
 
 // the pieces of the double-support design
 void BM_Linearization(benchmark::State& state) {

@@ -127,6 +127,27 @@ Eigen::MatrixXd physicsMap(const Layout& L, const JointLoad& load, double T) {
   return M;
 }
 
+// inner steps per control tick; throws unless a whole number
+int innerStepsPerTick(const TorqueLoopDef& loop, double control_rate, const char* who) {
+  const double ratio = loop.inner_rate / control_rate;
+  const int steps = static_cast<int>(std::lround(ratio));
+  if (!(control_rate > 0.0) || steps < 1 || std::abs(ratio - steps) > 1e-9 * ratio) {
+    throw std::invalid_argument(std::string(who) + ": inner_rate (" +
+                                std::to_string(loop.inner_rate) +
+                                " Hz) must be a whole multiple of the sensing rate (" +
+                                std::to_string(control_rate) + " Hz)");
+  }
+  return steps;
+}
+
+void checkJoint(const TorqueLoopDef& loop, int joint, const char* who) {
+  if (joint < 0 || joint >= loop.effort_limit.size()) {
+    throw std::invalid_argument(std::string(who) + ": joint " + std::to_string(joint) +
+                                " out of range [0, " + std::to_string(loop.effort_limit.size()) +
+                                ")");
+  }
+}
+
 }  // namespace
 
 void validateJointLoad(const JointLoad& load) {
@@ -147,11 +168,7 @@ LiftedTorqueLoop liftTorqueLoop(const TorqueLoopDef& loop, int joint,
   validateTorqueLoopDef(loop);
   validateJointSensingDef(sensing);
   validateJointLoad(load);
-  if (joint < 0 || joint >= loop.effort_limit.size()) {
-    throw std::invalid_argument("liftTorqueLoop: joint " + std::to_string(joint) +
-                                " out of range [0, " + std::to_string(loop.effort_limit.size()) +
-                                ")");
-  }
+  checkJoint(loop, joint, "liftTorqueLoop");
   LiftedTorqueLoop out;
   out.period = 1.0 / sensing.rate;
   if (loop.source == TorqueSource::Ideal) {
@@ -161,13 +178,7 @@ LiftedTorqueLoop liftTorqueLoop(const TorqueLoopDef& loop, int joint,
     out.D = 1.0;
     return out;
   }
-  const double ratio = loop.inner_rate / sensing.rate;
-  const int steps = static_cast<int>(std::lround(ratio));
-  if (steps < 1 || std::abs(ratio - steps) > 1e-9 * ratio) {
-    throw std::invalid_argument("liftTorqueLoop: inner_rate (" + std::to_string(loop.inner_rate) +
-                                " Hz) must be a whole multiple of the sensing rate (" +
-                                std::to_string(sensing.rate) + " Hz)");
-  }
+  const int steps = innerStepsPerTick(loop, sensing.rate, "liftTorqueLoop");
   const Layout L{loop.delay_steps};
   const int nx = L.size();
   Eigen::MatrixXd In;
@@ -187,6 +198,45 @@ LiftedTorqueLoop liftTorqueLoop(const TorqueLoopDef& loop, int joint,
   out.B = phys * forced;
   out.C = tick.row(L.acc()) / out.period;
   out.D = forced(L.acc()) / out.period;
+  return out;
+}
+
+TorqueLoopTickMap torqueLoopTickMap(const TorqueLoopDef& loop, int joint, double control_rate) {
+  validateTorqueLoopDef(loop);
+  checkJoint(loop, joint, "torqueLoopTickMap");
+  TorqueLoopTickMap out;
+  if (loop.source == TorqueSource::Ideal) {
+    out.A.resize(0, 0);
+    out.B_r.resize(0);
+    out.B_v.resize(0);
+    out.B_m.resize(0);
+    out.C.resize(0);
+    return out;
+  }
+  const int steps = innerStepsPerTick(loop, control_rate, "torqueLoopTickMap");
+  // the lifted layout, with q, qd, qd_meas held: the inner map leaves their rows alone
+  const Layout L{loop.delay_steps};
+  const int nx = L.size();
+  Eigen::MatrixXd In;
+  Eigen::VectorXd G;
+  innerMap(L, loop, joint, In, G);
+  Eigen::MatrixXd power = Eigen::MatrixXd::Identity(nx, nx);
+  Eigen::VectorXd forced = Eigen::VectorXd::Zero(nx);
+  for (int m = 0; m < steps; ++m) {
+    forced = In * forced + G;
+    power = In * power;
+  }
+  // the loop's own states: tau, integral, tau_prev and the delay line, rows 0 .. 3 + d
+  const int ns = 3 + L.d;
+  const double T = 1.0 / control_rate;
+  out.A = power.topLeftCorner(ns, ns);
+  out.B_r = forced.head(ns);
+  out.B_v = power.col(L.qd()).head(ns);
+  out.B_m = power.col(L.qd_meas()).head(ns);
+  out.C = power.row(L.acc()).head(ns) / T;  // the tick's integral starts at 0
+  out.D_r = forced(L.acc()) / T;
+  out.D_v = power(L.acc(), L.qd()) / T;
+  out.D_m = power(L.acc(), L.qd_meas()) / T;
   return out;
 }
 

@@ -60,6 +60,26 @@ struct LiftedTorqueLoop {
 LiftedTorqueLoop liftTorqueLoop(const TorqueLoopDef& loop, int joint,
                                 const JointSensingDef& sensing, const JointLoad& load);
 
+/// One joint's loop over one control tick as a linear map whose joint velocities come from
+/// outside, for composing the loops of all joints with a multi-joint plant (the LQR design's
+/// sampled check, sampled_closed_loop.hpp). With the loop's state s (torque, PID integral,
+/// last torque, the delay line), the desired torque r, the true joint velocity qd and the
+/// sensed one qd_meas held over the tick (as SimLoop hands them to stepTorqueLoop):
+///     s' = A s + B_r r + B_v qd + B_m qd_meas
+///     tau = C s + D_r r + D_v qd + D_m qd_meas     (the torque averaged over the tick)
+/// The ideal source has no state and tau = r. Saturation and the constant offsets are left
+/// out, as in liftTorqueLoop().
+struct TorqueLoopTickMap {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd B_r, B_v, B_m;
+  Eigen::RowVectorXd C;
+  double D_r = 1.0, D_v = 0.0, D_m = 0.0;
+};
+
+/// @throws std::invalid_argument as liftTorqueLoop() (control_rate in place of the sensing
+/// rate).
+TorqueLoopTickMap torqueLoopTickMap(const TorqueLoopDef& loop, int joint, double control_rate);
+
 /// H(e^{j 2 pi f T}), the complex ratio of the applied to the desired torque at
 /// `freq_hz` [Hz]. @throws std::invalid_argument unless 0 <= freq_hz < 1 / (2 T).
 std::complex<double> torqueLoopResponse(const LiftedTorqueLoop& lifted, double freq_hz);

@@ -4,11 +4,13 @@
 #include <Eigen/Core>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "control/actuator/joint_sensing.hpp"
+#include "control/actuator/torque_loop.hpp"
 #include "control/controller/param_spec.hpp"
 #include "control/controller/reference_motion.hpp"
 #include "control/model/model.hpp"
@@ -62,6 +64,9 @@ struct ControllerContext {
   // how the controller reads the joints (filters, finite differences); designs that are
   // checked in the sampled loop (the LQR) include it
   JointSensingDef joint_sensing = idealJointSensingDef();
+  // the hydraulic torque loop between the controller and the joints, if any (nullopt: an
+  // ideal torque source); the LQR's sampled check runs through it
+  std::optional<TorqueLoopDef> torque_loop;
 };
 
 class Controller {

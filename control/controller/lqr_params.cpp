@@ -107,6 +107,7 @@ LqrProblem lqrProblemFromParams(const ControllerContext& ctx, LqrCost cost,
   p.R_acceleration = params.at("R_acc")[0];
   p.control_period = ctx.dt;
   p.sensing = ctx.joint_sensing;
+  p.torque_loop = ctx.torque_loop;
   return p;
 }
 

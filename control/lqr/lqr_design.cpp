@@ -83,8 +83,13 @@ LqrGains designLqr(const Model& model, const LqrProblem& problem) {
   g.fastest_mode = g.care.closed_loop_eigenvalues.cwiseAbs().maxCoeff();
   if (problem.control_period > 0.0) {
     const bool through_sensing = !passesTrueJointState(problem.sensing);
+    const bool through_loop =
+        problem.torque_loop && problem.torque_loop->source == TorqueSource::Hydraulic;
     const SampledLoopMode mode =
-        through_sensing
+        through_loop ? sampledDominantModeThroughActuation(g.linearization.A_m, g.linearization.B_m,
+                                                           g.K, N, problem.control_period,
+                                                           problem.sensing, *problem.torque_loop)
+        : through_sensing
             ? sampledDominantModeWithSensing(g.linearization.A_m, g.linearization.B_m, g.K, N,
                                              problem.control_period, problem.sensing)
             : sampledDominantMode(g.linearization.A_m, g.linearization.B_m, g.care.K,
@@ -95,7 +100,10 @@ LqrGains designLqr(const Model& model, const LqrProblem& problem) {
       g.status = LqrStatus::SampledUnstable;
       g.message = "the closed loop is stable in continuous time but not sampled every " +
                   std::to_string(problem.control_period) + " s" +
-                  (through_sensing ? " through the joint sensing filters" : "") +
+                  (through_loop ? " through the torque loop" : "") +
+                  (through_sensing ? (through_loop ? " and the joint sensing filters"
+                                                   : " through the joint sensing filters")
+                                   : "") +
                   " (spectral radius " + std::to_string(g.sampled_spectral_radius) +
                   " of a " + std::to_string(g.sampled_dominant_frequency) + " Hz mode; fastest mode " + std::to_string(g.fastest_mode) +
                   " rad/s): raise R_acc or R, or lower the velocity costs";

@@ -7,10 +7,12 @@
 // It allocates and takes milliseconds, so it runs at start-up or on a GUI worker thread;
 // the per-tick law is lqr_law.hpp.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "control/actuator/joint_sensing.hpp"
+#include "control/actuator/torque_loop.hpp"
 
 #include "control/lqr/care.hpp"
 #include "control/lqr/contact_linearization.hpp"
@@ -41,6 +43,9 @@ struct LqrProblem {
   // how the law reads the joints; the sampled check includes its filters and finite
   // differences unless it passes the true state
   JointSensingDef sensing = idealJointSensingDef();
+  // the torque loop between the law and the joints; with a hydraulic one the sampled check
+  // runs through it too (sampledClosedLoopThroughActuation); nullopt: an ideal torque source
+  std::optional<TorqueLoopDef> torque_loop;
   ContactLinearizationDef linearization;
   GravityCompensationDef gravity;
   CareDef care;

@@ -4,7 +4,11 @@
 #include <cmath>
 #include <complex>
 #include <stdexcept>
+#include <string>
 #include <unsupported/Eigen/MatrixFunctions>
+#include <vector>
+
+#include "control/actuator/torque_loop_response.hpp"
 
 namespace pushsim::control {
 
@@ -50,9 +54,13 @@ bool passesTrueJointState(const JointSensingDef& sensing) {
          sensing.velocity_source == VelocitySource::Measured;
 }
 
-Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,
-                                             const Eigen::MatrixXd& K, const Eigen::MatrixXd& N,
-                                             double dt, const JointSensingDef& sensing) {
+namespace {
+
+// the loop of sampledClosedLoopWithSensing(), with the torque loops' states appended when
+// `loop` is hydraulic
+Eigen::MatrixXd sampledClosedLoop(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,
+                                  const Eigen::MatrixXd& K, const Eigen::MatrixXd& N, double dt,
+                                  const JointSensingDef& sensing, const TorqueLoopDef* loop) {
   const Eigen::Index n = A_m.rows();
   const Eigen::Index nj = B_m.cols();
   const Eigen::Index nv = N.rows() / 2;
@@ -75,8 +83,25 @@ Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const E
   const auto K_p = K.middleCols(base, nj);
   const auto K_v = K.middleCols(nv + base, nj);
 
-  // blocks of z = [x_m; s1_p; s2_p; p_prev; s1_v; s2_v]
-  const Eigen::Index nz = n + 5 * nj;
+  // the torque loop of every joint over one tick, and where its state goes in z
+  std::vector<TorqueLoopTickMap> maps;
+  std::vector<Eigen::Index> loop_at;
+  Eigen::Index n_loop = 0;
+  if (loop != nullptr && loop->source == TorqueSource::Hydraulic) {
+    if (loop->effort_limit.size() != nj) {
+      throw std::invalid_argument("sampledClosedLoopThroughActuation: the torque loop has " +
+                                  std::to_string(loop->effort_limit.size()) + " joints, B_m " +
+                                  std::to_string(nj));
+    }
+    for (Eigen::Index j = 0; j < nj; ++j) {
+      maps.push_back(torqueLoopTickMap(*loop, static_cast<int>(j), 1.0 / dt));
+      loop_at.push_back(n + 5 * nj + n_loop);
+      n_loop += maps.back().A.rows();
+    }
+  }
+
+  // blocks of z = [x_m; s1_p; s2_p; p_prev; s1_v; s2_v; torque loops]
+  const Eigen::Index nz = n + 5 * nj + n_loop;
   const Eigen::Index X = 0, S1P = n, S2P = n + nj, PP = n + 2 * nj, S1V = n + 3 * nj, S2V = n + 4 * nj;
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(nj, nj);
   Eigen::MatrixXd p = Eigen::MatrixXd::Zero(nj, nz);   // true joint positions
@@ -95,8 +120,19 @@ Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const E
   Eigen::MatrixXd u = K_p * (p - p_hat) + K_v * (pd - pd_hat);
   u.middleCols(X, n) -= K_m;
 
+  // the torque applied over the tick: the command itself, or the loops' tick average
+  Eigen::MatrixXd tau = u;
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nz, nz);
-  M.middleRows(X, n) = Gamma * u;
+  for (std::size_t j = 0; j < maps.size(); ++j) {
+    const TorqueLoopTickMap& L = maps[j];
+    const Eigen::Index s = loop_at[j], ns = L.A.rows();
+    const Eigen::Index jj = static_cast<Eigen::Index>(j);
+    tau.row(jj) = L.D_r * u.row(jj) + L.D_v * pd.row(jj) + L.D_m * pd_hat.row(jj);
+    tau.block(jj, s, 1, ns) += L.C;
+    M.middleRows(s, ns) = L.B_r * u.row(jj) + L.B_v * pd.row(jj) + L.B_m * pd_hat.row(jj);
+    M.block(s, s, ns, ns) += L.A;
+  }
+  M.middleRows(X, n) = Gamma * tau;
   M.block(X, X, n, n) += Phi;
   // s1' = (b1 - a1 b0) x - a1 s1 + s2,  s2' = (b2 - a2 b0) x - a2 s1
   auto biquad = [&](const BiquadCoeffs& c, const Eigen::MatrixXd& x, Eigen::Index s1, Eigen::Index s2) {
@@ -110,6 +146,32 @@ Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const E
   M.middleRows(PP, nj) = p;
   biquad(fv, raw_v, S1V, S2V);
   return M;
+}
+
+}  // namespace
+
+Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,
+                                             const Eigen::MatrixXd& K, const Eigen::MatrixXd& N,
+                                             double dt, const JointSensingDef& sensing) {
+  return sampledClosedLoop(A_m, B_m, K, N, dt, sensing, nullptr);
+}
+
+Eigen::MatrixXd sampledClosedLoopThroughActuation(const Eigen::MatrixXd& A_m,
+                                                  const Eigen::MatrixXd& B_m,
+                                                  const Eigen::MatrixXd& K,
+                                                  const Eigen::MatrixXd& N, double dt,
+                                                  const JointSensingDef& sensing,
+                                                  const TorqueLoopDef& loop) {
+  return sampledClosedLoop(A_m, B_m, K, N, dt, sensing, &loop);
+}
+
+SampledLoopMode sampledDominantModeThroughActuation(const Eigen::MatrixXd& A_m,
+                                                    const Eigen::MatrixXd& B_m,
+                                                    const Eigen::MatrixXd& K,
+                                                    const Eigen::MatrixXd& N, double dt,
+                                                    const JointSensingDef& sensing,
+                                                    const TorqueLoopDef& loop) {
+  return dominantMode(sampledClosedLoopThroughActuation(A_m, B_m, K, N, dt, sensing, loop), dt);
 }
 
 SampledLoopMode sampledDominantModeWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,

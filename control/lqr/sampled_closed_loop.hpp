@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "control/actuator/joint_sensing.hpp"
+#include "control/actuator/torque_loop.hpp"
 
 namespace pushsim::control {
 
@@ -44,6 +45,29 @@ bool passesTrueJointState(const JointSensingDef& sensing);
 Eigen::MatrixXd sampledClosedLoopWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,
                                              const Eigen::MatrixXd& K, const Eigen::MatrixXd& N,
                                              double dt, const JointSensingDef& sensing);
+
+/// The same loop with each joint's torque loop (torque_loop.hpp) between the law and the plant:
+/// the law's torque is the desired torque r of the loop, the plant gets the loop's torque
+/// averaged over the tick, and the loop reads the true joint rate (piston) and the sensed one
+/// (k_vc), as SimLoop runs it (torqueLoopTickMap() in torque_loop_response.hpp; saturation
+/// and constant offsets left out). z = [z of sampledClosedLoopWithSensing(); the loops' states,
+/// joint by joint]. With an ideal torque source this is sampledClosedLoopWithSensing().
+/// @throws std::invalid_argument as that, for a loop of another size, or a loop whose
+///   inner rate is not a whole multiple of 1 / dt.
+Eigen::MatrixXd sampledClosedLoopThroughActuation(const Eigen::MatrixXd& A_m,
+                                                  const Eigen::MatrixXd& B_m,
+                                                  const Eigen::MatrixXd& K,
+                                                  const Eigen::MatrixXd& N, double dt,
+                                                  const JointSensingDef& sensing,
+                                                  const TorqueLoopDef& loop);
+
+/// The dominant mode of sampledClosedLoopThroughActuation().
+SampledLoopMode sampledDominantModeThroughActuation(const Eigen::MatrixXd& A_m,
+                                                    const Eigen::MatrixXd& B_m,
+                                                    const Eigen::MatrixXd& K,
+                                                    const Eigen::MatrixXd& N, double dt,
+                                                    const JointSensingDef& sensing,
+                                                    const TorqueLoopDef& loop);
 
 /// The dominant mode of sampledClosedLoopWithSensing().
 SampledLoopMode sampledDominantModeWithSensing(const Eigen::MatrixXd& A_m, const Eigen::MatrixXd& B_m,

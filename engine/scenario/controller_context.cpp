@@ -13,6 +13,9 @@ control::ControllerContext controllerContext(const Scenario& scenario) {
   ctx.right_sole_frame = scenario.world.right_sole_frame;
   ctx.motions = scenario.motions;
   ctx.joint_sensing = scenario.actuation.joint_sensing;
+  if (scenario.actuation.torque_loop.source == control::TorqueSource::Hydraulic) {
+    ctx.torque_loop = scenario.actuation.torque_loop;
+  }
   return ctx;
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "control/actuator/torque_loop_presets.hpp"
 #include "control/controller/controller_registry.hpp"
 #include "control/controller/pd_diag_controller.hpp"
 #include "control/model/configuration.hpp"
@@ -220,6 +221,27 @@ TEST(LqrController, DesignFailuresAreClearErrors) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("sampled_unstable"), std::string::npos) << e.what();
   }
+}
+
+// the sampled check runs through the scenario's torque loop: the old loop of eq. 2.1, whose
+// k_vc acts on the filtered finite-difference velocity, is refused under the robot's sensing
+// (in simulation that robot fell 1.3 s into lqr_stand); the new loop of eq. 2.2 passes
+TEST(LqrController, TheSampledCheckRunsThroughTheTorqueLoop) {
+  const engine::Scenario& s = shippedScenario("stand");
+  ControllerContext ctx = contextOf(s);
+  ctx.joint_sensing = JointSensingDef{};  // the robot's
+  ParamValues p = s.controller.params;
+  p["R_acc"].setConstant(2e-4);
+  ctx.torque_loop = eq22TorqueLoopDef(s.model->effortLimits());
+  const auto ok = computeLqrGains(ctx, LqrCost::Momentum, p);
+  EXPECT_EQ(ok->status, LqrStatus::Ok) << ok->message;
+  EXPECT_LT(ok->sampled_spectral_radius, 1.0);
+  ctx.torque_loop = eq21TorqueLoopDef(s.model->effortLimits());
+  const auto old_loop = computeLqrGains(ctx, LqrCost::Momentum, p);
+  EXPECT_EQ(old_loop->status, LqrStatus::SampledUnstable);
+  EXPECT_NE(old_loop->message.find("torque loop"), std::string::npos) << old_loop->message;
+  ctx.torque_loop.reset();  // an ideal torque source: only the sensing is in the loop
+  EXPECT_EQ(computeLqrGains(ctx, LqrCost::Momentum, p)->status, LqrStatus::Ok);
 }
 
 TEST(LqrController, ChangingTheTypeCarriesOverTheSharedParameters) {

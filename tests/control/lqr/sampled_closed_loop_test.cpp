@@ -1,6 +1,7 @@
-// The sampled closed-loop checks: the plain one against a scalar closed form, and the one
-// through the joint sensing chain against a step-by-step simulation that runs the real
-// sensing code (senseJoints) on the same discretized plant.
+// The sampled closed-loop checks: the plain one against a scalar closed form, and the ones
+// through the joint sensing chain and the torque loop against a step-by-step simulation that
+// runs the real sensing code (senseJoints) and torque loop (stepTorqueLoop) on the same
+// discretized plant.
 #include "control/lqr/sampled_closed_loop.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,8 @@
 #include <Eigen/QR>
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
+
+#include "control/actuator/torque_loop_presets.hpp"
 
 namespace pushsim::control {
 namespace {
@@ -92,6 +95,81 @@ TEST(SampledClosedLoop, ThroughFilteredFiniteDifferencesMatchesTheSensingCode) {
   def.velocity_source = VelocitySource::Measured;
   def.filter_position = true;
   expectMatchesSimulation(def);
+}
+
+// the same loop with a torque loop between the law and the plant: the law's torque is the
+// loop's desired torque, the plant gets its tick average, the loop reads the true joint rate
+// (piston) and the sensed one (k_vc), as SimLoop::tick does
+Eigen::VectorXd simulateThroughLoop(const Plant& p, const JointSensingDef& def,
+                                    const TorqueLoopDef& loop, const Eigen::VectorXd& x0,
+                                    int steps) {
+  JointSensingState sensing = makeJointSensingState(def, p.nj);
+  senseJoints(def, sensing, Eigen::VectorXd::Zero(p.nj), Eigen::VectorXd::Zero(p.nj));
+  TorqueLoopState torque = makeTorqueLoopState(loop);
+  const Eigen::MatrixXd K = p.K_m * p.N.transpose();
+  const int base = p.nv - p.nj;
+  Eigen::VectorXd x = x0;
+  for (int k = 0; k < steps; ++k) {
+    Eigen::VectorXd full = p.N * x;
+    const Eigen::VectorXd qd_true = full.segment(p.nv + base, p.nj);
+    senseJoints(def, sensing, full.segment(base, p.nj), qd_true);
+    full.segment(base, p.nj) = sensing.q;
+    full.segment(p.nv + base, p.nj) = sensing.qdot;
+    const Eigen::VectorXd u = -K * full;
+    stepTorqueLoop(loop, torque, u, qd_true, sensing.qdot, p.dt);
+    x = p.Phi * x + p.Gamma * torque.tau_applied;
+  }
+  return x;
+}
+
+// the linear part of a loop: no offsets, limits far away
+TorqueLoopDef linearLoop(TorqueLoopDef loop) {
+  loop.bias.setZero();
+  loop.valve_offset.setZero();
+  return loop;
+}
+
+void expectMatchesSimulationThroughLoop(const JointSensingDef& def, const TorqueLoopDef& loop,
+                                        int loop_states) {
+  const Plant p;
+  const Eigen::MatrixXd M = sampledClosedLoopThroughActuation(p.A, p.B, p.K_m * p.N.transpose(),
+                                                              p.N, p.dt, def, loop);
+  ASSERT_EQ(M.rows(), p.n + 5 * p.nj + loop_states * p.nj);
+  const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(p.n, -1.0, 1.0);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(M.rows());
+  z.head(p.n) = x0;
+  for (const int steps : {1, 2, 5, 40}) {
+    Eigen::VectorXd zk = z;
+    for (int k = 0; k < steps; ++k) zk = M * zk;
+    const Eigen::VectorXd x = simulateThroughLoop(p, def, loop, x0, steps);
+    EXPECT_LT((zk.head(p.n) - x).norm(), 1e-9 * (1.0 + x.norm())) << steps << " steps, inner rate " << loop.inner_rate;
+  }
+}
+
+TEST(SampledClosedLoop, ThroughTheTorqueLoopMatchesTheLoopCode) {
+  const Eigen::VectorXd limit = Eigen::VectorXd::Constant(2, 1e12);  // never saturates
+  HydraulicPlant plant;
+  plant.reference_effort = 1e12;  // k_p = 15, the plant of the presets unscaled
+  JointSensingDef robot;         // finite differences, both filters at 25 Hz
+  robot.position_noise_std = 0.0;
+  // eq. 2.2: 5 inner steps per tick, one step of delay -> tau, integral, tau_prev, delay
+  expectMatchesSimulationThroughLoop(robot, linearLoop(eq22TorqueLoopDef(limit, plant)), 4);
+  // eq. 2.1: k_vc on the sensed velocity, two steps of delay, 1 kHz inner loop
+  expectMatchesSimulationThroughLoop(robot, linearLoop(eq21TorqueLoopDef(limit, plant)), 5);
+  expectMatchesSimulationThroughLoop(idealJointSensingDef(),
+                                     linearLoop(eq21TorqueLoopDef(limit, plant)), 5);
+  // an ideal source adds nothing to the sensing loop
+  const Eigen::MatrixXd K = Plant().K_m * Plant().N.transpose();
+  const Plant p;
+  EXPECT_EQ((sampledClosedLoopThroughActuation(p.A, p.B, K, p.N, p.dt, robot,
+                                               idealTorqueSourceDef(limit)) -
+             sampledClosedLoopWithSensing(p.A, p.B, K, p.N, p.dt, robot))
+                .norm(),
+            0.0);
+  // a loop for another number of joints is refused
+  EXPECT_THROW(sampledClosedLoopThroughActuation(p.A, p.B, K, p.N, p.dt, robot,
+                                                 eq22TorqueLoopDef(Eigen::VectorXd::Constant(3, 1e3))),
+               std::invalid_argument);
 }
 
 TEST(SampledClosedLoop, TrueStateSensingGivesThePlainRadius) {
