@@ -54,11 +54,14 @@ BENCHMARK_CAPTURE(BM_LqrDesign, double_support, std::string("double"))->Unit(ben
 BENCHMARK_CAPTURE(BM_LqrDesign, single_support, std::string("single"))->Unit(benchmark::kMillisecond);
 
 // the double-support design checked through the robot's joint sensing (filters and finite
-// differences in the sampled loop: 205 states instead of 50), with an R_acc it passes
+// differences in the sampled loop), with an R_acc it passes: /0 the sensing alone (205 states
+// instead of 50); /1 the eq. 2.2 torque loop as well (329 states), as for
+// scenarios/lqr_push_robot_actuation.yaml
 void BM_LqrDesignRobotSensing(benchmark::State& state) {
   const engine::Scenario& s = scenario("double");
   control::ControllerContext ctx = engine::controllerContext(s);
   ctx.joint_sensing = control::JointSensingDef{};  // the robot's defaults
+  if (state.range(0) == 1) ctx.torque_loop = control::eq22TorqueLoopDef(s.model->effortLimits());
   control::ParamValues params = momentumParams(s);
   params["R_acc"].setConstant(2e-4);
   double radius = 0.0;
@@ -69,26 +72,7 @@ void BM_LqrDesignRobotSensing(benchmark::State& state) {
   }
   state.counters["sampled_radius"] = radius;
 }
-BENCHMARK(BM_LqrDesignRobotSensing)->Unit(benchmark::kMillisecond);
-
-// the same with the eq. 2.2 torque loop as well: the sampled check runs through both
-// (329 states), as for scenarios/lqr_push_robot_actuation.yaml
-void BM_LqrDesignRobotActuation(benchmark::State& state) {
-  const engine::Scenario& s = scenario("double");
-  control::ControllerContext ctx = engine::controllerContext(s);
-  ctx.joint_sensing = control::JointSensingDef{};
-  ctx.torque_loop = control::eq22TorqueLoopDef(s.model->effortLimits());
-  control::ParamValues params = momentumParams(s);
-  params["R_acc"].setConstant(2e-4);
-  double radius = 0.0;
-  for (auto _ : state) {
-    const auto gains = control::computeLqrGains(ctx, control::LqrCost::Momentum, params);
-    radius = gains->sampled_spectral_radius;
-    benchmark::DoNotOptimize(gains->K.data());
-  }
-  state.counters["sampled_radius"] = radius;
-}
-BENCHMARK(BM_LqrDesignRobotActuation)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LqrDesignRobotSensing)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // the pieces of the double-support design
 void BM_Linearization(benchmark::State& state) {

@@ -127,6 +127,22 @@ Eigen::MatrixXd physicsMap(const Layout& L, const JointLoad& load, double T) {
   return M;
 }
 
+// In^N and sum_{m < N} In^m G over the N inner steps of a tick: the held input enters at
+// every inner step
+void innerStepsOfATick(const Layout& L, const TorqueLoopDef& loop, int joint, int steps,
+                       Eigen::MatrixXd& power, Eigen::VectorXd& forced) {
+  const int nx = L.size();
+  Eigen::MatrixXd In;
+  Eigen::VectorXd G;
+  innerMap(L, loop, joint, In, G);
+  power = Eigen::MatrixXd::Identity(nx, nx);
+  forced = Eigen::VectorXd::Zero(nx);
+  for (int m = 0; m < steps; ++m) {
+    forced = In * forced + G;
+    power = In * power;
+  }
+}
+
 // inner steps per control tick; throws unless a whole number
 int innerStepsPerTick(const TorqueLoopDef& loop, double control_rate, const char* who) {
   const double ratio = loop.inner_rate / control_rate;
@@ -178,20 +194,11 @@ LiftedTorqueLoop liftTorqueLoop(const TorqueLoopDef& loop, int joint,
     out.D = 1.0;
     return out;
   }
-  const int steps = innerStepsPerTick(loop, sensing.rate, "liftTorqueLoop");
   const Layout L{loop.delay_steps};
-  const int nx = L.size();
-  Eigen::MatrixXd In;
-  Eigen::VectorXd G;
-  innerMap(L, loop, joint, In, G);
-
-  // In^N and sum_{m < N} In^m G: the held input enters at every inner step
-  Eigen::MatrixXd power = Eigen::MatrixXd::Identity(nx, nx);
-  Eigen::VectorXd forced = Eigen::VectorXd::Zero(nx);
-  for (int m = 0; m < steps; ++m) {
-    forced = In * forced + G;
-    power = In * power;
-  }
+  Eigen::MatrixXd power;
+  Eigen::VectorXd forced;
+  innerStepsOfATick(L, loop, joint, innerStepsPerTick(loop, sensing.rate, "liftTorqueLoop"),
+                    power, forced);
   const Eigen::MatrixXd tick = power * senseMap(L, sensing);
   const Eigen::MatrixXd phys = physicsMap(L, load, out.period);
   out.A = phys * tick;
@@ -213,19 +220,12 @@ TorqueLoopTickMap torqueLoopTickMap(const TorqueLoopDef& loop, int joint, double
     out.C.resize(0);
     return out;
   }
-  const int steps = innerStepsPerTick(loop, control_rate, "torqueLoopTickMap");
   // the lifted layout, with q, qd, qd_meas held: the inner map leaves their rows alone
   const Layout L{loop.delay_steps};
-  const int nx = L.size();
-  Eigen::MatrixXd In;
-  Eigen::VectorXd G;
-  innerMap(L, loop, joint, In, G);
-  Eigen::MatrixXd power = Eigen::MatrixXd::Identity(nx, nx);
-  Eigen::VectorXd forced = Eigen::VectorXd::Zero(nx);
-  for (int m = 0; m < steps; ++m) {
-    forced = In * forced + G;
-    power = In * power;
-  }
+  Eigen::MatrixXd power;
+  Eigen::VectorXd forced;
+  innerStepsOfATick(L, loop, joint, innerStepsPerTick(loop, control_rate, "torqueLoopTickMap"),
+                    power, forced);
   // the loop's own states: tau, integral, tau_prev and the delay line, rows 0 .. 3 + d
   const int ns = 3 + L.d;
   const double T = 1.0 / control_rate;

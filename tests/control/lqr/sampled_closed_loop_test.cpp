@@ -52,36 +52,53 @@ struct Plant {
 };
 
 // the reduced state after `steps` samples of the loop that reads the joints through
-// senseJoints; the first sample (which initialises the filters) is taken at rest
-Eigen::VectorXd simulate(const Plant& p, const JointSensingDef& def, const Eigen::VectorXd& x0, int steps) {
+// senseJoints; the first sample (which initialises the filters) is taken at rest. With a
+// `loop`, the law's torque is its desired torque and the plant gets its tick average; the
+// loop reads the true joint rate (piston) and the sensed one (k_vc), as SimLoop::tick does.
+Eigen::VectorXd simulate(const Plant& p, const JointSensingDef& def, const TorqueLoopDef* loop,
+                         const Eigen::VectorXd& x0, int steps) {
   JointSensingState sensing = makeJointSensingState(def, p.nj);
   senseJoints(def, sensing, Eigen::VectorXd::Zero(p.nj), Eigen::VectorXd::Zero(p.nj));
+  TorqueLoopState torque;
+  if (loop != nullptr) torque = makeTorqueLoopState(*loop);
   const Eigen::MatrixXd K = p.K_m * p.N.transpose();
   const int base = p.nv - p.nj;
   Eigen::VectorXd x = x0;
   for (int k = 0; k < steps; ++k) {
     Eigen::VectorXd full = p.N * x;
-    senseJoints(def, sensing, full.segment(base, p.nj), full.segment(p.nv + base, p.nj));
+    const Eigen::VectorXd qd_true = full.segment(p.nv + base, p.nj);
+    senseJoints(def, sensing, full.segment(base, p.nj), qd_true);
     full.segment(base, p.nj) = sensing.q;
     full.segment(p.nv + base, p.nj) = sensing.qdot;
     const Eigen::VectorXd u = -K * full;
-    x = p.Phi * x + p.Gamma * u;
+    if (loop == nullptr) {
+      x = p.Phi * x + p.Gamma * u;
+    } else {
+      stepTorqueLoop(*loop, torque, u, qd_true, sensing.qdot, p.dt);
+      x = p.Phi * x + p.Gamma * torque.tau_applied;
+    }
   }
   return x;
 }
 
-void expectMatchesSimulation(const JointSensingDef& def) {
+// M of the check against the simulation above, from the same start, over 1 ... 40 samples
+void expectMatchesSimulation(const JointSensingDef& def, const TorqueLoopDef* loop = nullptr,
+                             int loop_states = 0) {
   const Plant p;
-  const Eigen::MatrixXd M = sampledClosedLoopWithSensing(p.A, p.B, p.K_m * p.N.transpose(), p.N, p.dt, def);
-  ASSERT_EQ(M.rows(), p.n + 5 * p.nj);
+  const Eigen::MatrixXd K = p.K_m * p.N.transpose();
+  const Eigen::MatrixXd M =
+      loop == nullptr ? sampledClosedLoopWithSensing(p.A, p.B, K, p.N, p.dt, def)
+                      : sampledClosedLoopThroughActuation(p.A, p.B, K, p.N, p.dt, def, *loop);
+  ASSERT_EQ(M.rows(), p.n + 5 * p.nj + loop_states * p.nj);
   const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(p.n, -1.0, 1.0);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(M.rows());
   z.head(p.n) = x0;
   for (const int steps : {1, 2, 5, 40}) {
     Eigen::VectorXd zk = z;
     for (int k = 0; k < steps; ++k) zk = M * zk;
-    const Eigen::VectorXd x = simulate(p, def, x0, steps);
-    EXPECT_LT((zk.head(p.n) - x).norm(), 1e-9 * (1.0 + x.norm())) << steps << " steps";
+    const Eigen::VectorXd x = simulate(p, def, loop, x0, steps);
+    EXPECT_LT((zk.head(p.n) - x).norm(), 1e-9 * (1.0 + x.norm()))
+        << steps << " steps" << (loop != nullptr ? " through a torque loop" : "");
   }
 }
 
@@ -97,53 +114,11 @@ TEST(SampledClosedLoop, ThroughFilteredFiniteDifferencesMatchesTheSensingCode) {
   expectMatchesSimulation(def);
 }
 
-// the same loop with a torque loop between the law and the plant: the law's torque is the
-// loop's desired torque, the plant gets its tick average, the loop reads the true joint rate
-// (piston) and the sensed one (k_vc), as SimLoop::tick does
-Eigen::VectorXd simulateThroughLoop(const Plant& p, const JointSensingDef& def,
-                                    const TorqueLoopDef& loop, const Eigen::VectorXd& x0,
-                                    int steps) {
-  JointSensingState sensing = makeJointSensingState(def, p.nj);
-  senseJoints(def, sensing, Eigen::VectorXd::Zero(p.nj), Eigen::VectorXd::Zero(p.nj));
-  TorqueLoopState torque = makeTorqueLoopState(loop);
-  const Eigen::MatrixXd K = p.K_m * p.N.transpose();
-  const int base = p.nv - p.nj;
-  Eigen::VectorXd x = x0;
-  for (int k = 0; k < steps; ++k) {
-    Eigen::VectorXd full = p.N * x;
-    const Eigen::VectorXd qd_true = full.segment(p.nv + base, p.nj);
-    senseJoints(def, sensing, full.segment(base, p.nj), qd_true);
-    full.segment(base, p.nj) = sensing.q;
-    full.segment(p.nv + base, p.nj) = sensing.qdot;
-    const Eigen::VectorXd u = -K * full;
-    stepTorqueLoop(loop, torque, u, qd_true, sensing.qdot, p.dt);
-    x = p.Phi * x + p.Gamma * torque.tau_applied;
-  }
-  return x;
-}
-
-// the linear part of a loop: no offsets, limits far away
+// the linear part of a loop: no offsets (its limits are set far away)
 TorqueLoopDef linearLoop(TorqueLoopDef loop) {
   loop.bias.setZero();
   loop.valve_offset.setZero();
   return loop;
-}
-
-void expectMatchesSimulationThroughLoop(const JointSensingDef& def, const TorqueLoopDef& loop,
-                                        int loop_states) {
-  const Plant p;
-  const Eigen::MatrixXd M = sampledClosedLoopThroughActuation(p.A, p.B, p.K_m * p.N.transpose(),
-                                                              p.N, p.dt, def, loop);
-  ASSERT_EQ(M.rows(), p.n + 5 * p.nj + loop_states * p.nj);
-  const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(p.n, -1.0, 1.0);
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(M.rows());
-  z.head(p.n) = x0;
-  for (const int steps : {1, 2, 5, 40}) {
-    Eigen::VectorXd zk = z;
-    for (int k = 0; k < steps; ++k) zk = M * zk;
-    const Eigen::VectorXd x = simulateThroughLoop(p, def, loop, x0, steps);
-    EXPECT_LT((zk.head(p.n) - x).norm(), 1e-9 * (1.0 + x.norm())) << steps << " steps, inner rate " << loop.inner_rate;
-  }
 }
 
 TEST(SampledClosedLoop, ThroughTheTorqueLoopMatchesTheLoopCode) {
@@ -153,11 +128,12 @@ TEST(SampledClosedLoop, ThroughTheTorqueLoopMatchesTheLoopCode) {
   JointSensingDef robot;         // finite differences, both filters at 25 Hz
   robot.position_noise_std = 0.0;
   // eq. 2.2: 5 inner steps per tick, one step of delay -> tau, integral, tau_prev, delay
-  expectMatchesSimulationThroughLoop(robot, linearLoop(eq22TorqueLoopDef(limit, plant)), 4);
+  const TorqueLoopDef new_loop = linearLoop(eq22TorqueLoopDef(limit, plant));
+  expectMatchesSimulation(robot, &new_loop, 4);
   // eq. 2.1: k_vc on the sensed velocity, two steps of delay, 1 kHz inner loop
-  expectMatchesSimulationThroughLoop(robot, linearLoop(eq21TorqueLoopDef(limit, plant)), 5);
-  expectMatchesSimulationThroughLoop(idealJointSensingDef(),
-                                     linearLoop(eq21TorqueLoopDef(limit, plant)), 5);
+  const TorqueLoopDef old_loop = linearLoop(eq21TorqueLoopDef(limit, plant));
+  expectMatchesSimulation(robot, &old_loop, 5);
+  expectMatchesSimulation(idealJointSensingDef(), &old_loop, 5);
   // an ideal source adds nothing to the sensing loop
   const Eigen::MatrixXd K = Plant().K_m * Plant().N.transpose();
   const Plant p;
