@@ -56,6 +56,17 @@ TEST(LqrPushRecovery, LqrMomentumRecoversSidewaysPushesWithTheContactWrenchGuard
   }
 }
 
+// runs a shipped scenario with a push from behind and one from the front, both of
+// `impulse` [N s], and expects both to be recovered
+void expectRecoversFrontAndBack(const engine::Scenario& s, double impulse) {
+  SimLoop loop(s);
+  const RunResult r = runHeadless(loop, RunOptions{});
+  EXPECT_FALSE(r.fell) << loop.fall().reason;
+  EXPECT_NEAR(loop.pushImpulses()[0].x(), impulse, 1e-9);
+  EXPECT_NEAR(loop.pushImpulses()[1].x(), -impulse, 1e-9);
+  EXPECT_LT(r.final_com_deviation, 0.02);
+}
+
 // through the robot's joint sensing (noise, finite differences, 25 Hz filters) with the
 // R_acc the sampled check accepts, 6 N s from behind and then from the front are recovered
 TEST(LqrPushRecovery, RecoversThroughTheRobotsJointSensing) {
@@ -63,12 +74,7 @@ TEST(LqrPushRecovery, RecoversThroughTheRobotsJointSensing) {
       engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_robot_sensing.yaml"));
   ASSERT_GT(s.actuation.joint_sensing.cutoff, 0.0);
   ASSERT_TRUE(s.actuation.joint_sensing.filter_velocity);
-  SimLoop loop(s);
-  const RunResult r = runHeadless(loop, RunOptions{});
-  EXPECT_FALSE(r.fell) << loop.fall().reason;
-  EXPECT_NEAR(loop.pushImpulses()[0].x(), 6.0, 1e-9);
-  EXPECT_NEAR(loop.pushImpulses()[1].x(), -6.0, 1e-9);
-  EXPECT_LT(r.final_com_deviation, 0.02);
+  expectRecoversFrontAndBack(s, 6.0);
 }
 
 // the same through the eq. 2.2 torque loop as well (the robot's whole actuation chain): 10 N s
@@ -80,12 +86,7 @@ TEST(LqrPushRecovery, RecoversThroughTheTorqueLoopAndTheJointSensing) {
   ASSERT_EQ(s.actuation.torque_loop.source, control::TorqueSource::Hydraulic);
   ASSERT_EQ(s.actuation.torque_loop.inner_rate, 5000.0);
   ASSERT_TRUE(s.actuation.joint_sensing.filter_velocity);
-  SimLoop loop(s);
-  const RunResult r = runHeadless(loop, RunOptions{});
-  EXPECT_FALSE(r.fell) << loop.fall().reason;
-  EXPECT_NEAR(loop.pushImpulses()[0].x(), 10.0, 1e-9);
-  EXPECT_NEAR(loop.pushImpulses()[1].x(), -10.0, 1e-9);
-  EXPECT_LT(r.final_com_deviation, 0.02);
+  expectRecoversFrontAndBack(s, 10.0);
 }
 
 // the thesis' baseline: the independent-joint PD with the diagonal of the same gains does not
