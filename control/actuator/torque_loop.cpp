@@ -43,8 +43,8 @@ void checkInputSize(const char* what, Eigen::Index got, Eigen::Index n) {
 }  // namespace
 
 TorqueLoopDef makeTorqueLoopDef(const Eigen::VectorXd& effort_limit,
-                                       const TorqueLoopGains& gains,
-                                       const HydraulicPlant& plant) {
+                                const TorqueLoopGains& gains,
+                                const HydraulicPlant& plant) {
   const Eigen::Index n = effort_limit.size();
   TorqueLoopDef def;
   def.effort_limit = effort_limit;

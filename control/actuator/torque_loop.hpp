@@ -103,8 +103,8 @@ struct TorqueLoopDef {
 /// defaults (hydraulic, 5 kHz, 1 step of delay).
 /// @throws std::invalid_argument unless plant.reference_effort > 0.
 TorqueLoopDef makeTorqueLoopDef(const Eigen::VectorXd& effort_limit,
-                                       const TorqueLoopGains& gains = {},
-                                       const HydraulicPlant& plant = {});
+                                const TorqueLoopGains& gains = {},
+                                const HydraulicPlant& plant = {});
 
 /// Checks sizes, signs and finiteness of every field.
 /// @throws std::invalid_argument naming the offending field (e.g. "TorqueLoopDef.kp[3]").
