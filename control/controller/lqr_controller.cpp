@@ -28,14 +28,34 @@ LqrController::LqrController(const ControllerContext& ctx, LqrCost cost, const P
       v_ref_(Eigen::VectorXd::Zero(ctx.model->nv)),
       ws_(*ctx.model),
       wrench_guard_(wrenchGuardFromParams(ctx, params)),
-      wrench_data_(*ctx.model, wrench_guard_) {
+      wrench_data_(*ctx.model, wrench_guard_),
+      recovery_(makeOneFootRecovery(ctx, cost, params)),
+      dcm_data_(*ctx.model),
+      q_ref_blend_(ctx.q_ref),
+      q_ref_last_(ctx.q_ref),
+      v_zero_(Eigen::VectorXd::Zero(ctx.model->nv)),
+      tau_blend_(Eigen::VectorXd::Zero(ctx.model->nj)) {
   checkGainsFor(model_, *gains_, type());
+  if (ctx.left_support && ctx.right_support) {
+    // one-foot guards have the same sizes whatever the parameters: built once, so that live
+    // tuning can switch the recovery on
+    for (const Stance stance : {Stance::Left, Stance::Right}) {
+      ControllerContext one = ctx;
+      one.left_support = stance == Stance::Left;
+      one.right_support = stance == Stance::Right;
+      one_foot_wrench_data_[static_cast<int>(stance)] =
+          std::make_unique<ContactWrenchGuardData>(model_, wrenchGuardFromParams(one, params));
+    }
+  }
   sig_dq_ = telemetry_.add("lqr_position_error");
   sig_v_ = telemetry_.add("lqr_velocity_error");
   sig_fb_ = telemetry_.add("lqr_feedback_torque");
   sig_updates_ = telemetry_.add("lqr_gain_updates");
   sig_clamps_ = telemetry_.add("cop_guard_clamps");
   sig_wrench_ = telemetry_.add("wrench_guard");  // WrenchGuardOutcome: 0 off ... 4 model error
+  sig_phase_ = telemetry_.add("support_phase");  // SupportPhase: 0 double ... 3 shifting back
+  sig_stance_ = telemetry_.add("stance_foot");    // 0 both, 1 left, 2 right
+  telemetry_.state.reserve(32);  // the phase names: no allocation in step()
   telemetry_.state = "balancing";
 }
 
@@ -44,11 +64,21 @@ Controller::ParamUpdate LqrController::prepareParams(const ParamValues& params) 
   checkGainsFor(model_, *gains, type());
   CopGuard guard = copGuardFromParams(ctx_, params);
   ContactWrenchGuard wrench_guard = wrenchGuardFromParams(ctx_, params);
-  return [gains, guard = std::move(guard), wrench_guard = std::move(wrench_guard)](Controller& c) {
+  std::shared_ptr<const OneFootRecovery> recovery = makeOneFootRecovery(ctx_, cost_, params);
+  return [gains, guard = std::move(guard), wrench_guard = std::move(wrench_guard),
+          recovery = std::move(recovery)](Controller& c) {
     auto& lqr = static_cast<LqrController&>(c);
     lqr.setGains(gains);
     lqr.guard_ = guard;
     lqr.wrench_guard_ = wrench_guard;  // same feet and sizes: wrench_data_ stays valid
+    lqr.recovery_ = recovery;
+    // the phase restarts in double support; the law that ran is not blended out, its design
+    // may be gone
+    lqr.support_ = {SupportPhase::Double, lqr.support_.stance, 0.0};
+    lqr.law_ = 0;
+    lqr.blend_from_ = 0;
+    lqr.q_ref_ = lqr.ctx_.q_ref;
+    lqr.v_ref_.setZero();
   };
 }
 
@@ -59,19 +89,75 @@ void LqrController::setGains(std::shared_ptr<const LqrGains> gains) {
   ++updates_;
 }
 
-void LqrController::step(const Sensors& s, Command& cmd) {
-  const LqrGains& g = *gains_;
-  if (!motions_.empty()) referenceAt(model_, motions_, ctx_.q_ref, s.t, q_ref_, v_ref_);
-  lqrLaw(model_, g.K, g.tau0, q_ref_, v_ref_, s.q, s.v, ws_, cmd.tau);
-  const int nv = model_.nv;
-  telemetry_.values[sig_fb_] = (cmd.tau - g.tau0).norm();
-  const FootGuardsOutcome guarded =
-      applyFootGuards(model_, ctx_, wrench_guard_, wrench_data_, guard_, guards_state_, s, cmd.tau);
+void LqrController::advanceSupport(const Sensors& s) {
+  const OneFootRecovery& rec = *recovery_;
+  const double dcm = lateralDcm(model_, dcm_data_, rec, s.q, s.v);
+  support_ = nextSupportPhase(rec.switching, support_, s.t, dcm, s.left_foot_normal_force,
+                              s.right_foot_normal_force);
+  if (support_.phase != SupportPhase::Double) {
+    phaseReference(model_, rec, support_, ctx_.q_ref, s.t, q_ref_, v_ref_);
+  }
+}
+
+const LqrGains& LqrController::lawTorque(int law, const Sensors& s, const Eigen::VectorXd& q_ref,
+                                         const Eigen::VectorXd& v_ref, Eigen::VectorXd& tau) {
+  FootGuardsOutcome guarded;
+  const LqrGains* g = gains_.get();
+  if (law == 0) {
+    lqrLaw(model_, g->K, g->tau0, q_ref, v_ref, s.q, s.v, ws_, tau);
+    guarded = applyFootGuards(model_, ctx_, wrench_guard_, wrench_data_, guard_, guards_state_, s, tau);
+  } else {
+    const OneFootLaw& one = recovery_->laws[law - 1];
+    g = one.gains.get();
+    lqrLaw(model_, g->K, g->tau0, q_ref, v_ref, s.q, s.v, ws_, tau);
+    guarded = applyFootGuards(model_, one.ctx, one.wrench_guard, *one_foot_wrench_data_[law - 1],
+                              one.cop_guard, one_foot_guards_[law - 1], s, tau);
+  }
   telemetry_.values[sig_clamps_] = guarded.ankle_clamps;
   telemetry_.values[sig_wrench_] = static_cast<double>(guarded.wrench);
+  return *g;
+}
+
+void LqrController::step(const Sensors& s, Command& cmd) {
+  if (recovery_) {
+    q_ref_last_ = q_ref_;
+    advanceSupport(s);
+  }
+  if (support_.phase == SupportPhase::Double) {
+    if (!motions_.empty()) {
+      referenceAt(model_, motions_, ctx_.q_ref, s.t, q_ref_, v_ref_);
+    } else if (recovery_) {
+      q_ref_ = ctx_.q_ref;
+      v_ref_.setZero();
+    }
+  }
+  const int law = onOneFoot(support_.phase) ? 1 + static_cast<int>(support_.stance) : 0;
+  if (law != law_) {
+    // blend from the law that ran, held at its last reference
+    blend_from_ = law_;
+    t_blend_ = s.t;
+    q_ref_blend_ = q_ref_last_;
+    (law == 0 ? guards_state_ : one_foot_guards_[law - 1]).cop.has_prev = false;
+    law_ = law;
+  }
+  const LqrGains& g = lawTorque(law, s, q_ref_, v_ref_, cmd.tau);
+  const int nv = model_.nv;
+  telemetry_.values[sig_fb_] = (cmd.tau - g.tau0).norm();
   telemetry_.values[sig_dq_] = ws_.x.head(nv).norm();
   telemetry_.values[sig_v_] = ws_.x.tail(nv).norm();
   telemetry_.values[sig_updates_] = updates_;
+  telemetry_.values[sig_phase_] = static_cast<double>(support_.phase);
+  telemetry_.values[sig_stance_] = law;
+  if (recovery_ && blend_from_ != law) {
+    const double a = (s.t - t_blend_) / recovery_->blend_time;
+    if (a < 1.0) {
+      lawTorque(blend_from_, s, q_ref_blend_, v_zero_, tau_blend_);
+      cmd.tau = a * cmd.tau + (1.0 - a) * tau_blend_;
+    } else {
+      blend_from_ = law;
+    }
+  }
+  telemetry_.state = support_.phase == SupportPhase::Double ? "balancing" : toString(support_.phase);
 }
 
 }  // namespace pushsim::control

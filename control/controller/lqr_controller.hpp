@@ -7,14 +7,18 @@
 // with K and tau0 designed for the context's posture and supporting feet (double or single
 // support). The feet are then guarded: in double support by the contact wrench guard
 // (contact_wrench_guard.hpp), on one foot, or when that guard is infeasible, by the CoP clamp
-// (cop_guard.hpp). Live tuning: prepareParams() designs new gains (milliseconds, any thread) and
-// returns the update that swaps them in between two ticks.
+// (cop_guard.hpp). With `one_foot_recovery` the controller in double support also switches to
+// one-foot gains when a sideways push needs it, and back (support_switch.hpp,
+// one_foot_recovery.hpp). Live tuning: prepareParams() designs new gains (milliseconds, any
+// thread) and returns the update that swaps them in between two ticks.
 #include <memory>
 #include <vector>
 
 #include "control/controller/controller.hpp"
 #include "control/controller/foot_guards.hpp"
 #include "control/controller/lqr_params.hpp"
+#include "control/controller/one_foot_recovery.hpp"
+#include "control/controller/support_switch.hpp"
 #include "control/lqr/lqr_law.hpp"
 
 namespace pushsim::control {
@@ -39,8 +43,16 @@ class LqrController final : public Controller {
   const CopGuard& copGuard() const { return guard_; }
   const ContactWrenchGuard& wrenchGuard() const { return wrench_guard_; }
   LqrCost cost() const { return cost_; }
+  /// The one-foot recovery design, or nullptr when it is off.
+  const OneFootRecovery* oneFootRecovery() const { return recovery_.get(); }
+  const SupportSwitchState& supportState() const { return support_; }
 
  private:
+  // law 0 is the double-support law, 1 + Stance the one-foot laws
+  void advanceSupport(const Sensors& s);
+  const LqrGains& lawTorque(int law, const Sensors& s, const Eigen::VectorXd& q_ref,
+                            const Eigen::VectorXd& v_ref, Eigen::VectorXd& tau);
+
   ControllerContext ctx_;  // what the gains are designed from
   const Model& model_;
   LqrCost cost_;
@@ -52,8 +64,20 @@ class LqrController final : public Controller {
   LqrLawWorkspace ws_;
   ContactWrenchGuard wrench_guard_;
   ContactWrenchGuardData wrench_data_;
+  // one-foot recovery: the design (nullptr: off), the phase, the one-foot guards' state and the
+  // blend from the law in use before the last switch
+  std::shared_ptr<const OneFootRecovery> recovery_;
+  SupportSwitchState support_;
+  int law_ = 0;
+  FootGuardsState one_foot_guards_[2];
+  std::unique_ptr<ContactWrenchGuardData> one_foot_wrench_data_[2];
+  Data dcm_data_;
+  int blend_from_ = 0;
+  double t_blend_ = 0.0;
+  Eigen::VectorXd q_ref_blend_, q_ref_last_, v_zero_, tau_blend_;
   Telemetry telemetry_;
   int sig_dq_ = 0, sig_v_ = 0, sig_fb_ = 0, sig_updates_ = 0, sig_clamps_ = 0, sig_wrench_ = 0;
+  int sig_phase_ = 0, sig_stance_ = 0;
   int updates_ = 0;
 };
 

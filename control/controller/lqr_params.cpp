@@ -1,5 +1,7 @@
 #include "control/controller/lqr_params.hpp"
 
+#include "control/controller/one_foot_recovery.hpp"
+
 #include <stdexcept>
 
 namespace pushsim::control {
@@ -67,6 +69,7 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
                    "force differs from the real one by 10-20 N (docs/lqr.md)"});
   specs.push_back({"foot_torsion", PShape::Scalar, 1, 0.01, 0.0, 10.0, "m",
                    "contact wrench guard: |n_z| <= foot_torsion f_z, the yaw moment each sole may take"});
+  for (ParamSpec& spec : oneFootRecoveryParamSpecs()) specs.push_back(std::move(spec));
   return specs;
 }
 

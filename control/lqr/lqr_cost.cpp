@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
 
 namespace pushsim::control {
@@ -62,6 +63,22 @@ Eigen::MatrixXd momentumLqrCost(const Model& model, Data& data, const Eigen::Vec
   Q.topLeftCorner(nv, nv) += A_G1.transpose() * w.Q_com * A_G1 / (mass * mass);  // (3.27)
   Q.bottomRightCorner(nv, nv) += A_G.transpose() * w.Q_G * A_G;                 // (3.29)
   return 0.5 * (Q + Q.transpose());
+}
+
+void addFrameLqrCost(const Model& model, Data& data, const Eigen::VectorXd& q0,
+                     const FrameLqrWeights& w, Eigen::MatrixXd& Q) {
+  const int nv = model.nv;
+  if (q0.size() != model.nq) throw std::invalid_argument("LQR cost: q0 must have nq entries");
+  if (Q.rows() != 2 * nv || Q.cols() != 2 * nv) throw std::invalid_argument("LQR cost: Q must be 2nv x 2nv");
+  const int frame = model.findFrame(w.frame);
+  if (frame < 0) throw std::invalid_argument("LQR cost: unknown frame '" + w.frame + "'");
+  checkWeights(w.pose, "frame pose");
+  checkWeights(w.rate, "frame rate");
+  forwardKinematics(model, data, q0);
+  Eigen::MatrixXd J(6, nv);
+  frameJacobian(model, data, frame, ReferenceFrame::LocalWorldAligned, J);
+  Q.topLeftCorner(nv, nv) += J.transpose() * w.pose.asDiagonal() * J;
+  Q.bottomRightCorner(nv, nv) += J.transpose() * w.rate.asDiagonal() * J;
 }
 
 }  // namespace pushsim::control

@@ -12,11 +12,15 @@
 //     Q1 = A_G1^T Q_com A_G1 / mass^2    on dq                                   (3.27-3.28)
 //     Q2 = A_G^T  Q_G   A_G              on v  (h_G = A_G v)                     (3.29-3.30)
 //     Q  = blkdiag(Q1, Q2) + Q_R                                                  (3.31)
+// Either cost may add terms on the world pose and velocity of frames (a swing sole, thesis
+// sec. 4.4), linear in x through the frame Jacobian J_F (LocalWorldAligned) of q0:
+//     Q += blkdiag(J_F^T W_pose J_F, J_F^T W_rate J_F)
 // Q_R is a small plain-LQR regularisation (joints, and optionally the base) that makes the
 // posture modes the CoM and momentum do not see cost something.
 // The units of the weights are 1 / (unit of the weighted quantity)^2; only their ratio to
 // R (lqr_design.hpp) matters.
 #include <Eigen/Core>
+#include <string>
 
 #include "control/model/data.hpp"
 #include "control/model/model.hpp"
@@ -41,6 +45,13 @@ struct MomentumLqrWeights {
   PlainLqrWeights Q_R;              // regularisation (3.31)
 };
 
+/// Weights of a frame's pose and velocity in world axes: (linear; angular).
+struct FrameLqrWeights {
+  std::string frame;
+  Vector6d pose = Vector6d::Zero();  // [1/m^2] x3, [1/rad^2] x3
+  Vector6d rate = Vector6d::Zero();  // [1/(m/s)^2] x3, [1/(rad/s)^2] x3
+};
+
 /// The 2nv x 2nv diagonal plain-LQR cost.
 /// @throws std::invalid_argument on wrong sizes or negative or non-finite weights.
 Eigen::MatrixXd plainLqrCost(const Model& model, const PlainLqrWeights& w);
@@ -50,5 +61,11 @@ Eigen::MatrixXd plainLqrCost(const Model& model, const PlainLqrWeights& w);
 ///   semidefinite, or bad regularisation weights.
 Eigen::MatrixXd momentumLqrCost(const Model& model, Data& data, const Eigen::VectorXd& q0,
                                 const MomentumLqrWeights& w);
+
+/// Q += the frame's cost at posture q0 (uses data's kinematics buffers).
+/// @throws std::invalid_argument on an unknown frame, wrong sizes, or negative or non-finite
+///   weights.
+void addFrameLqrCost(const Model& model, Data& data, const Eigen::VectorXd& q0,
+                     const FrameLqrWeights& w, Eigen::MatrixXd& Q);
 
 }  // namespace pushsim::control

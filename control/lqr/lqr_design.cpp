@@ -60,6 +60,7 @@ LqrGains designLqr(const Model& model, const LqrProblem& problem) {
   }
   g.Q = problem.cost == LqrCost::Plain ? plainLqrCost(model, problem.plain)
                                        : momentumLqrCost(model, data, problem.q0, problem.momentum);
+  for (const FrameLqrWeights& w : problem.frame_costs) addFrameLqrCost(model, data, problem.q0, w, g.Q);
   const Eigen::MatrixXd& N = g.linearization.N;
   g.Q_m = N.transpose() * g.Q * N;
   g.Q_m = 0.5 * (g.Q_m + g.Q_m.transpose());

@@ -32,6 +32,7 @@ struct LqrProblem {
   LqrCost cost = LqrCost::Momentum;
   PlainLqrWeights plain;               // cost == Plain
   MomentumLqrWeights momentum;         // cost == Momentum
+  std::vector<FrameLqrWeights> frame_costs;  // added to either cost (lqr_cost.hpp)
   Eigen::VectorXd R;                   // diagonal of R, nj [1/(N m)^2], > 0 to be valid
   // cost of the joint acceleration each torque causes on its own under the contacts:
   // R_jj += R_acceleration * (S Phi S^T)_jj^2 [1/(rad/s^2)^2], >= 0. It makes light distal
