@@ -35,3 +35,6 @@ pushes:
     duration: 0.1
 controller:
   type: lqr_momentum
+  # a sideways push that both feet cannot hold lifts the far foot: the robot catches it on the
+  # other foot with one-foot gains, puts the foot back and shifts back (docs/lqr.md)
+  one_foot_recovery: 1

@@ -243,15 +243,16 @@ void SimLoop::measure() {
   record_.p_WRightSole = X_WRightSole.translation();
   record_.left_sole_tilt = tilt(X_WLeftSole);
   record_.right_sole_tilt = tilt(X_WRightSole);
-  if (scenario_.left_support) {
+  const engine::ContactReport& c = world_->contacts();
+  // a slide is measured while the sole touches the ground: a lifted foot's swing is not one
+  if (scenario_.left_support && c.left_foot.normal_force > 0.0) {
     max_sole_slide_[0] = std::max(max_sole_slide_[0],
                                   horizontalDistance(record_.p_WLeftSole, p_WLeftSole0_));
   }
-  if (scenario_.right_support) {
+  if (scenario_.right_support && c.right_foot.normal_force > 0.0) {
     max_sole_slide_[1] = std::max(max_sole_slide_[1],
                                   horizontalDistance(record_.p_WRightSole, p_WRightSole0_));
   }
-  const engine::ContactReport& c = world_->contacts();
   if (c.wall_contact && first_wall_contact_ < 0.0) first_wall_contact_ = record_.t;
   max_wall_force_ = std::max(max_wall_force_, c.wall_normal_force);
 }

@@ -97,7 +97,8 @@ class SimLoop {
   double maxComDeviation() const { return max_com_deviation_; }
   /// Horizontal distance of the CoM from its start now [m].
   double comDeviation() const;
-  /// Largest horizontal slide of each supporting sole from its start, left and right [m].
+  /// Largest horizontal slide of each supporting sole from its start while it touches the
+  /// ground, left and right [m].
   Eigen::Vector2d maxSoleSlide() const { return max_sole_slide_; }
   /// First time a robot body pressed on the wall; negative if never [s].
   double firstWallContact() const { return first_wall_contact_; }

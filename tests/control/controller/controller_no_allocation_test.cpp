@@ -15,6 +15,7 @@
 #include "control/model/configuration.hpp"
 #include "tests/control/controller/lqr_test_support.hpp"
 #include "tests/support/counting_allocator.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace pushsim::control {
 namespace {
@@ -88,6 +89,47 @@ TEST(ControllerNoAllocation, TheContactWrenchGuardCorrectsWithoutAllocating) {
   EXPECT_EQ(n, 0);
   EXPECT_EQ(corrected, 100);
   EXPECT_TRUE(cmd.tau.allFinite());
+}
+
+// one-foot recovery through every phase and both blends: pushed out (lateral DCM past
+// lift_dcm), held on the left foot, lowering, touchdown, shifting back, double support
+TEST(ControllerNoAllocation, OneFootRecoveryPhasesDoNotAllocate) {
+  const engine::Scenario s =
+      engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_double_support.yaml"));
+  const Model& model = *s.model;
+  ParamValues params = s.controller.params;
+  params.at("one_foot_recovery")[0] = 1.0;
+  LqrController c(testing::contextOf(s), LqrCost::Momentum, params);
+  ASSERT_NE(c.oneFootRecovery(), nullptr);
+  Sensors sensors;
+  sensors.q = s.q0;
+  sensors.v = Eigen::VectorXd::Zero(model.nv);
+  sensors.left_foot_normal_force = 300.0;
+  sensors.right_foot_normal_force = 300.0;
+  Command cmd;
+  cmd.tau.resize(model.nj);
+  c.step(sensors, cmd);  // warm-up outside the count
+  std::vector<SupportPhase> seen;
+  seen.reserve(4000);
+  const long n = allocationsDuring([&] {
+    for (int k = 0; k < 3000; ++k) {
+      const double t = 1.0 + 0.001 * k;
+      sensors.t = t;
+      // 0-0.1 s: moving left at 0.5 m/s; then standing over the one-foot posture's CoM; the
+      // right foot feels the ground from 0.5 s on
+      sensors.q = t < 1.1 ? s.q0 : c.oneFootRecovery()->laws[0].q_down;
+      sensors.v.setZero();
+      if (t < 1.1) sensors.v[1] = 0.5;
+      sensors.right_foot_normal_force = t < 1.5 ? 0.0 : 100.0;
+      c.step(sensors, cmd);
+      if (seen.empty() || seen.back() != c.supportState().phase) seen.push_back(c.supportState().phase);
+    }
+  });
+  EXPECT_EQ(n, 0);
+  EXPECT_TRUE(cmd.tau.allFinite());
+  const std::vector<SupportPhase> want = {SupportPhase::OneFoot, SupportPhase::Lowering,
+                                          SupportPhase::Recentering, SupportPhase::Double};
+  EXPECT_EQ(seen, want);
 }
 
 }  // namespace

@@ -5,7 +5,10 @@
 // same gains, does not recover from the 15 N s push.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "app/runner/headless_run.hpp"
+#include "control/controller/lqr_controller.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -53,6 +56,53 @@ TEST(LqrPushRecovery, LqrMomentumRecoversSidewaysPushesWithTheContactWrenchGuard
     EXPECT_FALSE(r.fell) << "side " << side << ": " << loop.fall().reason;
     EXPECT_NEAR(loop.pushImpulses()[0].y(), 15.0 * side, 1e-9);
     EXPECT_LT(r.final_com_deviation, 0.02) << "side " << side;
+  }
+}
+
+// 26 N s sideways (260 N for 0.1 s), past what both feet hold (22-23 N s, docs/lqr.md): with
+// one-foot recovery (on in the scenario) the robot lifts the far foot, catches the push on
+// the other, puts the foot down and shifts back; without it the same push is not recovered
+TEST(LqrPushRecovery, OneFootRecoveryCatchesSidewaysPushesBothFeetCannot) {
+  for (const double side : {1.0, -1.0}) {
+    engine::Scenario s =
+        engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_double_support.yaml"));
+    ASSERT_GE(s.controller.params.at("one_foot_recovery")[0], 0.5);
+    s.pushes.resize(1);
+    s.pushes[0].direction_W = Eigen::Vector3d(0.0, side, 0.0);
+    s.pushes[0].force = 260.0;
+    s.duration = s.pushes[0].start + s.pushes[0].duration + 3.0;
+    for (const bool recovery : {true, false}) {
+      s.controller.params.at("one_foot_recovery")[0] = recovery ? 1.0 : 0.0;
+      SimLoop loop(s);
+      double far_sole_lift = 0.0;  // [m]
+      bool stood_on_one_foot = false, back_in_double_support = false;
+      RunOptions options;
+      options.on_tick = [&](const SimLoop& l) {
+        const auto& lqr = static_cast<const control::LqrController&>(l.controller());
+        const control::SupportPhase phase = lqr.supportState().phase;
+        if (phase == control::SupportPhase::OneFoot) stood_on_one_foot = true;
+        if (stood_on_one_foot && phase == control::SupportPhase::Double) back_in_double_support = true;
+        const Eigen::Vector3d& far = side > 0 ? l.record().p_WRightSole : l.record().p_WLeftSole;
+        far_sole_lift = std::max(far_sole_lift, far.z());
+      };
+      const RunResult r = runHeadless(loop, options);
+      EXPECT_NEAR(loop.pushImpulses()[0].y(), 26.0 * side, 1e-9);
+      if (recovery) {
+        EXPECT_FALSE(r.fell) << "side " << side << ": " << loop.fall().reason;
+        EXPECT_LT(r.final_com_deviation, 0.02) << "side " << side;
+        EXPECT_TRUE(stood_on_one_foot) << "side " << side;
+        EXPECT_TRUE(back_in_double_support) << "side " << side;
+        EXPECT_GT(far_sole_lift, 0.01) << "side " << side;
+        // the loaded foot does not slide; the far foot lands within 2 cm of where it was lifted
+        // (measured 1.1-1.2 cm: it swings out in the air to catch the push and comes back
+        // short of its place)
+        EXPECT_LT(loop.maxSoleSlide()[side > 0 ? 0 : 1], 0.005) << "side " << side;
+        EXPECT_LT(loop.maxSoleSlide()[side > 0 ? 1 : 0], 0.02) << "side " << side;
+      } else {
+        EXPECT_TRUE(r.fell || r.final_com_deviation > 0.02) << "side " << side;
+        EXPECT_FALSE(stood_on_one_foot);
+      }
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "control/model/configuration.hpp"
+#include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
 #include "tests/control/model/test_models.hpp"
 
@@ -99,6 +100,55 @@ TEST(LqrCost, RejectsNegativeWeightsAndIndefiniteTaskWeights) {
   m.Q_com(0, 0) = -1.0;
   Data data(model);
   EXPECT_THROW(momentumLqrCost(model, data, neutral(model), m), std::invalid_argument);
+}
+
+// x^T Q x of a frame cost is the weighted square of the frame's world displacement and velocity
+// along x: finite differences of its pose along q0 [+] h dq, and frameVelocity at v
+TEST(LqrCost, FrameCostWeightsTheFramesWorldDisplacementAndVelocity) {
+  const testing::TreeCase tree = testing::humanoidCase();
+  const Model& model = tree.model;
+  const int nv = model.nv;
+  std::mt19937 rng(11);
+  const Eigen::VectorXd q0 = testing::randomConfiguration(model, rng, 0.5);
+  FrameLqrWeights w;
+  w.frame = "r_sole";
+  w.pose << 1.0, 2.0, 3.0, 0.5, 0.25, 4.0;
+  w.rate << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6;
+  Data data(model);
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(2 * nv, 2 * nv);
+  addFrameLqrCost(model, data, q0, w, Q);
+
+  const int f = model.frameIndex("r_sole");
+  const Eigen::VectorXd dq = testing::randomVector(nv, rng, 1.0);
+  const Eigen::VectorXd v = testing::randomVector(nv, rng, 1.0);
+  const double h = 1e-6;
+  Data d2(model);
+  forwardKinematics(model, d2, integrate(model, q0, dq, h));
+  const Eigen::Isometry3d X_plus = framePlacement(model, d2, f);
+  forwardKinematics(model, d2, integrate(model, q0, dq, -h));
+  const Eigen::Isometry3d X_minus = framePlacement(model, d2, f);
+  Vector6d d;
+  d << (X_plus.translation() - X_minus.translation()) / (2.0 * h),
+      testing::rotationDifferenceWorld(X_minus.linear(), X_plus.linear()) / (2.0 * h);
+  forwardKinematics(model, d2, q0, v);
+  const Vector6d V = frameVelocity(model, d2, f, ReferenceFrame::LocalWorldAligned);
+
+  Eigen::VectorXd x_pos = Eigen::VectorXd::Zero(2 * nv);
+  x_pos.head(nv) = dq;
+  Eigen::VectorXd x_vel = Eigen::VectorXd::Zero(2 * nv);
+  x_vel.tail(nv) = v;
+  const double want_pos = d.dot(w.pose.asDiagonal() * d);
+  const double want_vel = V.dot(w.rate.asDiagonal() * V);
+  EXPECT_NEAR(x_pos.dot(Q * x_pos), want_pos, 1e-6 * want_pos);
+  EXPECT_NEAR(x_vel.dot(Q * x_vel), want_vel, 1e-10 * want_vel);
+  EXPECT_EQ(Q.topRightCorner(nv, nv).norm(), 0.0);
+  EXPECT_LE((Q - Q.transpose()).norm(), 1e-12 * Q.norm());
+
+  w.frame = "no_such_frame";
+  EXPECT_THROW(addFrameLqrCost(model, data, q0, w, Q), std::invalid_argument);
+  w.frame = "r_sole";
+  w.rate[2] = -1.0;
+  EXPECT_THROW(addFrameLqrCost(model, data, q0, w, Q), std::invalid_argument);
 }
 
 }  // namespace
