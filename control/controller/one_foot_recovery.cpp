@@ -104,7 +104,7 @@ std::vector<ParamSpec> oneFootRecoveryParamSpecs() {
        "one-foot recovery: weight of the far sole's world pose in the one-foot cost"},
       {"swing_sole_rate_weight", PShape::Scalar, 1, 1.0, 0.0, 1e6, "1/(m/s)^2, 1/(rad/s)^2",
        "one-foot recovery: weight of the far sole's world velocity in the one-foot cost"},
-      {"swing_leg_R", PShape::Scalar, 1, 10.0, 1e-3, 1e6, "-",
+      {"swing_leg_R", PShape::Scalar, 1, 30.0, 1e-3, 1e6, "-",
        "one-foot recovery: factor on R of the swing leg's joints in the one-foot design"},
       {"hold_tolerance", PShape::Scalar, 1, 0.02, 0.001, 1.0, "m",
        "one-foot recovery: the DCM this close to the one-foot posture's CoM ends the hold"},
