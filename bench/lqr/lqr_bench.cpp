@@ -144,6 +144,49 @@ void BM_LqrControllerStep(benchmark::State& state) {
 }
 BENCHMARK(BM_LqrControllerStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// one-foot recovery on (lqr_push_double_support.yaml): arg 0 in double support near the
+// posture (the lateral DCM every tick on top of BM_LqrControllerStep/0); arg 1 on the left
+// foot after a sideways push; arg 2 while a switch blends two laws (both computed)
+void BM_LqrControllerStepOneFootRecovery(benchmark::State& state) {
+  static const engine::Scenario s = engine::loadScenario(std::string(PUSHSIM_SOURCE_DIR) +
+                                                         "/scenarios/lqr_push_double_support.yaml");
+  const control::Model& m = *s.model;
+  control::LqrController c(engine::controllerContext(s), control::LqrCost::Momentum, s.controller.params);
+  control::Sensors sensors;
+  sensors.q = s.q0;
+  sensors.v = Eigen::VectorXd::Constant(m.nv, 0.01);
+  sensors.left_foot_normal_force = sensors.right_foot_normal_force = 300.0;
+  if (state.range(0) >= 1) {
+    sensors.v.setZero();
+    sensors.v[1] = 0.5;  // moving left: the lateral DCM is 0.14 m out
+    sensors.right_foot_normal_force = 0.0;
+  }
+  control::Command cmd;
+  cmd.tau.resize(m.nj);
+  c.step(sensors, cmd);
+  const bool advance = state.range(0) != 2;
+  for (auto _ : state) {
+    if (advance) sensors.t += 1e-3;
+    c.step(sensors, cmd);
+    benchmark::DoNotOptimize(cmd.tau.data());
+  }
+  state.counters["one_foot"] = control::onOneFoot(c.supportState().phase) ? 1 : 0;
+}
+BENCHMARK(BM_LqrControllerStepOneFootRecovery)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// the one-foot recovery's design as prepareParams runs it on top of the double-support
+// design: two weight-shift postures (IK) and two one-foot LQR designs
+void BM_OneFootRecoveryDesign(benchmark::State& state) {
+  static const engine::Scenario s = engine::loadScenario(std::string(PUSHSIM_SOURCE_DIR) +
+                                                         "/scenarios/lqr_push_double_support.yaml");
+  const control::ControllerContext ctx = engine::controllerContext(s);
+  for (auto _ : state) {
+    auto r = control::makeOneFootRecovery(ctx, control::LqrCost::Momentum, s.controller.params);
+    benchmark::DoNotOptimize(r.get());
+  }
+}
+BENCHMARK(BM_OneFootRecoveryDesign)->Unit(benchmark::kMillisecond);
+
 // whole headless runs (Bullet, sensing, torque loop, LQR, no log), as a real-time factor:
 // arg 0 the ideal torque source, arg 1 the 5 kHz eq. 2.2 torque loop (joint sensing ideal:
 // the default gains are not stable through the robot's sensing filters, docs/lqr.md)

@@ -94,7 +94,7 @@ TEST(LqrPushRecovery, OneFootRecoveryCatchesSidewaysPushesBothFeetCannot) {
         EXPECT_TRUE(back_in_double_support) << "side " << side;
         EXPECT_GT(far_sole_lift, 0.01) << "side " << side;
         // the loaded foot does not slide; the far foot lands within 2 cm of where it was lifted
-        // (measured 1.1-1.2 cm: it swings out in the air to catch the push and comes back
+        // (measured 0.9-1.0 cm: it swings out in the air to catch the push and comes back
         // short of its place)
         EXPECT_LT(loop.maxSoleSlide()[side > 0 ? 0 : 1], 0.005) << "side " << side;
         EXPECT_LT(loop.maxSoleSlide()[side > 0 ? 1 : 0], 0.02) << "side " << side;
