@@ -81,7 +81,10 @@ OneFootLaw makeLaw(const ControllerContext& ctx, LqrCost cost, const ParamValues
                                 " foot failed (" + toString(law.gains->status) +
                                 "): " + law.gains->message);
   }
-  law.cop_guard = copGuardFromParams(law.ctx, params);
+  // the stance foot's CoP clamp has its own margin (docs/lqr.md)
+  ParamValues guard_params = params;
+  guard_params.at("cop_margin")[0] = param(params, "one_foot_cop_margin");
+  law.cop_guard = copGuardFromParams(law.ctx, guard_params);
   law.wrench_guard = wrenchGuardFromParams(law.ctx, params);
   return law;
 }
@@ -116,6 +119,9 @@ std::vector<ParamSpec> oneFootRecoveryParamSpecs() {
        "one-foot recovery: the far foot's measured force that counts as touchdown"},
       {"recenter_time", PShape::Scalar, 1, 1.0, 0.01, 10.0, "s",
        "one-foot recovery: time to shift back to the double-support posture"},
+      {"one_foot_cop_margin", PShape::Scalar, 1, 0.005, 0.0, 0.05, "m",
+       "one-foot recovery: the stance sole shrunk by this for the CoP clamp on one foot (through "
+       "the eq. 2.2 torque loop 0.01 did better, docs/lqr.md)"},
       {"switch_blend_time", PShape::Scalar, 1, 0.05, 0.001, 1.0, "s",
        "one-foot recovery: the torque blends from the old law to the new over this time"},
   };

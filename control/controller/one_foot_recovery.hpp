@@ -13,6 +13,7 @@
 //   - R of the swing-leg joints times `swing_leg_R`: with R unchanged the law used the swing
 //     leg as a reaction mass and pushed the lifted foot into the ground within 30 ms of the
 //     switch (docs/lqr.md).
+// The stance foot is guarded by the CoP clamp with its own margin, `one_foot_cop_margin`.
 // References, q [+] s(tau) dq with the smoothstep s = 3 tau^2 - 2 tau^3, v = (ds/dt) dq:
 //   Lowering     from the one-foot posture to the same posture with the far sole on the
 //                ground, over `lower_time` (one-foot gains)

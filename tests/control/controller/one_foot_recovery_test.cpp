@@ -72,6 +72,11 @@ TEST(OneFootRecovery, DesignsAPostureAndGainsPerStanceFoot) {
     EXPECT_NEAR(soleAt(model, law.q_down, swing_sole).z(), 0.0, 1e-9);
     EXPECT_LT((soleAt(model, law.ctx.q_ref, stance_sole) - soleAt(model, f.ctx.q_ref, stance_sole)).norm(), 1e-9);
     EXPECT_LT((centerOfMass(model, data, law.q_down) - c).norm(), 1e-9);
+    // the stance foot's CoP clamp has the one-foot margin; the wrench guard is off on one foot
+    EXPECT_EQ(law.cop_guard.margin, f.params.at("one_foot_cop_margin")[0]);
+    ASSERT_EQ(law.cop_guard.feet.size(), 1u);
+    EXPECT_EQ(law.cop_guard.feet[0].sole_frame, stance_sole);
+    EXPECT_FALSE(law.wrench_guard.enabled);
     // the swing leg's torques cost swing_leg_R times more (R's R_acc part is the same)
     const Eigen::MatrixXd& R1 = rec1->laws[static_cast<int>(stance)].gains->R;
     const int hip = model.jointIndex(left ? "r_hip_aa" : "l_hip_aa");
