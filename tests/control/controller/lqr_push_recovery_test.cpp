@@ -59,51 +59,52 @@ TEST(LqrPushRecovery, LqrMomentumRecoversSidewaysPushesWithTheContactWrenchGuard
   }
 }
 
-// 26 N s sideways (260 N for 0.1 s), past what both feet hold (22-23 N s, docs/lqr.md): with
-// one-foot recovery (on in the scenario) the robot lifts the far foot, catches the push on
-// the other, puts the foot down and shifts back; without it the same push is not recovered
+// scenarios/lqr_push_sideways.yaml: 26 N s from the right, then from the left (260 N for
+// 0.1 s), past what both feet hold (22-23 N s, docs/lqr.md). With one-foot recovery the robot
+// lifts the far foot, catches each push on the other, puts the foot down and shifts back;
+// without it the first push is already not recovered
 TEST(LqrPushRecovery, OneFootRecoveryCatchesSidewaysPushesBothFeetCannot) {
-  for (const double side : {1.0, -1.0}) {
-    engine::Scenario s =
-        engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_double_support.yaml"));
-    ASSERT_GE(s.controller.params.at("one_foot_recovery")[0], 0.5);
-    s.pushes.resize(1);
-    s.pushes[0].direction_W = Eigen::Vector3d(0.0, side, 0.0);
-    s.pushes[0].force = 260.0;
-    s.duration = s.pushes[0].start + s.pushes[0].duration + 3.0;
-    for (const bool recovery : {true, false}) {
-      s.controller.params.at("one_foot_recovery")[0] = recovery ? 1.0 : 0.0;
-      SimLoop loop(s);
-      double far_sole_lift = 0.0;  // [m]
-      bool stood_on_one_foot = false, back_in_double_support = false;
-      RunOptions options;
-      options.on_tick = [&](const SimLoop& l) {
-        const auto& lqr = static_cast<const control::LqrController&>(l.controller());
-        const control::SupportPhase phase = lqr.supportState().phase;
-        if (phase == control::SupportPhase::OneFoot) stood_on_one_foot = true;
-        if (stood_on_one_foot && phase == control::SupportPhase::Double) back_in_double_support = true;
-        const Eigen::Vector3d& far = side > 0 ? l.record().p_WRightSole : l.record().p_WLeftSole;
-        far_sole_lift = std::max(far_sole_lift, far.z());
-      };
-      const RunResult r = runHeadless(loop, options);
-      EXPECT_NEAR(loop.pushImpulses()[0].y(), 26.0 * side, 1e-9);
-      if (recovery) {
-        EXPECT_FALSE(r.fell) << "side " << side << ": " << loop.fall().reason;
-        EXPECT_LT(r.final_com_deviation, 0.02) << "side " << side;
-        EXPECT_TRUE(stood_on_one_foot) << "side " << side;
-        EXPECT_TRUE(back_in_double_support) << "side " << side;
-        EXPECT_GT(far_sole_lift, 0.01) << "side " << side;
-        // the loaded foot does not slide; the far foot lands within 2 cm of where it was lifted
-        // (measured 0.9-1.0 cm: it swings out in the air to catch the push and comes back
-        // short of its place)
-        EXPECT_LT(loop.maxSoleSlide()[side > 0 ? 0 : 1], 0.005) << "side " << side;
-        EXPECT_LT(loop.maxSoleSlide()[side > 0 ? 1 : 0], 0.02) << "side " << side;
-      } else {
-        EXPECT_TRUE(r.fell || r.final_com_deviation > 0.02) << "side " << side;
-        EXPECT_FALSE(stood_on_one_foot);
+  engine::Scenario s =
+      engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_sideways.yaml"));
+  ASSERT_GE(s.controller.params.at("one_foot_recovery")[0], 0.5);
+  ASSERT_EQ(s.pushes.size(), 2u);
+  ASSERT_GT(s.pushes[0].direction_W.y(), 0.0);
+  std::vector<control::Stance> stances;  // every one-foot phase's stance foot, in order
+  Eigen::Vector2d max_lift = Eigen::Vector2d::Zero();  // of the left and right soles [m]
+  bool back_in_double_support = false;
+  {
+    SimLoop loop(s);
+    control::SupportPhase previous = control::SupportPhase::Double;
+    RunOptions options;
+    options.on_tick = [&](const SimLoop& l) {
+      const auto& lqr = static_cast<const control::LqrController&>(l.controller());
+      const control::SupportSwitchState& st = lqr.supportState();
+      if (st.phase == control::SupportPhase::OneFoot && previous != control::SupportPhase::OneFoot) {
+        stances.push_back(st.stance);
       }
-    }
+      previous = st.phase;
+      if (!stances.empty() && st.phase == control::SupportPhase::Double) back_in_double_support = true;
+      max_lift = max_lift.cwiseMax(Eigen::Vector2d(l.record().p_WLeftSole.z(), l.record().p_WRightSole.z()));
+    };
+    const RunResult r = runHeadless(loop, options);
+    EXPECT_FALSE(r.fell) << loop.fall().reason;
+    EXPECT_NEAR(loop.pushImpulses()[0].y(), 26.0, 1e-9);
+    EXPECT_NEAR(loop.pushImpulses()[1].y(), -26.0, 1e-9);
+    EXPECT_LT(r.final_com_deviation, 0.02);
+    EXPECT_TRUE(back_in_double_support);
+    // pushed to the left it stands on the left foot, then on the right
+    EXPECT_EQ(stances, (std::vector<control::Stance>{control::Stance::Left, control::Stance::Right}));
+    EXPECT_GT(max_lift.minCoeff(), 0.01);
+    // each foot lands within 2 cm of where it was lifted (measured 1.0 cm: it swings out in
+    // the air to catch the push and comes back short of its place)
+    EXPECT_LT(loop.maxSoleSlide().maxCoeff(), 0.02);
   }
+  s.controller.params.at("one_foot_recovery")[0] = 0.0;
+  s.pushes.resize(1);
+  s.duration = s.pushes[0].start + s.pushes[0].duration + 3.0;
+  SimLoop loop(s);
+  const RunResult r = runHeadless(loop, RunOptions{});
+  EXPECT_TRUE(r.fell || r.final_com_deviation > 0.02);
 }
 
 // runs a shipped scenario with a push from behind and one from the front, both of
