@@ -72,13 +72,15 @@ Controller::ParamUpdate LqrController::prepareParams(const ParamValues& params) 
     lqr.guard_ = guard;
     lqr.wrench_guard_ = wrench_guard;  // same feet and sizes: wrench_data_ stays valid
     lqr.recovery_ = recovery;
-    // the phase restarts in double support; the law that ran is not blended out, its design
-    // may be gone
-    lqr.support_ = {SupportPhase::Double, lqr.support_.stance, 0.0};
-    lqr.law_ = 0;
-    lqr.blend_from_ = 0;
-    lqr.q_ref_ = lqr.ctx_.q_ref;
-    lqr.v_ref_.setZero();
+    // a new recovery design carries the phase on (same stances, new gains); without one the
+    // controller is back in double support at once (a one-foot law it ran is gone)
+    if (!recovery && lqr.support_.phase != SupportPhase::Double) {
+      lqr.support_ = {SupportPhase::Double, lqr.support_.stance, 0.0};
+      lqr.law_ = 0;
+      lqr.blend_from_ = 0;
+      lqr.q_ref_ = lqr.ctx_.q_ref;
+      lqr.v_ref_.setZero();
+    }
   };
 }
 

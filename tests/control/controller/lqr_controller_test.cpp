@@ -178,6 +178,49 @@ TEST(LqrController, PrepareParamsSwapsGainsOnlyWhenApplied) {
   EXPECT_LT((c.gains().K - expected->K).norm(), 1e-9 * expected->K.norm());
 }
 
+// live tuning of one-foot recovery: switched on while running; a change while on one foot
+// keeps the phase (new gains); switched off on one foot, back to double support at once
+TEST(LqrController, LiveTuningSwitchesOneFootRecoveryOnAndOff) {
+  const engine::Scenario& s = shippedScenario("stand");
+  const Model& model = *s.model;
+  ParamValues p = s.controller.params;
+  ASSERT_EQ(p.at("one_foot_recovery")[0], 0.0);
+  LqrController c(contextOf(s), LqrCost::Momentum, p);
+  EXPECT_EQ(c.oneFootRecovery(), nullptr);
+  p["one_foot_recovery"][0] = 1.0;
+  c.prepareParams(p)(c);
+  ASSERT_NE(c.oneFootRecovery(), nullptr);
+  Sensors sensors;
+  sensors.q = s.q0;
+  sensors.v = Eigen::VectorXd::Zero(model.nv);
+  sensors.v[1] = -0.5;  // moving right: the lateral DCM is 0.14 m out
+  sensors.left_foot_normal_force = 0.0;
+  sensors.right_foot_normal_force = 600.0;
+  Command cmd;
+  cmd.tau.resize(model.nj);
+  c.step(sensors, cmd);
+  ASSERT_EQ(c.supportState().phase, SupportPhase::OneFoot);
+  EXPECT_EQ(c.supportState().stance, Stance::Right);
+  EXPECT_EQ(c.telemetry().state, "one foot");
+  const OneFootRecovery* before = c.oneFootRecovery();
+  p["swing_leg_R"][0] = 50.0;
+  c.prepareParams(p)(c);
+  EXPECT_NE(c.oneFootRecovery(), before);
+  EXPECT_EQ(c.supportState().phase, SupportPhase::OneFoot);
+  sensors.t = 0.001;
+  c.step(sensors, cmd);
+  EXPECT_EQ(c.supportState().phase, SupportPhase::OneFoot);
+  EXPECT_TRUE(cmd.tau.allFinite());
+  p["one_foot_recovery"][0] = 0.0;
+  c.prepareParams(p)(c);
+  EXPECT_EQ(c.oneFootRecovery(), nullptr);
+  EXPECT_EQ(c.supportState().phase, SupportPhase::Double);
+  sensors.t = 0.002;
+  c.step(sensors, cmd);
+  EXPECT_TRUE(cmd.tau.allFinite());
+  EXPECT_EQ(c.telemetry().state, "balancing");
+}
+
 TEST(LqrController, PdDiagUsesTheClippedDiagonalOfTheLqrMomentumGains) {
   const engine::Scenario& s = shippedScenario("stand");
   const Model& model = *s.model;
