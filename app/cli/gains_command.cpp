@@ -1,5 +1,6 @@
 #include "app/cli/gains_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -9,6 +10,7 @@
 
 #include "control/controller/controller_registry.hpp"
 #include "control/controller/lqr_params.hpp"
+#include "control/controller/one_foot_recovery.hpp"
 #include "control/controller/pd_diag_controller.hpp"
 #include "engine/log/atomic_file.hpp"
 #include "engine/log/csv_writer.hpp"
@@ -69,27 +71,13 @@ void writeHeatmap(const std::filesystem::path& path, const std::string& title,
   engine::writePlotPng(path, engine::renderHeatmap(def).image);
 }
 
-void runGainsCommand(const GainsArgs& args) {
-  const engine::Scenario s = engine::loadScenario(args.scenario);
-  const control::Model& model = *s.model;
-  std::string type = args.controller;
-  if (type.empty()) type = s.controller.type == "lqr" ? "lqr" : s.controller.type == "pd_diag" ? "pd_diag" : "lqr_momentum";
-  if (type != "lqr" && type != "lqr_momentum" && type != "pd_diag") {
-    throw std::invalid_argument("--controller: expected lqr, lqr_momentum or pd_diag, got '" + type + "'");
-  }
-  const control::LqrCost cost = type == "lqr" ? control::LqrCost::Plain : control::LqrCost::Momentum;
-  const control::ControllerContext ctx = engine::controllerContext(s);
-  const std::shared_ptr<const control::LqrGains> gains =
-      control::computeLqrGains(ctx, cost, paramsFor(s, type));
-  if (gains->status != control::LqrStatus::Ok) {
-    throw std::runtime_error("the LQR design failed (" + std::string(control::toString(gains->status)) +
-                             "): " + gains->message);
-  }
-  std::filesystem::create_directories(args.out);
+// writes one gain set: STEM_position.png, STEM_velocity.png (rows and columns sorted by
+// group) and STEM.csv (the model's own order)
+void writeGainSet(const std::filesystem::path& out, const std::string& stem, const std::string& title,
+                  const control::LqrGains& gains, const control::Model& model,
+                  const engine::Scenario& s) {
   const int nv = model.nv;
   const int nj = model.nj;
-
-  // rows and columns sorted by group, stable within a group
   const std::vector<int> group = jointGroups(model, s);
   std::vector<int> row_order;
   std::vector<engine::HeatmapGroup> row_groups, col_groups;
@@ -109,24 +97,16 @@ void runGainsCommand(const GainsArgs& args) {
   auto reorder = [&](int offset) {
     Eigen::MatrixXd M(nj, nj + 6);
     for (int r = 0; r < nj; ++r) {
-      for (int c = 0; c < nj; ++c) M(r, c) = gains->K(row_order[r], offset + 6 + row_order[c]);
-      for (int c = 0; c < 6; ++c) M(r, nj + c) = gains->K(row_order[r], offset + c);
+      for (int c = 0; c < nj; ++c) M(r, c) = gains.K(row_order[r], offset + 6 + row_order[c]);
+      for (int c = 0; c < 6; ++c) M(r, nj + c) = gains.K(row_order[r], offset + c);
     }
     return M;
   };
-  const Eigen::MatrixXd K_pos = reorder(0);
-  const Eigen::MatrixXd K_vel = reorder(nv);
-  const std::string support = s.left_support && s.right_support ? "double support"
-                              : s.left_support                  ? "left support"
-                                                                : "right support";
-  writeHeatmap(std::filesystem::path(args.out) / "K_position.png",
-               type + " gains, position part (" + support + ")", K_pos, row_groups, col_groups,
-               "joint angle and base pose errors");
-  writeHeatmap(std::filesystem::path(args.out) / "K_velocity.png",
-               type + " gains, velocity part (" + support + ")", K_vel, row_groups, col_groups,
-               "joint and base velocity errors");
+  writeHeatmap(out / (stem + "_position.png"), title + ", position part", reorder(0), row_groups,
+               col_groups, "joint angle and base pose errors");
+  writeHeatmap(out / (stem + "_velocity.png"), title + ", velocity part", reorder(nv), row_groups,
+               col_groups, "joint and base velocity errors");
 
-  // the CSV in the model's own order
   const char* base_names[6] = {"x", "y", "z", "rx", "ry", "rz"};
   std::string csv = "torque";
   for (const char* prefix : {"dq_", "v_"}) {
@@ -138,11 +118,71 @@ void runGainsCommand(const GainsArgs& args) {
     csv += model.joint_names[r];
     for (int c = 0; c < 2 * nv; ++c) {
       csv += ",";
-      engine::appendNumber(csv, gains->K(r, c));
+      engine::appendNumber(csv, gains.K(r, c));
     }
     csv += "\n";
   }
-  engine::writeFileAtomic(std::filesystem::path(args.out) / "K.csv", csv);
+  engine::writeFileAtomic(out / (stem + ".csv"), csv);
+}
+
+// with one-foot recovery on: the one-foot gain sets, and how far the gains move with the
+// contact state and with the pose (thesis sec. 4.3)
+void writeOneFootGains(const std::filesystem::path& out, const std::string& type,
+                       const control::ControllerContext& ctx, control::LqrCost cost,
+                       const control::ParamValues& params, const control::LqrGains& gains,
+                       const control::Model& model, const engine::Scenario& s) {
+  const std::shared_ptr<const control::OneFootRecovery> rec =
+      control::makeOneFootRecovery(ctx, cost, params);
+  if (!rec) return;
+  for (const control::Stance stance : {control::Stance::Left, control::Stance::Right}) {
+    const control::OneFootLaw& law = rec->laws[static_cast<int>(stance)];
+    const std::string side = stance == control::Stance::Left ? "left" : "right";
+    writeGainSet(out, "K_" + side + "_stance", type + " one-foot gains (" + side + " support)",
+                 *law.gains, model, s);
+    // the double-support design at the one-foot posture with the far sole down: same contacts,
+    // the pose shifted as far as the one-foot phase shifts it
+    control::ControllerContext shifted = ctx;
+    shifted.q_ref = law.q_down;
+    shifted.motions.clear();
+    const std::shared_ptr<const control::LqrGains> pose = control::computeLqrGains(shifted, cost, params);
+    if (pose->status != control::LqrStatus::Ok) {
+      throw std::runtime_error("the double-support design at the " + side + " one-foot posture failed (" +
+                               std::string(control::toString(pose->status)) + "): " + pose->message);
+    }
+    std::printf("%s stance (one-foot recovery): ||K|| = %.0f; Frobenius distance to the "
+                "double-support K: %.0f; double-support K at the same posture shifted %.3f m "
+                "sideways: %.0f\n",
+                side.c_str(), law.gains->K.norm(), (law.gains->K - gains.K).norm(),
+                std::abs(rec->switching.lean[static_cast<int>(stance)]), (pose->K - gains.K).norm());
+  }
+  std::printf("thesis sec. 4.3: the gains change little with the pose (Frobenius distance 28, 56 "
+              "for sideways shifts) and a lot with the contact state (546, 548)\n");
+  std::printf("wrote %s/K_left_stance.csv, K_right_stance.csv and their heatmaps\n", out.string().c_str());
+}
+
+void runGainsCommand(const GainsArgs& args) {
+  const engine::Scenario s = engine::loadScenario(args.scenario);
+  const control::Model& model = *s.model;
+  std::string type = args.controller;
+  if (type.empty()) type = s.controller.type == "lqr" ? "lqr" : s.controller.type == "pd_diag" ? "pd_diag" : "lqr_momentum";
+  if (type != "lqr" && type != "lqr_momentum" && type != "pd_diag") {
+    throw std::invalid_argument("--controller: expected lqr, lqr_momentum or pd_diag, got '" + type + "'");
+  }
+  const control::LqrCost cost = type == "lqr" ? control::LqrCost::Plain : control::LqrCost::Momentum;
+  const control::ControllerContext ctx = engine::controllerContext(s);
+  const control::ParamValues params = paramsFor(s, type);
+  const std::shared_ptr<const control::LqrGains> gains = control::computeLqrGains(ctx, cost, params);
+  if (gains->status != control::LqrStatus::Ok) {
+    throw std::runtime_error("the LQR design failed (" + std::string(control::toString(gains->status)) +
+                             "): " + gains->message);
+  }
+  const std::filesystem::path out(args.out);
+  std::filesystem::create_directories(out);
+  const int nv = model.nv;
+  const std::string support = s.left_support && s.right_support ? "double support"
+                              : s.left_support                  ? "left support"
+                                                                : "right support";
+  writeGainSet(out, "K", type + " gains (" + support + ")", *gains, model, s);
 
   // norms: K, its position part, and the PD of its diagonal
   const control::PdDiagGains pd = control::pdDiagGains(model, *gains);
@@ -166,6 +206,7 @@ void runGainsCommand(const GainsArgs& args) {
   }
   std::printf("thesis sec. 4.2: LQR ~650, independent-joint PD ~1500 (lower-body robot)\n");
   std::printf("wrote %s/K.csv, K_position.png, K_velocity.png\n", args.out.c_str());
+  if (type != "pd_diag") writeOneFootGains(out, type, ctx, cost, params, *gains, model, s);
 }
 
 }  // namespace

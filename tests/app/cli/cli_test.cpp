@@ -141,6 +141,32 @@ TEST(Cli, GainsWritesTheMatrixTheHeatmapsAndTheNorms) {
   }
 }
 
+// `gains` with one-foot recovery on: the one-foot gain sets too, and the Frobenius distances
+// of thesis sec. 4.3, measured: the contact state moves the gains far more than the pose
+TEST(Cli, GainsWritesTheOneFootGainSetsAndTheirDistances) {
+  const TempDir dir;
+  const Outcome o = runPushsim("gains " + sourcePath("scenarios/lqr_push_sideways.yaml") + " --out " +
+                               (dir.path() / "g").string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const char* stem : {"K_left_stance", "K_right_stance"}) {
+    const std::string csv = readFile((dir.path() / "g" / (std::string(stem) + ".csv")).string());
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 31) << stem;
+    EXPECT_EQ(readFile((dir.path() / "g" / (std::string(stem) + "_position.png")).string()).substr(1, 3), "PNG");
+  }
+  for (const char* side : {"left stance", "right stance"}) {
+    const std::size_t at = o.output.find(side);
+    ASSERT_NE(at, std::string::npos) << o.output;
+    const std::string line = o.output.substr(at, o.output.find('\n', at) - at);
+    const std::size_t c = line.find("double-support K: ");
+    const std::size_t p = line.find("sideways: ");
+    ASSERT_NE(c, std::string::npos) << line;
+    ASSERT_NE(p, std::string::npos) << line;
+    const double contact = std::stod(line.substr(c + 18)), pose = std::stod(line.substr(p + 10));
+    EXPECT_GT(pose, 0.0) << line;
+    EXPECT_GT(contact, 5.0 * pose) << line;
+  }
+}
+
 // `maxpush`: a coarse bisection from behind brackets the limit above the 15 N s the push test
 // recovers, below the capture-point bound it prints; a bad direction is bad input
 TEST(Cli, MaxPushBracketsTheLimitAndWritesCsv) {
