@@ -101,23 +101,27 @@ void LqrController::advanceSupport(const Sensors& s) {
   }
 }
 
-const LqrGains& LqrController::lawTorque(int law, const Sensors& s, const Eigen::VectorXd& q_ref,
-                                         const Eigen::VectorXd& v_ref, Eigen::VectorXd& tau) {
+void LqrController::lawTorque(int law, const Sensors& s, const Eigen::VectorXd& q_ref,
+                              const Eigen::VectorXd& v_ref, bool report, Eigen::VectorXd& tau) {
   FootGuardsOutcome guarded;
-  const LqrGains* g = gains_.get();
   if (law == 0) {
-    lqrLaw(model_, g->K, g->tau0, q_ref, v_ref, s.q, s.v, ws_, tau);
+    const LqrGains& g = *gains_;
+    lqrLaw(model_, g.K, g.tau0, q_ref, v_ref, s.q, s.v, ws_, tau);
+    if (report) telemetry_.values[sig_fb_] = (tau - g.tau0).norm();
     guarded = applyFootGuards(model_, ctx_, wrench_guard_, wrench_data_, guard_, guards_state_, s, tau);
   } else {
     const OneFootLaw& one = recovery_->laws[law - 1];
-    g = one.gains.get();
-    lqrLaw(model_, g->K, g->tau0, q_ref, v_ref, s.q, s.v, ws_, tau);
+    const LqrGains& g = *one.gains;
+    lqrLaw(model_, g.K, g.tau0, q_ref, v_ref, s.q, s.v, ws_, tau);
+    if (report) telemetry_.values[sig_fb_] = (tau - g.tau0).norm();
     guarded = applyFootGuards(model_, one.ctx, one.wrench_guard, *one_foot_wrench_data_[law - 1],
                               one.cop_guard, one_foot_guards_[law - 1], s, tau);
   }
+  if (!report) return;
   telemetry_.values[sig_clamps_] = guarded.ankle_clamps;
   telemetry_.values[sig_wrench_] = static_cast<double>(guarded.wrench);
-  return *g;
+  telemetry_.values[sig_dq_] = ws_.x.head(model_.nv).norm();
+  telemetry_.values[sig_v_] = ws_.x.tail(model_.nv).norm();
 }
 
 void LqrController::step(const Sensors& s, Command& cmd) {
@@ -142,18 +146,14 @@ void LqrController::step(const Sensors& s, Command& cmd) {
     (law == 0 ? guards_state_ : one_foot_guards_[law - 1]).cop.has_prev = false;
     law_ = law;
   }
-  const LqrGains& g = lawTorque(law, s, q_ref_, v_ref_, cmd.tau);
-  const int nv = model_.nv;
-  telemetry_.values[sig_fb_] = (cmd.tau - g.tau0).norm();
-  telemetry_.values[sig_dq_] = ws_.x.head(nv).norm();
-  telemetry_.values[sig_v_] = ws_.x.tail(nv).norm();
+  lawTorque(law, s, q_ref_, v_ref_, true, cmd.tau);
   telemetry_.values[sig_updates_] = updates_;
   telemetry_.values[sig_phase_] = static_cast<double>(support_.phase);
   telemetry_.values[sig_stance_] = law;
   if (recovery_ && blend_from_ != law) {
     const double a = (s.t - t_blend_) / recovery_->blend_time;
     if (a < 1.0) {
-      lawTorque(blend_from_, s, q_ref_blend_, v_zero_, tau_blend_);
+      lawTorque(blend_from_, s, q_ref_blend_, v_zero_, false, tau_blend_);
       cmd.tau = a * cmd.tau + (1.0 - a) * tau_blend_;
     } else {
       blend_from_ = law;

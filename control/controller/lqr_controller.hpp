@@ -50,8 +50,10 @@ class LqrController final : public Controller {
  private:
   // law 0 is the double-support law, 1 + Stance the one-foot laws
   void advanceSupport(const Sensors& s);
-  const LqrGains& lawTorque(int law, const Sensors& s, const Eigen::VectorXd& q_ref,
-                            const Eigen::VectorXd& v_ref, Eigen::VectorXd& tau);
+  // one law's guarded torque; `report`: publish its telemetry (the feedback torque before the
+  // guards, the guards' outcome, the state errors)
+  void lawTorque(int law, const Sensors& s, const Eigen::VectorXd& q_ref,
+                 const Eigen::VectorXd& v_ref, bool report, Eigen::VectorXd& tau);
 
   ControllerContext ctx_;  // what the gains are designed from
   const Model& model_;
