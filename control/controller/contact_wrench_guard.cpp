@@ -100,6 +100,9 @@ ContactWrenchGuardData::ContactWrenchGuardData(const Model& model, const Contact
       U(Eigen::MatrixXd::Zero(model.nv, guard.feet.rows)),
       F(Eigen::MatrixXd::Zero(guard.feet.rows, model.nj)),
       CF(Eigen::MatrixXd::Zero(guard.C.rows(), model.nj)),
+      Minv_S(Eigen::MatrixXd::Zero(model.nv, model.nj)),
+      GF(Eigen::MatrixXd::Zero(guard.feet.rows, model.nj)),
+      H(Eigen::MatrixXd::Zero(model.nj, model.nj)),
       qp(makeQpProblem(guardDims(model, guard))),
       workspace(makeQpWorkspace(guardDims(model, guard))),
       result(makeQpResult(guardDims(model, guard))),
@@ -124,6 +127,24 @@ WrenchGuardOutcome applyContactWrenchGuard(const Model& model, const ContactWren
   // in y = E^-1 dtau: min 1/2 |y|^2 s.t. (C F E) y >= d - C fc
   gd.CF.noalias() = guard.C * gd.F;
   gd.qp.C_in = gd.CF * guard.effort.asDiagonal();
+  if (guard.acceleration_metric_regularization > 0.0) {
+    // S Phi_c S^T = S M^-1 S^T - F^T G F (F = -S M^-1 Jc^T G^-1), with M^-1 from the factor
+    const int nj = model.nj;
+    gd.Minv_S.setZero();
+    for (int j = 0; j < nj; ++j) {
+      gd.Minv_S(6 + j, j) = 1.0;
+      solveMassInPlace(gd.data, gd.Minv_S.col(j));
+    }
+    gd.GF.noalias() = gd.cdata.G * gd.F;
+    gd.H = gd.Minv_S.bottomRows(nj);
+    gd.H.noalias() -= gd.F.transpose() * gd.GF;
+    gd.H = guard.effort.asDiagonal() * gd.H * guard.effort.asDiagonal();
+    const double scale = gd.H.trace() / nj;
+    gd.qp.H = (0.5 / scale) * (gd.H + gd.H.transpose());
+    gd.qp.H.diagonal().array() += guard.acceleration_metric_regularization;
+  } else {
+    gd.qp.H.setIdentity();  // live tuning may have switched the metric off
+  }
   solveQp(gd.qp, defaultQpSettings(), gd.workspace, gd.result,
           std::span<const int>(gd.warm.data(), static_cast<std::size_t>(gd.n_warm)));
   if (gd.result.status != QpStatus::Optimal) {

@@ -23,10 +23,18 @@
 // foot. The friction and torsion rows matter sideways: the push leaves the far foot with about
 // min_force, its CoP in a corner of the sole, and the welded-foot law still asks it for a
 // lateral force and a yaw moment; without the rows that foot slides and twists under the robot
-// and the support polygon shrinks (docs/lqr.md). The guard applies the smallest change in the
-// effort-scaled metric (the scaling of R),
-//     min |E^-1 dtau|^2   subject to those rows,   E = diag(effort limits),
-// solved as a dense QP (control/qp, Goldfarb-Idnani, warm-started from the last tick's active
+// and the support polygon shrinks (docs/lqr.md). The guard applies the smallest change, in
+// the variable y = E^-1 dtau (E = diag(effort limits), the scaling of R), by one of two metrics:
+//   - acceleration (default): the change of the joint accelerations it causes, weighted by
+//     the inertia (Gauss' least constraint), plus a small share of the effort metric,
+//         min |dqdd|_M^2 / s + eps |y|^2,   dqdd = Phi_c S^T dtau,
+//         Phi_c = M^-1 - M^-1 Jc^T (Jc M^-1 Jc^T)^-1 Jc M^-1   (the constrained inverse inertia),
+//     i.e. H = E S Phi_c S^T E / s + eps I with s = trace(E S Phi_c S^T E) / nj. Torque changes
+//     that only move force between the feet cost only eps, so the guard prefers them; with the
+//     effort metric it straightened the knees (0.38 rad to the limit in 0.14 s) when a push from
+//     the front put the CoP on the heels (docs/lqr.md);
+//   - effort: min |y|^2.
+// Solved as a dense QP (control/qp, Goldfarb-Idnani, warm-started from the last tick's active
 // set). When the commanded torques already satisfy every row it changes nothing; when no
 // torque can (the model's robot is beyond its support) it reports Infeasible and leaves the
 // torques alone, and the caller falls back to clamping the ankles (cop_guard.hpp).
@@ -54,6 +62,8 @@ struct WrenchGuardLimits {
 struct ContactWrenchGuard {
   bool enabled = false;
   WrenchGuardLimits limits;
+  // eps of the acceleration metric (see above); 0: the effort metric alone
+  double acceleration_metric_regularization = 0.0;
   ContactSet feet;               // the supporting soles, flat contacts, in `soles` order
   std::vector<FootGuard> soles;  // their rectangles and poses at the posture
   Eigen::VectorXd effort;        // joint effort limits E [N m], nj
@@ -81,6 +91,9 @@ struct ContactWrenchGuardData {
   Eigen::MatrixXd U;            // nv x m, M^-1 Jc^T (Jc M^-1 Jc^T)^-1
   Eigen::MatrixXd F;            // m x nj, d fc / d tau
   Eigen::MatrixXd CF;           // rows x nj
+  Eigen::MatrixXd Minv_S;       // nv x nj, M^-1 S^T (acceleration metric)
+  Eigen::MatrixXd GF;           // m x nj, G F
+  Eigen::MatrixXd H;            // nj x nj, E S Phi_c S^T E
   QpProblem qp;                 // in the scaled variable y = E^-1 dtau
   QpWorkspace workspace;
   QpResult result;

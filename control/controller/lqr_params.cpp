@@ -61,6 +61,13 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
   specs.push_back({"wrench_guard", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
                    "1: in double support the contact wrench guard; 0: the measured-CoP ankle clamp "
                    "there too (it did better under robot sensing, docs/lqr.md)"});
+  specs.push_back({"wrench_guard_metric", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
+                   "contact wrench guard: 1: the smallest change of the joint accelerations it "
+                   "causes (inertia-weighted, plus wrench_guard_regularization of the effort-scaled "
+                   "torque change); 0: the smallest effort-scaled torque change"});
+  specs.push_back({"wrench_guard_regularization", PShape::Scalar, 1, 0.003, 1e-6, 1e3, "-",
+                   "contact wrench guard: weight of the effort-scaled torque change in the "
+                   "acceleration metric, relative to its mean diagonal"});
   specs.push_back({"min_foot_force", PShape::Scalar, 1, 50.0, 0.0, 1e4, "N",
                    "contact wrench guard: the normal force each foot keeps at least, by the model"});
   specs.push_back({"foot_friction", PShape::Scalar, 1, 0.1, 0.01, 100.0, "-",
@@ -127,11 +134,15 @@ ContactWrenchGuard wrenchGuardFromParams(const ControllerContext& ctx, const Par
   std::vector<std::string> soles;
   if (ctx.left_support) soles.push_back(ctx.left_sole_frame);
   if (ctx.right_support) soles.push_back(ctx.right_sole_frame);
-  return makeContactWrenchGuard(*ctx.model, ctx.q_ref, soles,
-                                ctx.left_support && ctx.right_support &&
-                                    params.at("cop_guard")[0] >= 0.5 && params.at("wrench_guard")[0] >= 0.5,
-                                {params.at("min_foot_force")[0], params.at("cop_margin")[0],
-                                 params.at("foot_friction")[0], params.at("foot_torsion")[0]});
+  ContactWrenchGuard guard = makeContactWrenchGuard(
+      *ctx.model, ctx.q_ref, soles,
+      ctx.left_support && ctx.right_support && params.at("cop_guard")[0] >= 0.5 &&
+          params.at("wrench_guard")[0] >= 0.5,
+      {params.at("min_foot_force")[0], params.at("cop_margin")[0], params.at("foot_friction")[0],
+       params.at("foot_torsion")[0]});
+  guard.acceleration_metric_regularization =
+      params.at("wrench_guard_metric")[0] >= 0.5 ? params.at("wrench_guard_regularization")[0] : 0.0;
+  return guard;
 }
 
 std::shared_ptr<const LqrGains> computeLqrGains(const ControllerContext& ctx, LqrCost cost,

@@ -97,7 +97,7 @@ std::vector<ParamSpec> oneFootRecoveryParamSpecs() {
        "1: in double support, lift the far foot when a sideways push takes the lateral DCM past "
        "lift_dcm, balance on the other foot with gains designed there, then put the foot down and "
        "shift back (thesis sec. 4.4; support_switch.hpp)"},
-      {"lift_dcm", PShape::Scalar, 1, 0.10, 0.01, 1.0, "m",
+      {"lift_dcm", PShape::Scalar, 1, 0.09, 0.01, 1.0, "m",
        "one-foot recovery: the lateral DCM, from the soles' midpoint, that lifts the far foot"},
       {"one_foot_lean", PShape::Scalar, 1, 0.7, 0.0, 1.0, "-",
        "one-foot recovery: the one-foot posture's CoM, as the share of the lateral way to the stance sole"},
@@ -119,7 +119,7 @@ std::vector<ParamSpec> oneFootRecoveryParamSpecs() {
        "one-foot recovery: the far foot's measured force that counts as touchdown"},
       {"recenter_time", PShape::Scalar, 1, 1.0, 0.01, 10.0, "s",
        "one-foot recovery: time to shift back to the double-support posture"},
-      {"one_foot_cop_margin", PShape::Scalar, 1, 0.005, 0.0, 0.05, "m",
+      {"one_foot_cop_margin", PShape::Scalar, 1, 0.004, 0.0, 0.05, "m",
        "one-foot recovery: the stance sole shrunk by this for the CoP clamp on one foot (through "
        "the eq. 2.2 torque loop 0.01 did better, docs/lqr.md)"},
       {"switch_blend_time", PShape::Scalar, 1, 0.05, 0.001, 1.0, "s",

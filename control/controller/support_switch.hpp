@@ -35,7 +35,7 @@ inline bool onOneFoot(SupportPhase phase) {
 enum class Stance { Left = 0, Right = 1 };
 
 struct SupportSwitchDef {
-  double lift_dcm = 0.10;              // [m]
+  double lift_dcm = 0.09;              // [m]
   double lean[2] = {0.07, -0.07};      // lateral CoM of the one-foot posture, left and right stance [m]
   double rearm_margin = 0.03;          // [m]
   double hold_tolerance = 0.02;        // [m]
