@@ -3,9 +3,10 @@
 # the 1 kHz LQR law. The design's sampled check runs through that sensing chain and rejects the
 # default R_acc = 1e-5 (spectral radius 1.04, a 12 Hz mode); R_acc = 2e-4 slows the light links
 # enough (docs/lqr.md). The contact wrench guard works from the sensed state, whose velocities
-# are noisy here; the measured-CoP ankle clamp recovered more (maxpush 12.2 / 14.1 / 11.9 /
-# 11.5 N s against 13.0 / 8.8 / 6.3 / 6.4), so wrench_guard is off. Posture, pushes and wall as
-# lqr_push_double_support.yaml, with 6 N s from behind and then from the front.
+# are noisy here; with its acceleration metric (the default) it recovers more than the
+# measured-CoP ankle clamp (maxpush 20.0 / 15.8 / 22.1 / 22.0 N s against 12.2 / 14.1 / 11.9 /
+# 11.5 with wrench_guard: 0). Posture, pushes and wall as lqr_push_double_support.yaml, with
+# 6 N s from behind and then from the front.
 description: Torso pushes (6 N s from behind and in front) through the robot's joint sensing, LQR-momentum
 robot:
   urdf: ../assets/humanoid/humanoid.urdf
@@ -33,6 +34,5 @@ pushes:
 controller:
   type: lqr_momentum
   R_acc: 2e-4
-  wrench_guard: 0
 actuation:
   sensing: robot

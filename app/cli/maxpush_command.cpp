@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -88,13 +89,15 @@ std::vector<PushTrial> runTrials(const engine::Scenario& base, const MaxPushDef&
                                  const std::vector<double>& impulses, int threads) {
   std::vector<PushTrial> out(impulses.size());
   std::atomic<std::size_t> next{0};
-  std::vector<std::string> errors(impulses.size());
+  // a trial's exception reaches the caller as it was thrown, so that bad input (e.g. a
+  // controller design that fails) is reported as bad input
+  std::vector<std::exception_ptr> errors(impulses.size());
   auto work = [&] {
     for (std::size_t i = next++; i < impulses.size(); i = next++) {
       try {
         out[i] = runPushTrial(base, def, impulses[i]);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
+      } catch (...) {
+        errors[i] = std::current_exception();
       }
     }
   };
@@ -103,8 +106,8 @@ std::vector<PushTrial> runTrials(const engine::Scenario& base, const MaxPushDef&
   for (int t = 1; t < n; ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
-  for (const std::string& e : errors) {
-    if (!e.empty()) throw std::runtime_error("maxpush trial: " + e);
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
   }
   return out;
 }

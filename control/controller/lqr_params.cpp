@@ -60,7 +60,7 @@ std::vector<ParamSpec> lqrParamSpecs(LqrCost cost) {
                    "foot guards: the sole shrunk by this on every side"});
   specs.push_back({"wrench_guard", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
                    "1: in double support the contact wrench guard; 0: the measured-CoP ankle clamp "
-                   "there too (it did better under robot sensing, docs/lqr.md)"});
+                   "there too (docs/lqr.md)"});
   specs.push_back({"wrench_guard_metric", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
                    "contact wrench guard: 1: the smallest change of the joint accelerations it "
                    "causes (inertia-weighted, plus wrench_guard_regularization of the effort-scaled "
