@@ -41,9 +41,7 @@ std::vector<int> jointGroups(const control::Model& model, const engine::Scenario
   const std::pair<const std::string*, int> soles[] = {{&s.world.left_sole_frame, kLeftLeg},
                                                       {&s.world.right_sole_frame, kRightLeg}};
   for (const auto& [frame, g] : soles) {
-    for (int b = model.frames[model.frameIndex(*frame)].body; b > 0; b = model.bodies[b].parent) {
-      group[b - 1] = g;
-    }
+    for (const int j : model.chainJoints(model.frameIndex(*frame))) group[j] = g;
   }
   return group;
 }

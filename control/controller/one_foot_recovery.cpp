@@ -28,16 +28,6 @@ double smoothstep(double tau, double& dsdtau) {
   return tau * tau * (3.0 - 2.0 * tau);
 }
 
-// joints on the path from the base to a frame's body
-std::vector<int> chainJoints(const Model& model, const std::string& frame) {
-  std::vector<int> joints;
-  for (int b = model.frames[static_cast<size_t>(model.frameIndex(frame))].body; b > 0;
-       b = model.bodies[static_cast<size_t>(b)].parent) {
-    joints.push_back(model.bodies[static_cast<size_t>(b)].idx_v - 6);
-  }
-  return joints;
-}
-
 OneFootLaw makeLaw(const ControllerContext& ctx, LqrCost cost, const ParamValues& params,
                    Stance stance, const Eigen::Vector3d& p_WCom_target) {
   const Model& model = *ctx.model;
@@ -68,7 +58,7 @@ OneFootLaw makeLaw(const ControllerContext& ctx, LqrCost cost, const ParamValues
   law.dq_recenter = difference(model, down.q, ctx.q_ref);
 
   ParamValues p = params;
-  for (const int j : chainJoints(model, swing_sole)) p.at("R")[j] *= param(params, "swing_leg_R");
+  for (const int j : model.chainJoints(model.frameIndex(swing_sole))) p.at("R")[j] *= param(params, "swing_leg_R");
   LqrProblem problem = lqrProblemFromParams(law.ctx, cost, p);
   FrameLqrWeights sole;
   sole.frame = swing_sole;

@@ -47,6 +47,15 @@ int Model::jointIndex(std::string_view joint_name) const {
   return orThrow(findJoint(joint_name), "joint", joint_name, *this);
 }
 
+std::vector<int> Model::chainJoints(int frame) const {
+  std::vector<int> joints;
+  for (int b = frames.at(static_cast<std::size_t>(frame)).body; b > 0;
+       b = bodies[static_cast<std::size_t>(b)].parent) {
+    joints.push_back(bodies[static_cast<std::size_t>(b)].idx_v - 6);
+  }
+  return joints;
+}
+
 Eigen::VectorXd Model::effortLimits() const {
   Eigen::VectorXd out(nj);
   for (int j = 0; j < nj; ++j) out[j] = bodies[j + 1].limits.effort;

@@ -117,6 +117,9 @@ struct Model {
   Eigen::VectorXd effortLimits() const;
   Eigen::VectorXd lowerLimits() const;
   Eigen::VectorXd upperLimits() const;
+  /// The joints (0..nj-1) on the path from the base to a frame's body, from the frame
+  /// inwards (a leg, for a sole). @throws std::out_of_range on a bad frame index.
+  std::vector<int> chainJoints(int frame) const;
 };
 
 }  // namespace pushsim::control

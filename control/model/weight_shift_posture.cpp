@@ -16,9 +16,7 @@ namespace {
 std::vector<bool> legJoints(const Model& model, const std::vector<int>& frames) {
   std::vector<bool> leg(static_cast<size_t>(model.nj), false);
   for (const int f : frames) {
-    for (int b = model.frames[static_cast<size_t>(f)].body; b > 0; b = model.bodies[static_cast<size_t>(b)].parent) {
-      leg[static_cast<size_t>(model.bodies[static_cast<size_t>(b)].idx_v - 6)] = true;
-    }
+    for (const int j : model.chainJoints(f)) leg[static_cast<size_t>(j)] = true;
   }
   return leg;
 }

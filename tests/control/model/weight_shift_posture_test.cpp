@@ -60,6 +60,19 @@ TEST(WeightShiftPosture, MovesTheCoMAndKeepsTheSolesTheBaseOrientationAndTheUppe
   EXPECT_GT(r.q[1] - f.q0[1], 0.05);
 }
 
+// the chain of a sole is its leg: seven joints, from the ankle up to the hip
+TEST(ModelChainJoints, ASolesChainIsItsLegFromTheFootInwards) {
+  const Fixture f;
+  const Model& model = f.model;
+  const std::vector<int> leg = model.chainJoints(model.frameIndex("l_sole"));
+  ASSERT_EQ(leg.size(), 7u);
+  EXPECT_EQ(model.joint_names[static_cast<size_t>(leg.front())], "l_ankle_aa");
+  EXPECT_EQ(model.joint_names[static_cast<size_t>(leg.back())], "l_hip_fe");
+  for (const int j : leg) EXPECT_EQ(model.joint_names[static_cast<size_t>(j)].rfind("l_", 0), 0u);
+  EXPECT_TRUE(model.chainJoints(model.frameIndex("pelvis")).empty());
+  EXPECT_THROW(model.chainJoints(static_cast<int>(model.frames.size())), std::out_of_range);
+}
+
 TEST(WeightShiftPosture, ReportsAnUnreachableCoMAndRejectsBadInput) {
   const Fixture f;
   const Model& model = f.model;
