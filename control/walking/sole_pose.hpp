@@ -40,6 +40,16 @@ struct SolePose2 {
   }
 };
 
+/// The contact patch of a sole, in its own frame: x forward, y left [m]. Our humanoid's is
+/// x in [-0.07, 0.15], y in [-0.05, 0.05] (docs/humanoid.md); a robot's comes from the
+/// bottom face of its foot collision box.
+struct SoleRectangle {
+  double x_min = -0.07, x_max = 0.15;  // [m]
+  double y_min = -0.05, y_max = 0.05;  // [m]
+
+  Eigen::Vector2d center() const { return {0.5 * (x_min + x_max), 0.5 * (y_min + y_max)}; }
+};
+
 /// The angle a wrapped to (-pi, pi] [rad].
 inline double wrapAngle(double a) {
   const double w = std::remainder(a, 2.0 * M_PI);
