@@ -3,7 +3,7 @@
 add_library(pushsim_control STATIC)
 target_include_directories(pushsim_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pushsim_control
-  PUBLIC Eigen3::Eigen pushsim_options
+  PUBLIC Eigen3::Eigen pushsim_options Threads::Threads
   PRIVATE PkgConfig::URDFDOM ${PUSHSIM_TINYXML})
 
 # each sub-folder adds its sources with target_sources(pushsim_control PRIVATE ...)

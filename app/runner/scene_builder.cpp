@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "control/walking/walking_plan_view.hpp"
+
 namespace pushsim::app {
 namespace {
 
@@ -149,6 +151,33 @@ void buildScene(const SimLoop& loop, const engine::CameraPresetDef& camera,
   }
   scene.support_polygon_W.clear();
   if (overlays.support_polygon) scene.support_polygon_W = supportPolygon(contacts);
+
+  // a walking controller's plan: the footsteps, the ZMP reference ahead, the CoM reference
+  scene.footsteps.clear();
+  scene.zmp_preview_W.clear();
+  scene.p_WComRef.reset();
+  const control::WalkingPlanView* plan = loop.controller().walkingPlan();
+  if (plan != nullptr && overlays.plan) {
+    const Eigen::Vector2d centre = plan->sole.center();
+    for (const control::PlannedFootstep& f : plan->footsteps) {
+      if (f.status == control::FootstepStatus::Start || f.status == control::FootstepStatus::Done) continue;
+      engine::SceneFootstep step;
+      Eigen::Isometry3d X = f.pose.isometry();
+      X.translation().head<2>() = f.pose.toWorld(centre);
+      step.X_WF = X;
+      step.length = plan->sole.x_max - plan->sole.x_min;
+      step.width = plan->sole.y_max - plan->sole.y_min;
+      step.is_left = f.side == control::Side::Left;
+      step.current = f.status == control::FootstepStatus::Current;
+      scene.footsteps.push_back(step);
+    }
+    for (const Eigen::Vector2d& p : plan->zmp_ref_W) scene.zmp_preview_W.emplace_back(p.x(), p.y(), 0.0);
+    scene.p_WComRef = plan->p_WCom_ref;
+  }
+  scene.zmp_trail_W.clear();
+  if (overlays.zmp) {
+    for (const Eigen::Vector2d& p : loop.zmpTrail()) scene.zmp_trail_W.emplace_back(p.x(), p.y(), 0.0);
+  }
 
   scene.overlay_lines.clear();
   if (overlays.text) {

@@ -18,6 +18,7 @@ struct SceneOverlays {
   bool com = true;         // CoM and its ground projection
   bool zmp = true;         // measured ZMP and per-foot CoPs
   bool support_polygon = true;
+  bool plan = true;        // a walking controller's footsteps, ZMP and CoM references
   bool text = true;
 };
 

@@ -66,10 +66,12 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
     const control::Frame& frame = model.frames[f];
     return Eigen::Vector3d(world_->bodyPose(frame.body) * frame.X_BF.translation());
   };
-  p_WLeftSole0_ = solePosition(left_sole_frame_);
-  p_WRightSole0_ = solePosition(right_sole_frame_);
-  record_.p_WLeftSole = p_WLeftSole0_;
-  record_.p_WRightSole = p_WRightSole0_;
+  record_.p_WLeftSole = solePosition(left_sole_frame_);
+  record_.p_WRightSole = solePosition(right_sole_frame_);
+  p_WSoleAnchor_[0] = record_.p_WLeftSole;
+  p_WSoleAnchor_[1] = record_.p_WRightSole;
+  sole_on_ground_[0] = scenario_.left_support;
+  sole_on_ground_[1] = scenario_.right_support;
   p_WCom0_ = control::centerOfMass(model, data_, record_.q);
   record_.p_WCom = p_WCom0_;
 }
@@ -244,16 +246,30 @@ void SimLoop::measure() {
   record_.left_sole_tilt = tilt(X_WLeftSole);
   record_.right_sole_tilt = tilt(X_WRightSole);
   const engine::ContactReport& c = world_->contacts();
-  // a slide is measured while the sole touches the ground: a lifted foot's swing is not one
-  if (scenario_.left_support && c.left_foot.normal_force > 0.0) {
-    max_sole_slide_[0] = std::max(max_sole_slide_[0],
-                                  horizontalDistance(record_.p_WLeftSole, p_WLeftSole0_));
-  }
-  if (scenario_.right_support && c.right_foot.normal_force > 0.0) {
-    max_sole_slide_[1] = std::max(max_sole_slide_[1],
-                                  horizontalDistance(record_.p_WRightSole, p_WRightSole0_));
+  // a slide is measured while the sole touches the ground, from where it last touched down: a
+  // lifted foot's swing is not one, nor is the step of a walk
+  const Eigen::Vector3d* p_WSole[2] = {&record_.p_WLeftSole, &record_.p_WRightSole};
+  const double sole_force[2] = {c.left_foot.normal_force, c.right_foot.normal_force};
+  for (int s = 0; s < 2; ++s) {
+    const bool on_ground = sole_force[s] > 0.0;
+    if (on_ground && !sole_on_ground_[s]) p_WSoleAnchor_[s] = *p_WSole[s];
+    if (on_ground) {
+      max_sole_slide_[s] = std::max(max_sole_slide_[s], horizontalDistance(*p_WSole[s], p_WSoleAnchor_[s]));
+    }
+    sole_on_ground_[s] = on_ground;
   }
   if (c.wall_contact && first_wall_contact_ < 0.0) first_wall_contact_ = record_.t;
+  // a short history of the measured ZMP for the overlays
+  const long trail_every = std::max(1L, std::lround(0.02 / scenario_.world.dt));
+  if (ticks_ % trail_every == 0 && c.zmp_W.allFinite()) {
+    const std::size_t capacity = 75;
+    if (zmp_trail_.size() < capacity) {
+      zmp_trail_.push_back(c.zmp_W.head<2>());
+    } else {
+      zmp_trail_[zmp_trail_next_] = c.zmp_W.head<2>();
+    }
+    zmp_trail_next_ = (zmp_trail_next_ + 1) % capacity;
+  }
   max_wall_force_ = std::max(max_wall_force_, c.wall_normal_force);
 }
 
@@ -272,6 +288,15 @@ void SimLoop::detectFall() {
       }
     }
   }
+}
+
+std::vector<Eigen::Vector2d> SimLoop::zmpTrail() const {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(zmp_trail_.size());
+  const std::size_t n = zmp_trail_.size();
+  const std::size_t first = n < 75 ? 0 : zmp_trail_next_;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(zmp_trail_[(first + i) % n]);
+  return out;
 }
 
 double SimLoop::comDeviation() const { return horizontalDistance(record_.p_WCom, p_WCom0_); }

@@ -97,12 +97,14 @@ class SimLoop {
   double maxComDeviation() const { return max_com_deviation_; }
   /// Horizontal distance of the CoM from its start now [m].
   double comDeviation() const;
-  /// Largest horizontal slide of each supporting sole from its start while it touches the
-  /// ground, left and right [m].
+  /// Largest horizontal slide of each sole while it touches the ground, from where it last
+  /// touched down (its start for a standing foot), left and right [m].
   Eigen::Vector2d maxSoleSlide() const { return max_sole_slide_; }
   /// First time a robot body pressed on the wall; negative if never [s].
   double firstWallContact() const { return first_wall_contact_; }
   double maxWallForce() const { return max_wall_force_; }
+  /// The measured ZMP of the last 1.5 s, oldest first, every 20 ms while it exists [m].
+  std::vector<Eigen::Vector2d> zmpTrail() const;
   std::string numericalFailure() const { return numerical_failure_; }
 
  private:
@@ -132,10 +134,14 @@ class SimLoop {
   double max_com_deviation_ = 0.0;
   int left_sole_frame_ = -1;
   int right_sole_frame_ = -1;
-  Eigen::Vector3d p_WLeftSole0_, p_WRightSole0_;
+  // each sole's position when it last touched down, and whether it touched last tick
+  Eigen::Vector3d p_WSoleAnchor_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  bool sole_on_ground_[2] = {false, false};
   Eigen::Vector2d max_sole_slide_ = Eigen::Vector2d::Zero();
   double first_wall_contact_ = -1.0;
   double max_wall_force_ = 0.0;
+  std::vector<Eigen::Vector2d> zmp_trail_;  // ring buffer of zmpTrail(), next write at zmp_trail_next_
+  std::size_t zmp_trail_next_ = 0;
   std::string numerical_failure_;
   control::ParamValues params_;   // controller parameters in force
   control::ParamValues actuation_params_;  // actuation parameters in force

@@ -3,6 +3,7 @@
 // telemetry out. Nothing here knows about logs, GUIs or the simulator (DESIGN.md).
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <limits>
 #include <optional>
 #include <string>
@@ -16,6 +17,9 @@
 #include "control/model/model.hpp"
 
 namespace pushsim::control {
+
+struct WalkingPlanView;  // control/walking/walking_plan_view.hpp
+struct FootstepPlan;     // control/walking/footstep_plan.hpp
 
 /// What the robot senses at one control tick, after the sensing model.
 struct Sensors {
@@ -67,6 +71,8 @@ struct ControllerContext {
   // the hydraulic torque loop between the controller and the joints, if any (nullopt: an
   // ideal torque source); the LQR's sampled check runs through it
   std::optional<TorqueLoopDef> torque_loop;
+  // the footsteps of a walking controller (the scenario's gait section); nullptr: stand
+  std::shared_ptr<const FootstepPlan> walking_plan;
 };
 
 class Controller {
@@ -87,6 +93,9 @@ class Controller {
   /// One control tick. Must not allocate. cmd.tau is sized nj by the caller.
   virtual void step(const Sensors& sensors, Command& cmd) = 0;
   virtual const Telemetry& telemetry() const = 0;
+  /// The plan of a walking controller (footsteps, ZMP and CoM references); nullptr for the
+  /// balance controllers. Valid until the next step().
+  virtual const WalkingPlanView* walkingPlan() const { return nullptr; }
 };
 
 }  // namespace pushsim::control

@@ -3,6 +3,7 @@
 #include "control/controller/lqr_controller.hpp"
 #include "control/controller/pd_diag_controller.hpp"
 #include "control/controller/posture_pd.hpp"
+#include "control/controller/walking_controller.hpp"
 
 namespace pushsim::control {
 
@@ -28,6 +29,13 @@ const std::vector<ControllerType>& controllerTypes() {
        [] { return PdDiagController::paramSpecs(); },
        [](const ControllerContext& ctx, const ParamValues& p) -> std::unique_ptr<Controller> {
          return std::make_unique<PdDiagController>(ctx, p);
+       }},
+      {"walking_lqr",
+       "walking (thesis ch. 4): gait plan, ZMP preview control, whole-body IK and feed-forward, LQR "
+       "gain library by contact state",
+       [] { return WalkingController::paramSpecs(); },
+       [](const ControllerContext& ctx, const ParamValues& p) -> std::unique_ptr<Controller> {
+         return std::make_unique<WalkingController>(ctx, p);
        }},
   };
   return types;

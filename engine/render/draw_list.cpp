@@ -252,6 +252,14 @@ void buildDrawList(const Scene& scene, DrawList& out) {
   on_ground(scene.zmp_preview_W, lifted);
   addPolyline(lifted, false, line_radius, opaque(style.zmp_preview), out.xray);
   addPolyline(scene.com_preview_W, false, line_radius, opaque(style.com_preview), out.xray);
+  on_ground(scene.zmp_trail_W, lifted);
+  addPolyline(lifted, false, 0.7 * line_radius, opaque(style.zmp_trail), out.xray);
+  if (scene.p_WComRef) {
+    // smaller than the CoM's own marker, in the preview's colour
+    const Eigen::Vector3d& c = *scene.p_WComRef;
+    addSphere(c, 0.45 * r, opaque(style.com_preview), 0.6f, true, out.xray);
+    addDisc(c, gz, 0.45 * r, 0.004, opaque(style.com_preview), out.xray);
+  }
 
   for (const SceneFootstep& step : scene.footsteps) {
     const Rgba color = step.is_left ? style.left_footstep : style.right_footstep;
@@ -270,9 +278,10 @@ void buildDrawList(const Scene& scene, DrawList& out) {
     const Eigen::Vector3d lift = (0.002 + line_radius) * R.col(2);
     const Eigen::Vector3d corners[4] = {p + hx + hy + lift, p - hx + hy + lift,
                                         p - hx - hy + lift, p + hx - hy + lift};
+    const Rgba outline = step.current ? style.current_footstep : opaque(color);
+    const double thickness = (step.current ? 1.2 : 0.6) * line_radius;
     for (int i = 0; i < 4; ++i) {
-      addSegment(corners[i], corners[(i + 1) % 4], 0.6 * line_radius, opaque(color), 0.3f, false,
-                 out.xray);
+      addSegment(corners[i], corners[(i + 1) % 4], thickness, outline, 0.3f, false, out.xray);
     }
   }
 }

@@ -75,6 +75,7 @@ struct SceneFootstep {
   double length = 0.22;  ///< along F's x [m]
   double width = 0.10;   ///< along F's y [m]
   bool is_left = true;   ///< picks the left or right footstep colour
+  bool current = false;  ///< the step in progress: drawn highlighted
 };
 
 /// Colours and sizes of the overlays. Defaults give a readable 720p frame.
@@ -101,6 +102,8 @@ struct SceneStyle {
   Rgba zmp_preview{0.90f, 0.20f, 0.20f, 1.0f};
   Rgba left_footstep{0.20f, 0.45f, 1.00f, 0.45f};
   Rgba right_footstep{1.00f, 0.35f, 0.20f, 0.45f};
+  Rgba current_footstep{1.00f, 1.00f, 1.00f, 1.0f};  ///< outline of the step in progress
+  Rgba zmp_trail{0.55f, 0.05f, 0.05f, 1.0f};
 
   Rgba text{1.0f, 1.0f, 1.0f, 1.0f};
   Rgba text_panel{0.0f, 0.0f, 0.0f, 0.45f};  ///< background behind the overlay lines
@@ -139,6 +142,8 @@ struct Scene {
   std::vector<SceneFootstep> footsteps;            ///< planned footsteps
   std::vector<Eigen::Vector3d> com_preview_W;      ///< CoM preview polyline [m]
   std::vector<Eigen::Vector3d> zmp_preview_W;      ///< ZMP preview polyline [m]
+  std::vector<Eigen::Vector3d> zmp_trail_W;        ///< the measured ZMP of the last moments [m]
+  std::optional<Eigen::Vector3d> p_WComRef;        ///< a walking controller's CoM reference [m]
 
   std::vector<std::string> overlay_lines;  ///< text drawn at the top left, one per line
 };

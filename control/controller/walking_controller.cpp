@@ -1,0 +1,373 @@
+#include "control/controller/walking_controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "control/controller/cop_guard.hpp"
+#include "control/controller/walking_gain_poses.hpp"
+#include "control/model/configuration.hpp"
+#include "control/model/kinematics.hpp"
+#include "control/model/momentum.hpp"
+
+namespace pushsim::control {
+namespace {
+
+SolePose2 flatPose(const Eigen::Isometry3d& X) {
+  SolePose2 p;
+  p.p_W = X.translation().head<2>();
+  p.yaw = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+  return p;
+}
+
+SoleRectangle rectangleOf(const FootGuard& g) { return {g.x_min, g.x_max, g.y_min, g.y_max}; }
+
+// the standing posture's soles as a plan without steps
+FootstepPlan standingPlan(const Model& model, const ControllerContext& ctx) {
+  Data d(model);
+  forwardKinematics(model, d, ctx.q_ref);
+  FootstepPlan plan;
+  plan.start[0] = flatPose(framePlacement(model, d, model.frameIndex(ctx.left_sole_frame)));
+  plan.start[1] = flatPose(framePlacement(model, d, model.frameIndex(ctx.right_sole_frame)));
+  return plan;
+}
+
+const char* supportName(SupportState s) {
+  switch (s) {
+    case SupportState::Double: return "double support";
+    case SupportState::Left: return "on the left foot";
+    case SupportState::Right: return "on the right foot";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::shared_ptr<const WalkingDesign> makeWalkingDesign(const ControllerContext& ctx,
+                                                       const ParamValues& params) {
+  if (ctx.model == nullptr) throw std::invalid_argument("walking_lqr: the context has no model");
+  const Model& model = *ctx.model;
+  auto d = std::make_shared<WalkingDesign>();
+  d->def = walkingControlDef(params, model.nj);
+  const ParamValues lqr = stabilizerParams(params, model.nj);
+  d->library = designGainLibrary(ctx, LqrCost::Momentum, lqr, walkingGainPoses(ctx, d->def));
+  for (const GainSet& set : d->library->sets) d->pd.push_back(pdDiagGains(model, *set.gains));
+
+  Data data(model);
+  forwardKinematics(model, data, ctx.q_ref);
+  const Eigen::Isometry3d X_WL = framePlacement(model, data, model.frameIndex(ctx.left_sole_frame));
+  const Eigen::Isometry3d X_WR = framePlacement(model, data, model.frameIndex(ctx.right_sole_frame));
+  const Eigen::Vector3d p_WCom = centerOfMass(model, data, ctx.q_ref);
+  const double com_height = p_WCom.z() - 0.5 * (X_WL.translation().z() + X_WR.translation().z());
+
+  ZmpPreviewDef pd = defaultZmpPreviewDef();
+  pd.com_height = com_height;
+  pd.period = d->def.preview_period;
+  pd.preview_samples = previewSamplesFor(d->def.preview_horizon, pd.period);
+  pd.zmp_error_weight = d->def.preview_Qe;
+  pd.jerk_change_weight = d->def.preview_R;
+  pd.gravity = model.gravity_W.norm();
+  d->preview = designZmpPreview(pd);
+  if (d->preview.status != ZmpPreviewStatus::Ok) {
+    throw std::invalid_argument("walking_lqr: the ZMP preview design failed (" +
+                                std::string(toString(d->preview.status)) + "): " + d->preview.message);
+  }
+  d->preview_ticks = static_cast<int>(std::lround(pd.period / ctx.dt));
+  if (d->preview_ticks < 1 || std::abs(d->preview_ticks * ctx.dt - pd.period) > 1e-9) {
+    throw std::invalid_argument("walking_lqr: preview_period " + std::to_string(pd.period) +
+                                " s must be a multiple of the control period " + std::to_string(ctx.dt) + " s");
+  }
+
+  // the ZMP rests at the sole's centre plus the offset (the right sole mirrored)
+  const FootGuard left = makeFootGuard(model, ctx.q_ref, ctx.left_sole_frame);
+  d->zmp.p_SZmp = rectangleOf(left).center() + d->def.zmp_offset_S;
+  validateZmpReferenceDef(d->zmp, rectangleOf(left));
+
+  d->contacts = defaultContactEstimatorDef();
+  d->contacts.touchdown_force = d->def.touchdown_force;
+  d->contacts.liftoff_force = d->def.liftoff_force;
+  d->contacts.missing_timeout = d->def.touchdown_timeout;
+  d->contacts.min_touchdown_fraction = d->def.min_swing_fraction;
+  validateContactEstimatorDef(d->contacts);
+
+  d->targets.com_height = com_height;
+  d->targets.swing = defaultSwingDef();
+  d->targets.swing.lift_height = d->def.swing_height;
+  d->targets.swing.touchdown_velocity = d->def.touchdown_velocity;
+  validateSwingDef(d->targets.swing);
+  d->targets.quat_BaseLevel = withoutHeading(baseQuaternion(ctx.q_ref));
+  return d;
+}
+
+WalkingController::WalkingController(const ControllerContext& ctx, const ParamValues& params)
+    : ctx_(ctx),
+      model_(*ctx.model),
+      plan_(ctx.walking_plan ? *ctx.walking_plan : standingPlan(*ctx.model, ctx)),
+      timeline_(makeGaitTimeline(plan_)),
+      data_(*ctx.model),
+      ik_(makeWholeBodyIkModel(*ctx.model, ctx.left_sole_frame, ctx.right_sole_frame)),
+      ik_ws_(*ctx.model, ik_),
+      q_ref_(ctx.q_ref),
+      v_ref_(Eigen::VectorXd::Zero(ctx.model->nv)),
+      a_ref_(Eigen::VectorXd::Zero(ctx.model->nv)),
+      ff_ws_(*ctx.model),
+      tau_ff_(Eigen::VectorXd::Zero(ctx.model->nj)),
+      law_ws_(*ctx.model),
+      tau_old_(Eigen::VectorXd::Zero(ctx.model->nj)) {
+  phase_ = initialWalkingPhase(plan_);
+  Data d(model_);
+  preview_ = initialZmpPreviewState(centerOfMass(model_, d, ctx.q_ref).head<2>());
+  const std::string soles[2] = {ctx.left_sole_frame, ctx.right_sole_frame};
+  for (int s = 0; s < 2; ++s) {
+    ff_.sole_frame[s] = model_.frameIndex(soles[s]);
+    ff_.sole[s] = rectangleOf(makeFootGuard(model_, ctx.q_ref, soles[s]));
+    ff_.p_SCentre[s] = ff_.sole[s].center();
+  }
+  install(makeWalkingDesign(ctx, params));
+
+  view_.footsteps.resize(2 + plan_.steps.size());
+  for (int s = 0; s < 2; ++s) {
+    view_.footsteps[static_cast<size_t>(s)] = {s == 0 ? Side::Left : Side::Right, plan_.start[s],
+                                               FootstepStatus::Start, 0.0};
+  }
+  int k = 0;
+  for (const GaitPhase& p : timeline_.phases) {
+    if (p.type == GaitPhaseType::DoubleSupport || p.step < 0) continue;
+    const Footstep& step = plan_.steps[static_cast<size_t>(p.step)];
+    view_.footsteps[static_cast<size_t>(2 + k++)] = {step.side, step.target, FootstepStatus::Planned, p.t_end};
+  }
+  view_.sole = ff_.sole[0];
+  view_.phase.reserve(32);
+  view_.gain_set.reserve(64);
+
+  Signals& g = sig_;
+  g.support = telemetry_.add("support");  // SupportState: 0 double, 1 left, 2 right
+  g.gain_set = telemetry_.add("gain_set");
+  g.blend = telemetry_.add("gain_blend");  // weight of the new set's law, 1 outside a blend
+  g.zmp_ref_x = telemetry_.add("zmp_ref_x");
+  g.zmp_ref_y = telemetry_.add("zmp_ref_y");
+  g.zmp_cart_x = telemetry_.add("zmp_cart_x");
+  g.zmp_cart_y = telemetry_.add("zmp_cart_y");
+  g.com_ref_x = telemetry_.add("com_ref_x");
+  g.com_ref_y = telemetry_.add("com_ref_y");
+  g.com_ref_z = telemetry_.add("com_ref_z");
+  g.swing_x = telemetry_.add("swing_ref_x");
+  g.swing_y = telemetry_.add("swing_ref_y");
+  g.swing_z = telemetry_.add("swing_ref_z");
+  g.plan_delay = telemetry_.add("plan_delay");
+  g.steps = telemetry_.add("steps_landed");
+  g.landing_error = telemetry_.add("landing_error");
+  g.max_landing_error = telemetry_.add("max_landing_error");
+  g.early = telemetry_.add("early_touchdowns");
+  g.late = telemetry_.add("late_touchdowns");
+  g.missing = telemetry_.add("missing_touchdowns");
+  g.unexpected_liftoffs = telemetry_.add("unexpected_liftoffs");
+  g.ik_residual = telemetry_.add("ik_residual");
+  g.ik_iterations = telemetry_.add("ik_iterations");
+  g.ff_status = telemetry_.add("ff_status");  // FeedforwardStatus: 0 ok, 1 least squares, 2 singular
+  g.ff_zmp_x = telemetry_.add("ff_zmp_x");
+  g.ff_zmp_y = telemetry_.add("ff_zmp_y");
+  g.wrench = telemetry_.add("wrench_guard");
+  g.clamps = telemetry_.add("cop_guard_clamps");
+  g.feedback = telemetry_.add("lqr_feedback_torque");
+  g.updates = telemetry_.add("gain_updates");
+  telemetry_.state.reserve(32);
+  telemetry_.state = supportName(phase_.support);
+}
+
+void WalkingController::install(std::shared_ptr<const WalkingDesign> design) {
+  design_ = std::move(design);
+  const GainLibrary& lib = *design_->library;
+  cop_guards_.clear();
+  wrench_guards_.clear();
+  wrench_data_.clear();
+  for (const GainSet& set : lib.sets) {
+    cop_guards_.push_back(set.cop_guard);
+    wrench_guards_.push_back(set.wrench_guard);
+    wrench_data_.push_back(std::make_unique<ContactWrenchGuardData>(model_, set.wrench_guard));
+  }
+  zmp_window_.setZero(2, design_->preview.def.preview_samples + 1);
+  view_.preview_dt = design_->preview.def.period;
+  view_.zmp_ref_W.resize(static_cast<size_t>(zmp_window_.cols() / 8 + 1));
+  set_ = -1;
+  blend_from_ = -1;
+  // the guards' soles stand where the feet really are
+  for (const Side side : {Side::Left, Side::Right}) {
+    if (!supports(phase_.support, side)) continue;
+    landed(side);
+  }
+}
+
+Controller::ParamUpdate WalkingController::prepareParams(const ParamValues& params) const {
+  std::shared_ptr<const WalkingDesign> design = makeWalkingDesign(ctx_, params);
+  return [design = std::move(design)](Controller& c) {
+    auto& w = static_cast<WalkingController&>(c);
+    w.install(design);
+    ++w.updates_;
+  };
+}
+
+void WalkingController::measureSoles(const Sensors& s) {
+  forwardKinematics(model_, data_, s.q);
+  for (int i = 0; i < 2; ++i) measured_[i] = flatPose(framePlacement(model_, data_, ff_.sole_frame[i]));
+}
+
+void WalkingController::landed(Side side) {
+  const int frame = ff_.sole_frame[index(side)];
+  const std::string& name = model_.frames[static_cast<size_t>(frame)].name;
+  const Eigen::Isometry3d X_WS = phase_.stance[index(side)].isometry();
+  for (CopGuard& g : cop_guards_) {
+    for (FootGuard& foot : g.feet) {
+      if (foot.sole_frame == name) foot.X_WS = X_WS;
+    }
+  }
+  for (ContactWrenchGuard& g : wrench_guards_) {
+    for (FootGuard& foot : g.soles) {
+      if (foot.sole_frame == name) foot.X_WS = X_WS;
+    }
+  }
+}
+
+void WalkingController::stabilize(const Sensors& s, Eigen::VectorXd& tau) {
+  const WalkingDesign& d = *design_;
+  const GainLibrary& lib = *d.library;
+  const int support = static_cast<int>(phase_.support);
+  const int set = nearestGainSet(lib, phase_.support, q_ref_);
+  if (set != set_) {
+    blend_from_ = set_;
+    t_blend_ = s.t;
+    set_ = set;
+    guards_state_[support].cop.has_prev = false;
+  }
+  const GainSet& g = lib.sets[static_cast<size_t>(set_)];
+  lqrLaw(model_, g.gains->K, tau_ff_, q_ref_, v_ref_, s.q, s.v, law_ws_, tau);
+  telemetry_.values[sig_.feedback] = (tau - tau_ff_).norm();
+  blend_weight_ = 1.0;
+  if (blend_from_ >= 0) {
+    const double a = (s.t - t_blend_) / d.def.blend_time;
+    if (a >= 1.0) {
+      blend_from_ = -1;
+    } else {
+      blend_weight_ = a;
+      const GainSet& old = lib.sets[static_cast<size_t>(blend_from_)];
+      if (d.def.blend == GainBlend::Direct) {
+        lqrLaw(model_, old.gains->K, tau_ff_, q_ref_, v_ref_, s.q, s.v, law_ws_, tau_old_);
+        tau = a * tau + (1.0 - a) * tau_old_;
+      } else {
+        // old LQR -> the new set's independent-joint PD -> new LQR (thesis sec. 4.4)
+        const PdDiagGains& pd = d.pd[static_cast<size_t>(set_)];
+        const int nj = model_.nj;
+        if (a < 0.5) {
+          lqrLaw(model_, old.gains->K, tau_ff_, q_ref_, v_ref_, s.q, s.v, law_ws_, tau_old_);
+          const double b = 2.0 * a;
+          tau = (1.0 - b) * tau_old_ +
+                b * (tau_ff_ + pd.kp.cwiseProduct(q_ref_.tail(nj) - s.q.tail(nj)) +
+                     pd.kd.cwiseProduct(v_ref_.tail(nj) - s.v.tail(nj)));
+        } else {
+          const double b = 2.0 * a - 1.0;
+          tau = b * tau + (1.0 - b) * (tau_ff_ + pd.kp.cwiseProduct(q_ref_.tail(nj) - s.q.tail(nj)) +
+                                       pd.kd.cwiseProduct(v_ref_.tail(nj) - s.v.tail(nj)));
+        }
+      }
+    }
+  }
+  guarded_ = applyFootGuards(model_, g.ctx, wrench_guards_[static_cast<size_t>(set_)],
+                             *wrench_data_[static_cast<size_t>(set_)], cop_guards_[static_cast<size_t>(set_)],
+                             guards_state_[support], s, tau);
+}
+
+void WalkingController::step(const Sensors& s, Command& cmd) {
+  const WalkingDesign& d = *design_;
+  measureSoles(s);
+  const double f[2] = {s.left_foot_normal_force, s.right_foot_normal_force};
+  const SupportState before = phase_.support;
+  const WalkingPhaseEvents ev = advanceWalkingPhase(d.contacts, plan_, timeline_, phase_, s.t, ctx_.dt, f, measured_);
+  if (ev.touchdown) landed(swingFoot(before));
+
+  // plan: the preview steps at its own period, on tick multiples
+  if (tick_ % d.preview_ticks == 0) {
+    zmpReferenceWindow(timeline_, d.zmp, s.t - phase_.plan_delay, d.preview.def.period, zmp_window_);
+    stepZmpPreview(d.preview, preview_, zmp_window_);
+    preview_tick_ = tick_;
+  }
+  com_ = zmpPreviewReferenceAt(d.preview, preview_, static_cast<double>(tick_ - preview_tick_) * ctx_.dt);
+
+  // reference
+  walkingTargets(d.targets, plan_, phase_, com_, s.t, targets_, swing_);
+  ik_result_ = solveWholeBodyIk(model_, ik_, ik_def_, ik_ws_, targets_, ctx_.q_ref, q_ref_, v_ref_, a_ref_);
+  const bool support[2] = {supports(phase_.support, Side::Left), supports(phase_.support, Side::Right)};
+  ff_status_ = computeFeedforwardTorque(model_, ff_, d.def.distribution, ff_ws_, support, q_ref_, v_ref_,
+                                        a_ref_, tau_ff_);
+
+  stabilize(s, cmd.tau);
+  publish(s);
+  ++tick_;
+}
+
+void WalkingController::publish(const Sensors& s) {
+  const Signals& g = sig_;
+  Eigen::VectorXd& v = telemetry_.values;
+  const double t_plan = s.t - phase_.plan_delay;
+  const Eigen::Vector2d zmp_ref = zmp_window_.col(0);
+  v[g.support] = static_cast<double>(phase_.support);
+  v[g.gain_set] = set_;
+  v[g.blend] = blend_weight_;
+  v[g.zmp_ref_x] = zmp_ref.x();
+  v[g.zmp_ref_y] = zmp_ref.y();
+  v[g.zmp_cart_x] = com_.p_WZmp.x();
+  v[g.zmp_cart_y] = com_.p_WZmp.y();
+  v[g.com_ref_x] = targets_.p_WCom.x();
+  v[g.com_ref_y] = targets_.p_WCom.y();
+  v[g.com_ref_z] = targets_.p_WCom.z();
+  const bool swinging = phase_.support != SupportState::Double;
+  const double nan = std::nan("");
+  v[g.swing_x] = swinging ? swing_.p_W.x() : nan;
+  v[g.swing_y] = swinging ? swing_.p_W.y() : nan;
+  v[g.swing_z] = swinging ? swing_.p_W.z() : nan;
+  v[g.plan_delay] = phase_.plan_delay;
+  v[g.steps] = phase_.steps_landed;
+  v[g.landing_error] = phase_.last_landing_error;
+  v[g.max_landing_error] = phase_.max_landing_error;
+  v[g.early] = phase_.early_touchdowns;
+  v[g.late] = phase_.late_touchdowns;
+  v[g.missing] = phase_.missing_touchdowns;
+  v[g.unexpected_liftoffs] = phase_.unexpected_liftoffs;
+  v[g.ik_residual] = ik_result_.residual;
+  v[g.ik_iterations] = ik_result_.iterations;
+  v[g.ff_status] = static_cast<double>(ff_status_);
+  v[g.ff_zmp_x] = ff_ws_.p_WZmp.x();
+  v[g.ff_zmp_y] = ff_ws_.p_WZmp.y();
+  v[g.wrench] = static_cast<double>(guarded_.wrench);
+  v[g.clamps] = guarded_.ankle_clamps;
+  v[g.updates] = updates_;
+  telemetry_.state = supportName(phase_.support);
+
+  // the plan, for the renderer and the GUI
+  for (size_t k = 0; k < plan_.steps.size(); ++k) {
+    const int step = static_cast<int>(k);
+    FootstepStatus status = FootstepStatus::Planned;
+    if (step == phase_.swing_step || (!swinging && step == phase_.next_step)) {
+      status = FootstepStatus::Current;
+    } else if (step < phase_.next_step) {
+      status = FootstepStatus::Done;
+    }
+    view_.footsteps[2 + k].status = status;
+  }
+  view_.current_step = swinging ? phase_.swing_step : phase_.next_step;
+  const Eigen::Index stride = 8;
+  for (size_t i = 0; i < view_.zmp_ref_W.size(); ++i) {
+    view_.zmp_ref_W[i] = zmp_window_.col(std::min<Eigen::Index>(static_cast<Eigen::Index>(i) * stride, zmp_window_.cols() - 1));
+  }
+  view_.p_WCom_ref = targets_.p_WCom;
+  view_.p_WZmp_ref = zmp_ref;
+  view_.swinging = swinging;
+  if (swinging) {
+    view_.swing_side = swingFoot(phase_.support);
+    view_.p_WSwingRef = swing_.p_W;
+  }
+  view_.plan_delay = phase_.plan_delay;
+  view_.phase = toString(timeline_.phases[static_cast<size_t>(phaseIndexFrom(timeline_, phase_.phase_hint, t_plan))].type);
+  view_.gain_set = design_->library->sets[static_cast<size_t>(set_)].label;
+}
+
+}  // namespace pushsim::control

@@ -1,0 +1,142 @@
+#pragma once
+// `walking_lqr`: walking by the layers of thesis Fig. 4.4, each a plain unit of
+// control/walking, wired here in the order of one tick:
+//   contact state   walking_phase: the plan's timing, the contact estimator on the measured
+//                   foot forces, the plan's clock held for a late touchdown
+//   plan            zmp_reference + zmp_preview at the declared preview period: the CoM
+//                   whose cart-table ZMP follows the footsteps (Kajita 2003, eqs. 4.8-4.10)
+//   reference       walking_targets + whole_body_ik: q_ref, v_ref, a_ref of the CoM, the
+//                   soles (swing_trajectory) and the base; feedforward_torque: inverse
+//                   dynamics with the contact forces split by a QP in double support
+//   stabilize       gain_library: the LQR designed for the contact state at the nearest pose,
+//                       tau = tau_ff - K [q [-] q_ref; v - v_ref]                      (3.20)
+//                   blended from the previous set on a change (direct, or via the
+//                   independent-joint PD as in the thesis)
+//   guard           foot_guards of the set's supports (contact wrench guard, CoP clamp)
+// and publishes its plan (walking_plan_view.hpp) beside the scalar telemetry.
+//
+// The footsteps come from the context (the scenario's gait section); without one the robot
+// stands. Parameters: walking_params.hpp. Live tuning redesigns the gain library and the
+// preview on any thread and swaps them in between two ticks; the walk's state carries on.
+#include <memory>
+#include <vector>
+
+#include "control/controller/controller.hpp"
+#include "control/controller/foot_guards.hpp"
+#include "control/controller/gain_library.hpp"
+#include "control/controller/pd_diag_controller.hpp"
+#include "control/controller/walking_params.hpp"
+#include "control/lqr/lqr_law.hpp"
+#include "control/walking/contact_estimator.hpp"
+#include "control/walking/feedforward_torque.hpp"
+#include "control/walking/footstep_plan.hpp"
+#include "control/walking/gait_timeline.hpp"
+#include "control/walking/walking_phase.hpp"
+#include "control/walking/walking_plan_view.hpp"
+#include "control/walking/walking_targets.hpp"
+#include "control/walking/whole_body_ik.hpp"
+#include "control/walking/zmp_preview.hpp"
+#include "control/walking/zmp_reference.hpp"
+
+namespace pushsim::control {
+
+/// Everything the controller is built from that parameters decide; immutable once made.
+struct WalkingDesign {
+  WalkingControlDef def;
+  std::shared_ptr<const GainLibrary> library;
+  std::vector<PdDiagGains> pd;  // per set: its independent-joint PD (gain_blend via_pd)
+  ZmpPreviewGains preview;
+  int preview_ticks = 5;        // control ticks per preview period
+  ZmpReferenceDef zmp;
+  ContactEstimatorDef contacts;
+  WalkingTargetsDef targets;
+};
+
+/// Designs everything (the gain library takes most of it, spread over the cores).
+/// @throws std::invalid_argument on bad parameters or a failed design, naming it.
+std::shared_ptr<const WalkingDesign> makeWalkingDesign(const ControllerContext& ctx,
+                                                       const ParamValues& params);
+
+class WalkingController final : public Controller {
+ public:
+  static std::vector<ParamSpec> paramSpecs() { return walkingParamSpecs(); }
+  /// @throws std::invalid_argument on bad parameters, a failed design, or a posture that
+  ///   does not stand on both feet.
+  WalkingController(const ControllerContext& ctx, const ParamValues& params);
+
+  std::string_view type() const override { return "walking_lqr"; }
+  ParamUpdate prepareParams(const ParamValues& params) const override;
+  void step(const Sensors& sensors, Command& cmd) override;
+  const Telemetry& telemetry() const override { return telemetry_; }
+  const WalkingPlanView* walkingPlan() const override { return &view_; }
+
+  const WalkingDesign& design() const { return *design_; }
+  const WalkingPhaseState& phase() const { return phase_; }
+  const FootstepPlan& plan() const { return plan_; }
+  const GaitTimeline& timeline() const { return timeline_; }
+  /// The gain set in use (index into design().library->sets).
+  int gainSet() const { return set_; }
+  const Eigen::VectorXd& qRef() const { return q_ref_; }
+  const Eigen::VectorXd& vRef() const { return v_ref_; }
+  const Eigen::VectorXd& feedforwardTorque() const { return tau_ff_; }
+
+ private:
+  void install(std::shared_ptr<const WalkingDesign> design);
+  void measureSoles(const Sensors& s);
+  void landed(Side side);
+  void stabilize(const Sensors& s, Eigen::VectorXd& tau);
+  void publish(const Sensors& s);
+
+  ControllerContext ctx_;
+  const Model& model_;
+  FootstepPlan plan_;
+  GaitTimeline timeline_;
+  std::shared_ptr<const WalkingDesign> design_;
+  long tick_ = 0;
+  // contact state
+  WalkingPhaseState phase_;
+  Data data_;  // kinematics of the sensed state
+  SolePose2 measured_[2];
+  // plan
+  ZmpPreviewState preview_;
+  Eigen::Matrix2Xd zmp_window_;
+  long preview_tick_ = 0;  // tick of the last preview step
+  ComZmp2 com_;
+  // reference
+  WholeBodyTargets targets_;
+  SwingReference swing_;
+  WholeBodyIkModel ik_;
+  WholeBodyIkDef ik_def_;
+  WholeBodyIkData ik_ws_;
+  WholeBodyIkResult ik_result_;
+  Eigen::VectorXd q_ref_, v_ref_, a_ref_;
+  FeedforwardModel ff_;
+  FeedforwardData ff_ws_;
+  FeedforwardStatus ff_status_ = FeedforwardStatus::Ok;
+  Eigen::VectorXd tau_ff_;
+  // stabilizer: per gain set its guards (the stance soles' poses follow the landings) and
+  // their scratch
+  int set_ = -1;
+  int blend_from_ = -1;
+  double t_blend_ = 0.0;
+  double blend_weight_ = 1.0;  // of the current set's law [0, 1]
+  std::vector<CopGuard> cop_guards_;
+  std::vector<ContactWrenchGuard> wrench_guards_;
+  std::vector<std::unique_ptr<ContactWrenchGuardData>> wrench_data_;
+  FootGuardsState guards_state_[3];  // per SupportState
+  FootGuardsOutcome guarded_;
+  LqrLawWorkspace law_ws_;
+  Eigen::VectorXd tau_old_;
+  // published
+  WalkingPlanView view_;
+  Telemetry telemetry_;
+  struct Signals {
+    int support, gain_set, blend, zmp_ref_x, zmp_ref_y, zmp_cart_x, zmp_cart_y, com_ref_x,
+        com_ref_y, com_ref_z, swing_x, swing_y, swing_z, plan_delay, steps, landing_error,
+        max_landing_error, early, late, missing, unexpected_liftoffs, ik_residual, ik_iterations,
+        ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates;
+  } sig_{};
+  int updates_ = 0;
+};
+
+}  // namespace pushsim::control

@@ -1,0 +1,130 @@
+#include "control/controller/walking_params.hpp"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "control/controller/lqr_params.hpp"
+
+namespace pushsim::control {
+namespace {
+
+using PShape = ParamSpec::Shape;
+
+// lqr_momentum keys that belong to the one-foot recovery's phase machine or are chosen per
+// pose: walking does not read them
+const std::set<std::string>& notShared() {
+  static const std::set<std::string> keys = {
+      "left_load_share", "one_foot_recovery", "lift_dcm",      "one_foot_lean", "swing_lift",
+      "hold_tolerance",  "min_hold_time",     "lower_time",    "touchdown_force",
+      "recenter_time",   "switch_blend_time"};
+  return keys;
+}
+
+double get(const ParamValues& p, const char* key) { return p.at(key)[0]; }
+
+}  // namespace
+
+std::vector<ParamSpec> walkingParamSpecs() {
+  std::vector<ParamSpec> specs;
+  for (ParamSpec& s : lqrParamSpecs(LqrCost::Momentum)) {
+    if (notShared().count(s.key) != 0) continue;
+    // a foot about to lift must be able to give its load away
+    if (s.key == "min_foot_force") {
+      s.default_value = 0.0;
+      s.help = "contact wrench guard in double support: the normal force each foot keeps at "
+               "least, by the model (0 lets the next swing foot unload)";
+    }
+    specs.push_back(std::move(s));
+  }
+  const std::vector<ParamSpec> walking = {
+      {"preview_period", PShape::Scalar, 1, 0.005, 0.001, 0.05, "s",
+       "ZMP preview control: period of the cart-table model (a multiple of the control period)"},
+      {"preview_horizon", PShape::Scalar, 1, 1.6, 0.1, 5.0, "s",
+       "ZMP preview control: how far ahead the ZMP reference is previewed (N_L periods)"},
+      {"preview_Qe", PShape::Scalar, 1, 1.0, 1e-9, 1e9, "1/m^2",
+       "ZMP preview control: weight of the ZMP tracking error (Kajita 2003)"},
+      {"preview_R", PShape::Scalar, 1, 1e-6, 1e-12, 1e3, "1/(m/s^3)^2",
+       "ZMP preview control: weight of the CoM jerk"},
+      {"zmp_offset_x", PShape::Scalar, 1, 0.0, -0.2, 0.2, "m",
+       "the ZMP reference on a stance sole, forward of the sole's centre"},
+      {"zmp_offset_y", PShape::Scalar, 1, 0.0, -0.2, 0.2, "m",
+       "the ZMP reference on a stance sole, left of the sole's centre"},
+      {"swing_height", PShape::Scalar, 1, 0.05, 0.005, 0.3, "m", "swing: apex of the sole above the ground"},
+      {"touchdown_velocity", PShape::Scalar, 1, 0.1, 0.0, 1.0, "m/s",
+       "swing: downward speed of the sole reference at the planned touchdown (thesis sec. 4.4: "
+       "land with a non-zero velocity so that contact is made)"},
+      {"touchdown_force", PShape::Scalar, 1, 60.0, 1.0, 1e4, "N",
+       "contact estimator: the normal force above which a swing foot has landed"},
+      {"liftoff_force", PShape::Scalar, 1, 20.0, 0.0, 1e4, "N",
+       "contact estimator: the normal force below which a foot is off the ground"},
+      {"touchdown_timeout", PShape::Scalar, 1, 0.3, 0.01, 10.0, "s",
+       "contact estimator: a swing foot still in the air this long after its planned touchdown "
+       "is a missing touchdown"},
+      {"min_swing_fraction", PShape::Scalar, 1, 0.5, 0.0, 1.0, "-",
+       "contact estimator: the earliest share of the swing at which a touchdown counts"},
+      {"poses_per_contact", PShape::Scalar, 1, 1.0, 1.0, 5.0, "-",
+       "gain library: linearization poses per contact state, 1, 3 or 5 (thesis sec. 4.3)"},
+      {"single_support_lean", PShape::Scalar, 1, 0.7, 0.0, 1.0, "-",
+       "gain library: the one-foot poses' CoM, as the share of the lateral way to the stance sole"},
+      {"double_support_lean", PShape::Scalar, 1, 0.6, 0.0, 1.0, "-",
+       "gain library, 3 or 5 poses: the outermost double-support pose's CoM, as the share of the "
+       "way to a sole"},
+      {"blend_time", PShape::Scalar, 1, 0.05, 0.001, 1.0, "s",
+       "on a change of gain set the torque blends from the old law to the new over this time"},
+      {"ff_cop_length", PShape::Scalar, 1, 0.05, 1e-3, 1.0, "m",
+       "feed-forward force split in double support: CoP offset that costs like a tangential "
+       "force equal to the load"},
+      {"ff_margin", PShape::Scalar, 1, 0.01, 0.0, 0.05, "m",
+       "feed-forward force split: each sole shrunk by this for its CoP"},
+      {"ff_friction", PShape::Scalar, 1, 0.7, 0.01, 10.0, "-",
+       "feed-forward force split: friction coefficient of the pyramid"},
+  };
+  for (const ParamSpec& s : walking) specs.push_back(s);
+  ParamSpec blend{"gain_blend", PShape::Scalar, 1, 0.0, 0.0, 1.0, "",
+                  "direct: the torque blends from the old law to the new; via_pd: old LQR -> "
+                  "independent-joint PD -> new LQR, half the blend time each (thesis sec. 4.4)"};
+  blend.choices = {"direct", "via_pd"};
+  specs.push_back(blend);
+  return specs;
+}
+
+WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
+  validateParams(walkingParamSpecs(), p, nj);
+  WalkingControlDef d;
+  d.preview_period = get(p, "preview_period");
+  d.preview_horizon = get(p, "preview_horizon");
+  d.preview_Qe = get(p, "preview_Qe");
+  d.preview_R = get(p, "preview_R");
+  d.zmp_offset_S = {get(p, "zmp_offset_x"), get(p, "zmp_offset_y")};
+  d.swing_height = get(p, "swing_height");
+  d.touchdown_velocity = get(p, "touchdown_velocity");
+  d.touchdown_force = get(p, "touchdown_force");
+  d.liftoff_force = get(p, "liftoff_force");
+  d.touchdown_timeout = get(p, "touchdown_timeout");
+  d.min_swing_fraction = get(p, "min_swing_fraction");
+  const double poses = get(p, "poses_per_contact");
+  d.poses_per_contact = static_cast<int>(std::lround(poses));
+  if (poses != d.poses_per_contact || d.poses_per_contact % 2 == 0) {
+    throw std::invalid_argument("poses_per_contact must be 1, 3 or 5");
+  }
+  if (!(d.liftoff_force < d.touchdown_force)) {
+    throw std::invalid_argument("liftoff_force must be below touchdown_force (the hysteresis)");
+  }
+  d.single_support_lean = get(p, "single_support_lean");
+  d.double_support_lean = get(p, "double_support_lean");
+  d.blend = get(p, "gain_blend") >= 0.5 ? GainBlend::ViaPd : GainBlend::Direct;
+  d.blend_time = get(p, "blend_time");
+  d.distribution.cop_length = get(p, "ff_cop_length");
+  d.distribution.margin = get(p, "ff_margin");
+  d.distribution.friction = get(p, "ff_friction");
+  validateContactForceDistributionDef(d.distribution);
+  return d;
+}
+
+ParamValues stabilizerParams(const ParamValues& params, int nj) {
+  return carryOverParams(lqrParamSpecs(LqrCost::Momentum), params, nj);
+}
+
+}  // namespace pushsim::control

@@ -1,0 +1,56 @@
+#pragma once
+// Parameters of the walking controller `walking_lqr` as ParamSpecs, mapped once to the Def
+// structs of its layers (DESIGN.md: string-keyed values stay at the edge). The stabilizer's
+// keys are those of `lqr_momentum` (lqr_params.hpp), so tuning carries over between the two;
+// the one-foot recovery's phase keys do not apply (walking has its own contact machinery).
+#include <vector>
+
+#include "control/controller/param_spec.hpp"
+#include "control/walking/feedforward_torque.hpp"
+
+namespace pushsim::control {
+
+/// How the torque moves from one gain set to the next on a change of contact state.
+enum class GainBlend {
+  Direct = 0,  // linearly from the old law to the new over the blend time
+  ViaPd = 1,   // old LQR -> independent-joint PD -> new LQR (thesis sec. 4.4), each half the time
+};
+
+/// Everything `walking_lqr` reads from its parameters, besides the LQR design itself.
+struct WalkingControlDef {
+  // ZMP preview control (Kajita 2003; CONTROL_NOTES 5.1)
+  double preview_period = 0.005;   // T [s]
+  double preview_horizon = 1.6;    // N_L T [s]
+  double preview_Qe = 1.0;         // weight of the ZMP error
+  double preview_R = 1e-6;         // weight of the jerk
+  Eigen::Vector2d zmp_offset_S = Eigen::Vector2d::Zero();  // ZMP point from the sole's centre [m]
+  // swing
+  double swing_height = 0.05;       // [m]
+  double touchdown_velocity = 0.1;  // downward sole speed at the planned touchdown [m/s]
+  // contact estimation
+  double touchdown_force = 60.0;    // [N]
+  double liftoff_force = 20.0;      // [N]
+  double touchdown_timeout = 0.3;   // after the planned touchdown, a missing touchdown [s]
+  double min_swing_fraction = 0.5;  // earliest share of the swing a touchdown is accepted at
+  // gain library
+  int poses_per_contact = 1;        // 1, 3 or 5 linearizations per contact state
+  double single_support_lean = 0.7; // one-foot poses: CoM this share of the way to the stance sole
+  double double_support_lean = 0.6; // double-support poses: the outermost CoM shift, as a share
+  GainBlend blend = GainBlend::Direct;
+  double blend_time = 0.05;         // [s]
+  // feed-forward contact force distribution in double support
+  ContactForceDistributionDef distribution;
+};
+
+/// The parameters of `walking_lqr`.
+std::vector<ParamSpec> walkingParamSpecs();
+
+/// The walking Def of complete, validated values.
+/// @throws std::invalid_argument as validateParams, or on an even poses_per_contact.
+WalkingControlDef walkingControlDef(const ParamValues& params, int nj);
+
+/// The `lqr_momentum` values of the stabilizer: the keys both types share from `params`, the
+/// rest at their defaults (left_load_share is set per pose by the gain library).
+ParamValues stabilizerParams(const ParamValues& params, int nj);
+
+}  // namespace pushsim::control
