@@ -1,0 +1,1 @@
+target_sources(pushsim_control PRIVATE swing_trajectory.cpp contact_estimator.cpp)

@@ -1,0 +1,1 @@
+pushsim_add_test(control_walking_swing_tests SOURCES swing_trajectory_test.cpp contact_estimator_test.cpp LIBS pushsim_control)
