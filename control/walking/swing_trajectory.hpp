@@ -28,7 +28,8 @@
 // acceleration, so the acceleration jump at T is zero). Jerk jumps at the piece boundaries.
 // The one discontinuity is at t_stop = T + max_depth / v, where the velocity steps from -v to 0
 // (a reference that has gone max_depth below the ground with no contact is not going to find
-// it by going further; the contact estimator reports the touchdown missing by then).
+// it by going further; with the defaults of both Defs, the contact estimator reports the
+// touchdown missing at that very moment, 0.3 s after T).
 #include "control/walking/sole_pose.hpp"
 
 #include <Eigen/Core>
