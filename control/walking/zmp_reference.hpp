@@ -30,6 +30,7 @@ struct ZmpReferenceDef {
   ZmpTransfer transfer = ZmpTransfer::Quintic;
 };
 
+/// Validate once where the def is made; the evaluations below do not check it again.
 /// @throws std::invalid_argument when p_SZmp is not finite or lies outside `sole`.
 void validateZmpReferenceDef(const ZmpReferenceDef& def, const SoleRectangle& sole = SoleRectangle{});
 
