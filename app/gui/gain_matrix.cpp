@@ -39,6 +39,15 @@ void labelGains(const control::Model& model, GainMatrix& g) {
 std::shared_ptr<const GainMatrix> controllerGains(const control::Controller& controller,
                                                   const control::Model& model,
                                                   const control::ParamValues& params) {
+  const control::GainsInUse in_use = controller.gainsInUse();
+  if (in_use.K != nullptr && in_use.K->rows() == model.nj && in_use.K->cols() == 2 * model.nv) {
+    auto g = std::make_shared<GainMatrix>();
+    g->title = "K of " + std::string(controller.type());
+    if (!in_use.label.empty()) g->title += ": " + std::string(in_use.label);
+    g->K = *in_use.K;
+    labelGains(model, *g);
+    return g;
+  }
   const auto kp = params.find("kp");
   const auto kd = params.find("kd");
   if (kp == params.end() || kd == params.end() || kp->second.size() != model.nj ||
@@ -56,6 +65,6 @@ std::shared_ptr<const GainMatrix> controllerGains(const control::Controller& con
   return g;
 }
 
-const void* gainsIdentity(const control::Controller&) { return nullptr; }
+const void* gainsIdentity(const control::Controller& controller) { return controller.gainsInUse().K; }
 
 }  // namespace pushsim::app

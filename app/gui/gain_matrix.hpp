@@ -21,14 +21,15 @@ struct GainMatrix {
 };
 
 /// The gains of `controller`, whose parameters in force are `params`, or nullptr if it has
-/// none. LQR controllers give their designed K; joint PD controllers (per-joint kp and kd)
-/// give the equivalent block-diagonal K = [0 diag(kp) 0 diag(kd)].
+/// none. Controllers with a gain matrix give the one in use (Controller::gainsInUse: the LQR's,
+/// the one-foot law's, the walking controller's current gain set); joint PD controllers
+/// (per-joint kp and kd) give the equivalent block-diagonal K = [0 diag(kp) 0 diag(kd)].
 std::shared_ptr<const GainMatrix> controllerGains(const control::Controller& controller,
                                                   const control::Model& model,
                                                   const control::ParamValues& params);
 
 /// Something that changes when the controller's gains change other than through its
-/// parameters (an LQR controller's current gain object); null if nothing does.
+/// parameters (the gain matrix in use); null if nothing does.
 const void* gainsIdentity(const control::Controller& controller);
 
 /// Column and row labels and group breaks for a model (used by controllerGains()).

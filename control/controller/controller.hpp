@@ -55,6 +55,14 @@ struct Telemetry {
   }
 };
 
+/// The state-feedback gains a controller uses now: tau = tau0 - K [q [-] q_ref; v - v_ref]
+/// (nj x 2nv, model.hpp's layouts), and which design they are. K is null for controllers
+/// without such a matrix; the pointer changes whenever the gains do.
+struct GainsInUse {
+  const Eigen::MatrixXd* K = nullptr;
+  std::string_view label;  // e.g. "double support", a gain set's pose
+};
+
 /// What every controller is built from.
 struct ControllerContext {
   const Model* model = nullptr;
@@ -96,6 +104,9 @@ class Controller {
   /// The plan of a walking controller (footsteps, ZMP and CoM references); nullptr for the
   /// balance controllers. Valid until the next step().
   virtual const WalkingPlanView* walkingPlan() const { return nullptr; }
+  /// The gains in use (see GainsInUse); none by default. Valid until the next step() or
+  /// parameter update.
+  virtual GainsInUse gainsInUse() const { return {}; }
 };
 
 }  // namespace pushsim::control

@@ -84,6 +84,11 @@ Controller::ParamUpdate LqrController::prepareParams(const ParamValues& params) 
   };
 }
 
+GainsInUse LqrController::gainsInUse() const {
+  if (law_ == 0) return {&gains_->K, "double support"};
+  return {&recovery_->laws[law_ - 1].gains->K, law_ == 1 ? "left stance" : "right stance"};
+}
+
 void LqrController::setGains(std::shared_ptr<const LqrGains> gains) {
   if (!gains) throw std::invalid_argument(std::string(type()) + ": no gains given");
   checkGainsFor(model_, *gains, type());

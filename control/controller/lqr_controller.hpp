@@ -35,6 +35,7 @@ class LqrController final : public Controller {
   ParamUpdate prepareParams(const ParamValues& params) const override;
   void step(const Sensors& sensors, Command& cmd) override;
   const Telemetry& telemetry() const override { return telemetry_; }
+  GainsInUse gainsInUse() const override;
 
   /// Between ticks: use these gains from the next tick on (e.g. from computeLqrGains()).
   /// @throws std::invalid_argument if they are not Ok or were designed for another model.

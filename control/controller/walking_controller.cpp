@@ -207,6 +207,12 @@ Controller::ParamUpdate WalkingController::prepareParams(const ParamValues& para
   };
 }
 
+GainsInUse WalkingController::gainsInUse() const {
+  if (set_ < 0) return {};
+  const GainSet& set = design_->library->sets[static_cast<size_t>(set_)];
+  return {&set.gains->K, set.label};
+}
+
 void WalkingController::measureSoles(const Sensors& s) {
   forwardKinematics(model_, data_, s.q);
   for (int i = 0; i < 2; ++i) measured_[i] = flatPose(framePlacement(model_, data_, ff_.sole_frame[i]));

@@ -69,6 +69,7 @@ class WalkingController final : public Controller {
   void step(const Sensors& sensors, Command& cmd) override;
   const Telemetry& telemetry() const override { return telemetry_; }
   const WalkingPlanView* walkingPlan() const override { return &view_; }
+  GainsInUse gainsInUse() const override;
 
   const WalkingDesign& design() const { return *design_; }
   const WalkingPhaseState& phase() const { return phase_; }

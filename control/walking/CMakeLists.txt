@@ -1,4 +1,9 @@
-# walking (thesis ch. 4): contact phase, targets, whole-body reference and its feed-forward torque
+# walking (thesis ch. 4)
+# the plan: footsteps, their checks, the gait timeline, the ZMP reference
+target_sources(pushsim_control PRIVATE
+  footstep_plan.cpp footstep_checks.cpp gait_def.cpp gait_timeline.cpp zmp_reference.cpp)
+# swing trajectories and the contact estimator
+target_sources(pushsim_control PRIVATE swing_trajectory.cpp contact_estimator.cpp)
+# the contact phase, the targets, the whole-body reference and its feed-forward torque
 target_sources(pushsim_control PRIVATE walking_phase.cpp walking_targets.cpp whole_body_ik.cpp
   feedforward_torque.cpp)
-target_sources(pushsim_control PRIVATE swing_trajectory.cpp contact_estimator.cpp)
