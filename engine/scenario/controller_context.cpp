@@ -12,6 +12,7 @@ control::ControllerContext controllerContext(const Scenario& scenario) {
   ctx.left_sole_frame = scenario.world.left_sole_frame;
   ctx.right_sole_frame = scenario.world.right_sole_frame;
   ctx.motions = scenario.motions;
+  ctx.walking_plan = scenario.walking_plan;
   ctx.joint_sensing = scenario.actuation.joint_sensing;
   if (scenario.actuation.torque_loop.source == control::TorqueSource::Hydraulic) {
     ctx.torque_loop = scenario.actuation.torque_loop;

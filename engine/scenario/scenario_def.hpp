@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,9 @@
 #include "control/controller/param_spec.hpp"
 #include "control/controller/reference_motion.hpp"
 #include "control/model/model.hpp"
+#include "control/walking/footstep_plan.hpp"
+#include "control/walking/gait_def.hpp"
+#include "control/walking/gait_timeline.hpp"
 #include "engine/render/camera.hpp"
 #include "engine/world/push.hpp"
 #include "engine/world/world_def.hpp"
@@ -60,6 +64,11 @@ struct Scenario {
   bool left_support = true;  // which feet the posture stands on
   bool right_support = true;
   std::vector<control::JointMotion> motions;  // scripted reference motions
+  // the gait section: the walk as given, its footsteps for the start feet (checked for reach
+  // and the wall), and their phases in time; all empty without a gait section
+  std::optional<control::GaitDef> gait;
+  std::shared_ptr<const control::FootstepPlan> walking_plan;
+  std::shared_ptr<const control::GaitTimeline> gait_timeline;
   WorldDef world;
   double duration = 10.0;   // simulated time [s]
   std::uint64_t seed = 1;   // every random stream of the run derives from it

@@ -12,6 +12,8 @@
 #include "control/controller/controller_registry.hpp"
 #include "control/model/model_edit.hpp"
 #include "control/model/urdf_parser.hpp"
+#include "control/model/kinematics.hpp"
+#include "engine/scenario/gait_section.hpp"
 #include "engine/scenario/posture_file.hpp"
 #include "engine/scenario/push_csv.hpp"
 #include "engine/scenario/yaml_reader.hpp"
@@ -43,7 +45,7 @@ class Loader {
   Scenario load() {
     const YamlNode root = YamlNode::loadFile(path_);
     hash_.addFile(path_);
-    root.expectMap({"name", "description", "robot", "world", "duration", "seed", "pushes",
+    root.expectMap({"name", "description", "robot", "world", "duration", "seed", "gait", "pushes",
                     "motions", "controller", "events", "actuation", "fall", "output", "camera"});
     Scenario s;
     s.path = path_;
@@ -54,6 +56,8 @@ class Loader {
     s.duration = root.getDouble("duration", s.duration);
     if (!(s.duration > 0.0)) root.child("duration").fail("must be a positive time [s]");
     if (root.has("seed")) s.seed = root.child("seed").asUint64();
+    // before the pushes: they may start at a phase of the gait
+    if (root.has("gait")) loadGait(root.child("gait"), s);
     if (root.has("pushes")) {
       for (const YamlNode& p : root.child("pushes").items()) s.pushes.push_back(loadPush(p, s));
     }
@@ -71,6 +75,10 @@ class Loader {
       loadController(&controller, s);
     } else {
       loadController(nullptr, s);
+    }
+    if (s.walking_plan && s.controller.type != "walking_lqr") {
+      root.child("gait").fail("the controller '" + s.controller.type +
+                              "' does not walk: a gait needs controller.type walking_lqr");
     }
     if (root.has("events")) {
       for (const YamlNode& e : root.child("events").items()) s.events.push_back(loadEvent(e, s));
@@ -140,6 +148,59 @@ class Loader {
       }
     }
     if (robot.has("base_position")) s.q0.head<3>() = robot.child("base_position").asVector3();
+  }
+
+  void loadGait(const YamlNode& node, Scenario& s) {
+    const control::GaitDef def = loadGaitSection(node);
+    if (!s.left_support || !s.right_support) node.fail("walking starts from a posture on both feet");
+    control::Data data(*s.model);
+    control::forwardKinematics(*s.model, data, s.q0);
+    control::SolePose2 start[2];
+    const std::string* soles[2] = {&s.world.left_sole_frame, &s.world.right_sole_frame};
+    for (int i = 0; i < 2; ++i) {
+      const int frame = s.model->findFrame(*soles[i]);
+      if (frame < 0) node.fail("the robot has no sole frame '" + *soles[i] + "'");
+      const Eigen::Isometry3d X = control::framePlacement(*s.model, data, frame);
+      start[i].p_W = X.translation().head<2>();
+      start[i].yaw = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+    }
+    const Eigen::Vector2d mid = 0.5 * (start[0].p_W + start[1].p_W);
+    auto plan = std::make_shared<control::FootstepPlan>(
+        makeScenarioFootstepPlan(node, def, start, wallLineFacing(s.world.wall, mid)));
+    s.gait = def;
+    s.gait_timeline = std::make_shared<const control::GaitTimeline>(control::makeGaitTimeline(*plan));
+    s.walking_plan = std::move(plan);
+  }
+
+  // a push's start: a time, or a phase of the gait ("40 % into the third left single
+  // support"), optionally shifted by an offset
+  double loadPushStart(const YamlNode& node, const Scenario& s) {
+    if (!node.isMap()) {
+      const double t = node.asDouble();
+      if (t < 0.0) node.fail("must be >= 0 [s]");
+      return t;
+    }
+    node.expectMap({"phase", "fraction", "step", "offset"});
+    if (!s.gait_timeline) node.fail("a start at a gait phase needs a gait section before the pushes");
+    const YamlNode phase = node.child("phase");
+    const std::optional<control::GaitPhaseType> type = control::parseGaitPhaseType(phase.asString());
+    if (!type) {
+      phase.fail("expected double_support, left_single_support or right_single_support, got '" +
+                 phase.asString() + "'");
+    }
+    control::PhaseTrigger trigger;
+    trigger.type = *type;
+    trigger.fraction = node.getDouble("fraction", 0.0);
+    trigger.occurrence = node.getInt("step", 1);
+    double t = 0.0;
+    try {
+      t = control::resolvePhaseTrigger(*s.gait_timeline, trigger);
+    } catch (const std::invalid_argument& e) {
+      node.fail(e.what());
+    }
+    t += node.getDouble("offset", 0.0);
+    if (!(t >= 0.0)) node.fail("the phase and offset give a start before 0 s");
+    return t;
   }
 
   void loadWorld(const YamlNode& w, Scenario& s) {
@@ -253,8 +314,7 @@ class Loader {
       p.child("link").fail("the robot has no link '" + push.link + "'");
     }
     push.p_L = p.getVector3("point", push.p_L);
-    push.start = p.child("start").asDouble();
-    if (push.start < 0.0) p.child("start").fail("must be >= 0 [s]");
+    push.start = loadPushStart(p.child("start"), s);
     const std::string profile = p.getString("profile", "constant");
     if (profile == "constant" || profile == "half_sine") {
       push.profile = profile == "constant" ? PushProfileType::Constant : PushProfileType::HalfSine;

@@ -357,6 +357,50 @@ std::string pushesSection(const Scenario& s, const fs::path& dir, const std::str
   return out;
 }
 
+// the gait as it was given, so that the reloaded plan is the same to the bit
+std::string gaitSection(const Scenario& s) {
+  if (!s.gait) return "";
+  const control::GaitDef& g = *s.gait;
+  auto num = [](double x, const char* key) { return number(x, std::string("gait.") + key); };
+  std::string out = "gait:\n";
+  out += std::string("  pattern: ") + control::toString(g.pattern) + "\n";
+  const bool list = g.pattern == control::GaitPattern::List;
+  const bool turning = g.pattern == control::GaitPattern::TurnLeft || g.pattern == control::GaitPattern::TurnRight;
+  const bool in_place = g.pattern == control::GaitPattern::InPlace;
+  if (list) {
+    out += "  steps:\n";
+    for (const control::GaitListStep& st : g.list) {
+      out += std::string("    - {side: ") + control::toString(st.side) + ", x: " + num(st.target_Start.p_W.x(), "steps.x") +
+             ", y: " + num(st.target_Start.p_W.y(), "steps.y") + ", yaw: " + num(st.target_Start.yaw, "steps.yaw");
+      if (st.single_support) out += ", single_support: " + num(*st.single_support, "steps.single_support");
+      if (st.double_support) out += ", double_support: " + num(*st.double_support, "steps.double_support");
+      out += "}\n";
+    }
+  } else if (g.distance) {
+    out += "  distance: " + num(*g.distance, "distance") + "\n";
+  } else {
+    out += "  steps: " + std::to_string(g.steps) + "\n";
+  }
+  if (!list && !in_place && !turning) out += "  step_length: " + num(g.step_length, "step_length") + "\n";
+  if (!list && !in_place && g.step_width) out += "  step_width: " + num(*g.step_width, "step_width") + "\n";
+  if (turning) {
+    out += "  turn: " + num(g.turn, "turn") + "\n";
+    out += "  turn_radius: " + num(g.turn_radius, "turn_radius") + "\n";
+  }
+  if (!list) out += std::string("  first_foot: ") + control::toString(g.first_foot) + "\n";
+  out += "  single_support: " + num(g.single_support, "single_support") + "\n";
+  out += "  double_support: " + num(g.double_support, "double_support") + "\n";
+  out += "  start: " + num(g.start, "start") + "\n";
+  out += "  initial_double_support: " + num(g.initial_double_support, "initial_double_support") + "\n";
+  out += "  final_double_support: " + num(g.final_double_support, "final_double_support") + "\n";
+  out += "  wall_clearance: " + num(g.wall_clearance, "wall_clearance") + "\n";
+  const control::StepReachDef& r = g.reach;
+  out += "  reach: {forward: " + num(r.forward, "reach.forward") + ", backward: " + num(r.backward, "reach.backward") +
+         ", width_min: " + num(r.width_min, "reach.width_min") + ", width_max: " + num(r.width_max, "reach.width_max") +
+         ", yaw_max: " + num(r.yaw_max, "reach.yaw_max") + "}\n";
+  return out;
+}
+
 std::string motionsSection(const Scenario& s) {
   if (s.motions.empty()) return "";
   std::string out = "motions:\n";
@@ -447,6 +491,7 @@ std::string scenarioYaml(const Scenario& s, const fs::path& yaml_dir, const std:
   out += worldSection(s);
   out += "duration: " + number(s.duration, "duration") + "\n";
   out += "seed: " + std::to_string(s.seed) + "\n";
+  out += gaitSection(s);
   out += pushesSection(s, yaml_dir, csv_stem, extra_files);
   out += motionsSection(s);
   out += controllerSection(s);
