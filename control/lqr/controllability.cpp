@@ -3,14 +3,19 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <stdexcept>
+#include <string>
 
 namespace pushsim::control {
+namespace {
 
-std::vector<PbhMode> unstabilizableModes(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                                         const PbhDef& def) {
+// the PBH rank test on the modes that `unstable` selects
+template <typename Unstable>
+std::vector<PbhMode> uncontrollableModes(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                         const PbhDef& def, const char* who, Unstable unstable) {
   const Eigen::Index n = A.rows();
   if (A.cols() != n || B.rows() != n) {
-    throw std::invalid_argument("unstabilizableModes: A must be square with as many rows as B");
+    throw std::invalid_argument(std::string(who) +
+                                ": A must be square with as many rows as B");
   }
   std::vector<PbhMode> out;
   if (n == 0) return out;
@@ -22,7 +27,7 @@ std::vector<PbhMode> unstabilizableModes(const Eigen::MatrixXd& A, const Eigen::
   P.rightCols(B.cols()) = B.cast<std::complex<double>>();
   for (Eigen::Index i = 0; i < n; ++i) {
     const std::complex<double> l = lambda[i];
-    if (l.real() < -def.axis_tolerance * (1.0 + a_norm)) continue;
+    if (!unstable(l, a_norm)) continue;
     // one of each conjugate pair is enough: the rank test gives the same answer
     if (l.imag() < 0.0) continue;
     P.leftCols(n) = A.cast<std::complex<double>>();
@@ -34,6 +39,24 @@ std::vector<PbhMode> unstabilizableModes(const Eigen::MatrixXd& A, const Eigen::
     if (relative < def.rank_tolerance) out.push_back({l, relative});
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<PbhMode> unstabilizableModes(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                         const PbhDef& def) {
+  return uncontrollableModes(A, B, def, "unstabilizableModes",
+                             [&](std::complex<double> l, double a_norm) {
+                               return l.real() >= -def.axis_tolerance * (1.0 + a_norm);
+                             });
+}
+
+std::vector<PbhMode> unstabilizableModesDiscrete(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                                 const PbhDef& def) {
+  return uncontrollableModes(A, B, def, "unstabilizableModesDiscrete",
+                             [&](std::complex<double> l, double) {
+                               return std::abs(l) >= 1.0 - def.axis_tolerance;
+                             });
 }
 
 }  // namespace pushsim::control

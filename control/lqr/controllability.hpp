@@ -6,6 +6,8 @@
 // rank of [A^T - lambda I, Q] is that of [A^T - lambda I, C^T], so Q can stand in for C^T.
 // These are the diagnostics of the CARE solver (care.hpp) when it finds no stabilizing
 // solution; they cost one eigenvalue decomposition and one complex SVD per tested mode.
+// For a discrete-time system x+ = A x + B u the same rank test applies to the modes with
+// |lambda| >= 1 instead (the diagnostics of the DARE solver, dare.hpp).
 #include <Eigen/Core>
 #include <complex>
 #include <vector>
@@ -14,6 +16,7 @@ namespace pushsim::control {
 
 struct PbhDef {
   // a mode counts as not strictly stable when Re(lambda) >= -axis_tolerance * (1 + ||A||_F)
+  // (continuous time), or when |lambda| >= 1 - axis_tolerance (discrete time)
   double axis_tolerance = 1e-9;
   // [A - lambda I, B] counts as rank deficient when its smallest singular value is below
   // rank_tolerance * (||A||_F + ||B||_F + |lambda|)
@@ -30,5 +33,11 @@ struct PbhMode {
 /// @throws std::invalid_argument on inconsistent sizes.
 std::vector<PbhMode> unstabilizableModes(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                                          const PbhDef& def = {});
+
+/// The same for the discrete-time system x+ = A x + B u: the modes with |lambda| >= 1 (see
+/// PbhDef) that B cannot move. Empty: (A, B) is stabilizable in discrete time.
+/// @throws std::invalid_argument on inconsistent sizes.
+std::vector<PbhMode> unstabilizableModesDiscrete(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                                 const PbhDef& def = {});
 
 }  // namespace pushsim::control
