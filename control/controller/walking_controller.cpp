@@ -115,8 +115,6 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
       law_ws_(*ctx.model),
       tau_old_(Eigen::VectorXd::Zero(ctx.model->nj)) {
   phase_ = initialWalkingPhase(plan_);
-  Data d(model_);
-  preview_ = initialZmpPreviewState(centerOfMass(model_, d, ctx.q_ref).head<2>());
   const std::string soles[2] = {ctx.left_sole_frame, ctx.right_sole_frame};
   for (int s = 0; s < 2; ++s) {
     ff_.sole_frame[s] = model_.frameIndex(soles[s]);
@@ -124,6 +122,8 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     ff_.p_SCentre[s] = ff_.sole[s].center();
   }
   install(makeWalkingDesign(ctx, params));
+  Data d(model_);
+  preview_ = initialZmpPreviewState(design_->preview, centerOfMass(model_, d, ctx.q_ref).head<2>());
 
   view_.footsteps.resize(2 + plan_.steps.size());
   for (int s = 0; s < 2; ++s) {

@@ -155,4 +155,16 @@ Eigen::VectorXd wholeBodyIkResidual(const Model& model, const WholeBodyIkModel& 
   return ws.r;
 }
 
+Eigen::MatrixXd wholeBodyIkTaskJacobian(const Model& model, const WholeBodyIkModel& ik,
+                                        const Eigen::VectorXd& q) {
+  WholeBodyIkData ws(model, ik);
+  const WholeBodyTargets none;
+  evaluateTasks(model, ik, none, q, ws);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(ik.rows, model.nv);
+  for (size_t c = 0; c < ik.solved_dofs.size(); ++c) J.col(ik.solved_dofs[c]) = ws.J.col(static_cast<Eigen::Index>(c));
+  // the held joints move the CoM
+  for (const int j : ik.held_joints) J.block<3, 1>(12, 6 + j) = ws.data.J_Com.col(6 + j);
+  return J;
+}
+
 }  // namespace pushsim::control

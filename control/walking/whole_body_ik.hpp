@@ -14,7 +14,9 @@
 // posture angles, among those that solve the linearized tasks:
 //     dv = z + J^T (J J^T)^-1 (-r - J z),    z = -(posture error),
 // so the tasks are met exactly and the redundancy cannot drift along a gait. Velocity and
-// acceleration come from the same rows at the solution (min-norm, the held joints at rest):
+// acceleration come from the same rows at the solution (min-norm, the held joints at rest;
+// so v is dq/dt on every task row, and differs from it only by the slow motion along the
+// redundancy that the posture pull makes, a fraction of a percent along a gait):
 //     J v = [v_WS*; w_WS*; v_WCom*; R_WB^T w_WB*]
 //     J a = [a_WS*; dw_WS*; a_WCom*; R_WB^T dw_WB*] - Jdot v
 // with Jdot v of each sole from frameJdotV and of the CoM as sum_b m_b (drift acceleration
@@ -94,5 +96,10 @@ WholeBodyIkResult solveWholeBodyIk(const Model& model, const WholeBodyIkModel& i
 /// reports).
 Eigen::VectorXd wholeBodyIkResidual(const Model& model, const WholeBodyIkModel& ik,
                                     const WholeBodyTargets& targets, const Eigen::VectorXd& q);
+
+/// The task Jacobian (18 x nv, every column of v) at q: the rates J v that the velocity rows
+/// set. Allocates (tests, reports).
+Eigen::MatrixXd wholeBodyIkTaskJacobian(const Model& model, const WholeBodyIkModel& ik,
+                                        const Eigen::VectorXd& q);
 
 }  // namespace pushsim::control

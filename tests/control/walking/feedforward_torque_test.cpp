@@ -95,15 +95,18 @@ TEST(FeedforwardTorque, WithTheCoMOverOneSoleTheOtherCarriesNothing) {
   EXPECT_LT((f.ws.p_WZmp - f.com(q_half).head<2>()).norm(), 1e-9);
 }
 
-// a CoM beyond both soles cannot be held by pushing feet: the split falls back
+// a whole robot accelerating sideways at 4 m/s^2 puts the ZMP 0.3 m out, beyond both soles:
+// pushing feet cannot do it and the split falls back
 TEST(FeedforwardTorque, AnUnsupportableZmpFallsBackToTheLeastSquaresSplit) {
   Fixture f;
   const bool both[2] = {true, true};
-  const Eigen::VectorXd q = f.shifted(0.2);
+  Eigen::VectorXd a = f.zero;
+  a[1] = 4.0;  // base linear acceleration along its y axis [m/s^2]
   Eigen::VectorXd tau(f.model.nj);
-  EXPECT_EQ(computeFeedforwardTorque(f.model, f.ff, f.def, f.ws, both, q, f.zero, f.zero, tau),
+  EXPECT_EQ(computeFeedforwardTorque(f.model, f.ff, f.def, f.ws, both, f.q0, f.zero, a, tau),
             FeedforwardStatus::LeastSquares);
-  EXPECT_LT(f.dynamicsResidual(q, f.zero, f.zero, tau, both), 1e-8);
+  EXPECT_LT(f.dynamicsResidual(f.q0, f.zero, a, tau, both), 1e-8);
+  EXPECT_LT(f.ws.p_WZmp.y(), -0.25);
 }
 
 // in motion the ZMP of the wrenches is that of the centroidal dynamics:

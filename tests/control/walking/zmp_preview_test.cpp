@@ -204,7 +204,7 @@ TEST(ZmpPreview, DesignSolvesTheDareAndStabilizes) {
     At.block<1, 3>(0, 1) = m.C * m.A;
     At.block<3, 3>(1, 1) = m.A;
     Eigen::Vector4d Bt;
-    Bt << m.C * m.B, m.B;
+    Bt << (m.C * m.B).value(), m.B;
     EXPECT_EQ(g.A_aug, At);
     EXPECT_EQ(g.B_aug, Bt);
     const Eigen::Matrix4d P = g.dare.P;
