@@ -27,9 +27,9 @@
 // sum_j Gd(j) = -S^-1 Bt^T w = -K e2 = -Gx(1).) The cut sum is not: a CoM at rest on its
 // reference p with E = 0 gets the jerk Gd_tail p, where
 //     Gd_tail = sum_{j>N_L} Gd(j) = -Gx(1) - sum_{j<=N_L} Gd(j) = -S^-1 Bt^T (Ac^T)^N_L w,
-// -252 1/s^3 at T = 5 ms, N_L = 320, z_c = 0.78 m (against Gx(1) = 72000): 25 m/s^3 for a CoM
+// -252 1/s^3 at T = 5 ms, N_L = 320, z_c = 0.78 m (against Gx(1) = 71937): 25 m/s^3 for a CoM
 // 0.1 m from the origin, a ZMP excursion of about a centimetre while the integrator works it
-// off. The start at rest therefore sets E = (Gd_tail / Gi) p (initialZmpPreviewState), which
+// off (14.5 cm at 1.3 m, tests). The start at rest therefore sets E = (Gd_tail / Gi) p (initialZmpPreviewState), which
 // is where the incremental law started at rest would hold it; from there the law is the
 // incremental one, and a CoM at rest on its reference stays at rest anywhere.
 //
@@ -39,10 +39,10 @@
 // A constant disturbance of the cart (a bias in the jerk, a CoM pushed off the model) is
 // absorbed by the sum instead of leaving a steady ZMP offset.
 //
-// The state here is the controller's own: the model's cart state per axis, the jerk of the
-// current period and the summed error. A walking controller reads the model's CoM from it
-// (zmpPreviewReferenceAt) as the reference for its stabilizer; it does not feed the robot's
-// measured CoM back in.
+// The state is the controller's own: the model's cart state per axis, the jerk of the current
+// period and the integrator. As in Kajita 2003, the preview runs on its model, and a walking
+// controller reads the model's CoM (zmpPreviewReferenceAt) as the reference of its
+// stabilizer; resetting x_W from a measured CoM is the caller's decision.
 #include <Eigen/Core>
 #include <string>
 
@@ -54,7 +54,7 @@ namespace pushsim::control {
 /// Parameters of one preview design. Set com_height; the rest have defaults.
 struct ZmpPreviewDef {
   double com_height = 0.0;       // z_c, CoM height above the ground [m]; required, > 0
-  double period = 0.005;         // T, the preview step [s] (Kajita 2003's 5 ms)
+  double period = 0.005;         // T, the preview step [s]
   // N_L, reference samples previewed beyond the current one: 1.6 s at T = 5 ms. Set it again
   // when changing T (previewSamplesFor); gains.preview_tail_ratio shows what is cut off.
   int preview_samples = 320;
@@ -103,7 +103,8 @@ struct ZmpPreviewGains {
 
 /// Designs the gains: the cart-table, the augmented system, its DARE and the N_L preview
 /// gains. A DARE that fails is reported in status and message, with the DARE's own result.
-/// @throws std::invalid_argument from validateZmpPreviewDef.
+/// @throws std::invalid_argument from validateZmpPreviewDef, or from solveDare for invalid
+///   `riccati` settings.
 ZmpPreviewGains designZmpPreview(const ZmpPreviewDef& def);
 
 /// The controller's state for both axes; column 0 is world x, column 1 world y. It describes

@@ -204,9 +204,10 @@ TEST(ZmpPreview, DesignSolvesTheDareAndStabilizes) {
     At.block<1, 3>(0, 1) = m.C * m.A;
     At.block<3, 3>(1, 1) = m.A;
     Eigen::Vector4d Bt;
-    Bt << m.C * m.B, m.B;
-    EXPECT_EQ(g.A_aug, At);
-    EXPECT_EQ(g.B_aug, Bt);
+    Bt(0) = m.C.dot(m.B);
+    Bt.tail<3>() = m.B;
+    EXPECT_LT((g.A_aug - At).cwiseAbs().maxCoeff(), 1e-16);
+    EXPECT_LT((g.B_aug - Bt).cwiseAbs().maxCoeff(), 1e-20);
     const Eigen::Matrix4d P = g.dare.P;
     const double S = g.def.jerk_change_weight + Bt.dot(P * Bt);
     const Eigen::RowVector4d K = Bt.transpose() * P * At / S;

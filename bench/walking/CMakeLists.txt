@@ -1,0 +1,1 @@
+pushsim_add_bench(walking_bench SOURCES walking_bench.cpp LIBS pushsim_control)
