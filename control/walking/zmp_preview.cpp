@@ -25,7 +25,12 @@ int previewSamplesFor(double horizon, double period) {
   if (!(std::isfinite(horizon) && horizon > 0.0 && std::isfinite(period) && period > 0.0)) {
     throw std::invalid_argument("previewSamplesFor: horizon and period must be finite and > 0");
   }
-  return static_cast<int>(std::lround(horizon / period));
+  const double samples = horizon / period;
+  if (!(samples < static_cast<double>(kMaxPreviewSamples))) {
+    throw std::invalid_argument("previewSamplesFor: horizon / period exceeds " +
+                                std::to_string(kMaxPreviewSamples) + " samples");
+  }
+  return static_cast<int>(std::lround(samples));
 }
 
 void validateZmpPreviewDef(const ZmpPreviewDef& def) {

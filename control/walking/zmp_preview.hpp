@@ -67,7 +67,7 @@ struct ZmpPreviewDef {
 ZmpPreviewDef defaultZmpPreviewDef();
 
 /// round(horizon / period): the N_L that previews `horizon` [s] at the step `period` [s].
-/// @throws std::invalid_argument unless both are finite and > 0.
+/// @throws std::invalid_argument unless both are finite and > 0 and the ratio is below 1e6.
 int previewSamplesFor(double horizon, double period);
 
 /// @throws std::invalid_argument naming the field (e.g. "ZmpPreviewDef.com_height") unless

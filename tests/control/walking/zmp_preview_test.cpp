@@ -159,6 +159,7 @@ TEST(ZmpPreview, DefaultsAndValidationNameTheField) {
   EXPECT_EQ(def.jerk_change_weight, 1e-6);
   EXPECT_EQ(def.gravity, 9.81);
   EXPECT_THROW(previewSamplesFor(1.6, 0.0), std::invalid_argument);
+  EXPECT_THROW(previewSamplesFor(1e9, 1e-3), std::invalid_argument);
 
   const auto message = [](const ZmpPreviewDef& d) {
     try {
