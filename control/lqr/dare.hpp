@@ -34,7 +34,7 @@ namespace pushsim::control {
 enum class DareStatus {
   Ok,
   NotStabilizable,  // a mode with |lambda| >= 1 is uncontrollable from B: no stabilizing P
-  NotDetectable,    // a mode with |lambda| >= 1 is unseen by Q (the SDA then finds no stabilizing P)
+  NotDetectable,    // a mode with |lambda| >= 1 is unseen by Q (doubling needs detectability)
   NotConverged,     // the doubling did not settle in max_iterations, or overflowed
   NotStabilizing,   // the computed P leaves rho(A - B K) >= 1, or its residual is too large
 };
@@ -43,7 +43,8 @@ const char* toString(DareStatus status);
 
 struct DareDef {
   int max_iterations = 60;           // doubling steps (step k reaches the horizon 2^k)
-  double tolerance = 1e-15;          // relative change ||H_{k+1} - H_k||_F / ||H_{k+1}||_F that ends step 1
+  // relative change ||H_{k+1} - H_k||_F / ||H_{k+1}||_F that ends step 1
+  double tolerance = 1e-15;
   int max_newton_iterations = 4;     // step 2
   double residual_tolerance = 1e-15; // relative residual below which step 2 is skipped
   double accept_residual = 1e-9;     // largest relative residual reported as Ok

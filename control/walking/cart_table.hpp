@@ -28,7 +28,8 @@ struct CartTable {
 CartTable makeCartTable(double com_height, double period, double gravity = 9.81);
 
 /// x_{k+1} = A x_k + B u for the state x = [c, cd, cdd] [m, m/s, m/s^2] and jerk u [m/s^3].
-inline Eigen::Vector3d stepCartTable(const CartTable& model, const Eigen::Vector3d& x, double jerk) {
+inline Eigen::Vector3d stepCartTable(const CartTable& model, const Eigen::Vector3d& x,
+                                     double jerk) {
   return model.A * x + model.B * jerk;
 }
 

@@ -7,7 +7,8 @@
 // position, velocity and acceleration of the model, not of the robot), the jerk u_k held over
 // [kT, (k+1)T], the ZMP p_k = C x_k and its error e_k = p_k - p_ref,k. The design works on the
 // error and the state increment,
-//     X_k = [e_k; x_k - x_{k-1}],   X_{k+1} = At X_k + Bt (u_k - u_{k-1}) - [1; 0] (p_ref,k+1 - p_ref,k)
+//     X_k = [e_k; x_k - x_{k-1}],
+//     X_{k+1} = At X_k + Bt (u_k - u_{k-1}) - [1; 0] (p_ref,k+1 - p_ref,k),
 //     At = [[1, C A], [0, A]],      Bt = [C B; B],
 // and minimises sum_k Qe e_k^2 + R (u_k - u_{k-1})^2 (Qx = 0). With P = DARE(At, Bt,
 // diag(Qe, 0, 0, 0), R), S = R + Bt^T P Bt and Ac = At - Bt K,
@@ -29,9 +30,10 @@
 //     Gd_tail = sum_{j>N_L} Gd(j) = -Gx(1) - sum_{j<=N_L} Gd(j) = -S^-1 Bt^T (Ac^T)^N_L w,
 // -252 1/s^3 at T = 5 ms, N_L = 320, z_c = 0.78 m (against Gx(1) = 71937): 25 m/s^3 for a CoM
 // 0.1 m from the origin, a ZMP excursion of about a centimetre while the integrator works it
-// off (14.5 cm at 1.3 m, tests). The start at rest therefore sets E = (Gd_tail / Gi) p (initialZmpPreviewState), which
-// is where the incremental law started at rest would hold it; from there the law is the
-// incremental one, and a CoM at rest on its reference stays at rest anywhere.
+// off (14.5 cm at 1.3 m, tests). The start at rest therefore sets E = (Gd_tail / Gi) p
+// (initialZmpPreviewState), which is where the incremental law started at rest would hold it;
+// from there the law is the incremental one, and a CoM at rest on its reference stays at rest
+// anywhere.
 //
 // Why integral action: the cost weighs the change of the jerk, not the jerk, so the optimum
 // is a law on increments; summed over the steps, the error sum becomes an integrator state of
