@@ -159,6 +159,7 @@ TEST(ZmpPreview, DefaultsAndValidationNameTheField) {
   EXPECT_EQ(def.jerk_change_weight, 1e-6);
   EXPECT_EQ(def.gravity, 9.81);
   EXPECT_THROW(previewSamplesFor(1.6, 0.0), std::invalid_argument);
+  EXPECT_THROW(previewSamplesFor(1e9, 1e-3), std::invalid_argument);
 
   const auto message = [](const ZmpPreviewDef& d) {
     try {
@@ -204,9 +205,10 @@ TEST(ZmpPreview, DesignSolvesTheDareAndStabilizes) {
     At.block<1, 3>(0, 1) = m.C * m.A;
     At.block<3, 3>(1, 1) = m.A;
     Eigen::Vector4d Bt;
-    Bt << (m.C * m.B).value(), m.B;
-    EXPECT_EQ(g.A_aug, At);
-    EXPECT_EQ(g.B_aug, Bt);
+    Bt(0) = m.C.dot(m.B);
+    Bt.tail<3>() = m.B;
+    EXPECT_LT((g.A_aug - At).cwiseAbs().maxCoeff(), 1e-16);
+    EXPECT_LT((g.B_aug - Bt).cwiseAbs().maxCoeff(), 1e-20);
     const Eigen::Matrix4d P = g.dare.P;
     const double S = g.def.jerk_change_weight + Bt.dot(P * Bt);
     const Eigen::RowVector4d K = Bt.transpose() * P * At / S;
