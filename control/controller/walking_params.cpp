@@ -71,8 +71,11 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"double_support_lean", PShape::Scalar, 1, 0.6, 0.0, 1.0, "-",
        "gain library, 3 or 5 poses: the outermost double-support pose's CoM, as the share of the "
        "way to a sole"},
-      {"blend_time", PShape::Scalar, 1, 0.05, 0.001, 1.0, "s",
-       "on a change of gain set the torque blends from the old law to the new over this time"},
+      {"blend_time", PShape::Scalar, 1, 0.005, 0.001, 1.0, "s",
+       "on a change of gain set the torque blends from the old law to the new over this time; "
+       "keep it short: a law designed for a welded foot drives a free one unstably and the other "
+       "way round (20 ms direct: 272 N m torque jumps; 50 ms: the swing leg diverges, "
+       "docs/walking.md)"},
       {"ff_cop_length", PShape::Scalar, 1, 0.05, 1e-3, 1.0, "m",
        "feed-forward force split in double support: CoP offset that costs like a tangential "
        "force equal to the load"},

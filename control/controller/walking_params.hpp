@@ -37,7 +37,7 @@ struct WalkingControlDef {
   double single_support_lean = 0.7; // one-foot poses: CoM this share of the way to the stance sole
   double double_support_lean = 0.6; // double-support poses: the outermost CoM shift, as a share
   GainBlend blend = GainBlend::Direct;
-  double blend_time = 0.05;         // [s]
+  double blend_time = 0.005;        // [s]
   // feed-forward contact force distribution in double support
   ContactForceDistributionDef distribution;
 };
