@@ -8,6 +8,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -106,6 +107,8 @@ struct PhysicsWorld::Impl {
   int substeps = 1;
   ContactReport* report = nullptr;
   double inv_substeps = 1.0;
+  bool rigid_friction_anchors = true;
+  std::vector<char> slipped;  // per body, scratch of reanchorSlippingBodies()
 
   Impl() : config() {}
 
@@ -165,8 +168,78 @@ struct PhysicsWorld::Impl {
     }
   }
 
+  // Bullet keeps the friction anchor of each contact point (where it first touched, held at
+  // the position level) while that point's friction impulse stays inside the Coulomb cone, and
+  // re-anchors the one point once it leaves the cone. A foot that slips at one corner and sticks
+  // at the others is then left with anchors of different placements of the same rigid body:
+  // their offsets are no rigid motion, so the solver holds internal friction forces between the
+  // corners (120-240 N, against a net 4-15 N, after the one-foot recovery of
+  // scenarios/lqr_push_sideways.yaml). When the load shifts off such a corner its friction
+  // reaches the cone exactly; there Bullet's keep-or-replace test (a strict > on equal numbers)
+  // flips with rounding, the anchor is dropped and re-made on alternate steps, and the feet's
+  // forces, the ZMP and the controller's torques alternate tick to tick (docs/lqr.md). With
+  // rigid_friction_anchors, a point at or past the cone re-anchors every ground contact of its
+  // body at the body's present placement, so that the anchors always describe one placement.
+  void reanchorSlippingBodies() {
+    const int manifolds = dispatcher.getNumManifolds();
+    std::fill(slipped.begin(), slipped.end(), 0);
+    bool any = false;
+    for (int m = 0; m < manifolds; ++m) {
+      const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+      const int body = groundContactBody(*manifold);
+      if (body < 0) continue;
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        const btManifoldPoint& pt = manifold->getContactPoint(p);
+        if (!(pt.m_contactPointFlags & BT_CONTACT_FLAG_FRICTION_ANCHOR) || !(pt.m_appliedImpulse > 0)) continue;
+        const double cone = pt.m_combinedFriction * pt.m_appliedImpulse;
+        const double lateral = pt.m_appliedImpulseLateral1 * pt.m_appliedImpulseLateral1 +
+                               pt.m_appliedImpulseLateral2 * pt.m_appliedImpulseLateral2;
+        if (lateral >= (1.0 - 1e-9) * cone * cone) {
+          slipped[body] = 1;
+          any = true;
+        }
+      }
+    }
+    if (!any) return;
+    for (int m = 0; m < manifolds; ++m) {
+      btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+      const int body = groundContactBody(*manifold);
+      if (body < 0 || !slipped[body]) continue;
+      const bool robot_is_a = bodyOf(manifold->getBody0()) >= 0;
+      const btTransform& tr_A = manifold->getBody0()->getWorldTransform();
+      const btTransform& tr_B = manifold->getBody1()->getWorldTransform();
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        btManifoldPoint& pt = manifold->getContactPoint(p);
+        const btVector3 p_A = tr_A(pt.m_localPointA);
+        const btVector3 p_B = tr_B(pt.m_localPointB);
+        const btVector3& n = pt.m_normalWorldOnB;
+        btVector3 offset = p_A - p_B;  // the anchor's tangential offset
+        offset -= n * n.dot(offset);
+        pt.m_positionWorldOnA = robot_is_a ? p_A : p_A - offset;
+        pt.m_positionWorldOnB = robot_is_a ? p_B + offset : p_B;
+        // the ground's point moves under the robot's
+        if (robot_is_a) {
+          pt.m_localPointB = tr_B.invXform(pt.m_positionWorldOnB);
+        } else {
+          pt.m_localPointA = tr_A.invXform(pt.m_positionWorldOnA);
+        }
+      }
+    }
+  }
+
+  // the robot body of a manifold between the robot and the ground, or -1
+  int groundContactBody(const btPersistentManifold& manifold) const {
+    const int a = bodyOf(manifold.getBody0());
+    const int b = bodyOf(manifold.getBody1());
+    if (a >= 0 && manifold.getBody1() == ground.get()) return a;
+    if (b >= 0 && manifold.getBody0() == ground.get()) return b;
+    return -1;
+  }
+
   static void tickCallback(btDynamicsWorld* world, btScalar substep_dt) {
-    static_cast<Impl*>(world->getWorldUserInfo())->collectContacts(substep_dt);
+    Impl& im = *static_cast<Impl*>(world->getWorldUserInfo());
+    im.collectContacts(substep_dt);
+    if (im.rigid_friction_anchors) im.reanchorSlippingBodies();
   }
 };
 
@@ -183,6 +256,8 @@ PhysicsWorld::PhysicsWorld(const control::Model& model, const WorldDef& def)
   im.substeps = def_.substeps;
   im.inv_substeps = 1.0 / def_.substeps;
   im.report = &contacts_;
+  im.rigid_friction_anchors = def_.rigid_friction_anchors;
+  im.slipped.assign(model_.bodies.size(), 0);
 
   const int left = model_.findFrame(def_.left_sole_frame);
   const int right = model_.findFrame(def_.right_sole_frame);

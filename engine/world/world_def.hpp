@@ -35,6 +35,10 @@ struct WorldDef {
   int solver_iterations = 10; // constraint solver iterations per Bullet step
   Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, 0.0, -9.81);  // [m/s^2]
   double collision_margin = 1e-3;  // Bullet collision margin of robot shapes [m]
+  // a robot body's ground contacts are re-anchored together when any of them slips, so that
+  // their friction anchors never hold internal forces (physics_world.cpp); false: Bullet's
+  // own per-point anchors
+  bool rigid_friction_anchors = true;
   GroundDef ground;
   WallDef wall;
   std::vector<ContactPointDef> contact_points;

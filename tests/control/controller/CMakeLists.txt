@@ -1,6 +1,6 @@
 pushsim_add_test(control_controller_tests
   SOURCES lqr_controller_test.cpp contact_wrench_guard_test.cpp support_switch_test.cpp
-    one_foot_recovery_test.cpp
+    one_foot_recovery_test.cpp pd_diag_test.cpp
   LIBS pushsim_engine)
 
 # full simulations through SimLoop (Bullet)

@@ -233,16 +233,8 @@ TEST(LqrController, PdDiagUsesTheClippedDiagonalOfTheLqrMomentumGains) {
     EXPECT_EQ(pd.gains().kp[j], std::max(0.0, g->K(j, 6 + j)));
     EXPECT_EQ(pd.gains().kd[j], std::max(0.0, g->K(j, nv + 6 + j)));
   }
-  Sensors sensors;
-  sensors.q = s.q0;
-  sensors.q[7 + 3] += 0.05;
-  sensors.v = Eigen::VectorXd::Zero(model.nv);
-  Command cmd;
-  cmd.tau.resize(model.nj);
-  pd.step(sensors, cmd);
-  Eigen::VectorXd expect = g->tau0;
-  expect[3] -= pd.gains().kp[3] * 0.05;
-  EXPECT_LT((cmd.tau - expect).norm(), 1e-9);
+  EXPECT_EQ(pd.gains().tau0, g->tau0);
+  // its torque: pd_diag_test.cpp (the gravity compensation of the measured state)
 }
 
 TEST(LqrController, DesignFailuresAreClearErrors) {

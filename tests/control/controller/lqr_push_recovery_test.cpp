@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
 
 #include "app/runner/headless_run.hpp"
 #include "control/controller/lqr_controller.hpp"
@@ -141,9 +144,9 @@ TEST(LqrPushRecovery, RecoversThroughTheTorqueLoopAndTheJointSensing) {
 }
 
 // the thesis' baseline: the independent-joint PD with the diagonal of the same gains does not
-// recover from the 15 N s push from behind (it falls, or its CoM does not come back). With our
-// default costs it does not even hold the standing posture still (docs/lqr.md), so this
-// checks the comparison, not a margin.
+// recover from the 15 N s push from behind (it falls, or its CoM does not come back): maxpush
+// gives it 13.0 N s from either side in this posture, against 21.7 / 20.7 for the LQR
+// (docs/lqr.md)
 TEST(LqrPushRecovery, PdDiagDoesNotRecoverTheSamePush) {
   engine::Scenario s =
       engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_double_support.yaml"));
@@ -156,6 +159,143 @@ TEST(LqrPushRecovery, PdDiagDoesNotRecoverTheSamePush) {
   EXPECT_NEAR(loop.pushImpulses()[0].x(), 15.0, 1e-9);
   EXPECT_TRUE(r.fell || r.final_com_deviation > 0.02)
       << "final CoM deviation " << r.final_com_deviation;
+}
+
+
+// a shipped scenario's text with the asset paths made absolute, so that a variant of it can be
+// written elsewhere
+std::string shippedText(const std::string& name) {
+  std::string text = pushsim::testing::readFile(pushsim::testing::sourcePath("scenarios/" + name));
+  const std::string rel = "../assets";
+  const std::string abs = pushsim::testing::sourcePath("assets");
+  for (std::size_t at = text.find(rel); at != std::string::npos; at = text.find(rel, at + abs.size())) {
+    text.replace(at, rel.size(), abs);
+  }
+  return text;
+}
+
+// PD-diag stands, in double support and on either foot, for 20 s: with the gravity
+// compensation of the measured state (pd_diag_controller.hpp) instead of the LQR's constant
+// tau0. Before, it fell after 5.1 s standing (the pelvis pitching forward on the hips; on one
+// foot the linear model had two unstable modes). Bound: the CoM within 2 mm of its start
+// (measured 0.15 mm in double support, 0.37 / 0.56 mm on the left / right foot); the walking
+// controller blends through this PD on every contact change (thesis sec. 4.4).
+TEST(LqrPushRecovery, PdDiagStandsTwentySecondsInDoubleSupportAndOnEitherFoot) {
+  for (const char* posture : {"stand", "one_foot_left", "one_foot_right"}) {
+    engine::Scenario s = engine::loadScenario(pushsim::testing::sourcePath(
+        std::string(posture) == "stand" ? "scenarios/lqr_stand.yaml" : "scenarios/single_support_push.yaml"));
+    if (std::string(posture) == "one_foot_right") {
+      pushsim::testing::TempDir dir;
+      std::string text = shippedText("single_support_push.yaml");
+      text.replace(text.find("posture: one_foot_left"), 22, "posture: one_foot_right");
+      s = engine::loadScenario(dir.write("right.yaml", text));
+    }
+    ASSERT_EQ(s.posture_name, posture);
+    s.controller.type = "pd_diag";  // the parameters of lqr_momentum
+    s.pushes.clear();
+    s.duration = 20.0;
+    SimLoop loop(s);
+    const RunResult r = runHeadless(loop, RunOptions{});
+    EXPECT_EQ(r.status, RunStatus::Completed) << posture;
+    EXPECT_FALSE(r.fell) << posture << ": " << loop.fall().reason;
+    EXPECT_LT(loop.maxComDeviation(), 0.002) << posture;
+  }
+}
+
+// ... and it recovers some pushes, fewer than the LQR: 10 N s from behind and then from the
+// front in `stand_centered` (its maxpush limit there is 13.0 N s both ways, the LQR's 21.7 /
+// 20.7), and 5 N s sideways on one foot (scenarios/single_support_push.yaml; limits 5.8 / 5.9
+// N s against the LQR's 9.75 / 10.4)
+TEST(LqrPushRecovery, PdDiagRecoversSmallerPushes) {
+  engine::Scenario s =
+      engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_double_support.yaml"));
+  s.controller.type = "pd_diag";
+  ASSERT_EQ(s.pushes.size(), 2u);
+  for (engine::PushDef& push : s.pushes) push.force = 100.0;  // 10 N s
+  expectRecoversFrontAndBack(s, 10.0);
+
+  engine::Scenario one = engine::loadScenario(pushsim::testing::sourcePath("scenarios/single_support_push.yaml"));
+  one.controller.type = "pd_diag";
+  SimLoop loop(one);
+  const RunResult r = runHeadless(loop, RunOptions{});
+  EXPECT_FALSE(r.fell) << loop.fall().reason;
+  EXPECT_NEAR(std::abs(loop.pushImpulses()[0].y()), 5.0, 1e-9);
+  EXPECT_LT(r.final_com_deviation, 0.02);
+}
+
+// Tick-to-tick variation of the measured ZMP and the foot forces after the far foot of a
+// one-foot recovery is put back (scenarios/lqr_push_sideways.yaml), from 0.15 s after the
+// touchdown (the foot has flattened: its landing impacts are over by then) through the
+// recentring and the double support after it, until the next push or the end. Standing before
+// the push they change by 1e-8 m and 4e-5 N per tick. Here the weight shifts from one foot to
+// both over recenter_time (1 s): measured at most 0.83 mm and 1.5 N per tick, median 0.012 mm
+// and 0.02 N. Bounds: 2 mm and 5 N per tick, median 0.1 mm and 0.5 N. Before the fix the feet
+// chattered there: the ZMP and the forces alternated tick to tick by a median 2.1-2.7 cm and
+// 55 N, because Bullet's friction anchors of the re-landed foot held internal forces and one
+// corner sat on the friction cone (engine/world/physics_world.cpp, docs/lqr.md). The same run
+// with Bullet's own per-point anchors (rigid_friction_anchors off) shows it again.
+struct TickJumps {
+  std::vector<double> zmp, force;  // |d zmp_y| [m], max(|d f_left|, |d f_right|) [N] per tick
+};
+
+TickJumps jumpsAfterTouchdowns(const engine::Scenario& s) {
+  TickJumps j;
+  SimLoop loop(s);
+  control::SupportPhase previous = control::SupportPhase::Double;
+  double touchdown = -1.0, last_zmp = 0.0, last_left = 0.0, last_right = 0.0;
+  bool have_last = false;
+  RunOptions options;
+  options.on_tick = [&](const SimLoop& l) {
+    const auto& lqr = static_cast<const control::LqrController&>(l.controller());
+    const control::SupportPhase phase = lqr.supportState().phase;
+    if (previous == control::SupportPhase::Lowering && phase == control::SupportPhase::Recentering) {
+      touchdown = l.time();
+    }
+    previous = phase;
+    const engine::ContactReport& c = l.world().contacts();
+    const double t = l.time();
+    bool before_next_push = true;
+    for (const engine::PushDef& p : s.pushes) {
+      if (p.start > touchdown && t >= p.start) before_next_push = false;
+    }
+    const bool in_window = touchdown >= 0.0 && t >= touchdown + 0.15 && before_next_push;
+    if (in_window && have_last) {
+      j.zmp.push_back(std::abs(c.zmp_W.y() - last_zmp));
+      j.force.push_back(std::max(std::abs(c.left_foot.normal_force - last_left),
+                                 std::abs(c.right_foot.normal_force - last_right)));
+    }
+    have_last = in_window;
+    last_zmp = c.zmp_W.y();
+    last_left = c.left_foot.normal_force;
+    last_right = c.right_foot.normal_force;
+  };
+  const RunResult r = runHeadless(loop, options);
+  EXPECT_FALSE(r.fell) << loop.fall().reason;
+  return j;
+}
+
+double median(std::vector<double> x) {
+  std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
+  return x[x.size() / 2];
+}
+
+TEST(LqrPushRecovery, FeetDoNotChatterAfterTheFarFootIsPutBack) {
+  engine::Scenario s =
+      engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_sideways.yaml"));
+  ASSERT_TRUE(s.world.rigid_friction_anchors);
+  const TickJumps j = jumpsAfterTouchdowns(s);
+  // two touchdowns, each followed by 2.4-2.7 s of recentring and double support
+  ASSERT_GT(j.zmp.size(), 4000u);
+  EXPECT_LT(*std::max_element(j.zmp.begin(), j.zmp.end()), 0.002);
+  EXPECT_LT(*std::max_element(j.force.begin(), j.force.end()), 5.0);
+  EXPECT_LT(median(j.zmp), 1e-4);
+  EXPECT_LT(median(j.force), 0.5);
+
+  s.world.rigid_friction_anchors = false;  // Bullet's own anchors: the chatter comes back
+  const TickJumps b = jumpsAfterTouchdowns(s);
+  ASSERT_GT(b.zmp.size(), 4000u);
+  EXPECT_GT(median(b.zmp), 0.01);
+  EXPECT_GT(median(b.force), 20.0);
 }
 
 }  // namespace
