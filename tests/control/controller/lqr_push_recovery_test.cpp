@@ -229,7 +229,8 @@ TEST(LqrPushRecovery, PdDiagRecoversSmallerPushes) {
 // recentring and the double support after it, until the next push or the end. Standing before
 // the push they change by 1e-8 m and 4e-5 N per tick. Here the weight shifts from one foot to
 // both over recenter_time (1 s): measured at most 0.83 mm and 1.5 N per tick, median 0.012 mm
-// and 0.02 N. Bounds: 2 mm and 5 N per tick, median 0.1 mm and 0.5 N. Before the fix the feet
+// and 0.02 N (with pushes of 23-28 N s instead of 26: at most 2.0 mm and 3.7 N). Bounds: 3 mm
+// and 6 N per tick, median 0.1 mm and 0.5 N, ten times below the chatter. Before the fix the feet
 // chattered there: the ZMP and the forces alternated tick to tick by a median 2.1-2.7 cm and
 // 55 N, because Bullet's friction anchors of the re-landed foot held internal forces and one
 // corner sat on the friction cone (engine/world/physics_world.cpp, docs/lqr.md). The same run
@@ -286,8 +287,8 @@ TEST(LqrPushRecovery, FeetDoNotChatterAfterTheFarFootIsPutBack) {
   const TickJumps j = jumpsAfterTouchdowns(s);
   // two touchdowns, each followed by 2.4-2.7 s of recentring and double support
   ASSERT_GT(j.zmp.size(), 4000u);
-  EXPECT_LT(*std::max_element(j.zmp.begin(), j.zmp.end()), 0.002);
-  EXPECT_LT(*std::max_element(j.force.begin(), j.force.end()), 5.0);
+  EXPECT_LT(*std::max_element(j.zmp.begin(), j.zmp.end()), 0.003);
+  EXPECT_LT(*std::max_element(j.force.begin(), j.force.end()), 6.0);
   EXPECT_LT(median(j.zmp), 1e-4);
   EXPECT_LT(median(j.force), 0.5);
 
