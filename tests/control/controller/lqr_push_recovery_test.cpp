@@ -176,8 +176,8 @@ std::string shippedText(const std::string& name) {
 
 // PD-diag stands, in double support and on either foot, for 20 s: with the gravity
 // compensation of the measured state (pd_diag_controller.hpp) instead of the LQR's constant
-// tau0. Before, it fell after 5.1 s standing (the pelvis pitching forward on the hips; on one
-// foot the linear model had two unstable modes). Bound: the CoM within 2 mm of its start
+// tau0. Before, it fell after 5.1 s standing (the pelvis pitching forward on the hips), and
+// after 3.97 / 3.75 s on the left / right foot. Bound: the CoM within 2 mm of its start
 // (measured 0.15 mm in double support, 0.37 / 0.56 mm on the left / right foot); the walking
 // controller blends through this PD on every contact change (thesis sec. 4.4).
 TEST(LqrPushRecovery, PdDiagStandsTwentySecondsInDoubleSupportAndOnEitherFoot) {
