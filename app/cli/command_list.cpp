@@ -3,6 +3,7 @@
 #include "app/cli/bench_hand_command.hpp"
 #include "app/cli/gains_command.hpp"
 #include "app/cli/maxpush_command.hpp"
+#include "app/cli/plot_command.hpp"
 #include "app/cli/run_command.hpp"
 #include "app/cli/screenshot_command.hpp"
 #include "app/cli/torque_tracking_command.hpp"
@@ -16,6 +17,7 @@ void registerCommands(CLI::App& app) {
   registerBenchHandCommand(app);
   registerMaxPushCommand(app);
   registerGainsCommand(app);
+  registerPlotCommand(app);
 }
 
 }  // namespace pushsim::app

@@ -12,6 +12,7 @@
 #include "control/controller/lqr_params.hpp"
 #include "control/controller/one_foot_recovery.hpp"
 #include "control/controller/pd_diag_controller.hpp"
+#include "control/controller/walking_controller.hpp"
 #include "engine/log/atomic_file.hpp"
 #include "engine/log/csv_writer.hpp"
 #include "engine/log/plot_png.hpp"
@@ -158,13 +159,84 @@ void writeOneFootGains(const std::filesystem::path& out, const std::string& type
   std::printf("wrote %s/K_left_stance.csv, K_right_stance.csv and their heatmaps\n", out.string().c_str());
 }
 
+// walking_lqr: every set of the gain library, and the Frobenius distances between them
+// (thesis Fig. 4.3 layout) as gain_distances.csv and gain_distances.png
+void writeWalkingGainLibrary(const engine::Scenario& s, const std::filesystem::path& out) {
+  const control::Model& model = *s.model;
+  const control::ControllerContext ctx = engine::controllerContext(s);
+  const std::shared_ptr<const control::WalkingDesign> design =
+      control::makeWalkingDesign(ctx, paramsFor(s, "walking_lqr"));
+  const std::vector<control::GainSet>& sets = design->library->sets;
+  const int n = static_cast<int>(sets.size());
+  std::filesystem::create_directories(out);
+  Eigen::MatrixXd D(n, n);
+  std::string csv = "set,label,support";
+  for (int j = 0; j < n; ++j) csv += ",d" + std::to_string(j);
+  csv += "\n";
+  std::printf("walking_lqr gain library of %s: %d sets (poses_per_contact %d)\n", s.name.c_str(), n,
+              design->def.poses_per_contact);
+  for (int i = 0; i < n; ++i) {
+    const control::GainSet& a = sets[static_cast<size_t>(i)];
+    writeGainSet(out, "K_set" + std::to_string(i), "walking_lqr set " + std::to_string(i) + ": " + a.label, *a.gains,
+                 model, s);
+    csv += std::to_string(i) + ",\"" + a.label + "\"," + control::toString(a.support);
+    for (int j = 0; j < n; ++j) {
+      D(i, j) = control::gainDistance(a, sets[static_cast<size_t>(j)]);
+      csv += ",";
+      engine::appendNumber(csv, D(i, j));
+    }
+    csv += "\n";
+    std::printf("  set %2d %-34s ||K|| = %5.0f  CARE residual %.1e\n", i, a.label.c_str(), a.gains->K.norm(),
+                a.gains->care.residual);
+  }
+  std::printf("Frobenius distances ||K_i - K_j|| (rows i, columns j):\n      ");
+  for (int j = 0; j < n; ++j) std::printf("%6d", j);
+  std::printf("\n");
+  for (int i = 0; i < n; ++i) {
+    std::printf("  %3d ", i);
+    for (int j = 0; j < n; ++j) std::printf("%6.0f", D(i, j));
+    std::printf("\n");
+  }
+  std::printf("thesis Fig. 4.3: small between poses of one contact state, large between contact states\n");
+  engine::writeFileAtomic(out / "gain_distances.csv", csv);
+  engine::HeatmapDef h;
+  h.title = "Frobenius distance between the gain sets (thesis Fig. 4.3 layout)";
+  h.values = D;
+  // group the sets by contact state, in library order
+  for (int i = 0; i < n;) {
+    int k = i;
+    while (k < n && sets[static_cast<size_t>(k)].support == sets[static_cast<size_t>(i)].support) ++k;
+    const std::string label = control::toString(sets[static_cast<size_t>(i)].support);
+    h.row_groups.push_back({label, k - i});
+    h.col_groups.push_back({label, k - i});
+    i = k;
+  }
+  h.row_axis_label = "gain set";
+  h.col_axis_label = "gain set";
+  h.colorbar_label = "||K_i - K_j||";
+  h.color_map = engine::ColorMap::Sequential;
+  h.width = 900;
+  h.height = 760;
+  engine::writePlotPng(out / "gain_distances.png", engine::renderHeatmap(h).image);
+  std::printf("wrote %s/K_set*.csv and heatmaps, gain_distances.csv, gain_distances.png\n", out.string().c_str());
+}
+
 void runGainsCommand(const GainsArgs& args) {
   const engine::Scenario s = engine::loadScenario(args.scenario);
   const control::Model& model = *s.model;
   std::string type = args.controller;
-  if (type.empty()) type = s.controller.type == "lqr" ? "lqr" : s.controller.type == "pd_diag" ? "pd_diag" : "lqr_momentum";
+  if (type.empty()) {
+    type = s.controller.type == "lqr"           ? "lqr"
+           : s.controller.type == "pd_diag"     ? "pd_diag"
+           : s.controller.type == "walking_lqr" ? "walking_lqr"
+                                                : "lqr_momentum";
+  }
+  if (type == "walking_lqr") {
+    writeWalkingGainLibrary(s, args.out);
+    return;
+  }
   if (type != "lqr" && type != "lqr_momentum" && type != "pd_diag") {
-    throw std::invalid_argument("--controller: expected lqr, lqr_momentum or pd_diag, got '" + type + "'");
+    throw std::invalid_argument("--controller: expected lqr, lqr_momentum, pd_diag or walking_lqr, got '" + type + "'");
   }
   const control::LqrCost cost = type == "lqr" ? control::LqrCost::Plain : control::LqrCost::Momentum;
   const control::ControllerContext ctx = engine::controllerContext(s);
@@ -215,7 +287,7 @@ void registerGainsCommand(CLI::App& app) {
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", args->out, "output folder")->required();
   cmd->add_option("--controller", args->controller,
-                  "lqr, lqr_momentum or pd_diag (default: the scenario's if it is one, else lqr_momentum)");
+                  "lqr, lqr_momentum, pd_diag or walking_lqr (default: the scenario's if it is one, else lqr_momentum)");
   cmd->add_option("--compare-pd", args->compare_pd,
                   "a pd_posture scenario whose joint PD norm to print alongside")->check(CLI::ExistingFile);
   cmd->callback([args] { runGainsCommand(*args); });

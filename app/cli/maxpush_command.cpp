@@ -134,6 +134,8 @@ engine::Scenario pushTrialScenario(const engine::Scenario& base, const MaxPushDe
   push.duration = def.duration;
   s.pushes = {push};
   s.duration = def.start + def.duration + def.settle;
+  // a walk is judged after it ends: the run lasts until settle after the plan's last phase
+  if (s.gait_timeline) s.duration = std::max(s.duration, s.gait_timeline->t_end + def.settle);
   s.fall.continue_after = 0.0;
   s.output.log = false;
   if (!def.controller.empty() && def.controller != s.controller.type) {
@@ -158,8 +160,14 @@ PushTrial runPushTrial(const engine::Scenario& base, const MaxPushDef& def, doub
   t.fall_time = r.fall_time;
   t.final_com_deviation = r.final_com_deviation;
   t.max_com_deviation = r.max_com_deviation;
-  t.recovered = !t.fell && r.status == RunStatus::Completed &&
-                r.final_com_deviation < def.com_tolerance;
+  // a walk is recovered when it lands every planned step and does not fall; its CoM ends
+  // wherever the plan does (walking in place: where it began)
+  if (const std::optional<WalkingFigures> w = loop.walkingFigures()) {
+    t.recovered = !t.fell && r.status == RunStatus::Completed && w->steps_landed == w->steps_planned;
+  } else {
+    t.recovered = !t.fell && r.status == RunStatus::Completed &&
+                  r.final_com_deviation < def.com_tolerance;
+  }
   return t;
 }
 
@@ -277,11 +285,16 @@ void runMaxPushCommand(const MaxPushArgs& args) {
   def.point_L = Eigen::Vector3d(args.point[0], args.point[1], args.point[2]);
   const std::string controller = def.controller.empty() ? scenario.controller.type : def.controller;
   if (!args.quiet) {
-    std::printf("maxpush: %s, controller %s, %.3g s constant push on %s (%.3g, %.3g, %.3g) m at t = %.3g s;\n"
-                "recovered = no fall and CoM within %.3g m of its start %.3g s after the push\n\n",
+    std::printf("maxpush: %s, controller %s, %.3g s constant push on %s (%.3g, %.3g, %.3g) m at t = %.3g s;\n",
                 scenario.name.c_str(), controller.c_str(), def.duration, def.link.c_str(),
-                def.point_L.x(), def.point_L.y(), def.point_L.z(), def.start, def.com_tolerance,
-                def.settle);
+                def.point_L.x(), def.point_L.y(), def.point_L.z(), def.start);
+    if (scenario.gait_timeline) {
+      std::printf("recovered = no fall and every planned step landed, %.3g s after the push and the walk\n\n",
+                  def.settle);
+    } else {
+      std::printf("recovered = no fall and CoM within %.3g m of its start %.3g s after the push\n\n",
+                  def.com_tolerance, def.settle);
+    }
     std::printf("%-4s %15s %12s %15s %12s %7s  %s\n", "dir", "recovered [Ns]", "failed [Ns]",
                 "peak force [N]", "LIPM CP [Ns]", "ratio", "thesis");
     std::fflush(stdout);

@@ -2,12 +2,15 @@
 
 #include <unistd.h>
 
+#include <Eigen/Geometry>
+
 #include <chrono>
 #include <cstdio>
 #include <optional>
 
 #include "app/runner/run_summary.hpp"
 #include "app/runner/tick_log.hpp"
+#include "control/walking/walking_plan_view.hpp"
 #include "engine/log/atomic_file.hpp"
 #include "engine/log/csv_writer.hpp"
 
@@ -37,6 +40,23 @@ class ProgressBar {
   bool enabled_;
   double last_draw_ = -1.0;
 };
+
+// the plan's footsteps, the two start soles first (step -1): the sole rectangle's centre
+// and heading, its size, and the planned touchdown
+void writeFootstepsCsv(const std::filesystem::path& path, const control::WalkingPlanView& plan) {
+  engine::CsvWriter csv(path, {"step", "side", "x", "y", "yaw", "length", "width", "t_touchdown"});
+  const control::SoleRectangle& r = plan.sole;
+  const Eigen::Vector2d c_S = r.center();
+  Eigen::VectorXd row(8);
+  for (std::size_t k = 0; k < plan.footsteps.size(); ++k) {
+    const control::PlannedFootstep& f = plan.footsteps[k];
+    const Eigen::Vector2d c_W = f.pose.p_W + Eigen::Rotation2Dd(f.pose.yaw) * c_S;
+    row << (k < 2 ? -1.0 : static_cast<double>(k - 2)), (f.side == control::Side::Left ? 0.0 : 1.0), c_W.x(),
+        c_W.y(), f.pose.yaw, r.x_max - r.x_min, r.y_max - r.y_min, f.t_touchdown;
+    csv.writeRow(row);
+  }
+  csv.commit();
+}
 
 }  // namespace
 
@@ -83,6 +103,9 @@ RunResult runHeadless(SimLoop& loop, const RunOptions& options) {
   result.summary_json = summaryJson(loop, result);
   if (!options.out_dir.empty()) {
     if (log) log->commit();
+    if (const control::WalkingPlanView* plan = loop.controller().walkingPlan()) {
+      writeFootstepsCsv(options.out_dir / "footsteps.csv", *plan);
+    }
     engine::writeFileAtomic(options.out_dir / "summary.json", result.summary_json);
   }
   return result;

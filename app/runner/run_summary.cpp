@@ -51,6 +51,28 @@ std::string summaryJson(const SimLoop& loop, const RunResult& result) {
   j.key("first_wall_contact_time");
   loop.firstWallContact() >= 0.0 ? j.value(loop.firstWallContact()) : j.null();
   j.key("max_wall_force").value(loop.maxWallForce());
+  if (const std::optional<WalkingFigures> w = loop.walkingFigures()) {
+    j.key("walking").beginObject();
+    j.key("steps_planned").value(static_cast<double>(w->steps_planned));
+    j.key("steps_landed").value(static_cast<double>(w->steps_landed));
+    j.key("max_landing_error").value(w->max_landing_error);
+    j.key("early_touchdowns").value(static_cast<double>(w->early_touchdowns));
+    j.key("late_touchdowns").value(static_cast<double>(w->late_touchdowns));
+    j.key("missing_touchdowns").value(static_cast<double>(w->missing_touchdowns));
+    j.key("unexpected_liftoffs").value(static_cast<double>(w->unexpected_liftoffs));
+    j.key("max_plan_delay").value(w->max_plan_delay);
+    j.key("zmp_rmse").value(w->zmp_rmse_norm);
+    j.key("zmp_rmse_x").value(w->zmp_rmse.x());
+    j.key("zmp_rmse_y").value(w->zmp_rmse.y());
+    j.key("com_rmse_x").value(w->com_rmse.x());
+    j.key("com_rmse_y").value(w->com_rmse.y());
+    j.key("max_ik_residual").value(w->max_ik_residual);
+    j.key("feedforward_fallbacks").value(static_cast<double>(w->feedforward_fallbacks));
+    j.key("contact_changes").value(static_cast<double>(w->contact_changes));
+    j.key("max_torque_jump_at_switch").value(w->max_torque_jump_at_switch);
+    j.key("max_torque_jump_elsewhere").value(w->max_torque_jump_elsewhere);
+    j.endObject();
+  }
   j.key("wall_time").value(result.wall_time);
   j.key("real_time_factor").value(result.real_time_factor);
   j.endObject();

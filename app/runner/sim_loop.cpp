@@ -74,6 +74,16 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   sole_on_ground_[1] = scenario_.right_support;
   p_WCom0_ = control::centerOfMass(model, data_, record_.q);
   record_.p_WCom = p_WCom0_;
+  if (scenario_.gait_timeline && controller_->walkingPlan() != nullptr) {
+    walking_metrics_.emplace(*controller_, model.nj, scenario_.world.dt, scenario_.gait_timeline->t_start,
+                             scenario_.gait_timeline->t_end,
+                             static_cast<int>(scenario_.walking_plan->steps.size()));
+  }
+}
+
+std::optional<WalkingFigures> SimLoop::walkingFigures() const {
+  if (!walking_metrics_) return std::nullopt;
+  return walking_metrics_->figures();
 }
 
 SimLoop::~SimLoop() = default;
@@ -214,6 +224,10 @@ void SimLoop::tick() {
   ++ticks_;
   measure();
   detectFall();
+  // the walk's figures stop at a fall: what follows is not walking
+  if (walking_metrics_ && !fall_.fell && numerical_failure_.empty()) {
+    walking_metrics_->add(record_.t, record_.tau_desired, world_->contacts().zmp_W, record_.p_WCom);
+  }
 }
 
 void SimLoop::measure() {

@@ -3,6 +3,7 @@
 // headless CLI and the GUI. It owns the world and the controller of one scenario run.
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "control/actuator/torque_loop.hpp"
 #include "control/controller/controller.hpp"
 #include "control/model/data.hpp"
+#include "app/runner/walking_metrics.hpp"
 #include "engine/scenario/scenario_def.hpp"
 #include "engine/world/physics_world.hpp"
 
@@ -106,6 +108,8 @@ class SimLoop {
   /// The measured ZMP of the last 1.5 s, oldest first, every 20 ms while it exists [m].
   std::vector<Eigen::Vector2d> zmpTrail() const;
   std::string numericalFailure() const { return numerical_failure_; }
+  /// The walk's figures so far (a scenario with a gait section); none otherwise.
+  std::optional<WalkingFigures> walkingFigures() const;
 
  private:
   void sense();
@@ -148,6 +152,7 @@ class SimLoop {
   control::TorqueLoopDef loop_def_;        // built from them
   control::JointSensingDef sensing_def_;
   std::size_t next_event_ = 0;    // first scenario event not yet applied
+  std::optional<WalkingMetrics> walking_metrics_;  // with a gait section
 };
 
 const char* toString(RunStatus status);

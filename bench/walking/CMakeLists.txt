@@ -1,1 +1,2 @@
 pushsim_add_bench(walking_bench SOURCES walking_bench.cpp LIBS pushsim_control)
+pushsim_add_bench(walking_stack_bench SOURCES walking_stack_bench.cpp LIBS pushsim_runner)

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/controller/gain_library.hpp"
 #include "control/controller/lqr_params.hpp"
 #include "control/model/configuration.hpp"
 #include "control/model/kinematics.hpp"
@@ -32,7 +33,6 @@ OneFootLaw makeLaw(const ControllerContext& ctx, LqrCost cost, const ParamValues
                    Stance stance, const Eigen::Vector3d& p_WCom_target) {
   const Model& model = *ctx.model;
   const bool left = stance == Stance::Left;
-  const std::string& swing_sole = left ? ctx.right_sole_frame : ctx.left_sole_frame;
   const char* side = left ? "left" : "right";
   const std::vector<std::string> soles = {ctx.left_sole_frame, ctx.right_sole_frame};
   const Eigen::Vector3d lift(0.0, 0.0, param(params, "swing_lift"));
@@ -57,25 +57,23 @@ OneFootLaw makeLaw(const ControllerContext& ctx, LqrCost cost, const ParamValues
   law.dq_lower = difference(model, up.q, down.q);
   law.dq_recenter = difference(model, down.q, ctx.q_ref);
 
-  ParamValues p = params;
-  for (const int j : model.chainJoints(model.frameIndex(swing_sole))) p.at("R")[j] *= param(params, "swing_leg_R");
-  LqrProblem problem = lqrProblemFromParams(law.ctx, cost, p);
-  FrameLqrWeights sole;
-  sole.frame = swing_sole;
-  sole.pose.setConstant(param(params, "swing_sole_weight"));
-  sole.rate.setConstant(param(params, "swing_sole_rate_weight"));
-  problem.frame_costs.push_back(sole);
-  law.gains = std::make_shared<const LqrGains>(designLqr(model, problem));
-  if (law.gains->status != LqrStatus::Ok) {
-    throw std::invalid_argument(std::string("one-foot recovery: the design on the ") + side +
-                                " foot failed (" + toString(law.gains->status) +
-                                "): " + law.gains->message);
+  // the one-foot design of the gain library (swing-sole cost, swing leg's R, the stance
+  // foot's CoP clamp with its own margin), at the lifted posture
+  GainPoseDef pose;
+  pose.support = left ? SupportState::Left : SupportState::Right;
+  pose.q = up.q;
+  pose.left_share = param(params, "left_load_share");
+  pose.label = std::string("one foot, ") + side;
+  GainSet set;
+  try {
+    set = designGainSet(ctx, cost, params, pose);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("one-foot recovery: the design on the ") + side + " foot failed: " +
+                                e.what());
   }
-  // the stance foot's CoP clamp has its own margin (docs/lqr.md)
-  ParamValues guard_params = params;
-  guard_params.at("cop_margin")[0] = param(params, "one_foot_cop_margin");
-  law.cop_guard = copGuardFromParams(law.ctx, guard_params);
-  law.wrench_guard = wrenchGuardFromParams(law.ctx, params);
+  law.gains = std::move(set.gains);
+  law.cop_guard = std::move(set.cop_guard);
+  law.wrench_guard = std::move(set.wrench_guard);
   return law;
 }
 

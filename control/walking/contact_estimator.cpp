@@ -33,6 +33,9 @@ ContactEvent classifyChange(const ContactEstimatorDef& def, FootContactState& s,
       s.progress = SwingProgress::Airborne;
       e.kind = ContactEventKind::Liftoff;
       e.offset = e.t - plan.t_liftoff;
+    } else if (plan.phase == FootPlanPhase::Unloaded) {
+      e.kind = ContactEventKind::None;
+      e.offset = kNoPlannedTime;
     } else {
       e.kind = ContactEventKind::UnexpectedLiftoff;
       e.offset = kNoPlannedTime;

@@ -21,6 +21,7 @@
 //     once per swing
 //   - stance, or swing after its touchdown:  off -> UnexpectedLiftoff (the foot lost contact
 //     against the plan); on again -> Touchdown with timing Unplanned
+//   - unloaded:  off -> no event; on again -> Touchdown with timing Unplanned
 // A swing is told apart from the next by its planned lift-off time: replanning may move the
 // touchdown of a swing under way (offsets and fractions use the latest plan), not its lift-off.
 // Pass Swing as soon as the plan starts unloading the foot, if that is before its lift-off;
@@ -58,7 +59,10 @@ ContactEstimatorDef defaultContactEstimatorDef();
 ///   if a value is not finite or out of the range given beside it.
 void validateContactEstimatorDef(const ContactEstimatorDef& def);
 
-enum class FootPlanPhase { Stance = 0, Swing = 1 };
+// Unloaded: the foot stands but the plan puts no weight on it (a foot just landed, before
+// the double support shifts the weight onto it): its force can drop below liftoff_force on the
+// ground, so losing contact then is no event, and regaining it is a Touchdown (Unplanned)
+enum class FootPlanPhase { Stance = 0, Swing = 1, Unloaded = 2 };
 
 /// What the plan expects of one foot at this tick.
 struct FootPlan {
@@ -68,6 +72,7 @@ struct FootPlan {
 };
 
 inline FootPlan stancePlan() { return {}; }
+inline FootPlan unloadedPlan() { return {FootPlanPhase::Unloaded, 0.0, 0.0}; }
 inline FootPlan swingPlan(double t_liftoff, double t_touchdown) {
   return {FootPlanPhase::Swing, t_liftoff, t_touchdown};
 }

@@ -35,6 +35,9 @@ struct FootstepPlan {
   double initial_double_support = 1.0;  // shift onto the first stance foot, > 0 [s]
   double final_double_support = 1.0;    // recentre after the last step, > 0 [s]
   std::vector<Footstep> steps;
+  // false: the feet stay on the ground and only the weight moves from foot to foot, on the
+  // same timeline (thesis Table 4.1's side-to-side ZMP without contact switching)
+  bool lift_feet = true;
 };
 
 /// The timing every generated step shares (thesis walking: 1.0 s single, 0.1 s double).

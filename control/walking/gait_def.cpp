@@ -92,6 +92,9 @@ std::optional<FirstFoot> parseFirstFoot(std::string_view name) {
 std::vector<DefProblem> gaitDefProblems(const GaitDef& def) {
   std::vector<DefProblem> out;
   const GaitPattern p = def.pattern;
+  if (!def.lift && p != GaitPattern::InPlace) {
+    out.push_back({"lift", std::string("false applies to pattern in_place only, got ") + toString(p)});
+  }
   if (p != GaitPattern::List) {
     if (def.distance && !takesDistance(p)) {
       out.push_back({"distance", std::string("does not apply to pattern ") + toString(p) +
@@ -204,7 +207,11 @@ FootstepPlan makeFootstepPlan(const GaitDef& def, const SolePose2 start[2]) {
     length = *def.distance / distanceSegments(*def.distance, def.step_length);
   }
   switch (def.pattern) {
-    case GaitPattern::InPlace: return walkInPlace(start, steps, first, timing);
+    case GaitPattern::InPlace: {
+      FootstepPlan plan = walkInPlace(start, steps, first, timing);
+      plan.lift_feet = def.lift;
+      return plan;
+    }
     case GaitPattern::Forward: return walkStraight(start, steps, length, width, first, timing);
     case GaitPattern::Backward: return walkStraight(start, steps, -length, width, first, timing);
     case GaitPattern::SidewaysLeft:

@@ -62,6 +62,7 @@ struct GaitDef {
   FirstFoot first_foot = FirstFoot::Auto;  // auto: left, or the leading side for sideways
                                            // and turning
   double wall_clearance = 0.35;     // [m] thesis sec. 5.4.2
+  bool lift = true;                 // in_place only: false shifts the weight without steps
   std::vector<GaitListStep> list;   // pattern List only
   StepReachDef reach;
 };

@@ -1,6 +1,7 @@
 #include "control/walking/walking_phase.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace pushsim::control {
 
@@ -21,8 +22,11 @@ WalkingPhaseEvents advanceWalkingPhase(const ContactEstimatorDef& def, const Foo
   const GaitPhase& phase = timeline.phases[static_cast<size_t>(st.phase_hint)];
 
   // the plan's single support of the next step lifts its swing foot off now
-  if (st.support == SupportState::Double && phase.type != GaitPhaseType::DoubleSupport &&
-      phase.step == st.next_step) {
+  if (!plan.lift_feet) {
+    // the weight moves, the feet stay: the plan's steps only pass
+    if (phase.type != GaitPhaseType::DoubleSupport && phase.step >= st.next_step) st.next_step = phase.step + 1;
+  } else if (st.support == SupportState::Double && phase.type != GaitPhaseType::DoubleSupport &&
+             phase.step == st.next_step) {
     const Side swing = *swingSide(phase.type);
     st.support = standingOn(otherSide(swing));
     st.swing_step = phase.step;
@@ -32,6 +36,21 @@ WalkingPhaseEvents advanceWalkingPhase(const ContactEstimatorDef& def, const Foo
   }
 
   // the estimator times the swing on the simulation's clock: it does not stop for a late foot
+  const GaitPhase* next = nullptr;
+  std::optional<Side> next_swing;
+  const std::size_t following = static_cast<size_t>(st.phase_hint) + 1;
+  if (plan.lift_feet && st.support == SupportState::Double && phase.type == GaitPhaseType::DoubleSupport &&
+      following < timeline.phases.size()) {
+    next = &timeline.phases[following];
+    // only in the second half of the double support: earlier the weight is still shifting
+    const bool shifted = t_plan >= phase.t_begin + 0.5 * phase.duration();
+    if (next->step == st.next_step && shifted) next_swing = swingSide(next->type);
+  }
+  std::optional<Side> landed;
+  if (plan.lift_feet && st.support == SupportState::Double && phase.type == GaitPhaseType::DoubleSupport &&
+      st.next_step > 0 && t_plan < phase.t_begin + 0.5 * phase.duration()) {
+    landed = plan.steps[static_cast<size_t>(st.next_step - 1)].side;
+  }
   std::array<FootContactInput, 2> input;
   for (const Side side : {Side::Left, Side::Right}) {
     FootContactInput& in = input[static_cast<size_t>(index(side))];
@@ -40,6 +59,14 @@ WalkingPhaseEvents advanceWalkingPhase(const ContactEstimatorDef& def, const Foo
     if (st.support != SupportState::Double && side == swingFoot(st.support)) {
       const double T = plan.steps[static_cast<size_t>(st.swing_step)].single_support;
       in.plan = swingPlan(st.t_liftoff, st.t_liftoff + T);
+    } else if (next_swing && *next_swing == side) {
+      // late in a double support the weight has left the foot that swings next: it may come
+      // off the ground a little before its lift-off, which is no unexpected lift-off
+      in.plan = swingPlan(next->t_begin + st.plan_delay, next->t_end + st.plan_delay);
+    } else if (landed && *landed == side) {
+      // early in the double support after a touchdown the weight has not come to the landed
+      // foot yet: resting on the ground it may carry less than liftoff_force
+      in.plan = unloadedPlan();
     }
   }
   const ContactEstimate est = updateContacts(def, st.contacts, t, input);

@@ -12,6 +12,7 @@
 // the stance foot; the delay this adds shifts the rest of the plan. An early touchdown keeps
 // the clock: the robot stands in double support, the ZMP reference still on the old stance
 // foot until the plan's double support begins.
+// A plan that keeps the feet down (FootstepPlan::lift_feet false) stays in Double throughout.
 #include <Eigen/Core>
 #include <array>
 

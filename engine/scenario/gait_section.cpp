@@ -20,7 +20,7 @@ const std::vector<std::string> kCommonKeys = {
 // the keys a pattern adds to the common ones
 std::vector<std::string> patternKeys(GaitPattern p) {
   switch (p) {
-    case GaitPattern::InPlace: return {"first_foot"};
+    case GaitPattern::InPlace: return {"first_foot", "lift"};
     case GaitPattern::Forward:
     case GaitPattern::Backward:
     case GaitPattern::SidewaysLeft:
@@ -149,6 +149,7 @@ control::GaitDef loadGaitSection(const YamlNode& gait) {
   def.initial_double_support = gait.getDouble("initial_double_support", def.initial_double_support);
   def.final_double_support = gait.getDouble("final_double_support", def.final_double_support);
   def.wall_clearance = gait.getDouble("wall_clearance", def.wall_clearance);
+  def.lift = gait.getBool("lift", def.lift);
   if (gait.has("first_foot")) {
     const YamlNode f = gait.child("first_foot");
     const std::optional<control::FirstFoot> first = control::parseFirstFoot(f.asString());

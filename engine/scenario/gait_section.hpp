@@ -28,6 +28,8 @@
 //     initial_double_support: 1.0  # [s] > 0 [1.0]
 //     final_double_support: 1.0    # [s] > 0 [1.0]
 //     wall_clearance: 0.35   # [m] >= 0, least distance of every sole from the wall's face
+//     lift: true             # in_place: false keeps both feet down and moves only the
+//                            # weight, foot to foot on the same timeline [true]
 //     reach:                 # where a step may land from the stance sole (control::StepReachDef)
 //       forward: 0.35        # [m]
 //       backward: 0.25       # [m]

@@ -394,6 +394,7 @@ std::string gaitSection(const Scenario& s) {
   out += "  initial_double_support: " + num(g.initial_double_support, "initial_double_support") + "\n";
   out += "  final_double_support: " + num(g.final_double_support, "final_double_support") + "\n";
   out += "  wall_clearance: " + num(g.wall_clearance, "wall_clearance") + "\n";
+  if (!g.lift) out += "  lift: false\n";
   const control::StepReachDef& r = g.reach;
   out += "  reach: {forward: " + num(r.forward, "reach.forward") + ", backward: " + num(r.backward, "reach.backward") +
          ", width_min: " + num(r.width_min, "reach.width_min") + ", width_max: " + num(r.width_max, "reach.width_max") +

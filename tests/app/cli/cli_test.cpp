@@ -197,5 +197,36 @@ TEST(Cli, MaxPushBracketsTheLimitAndWritesCsv) {
                        " --dir z").exit_code, 2);
 }
 
+// a gait that breaks its rules is bad input: exit 2 with the file, line, column and key
+TEST(Cli, BadGaitExitsWithTwoAndNamesTheKey) {
+  TempDir dir;
+  const std::string head = "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                           "\n  posture: stand_centered\nworld:\n  wall:\n    position: [0.0, 0.65, 1.0]\n"
+                           "controller:\n  type: walking_lqr\ngait:\n  pattern: in_place\n  steps: 4\n";
+  const std::string negative = dir.write("negative.yaml", head + "  single_support: -0.5\n");
+  Outcome o = runPushsim("run " + negative + " --out " + (dir.path() / "a").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("negative.yaml:12:19: gait.single_support"), std::string::npos) << o.output;
+
+  // a step list whose second step lands 0.3 m from the wall's face (clearance 0.35 m)
+  const std::string list =
+      "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+      "\n  posture: stand_centered\nworld:\n  wall:\n    position: [0.0, 0.65, 1.0]\n"
+      "controller:\n  type: walking_lqr\ngait:\n  pattern: list\n  steps:\n"
+      "    - {side: right, x: 0.1, y: -0.1}\n    - {side: left, x: 0.2, y: 0.3}\n";
+  o = runPushsim("run " + dir.write("wall.yaml", list) + " --out " + (dir.path() / "b").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("wall.yaml:13:7: gait.steps[1]"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("wall"), std::string::npos) << o.output;
+
+  // a gait without the walking controller says which controller it needs
+  const std::string standing = dir.write(
+      "standing.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                           "\ngait:\n  pattern: in_place\n  steps: 2\n");
+  o = runPushsim("run " + standing + " --out " + (dir.path() / "c").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("walking_lqr"), std::string::npos) << o.output;
+}
+
 }  // namespace
 }  // namespace pushsim

@@ -1,1 +1,1 @@
-pushsim_add_test(runner_tests SOURCES sim_loop_test.cpp LIBS pushsim_runner)
+pushsim_add_test(runner_tests SOURCES sim_loop_test.cpp walking_metrics_test.cpp LIBS pushsim_runner)

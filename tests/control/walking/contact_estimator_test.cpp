@@ -320,6 +320,19 @@ TEST(ContactEstimator, StanceFootLosingItsForceIsAnUnexpectedLiftoff) {
   EXPECT_TRUE(tr.last.in_contact);
 }
 
+// the same force under an unloaded plan (a landed foot before the weight comes to it): the
+// flag follows the force, but losing contact is no event; the weight coming is a touchdown
+TEST(ContactEstimator, AnUnloadedFootLosingItsForceIsNoEvent) {
+  const ContactEstimatorDef d = defaultContactEstimatorDef();
+  const Force lost = [](double t) { return t >= 2.0 && t < 2.5 ? 5.0 : kLoaded; };
+  const Trace tr = run(d, 3.0, lost, [](double t) { return t < 2.5 ? unloadedPlan() : stancePlan(); });
+  EXPECT_FALSE(tr.contact[tickAt(2.0) + 2]);
+  EXPECT_EQ(tr.count(ContactEventKind::UnexpectedLiftoff), 0);
+  ASSERT_EQ(tr.count(ContactEventKind::Touchdown), 1);
+  EXPECT_EQ(tr.events.back().event.timing, TouchdownTiming::Unplanned);
+  EXPECT_TRUE(tr.last.in_contact);
+}
+
 // the swing's plan starts when the double support starts unloading the foot: an early lift-off
 // is a Liftoff with a negative offset; the same force under a stance plan is unexpected
 TEST(ContactEstimator, LiftoffBeforeThePlannedTimeDependsOnWhatThePlanSays) {

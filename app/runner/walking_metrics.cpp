@@ -1,0 +1,125 @@
+#include "app/runner/walking_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace pushsim::app {
+namespace {
+
+int signalIndex(const control::Telemetry& tm, const char* name) {
+  const auto it = std::find(tm.names.begin(), tm.names.end(), name);
+  if (it == tm.names.end()) {
+    throw std::invalid_argument(std::string("walking metrics: the controller publishes no '") + name + "'");
+  }
+  return static_cast<int>(it - tm.names.begin());
+}
+
+}  // namespace
+
+WalkingMetrics::WalkingMetrics(const control::Controller& controller, int nj, double dt, double t_begin,
+                               double t_end, int steps_planned, double switch_window)
+    : tm_(&controller.telemetry()), t_begin_(t_begin), t_end_(t_end), window_(switch_window) {
+  const control::Telemetry& tm = *tm_;
+  sig_support_ = signalIndex(tm, "support");
+  sig_zmp_x_ = signalIndex(tm, "zmp_ref_x");
+  sig_zmp_y_ = signalIndex(tm, "zmp_ref_y");
+  sig_com_x_ = signalIndex(tm, "com_ref_x");
+  sig_com_y_ = signalIndex(tm, "com_ref_y");
+  sig_ik_ = signalIndex(tm, "ik_residual");
+  sig_ff_ = signalIndex(tm, "ff_status");
+  sig_landed_ = signalIndex(tm, "steps_landed");
+  sig_landing_ = signalIndex(tm, "max_landing_error");
+  sig_early_ = signalIndex(tm, "early_touchdowns");
+  sig_late_ = signalIndex(tm, "late_touchdowns");
+  sig_missing_ = signalIndex(tm, "missing_touchdowns");
+  sig_unexpected_ = signalIndex(tm, "unexpected_liftoffs");
+  sig_delay_ = signalIndex(tm, "plan_delay");
+  f_.steps_planned = steps_planned;
+  tau_last_ = Eigen::VectorXd::Zero(nj);
+  const std::size_t n = static_cast<std::size_t>(std::ceil(switch_window / dt)) + 2;
+  pending_jump_.assign(n, 0.0);
+  pending_t_.assign(n, 0.0);
+  last_support_ = tm.values[sig_support_];
+}
+
+void WalkingMetrics::add(double t, const Eigen::VectorXd& tau_desired, const Eigen::Vector3d& p_WZmp,
+                         const Eigen::Vector3d& p_WCom) {
+  const Eigen::VectorXd& v = tm_->values;
+  const int cap = static_cast<int>(pending_jump_.size());
+  if (v[sig_support_] != last_support_) {
+    ++f_.contact_changes;
+    last_support_ = v[sig_support_];
+    t_switch_ = t;
+    // the jumps just before the switch belong to it
+    for (int i = 0; i < pending_count_; ++i) {
+      const int k = (pending_first_ + i) % cap;
+      if (t - pending_t_[k] <= window_) {
+        f_.max_torque_jump_at_switch = std::max(f_.max_torque_jump_at_switch, pending_jump_[k]);
+      } else {
+        f_.max_torque_jump_elsewhere = std::max(f_.max_torque_jump_elsewhere, pending_jump_[k]);
+      }
+    }
+    pending_count_ = 0;
+  }
+  if (have_last_) {
+    const double jump = (tau_desired - tau_last_).cwiseAbs().maxCoeff();
+    if (t_switch_ >= 0.0 && t - t_switch_ <= window_) {
+      f_.max_torque_jump_at_switch = std::max(f_.max_torque_jump_at_switch, jump);
+    } else {
+      // older jumps leave the window unclaimed by a switch
+      while (pending_count_ > 0 && (t - pending_t_[pending_first_] > window_ || pending_count_ == cap)) {
+        f_.max_torque_jump_elsewhere = std::max(f_.max_torque_jump_elsewhere, pending_jump_[pending_first_]);
+        pending_first_ = (pending_first_ + 1) % cap;
+        --pending_count_;
+      }
+      const int k = (pending_first_ + pending_count_) % cap;
+      pending_jump_[k] = jump;
+      pending_t_[k] = t;
+      ++pending_count_;
+    }
+  }
+  tau_last_ = tau_desired;
+  have_last_ = true;
+
+  if (t >= t_begin_ && t <= t_end_) {
+    const Eigen::Vector2d e_com = p_WCom.head<2>() - Eigen::Vector2d(v[sig_com_x_], v[sig_com_y_]);
+    com_sq_ += e_com.cwiseAbs2();
+    if (p_WZmp.allFinite()) {
+      const Eigen::Vector2d e_zmp = p_WZmp.head<2>() - Eigen::Vector2d(v[sig_zmp_x_], v[sig_zmp_y_]);
+      zmp_sq_ += e_zmp.cwiseAbs2();
+      ++zmp_samples_;
+    }
+    ++f_.samples;
+    f_.max_ik_residual = std::max(f_.max_ik_residual, v[sig_ik_]);
+    if (v[sig_ff_] != 0.0) ++f_.feedforward_fallbacks;
+  }
+  f_.max_plan_delay = std::max(f_.max_plan_delay, v[sig_delay_]);
+  f_.steps_landed = static_cast<int>(v[sig_landed_]);
+  f_.max_landing_error = v[sig_landing_];
+  f_.early_touchdowns = static_cast<int>(v[sig_early_]);
+  f_.late_touchdowns = static_cast<int>(v[sig_late_]);
+  f_.missing_touchdowns = static_cast<int>(v[sig_missing_]);
+  f_.unexpected_liftoffs = static_cast<int>(v[sig_unexpected_]);
+}
+
+WalkingFigures WalkingMetrics::figures() const {
+  WalkingFigures f = f_;
+  const int cap = static_cast<int>(pending_jump_.size());
+  for (int i = 0; i < pending_count_; ++i) {
+    f.max_torque_jump_elsewhere = std::max(f.max_torque_jump_elsewhere, pending_jump_[(pending_first_ + i) % cap]);
+  }
+  if (f.samples > 0) {
+    const double n = static_cast<double>(f.samples);
+    f.com_rmse = (com_sq_ / n).cwiseSqrt();
+  }
+  if (zmp_samples_ > 0) {
+    const double n = static_cast<double>(zmp_samples_);
+    f.zmp_rmse = (zmp_sq_ / n).cwiseSqrt();
+    f.zmp_rmse_norm = std::sqrt(zmp_sq_.sum() / n);
+  }
+  return f;
+}
+
+}  // namespace pushsim::app

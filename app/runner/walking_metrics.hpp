@@ -1,0 +1,65 @@
+#pragma once
+// How well a walk went, accumulated tick by tick from the walking controller's telemetry and
+// the simulator's measurements: the figures of docs/walking.md's tables and summary.json's
+// "walking" object. Allocation-free per tick.
+#include <Eigen/Core>
+#include <vector>
+
+#include "control/controller/controller.hpp"
+
+namespace pushsim::app {
+
+struct WalkingFigures {
+  int steps_planned = 0;
+  int steps_landed = 0;
+  double max_landing_error = 0.0;   // horizontal distance of a landed sole from its plan [m]
+  int early_touchdowns = 0, late_touchdowns = 0, missing_touchdowns = 0, unexpected_liftoffs = 0;
+  double max_plan_delay = 0.0;      // how far the plan clock was held back for late feet [s]
+  // tracking over the walk (from the gait's start to its end, or to a fall)
+  int samples = 0;                  // ticks in the walk
+  Eigen::Vector2d zmp_rmse = Eigen::Vector2d::Zero();  // measured ZMP - reference, x y [m]
+  Eigen::Vector2d com_rmse = Eigen::Vector2d::Zero();  // measured CoM - reference, x y [m]
+  double zmp_rmse_norm = 0.0;       // sqrt(mean |e|^2) of the horizontal ZMP error [m]
+  double max_ik_residual = 0.0;
+  int feedforward_fallbacks = 0;    // ticks whose force split was not the exact QP
+  // largest per-tick change of any desired joint torque within `switch_window` of a change
+  // of support (lift-off or touchdown), and away from them [N m]
+  double max_torque_jump_at_switch = 0.0;
+  double max_torque_jump_elsewhere = 0.0;
+  int contact_changes = 0;
+};
+
+class WalkingMetrics {
+ public:
+  /// @pre the controller publishes the walking telemetry (walkingPlan() != nullptr).
+  /// Samples from t_begin to t_end [s] count in the tracking figures.
+  WalkingMetrics(const control::Controller& controller, int nj, double dt, double t_begin,
+                 double t_end, int steps_planned, double switch_window = 0.03);
+
+  /// After each tick: the time at its end [s], the desired torque [N m], the measured ZMP
+  /// (NaN without ground contact) and CoM [m].
+  void add(double t, const Eigen::VectorXd& tau_desired, const Eigen::Vector3d& p_WZmp,
+           const Eigen::Vector3d& p_WCom);
+
+  /// The figures so far (the last jumps still waiting for a switch count as "elsewhere").
+  WalkingFigures figures() const;
+
+ private:
+  const control::Telemetry* tm_;
+  int sig_support_, sig_zmp_x_, sig_zmp_y_, sig_com_x_, sig_com_y_, sig_ik_, sig_ff_;
+  int sig_landed_, sig_landing_, sig_early_, sig_late_, sig_missing_, sig_unexpected_, sig_delay_;
+  double t_begin_, t_end_;
+  WalkingFigures f_;
+  Eigen::Vector2d zmp_sq_ = Eigen::Vector2d::Zero(), com_sq_ = Eigen::Vector2d::Zero();
+  int zmp_samples_ = 0;  // ticks with a measured ZMP
+  Eigen::VectorXd tau_last_;
+  bool have_last_ = false;
+  double last_support_ = 0.0;
+  double t_switch_ = -1.0;
+  double window_;
+  // the jumps of the last switch_window seconds not yet classified, a ring
+  std::vector<double> pending_jump_, pending_t_;
+  int pending_first_ = 0, pending_count_ = 0;
+};
+
+}  // namespace pushsim::app

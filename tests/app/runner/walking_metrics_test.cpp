@@ -1,0 +1,90 @@
+// WalkingMetrics on a scripted telemetry stream: RMSEs against closed forms, the torque
+// jumps sorted into "at a contact change" and "elsewhere" by their distance in time.
+#include "app/runner/walking_metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace pushsim::app {
+namespace {
+
+// publishes whatever the test writes into its telemetry
+class ScriptedWalker final : public control::Controller {
+ public:
+  ScriptedWalker() {
+    for (const char* n : {"support", "zmp_ref_x", "zmp_ref_y", "com_ref_x", "com_ref_y", "ik_residual",
+                          "ff_status", "steps_landed", "max_landing_error", "early_touchdowns",
+                          "late_touchdowns", "missing_touchdowns", "unexpected_liftoffs", "plan_delay"}) {
+      tm.add(n);
+    }
+  }
+  std::string_view type() const override { return "scripted"; }
+  ParamUpdate prepareParams(const control::ParamValues&) const override { return {}; }
+  void step(const control::Sensors&, control::Command&) override {}
+  const control::Telemetry& telemetry() const override { return tm; }
+  void set(const char* name, double value) {
+    for (std::size_t i = 0; i < tm.names.size(); ++i) {
+      if (tm.names[i] == name) tm.values[static_cast<Eigen::Index>(i)] = value;
+    }
+  }
+  control::Telemetry tm;
+};
+
+TEST(WalkingMetrics, RmseOfConstantOffsetsAndNoContactTicksLeftOut) {
+  ScriptedWalker w;
+  WalkingMetrics m(w, 1, 1e-3, 0.0, 1.0, 4);
+  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(1);
+  for (int k = 1; k <= 100; ++k) {
+    const double t = k * 1e-3;
+    // the ZMP 3 mm off in x and 4 mm in y; every other tick no ground contact (NaN)
+    const Eigen::Vector3d zmp = k % 2 ? Eigen::Vector3d(0.003, 0.004, 0.0) : Eigen::Vector3d::Constant(NAN);
+    m.add(t, tau, zmp, Eigen::Vector3d(0.0, (k % 2 ? 0.001 : -0.001), 0.8));
+  }
+  const WalkingFigures f = m.figures();
+  EXPECT_EQ(f.samples, 100);
+  EXPECT_NEAR(f.zmp_rmse.x(), 0.003, 1e-15);
+  EXPECT_NEAR(f.zmp_rmse.y(), 0.004, 1e-15);
+  EXPECT_NEAR(f.zmp_rmse_norm, 0.005, 1e-15);
+  EXPECT_NEAR(f.com_rmse.y(), 0.001, 1e-15);
+  EXPECT_EQ(f.com_rmse.x(), 0.0);
+  EXPECT_EQ(f.steps_planned, 4);
+}
+
+TEST(WalkingMetrics, JumpsNearASwitchCountAtTheSwitchBeforeOrAfterIt) {
+  ScriptedWalker w;
+  const double dt = 1e-3;
+  WalkingMetrics m(w, 2, dt, 0.0, 10.0, 1, 0.03);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(2);
+  const Eigen::Vector3d zmp = Eigen::Vector3d::Zero(), com = Eigen::Vector3d::Zero();
+  // tick k at t = k dt: a 5 N m jump at k = 100 (far from any switch), a 20 N m jump at
+  // k = 480 (20 ms before the switch at k = 500), a 7 N m jump at k = 520 (20 ms after) and
+  // a 9 N m jump at k = 560 (60 ms after)
+  for (int k = 1; k <= 700; ++k) {
+    if (k == 100) tau[0] += 5.0;
+    if (k == 480) tau[1] -= 20.0;
+    if (k == 520) tau[0] += 7.0;
+    if (k == 560) tau[1] += 9.0;
+    if (k == 500) w.set("support", 1.0);
+    m.add(k * dt, tau, zmp, com);
+  }
+  WalkingFigures f = m.figures();
+  EXPECT_EQ(f.contact_changes, 1);
+  EXPECT_DOUBLE_EQ(f.max_torque_jump_at_switch, 20.0);
+  EXPECT_DOUBLE_EQ(f.max_torque_jump_elsewhere, 9.0);
+}
+
+TEST(WalkingMetrics, RejectsAControllerWithoutWalkingTelemetry) {
+  class Standing final : public control::Controller {
+   public:
+    std::string_view type() const override { return "standing"; }
+    ParamUpdate prepareParams(const control::ParamValues&) const override { return {}; }
+    void step(const control::Sensors&, control::Command&) override {}
+    const control::Telemetry& telemetry() const override { return tm; }
+    control::Telemetry tm;
+  } standing;
+  EXPECT_THROW(WalkingMetrics(standing, 1, 1e-3, 0.0, 1.0, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pushsim::app
