@@ -8,6 +8,7 @@
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
 #include "control/model/weight_shift_posture.hpp"
+#include "control/walking/footstep_plan.hpp"
 
 namespace pushsim::control {
 namespace {
@@ -19,6 +20,28 @@ std::string label(const char* support, double lateral) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%s, CoM %+.3f m lateral", support, lateral);
   return buf;
+}
+
+// the double-support stances of a plan that differ from the posture's: the left sole's
+// position from the right one's, in their mean heading's frame, minus the posture's own;
+// one entry per 1 cm cell (a walk forward has two: left ahead and right ahead)
+std::vector<Eigen::Vector2d> stanceOffsets(const FootstepPlan& plan, const Eigen::Vector2d& d0) {
+  std::vector<Eigen::Vector2d> out;
+  SolePose2 sole[2] = {plan.start[0], plan.start[1]};
+  auto add = [&] {
+    const double heading = sole[1].yaw + 0.5 * wrapAngle(sole[0].yaw - sole[1].yaw);
+    const Eigen::Vector2d d = Eigen::Rotation2Dd(-heading) * (sole[0].p_W - sole[1].p_W) - d0;
+    if (d.norm() < 0.01) return;
+    for (const Eigen::Vector2d& o : out) {
+      if ((o - d).cwiseAbs().maxCoeff() < 0.01) return;
+    }
+    out.push_back(d);
+  };
+  for (const Footstep& step : plan.steps) {
+    sole[index(step.side)] = step.target;
+    add();
+  }
+  return out;
 }
 
 }  // namespace
@@ -56,15 +79,35 @@ std::vector<GainPoseDef> walkingGainPoses(const ControllerContext& ctx, const Wa
     return r.q;
   };
 
+  // double support: the posture's stance, and every other stance of the plan (the feet
+  // staggered by a step, each moved half the offset so that their midpoint stays)
+  std::vector<Eigen::Vector2d> stances = {Eigen::Vector2d::Zero()};
+  if (ctx.walking_plan && def.plan_stances) {
+    const Eigen::Vector3d lateral = e;
+    const Eigen::Vector3d forward(lateral.y(), -lateral.x(), 0.0);
+    const Eigen::Vector3d d_W = p_WL - p_WR;
+    const Eigen::Vector2d d0(forward.dot(d_W), lateral.dot(d_W));
+    for (const Eigen::Vector2d& d : stanceOffsets(*ctx.walking_plan, d0)) stances.push_back(d);
+  }
   std::vector<GainPoseDef> poses;
-  for (int i = 0; i < n; ++i) {
-    const double y = spread(i, n) * def.double_support_lean * half;
-    GainPoseDef p;
-    p.support = SupportState::Double;
-    p.label = label("double", y);
-    p.q = n == 1 ? ctx.q_ref : reach({none, none}, comAt(y), p.label);
-    p.left_share = std::clamp(0.5 + y / width, 0.0, 1.0);
-    poses.push_back(std::move(p));
+  for (const Eigen::Vector2d& d : stances) {
+    const Eigen::Vector3d forward(e.y(), -e.x(), 0.0);
+    const Eigen::Vector3d half_offset_W = 0.5 * (d.x() * forward + d.y() * e);
+    const bool posture_stance = d.isZero();
+    for (int i = 0; i < n; ++i) {
+      const double y = spread(i, n) * def.double_support_lean * half;
+      GainPoseDef p;
+      p.support = SupportState::Double;
+      p.label = label("double", y);
+      if (!posture_stance) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, ", left sole %+.2f m ahead", d.x());
+        p.label += buf;
+      }
+      p.q = n == 1 && posture_stance ? ctx.q_ref : reach({half_offset_W, -half_offset_W}, comAt(y), p.label);
+      p.left_share = std::clamp(0.5 + y / width, 0.0, 1.0);
+      poses.push_back(std::move(p));
+    }
   }
   for (const Side stance : {Side::Left, Side::Right}) {
     const double sign = stance == Side::Left ? 1.0 : -1.0;

@@ -71,6 +71,10 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"double_support_lean", PShape::Scalar, 1, 0.6, 0.0, 1.0, "-",
        "gain library, 3 or 5 poses: the outermost double-support pose's CoM, as the share of the "
        "way to a sole"},
+      {"plan_stances", PShape::Scalar, 1, 0.0, 0.0, 1.0, "-",
+       "gain library: 1 designs the double-support sets also at every other stance of the plan "
+       "(feet staggered by a step); 0 only at the posture's side-by-side stance (walking forward "
+       "the two gave the same ZMP and CoM tracking, docs/walking.md)"},
       {"blend_time", PShape::Scalar, 1, 0.005, 0.001, 1.0, "s",
        "on a change of gain set the torque blends from the old law to the new over this time; "
        "keep it short: a law designed for a welded foot drives a free one unstably and the other "
@@ -117,6 +121,7 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   }
   d.single_support_lean = get(p, "single_support_lean");
   d.double_support_lean = get(p, "double_support_lean");
+  d.plan_stances = get(p, "plan_stances") >= 0.5;
   d.blend = get(p, "gain_blend") >= 0.5 ? GainBlend::ViaPd : GainBlend::Direct;
   d.blend_time = get(p, "blend_time");
   d.distribution.cop_length = get(p, "ff_cop_length");

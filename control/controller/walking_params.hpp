@@ -36,6 +36,7 @@ struct WalkingControlDef {
   int poses_per_contact = 1;        // 1, 3 or 5 linearizations per contact state
   double single_support_lean = 0.7; // one-foot poses: CoM this share of the way to the stance sole
   double double_support_lean = 0.6; // double-support poses: the outermost CoM shift, as a share
+  bool plan_stances = false;        // double-support poses also at the plan's other stances
   GainBlend blend = GainBlend::Direct;
   double blend_time = 0.005;        // [s]
   // feed-forward contact force distribution in double support

@@ -23,8 +23,12 @@ WalkingPhaseEvents advanceWalkingPhase(const ContactEstimatorDef& def, const Foo
 
   // the plan's single support of the next step lifts its swing foot off now
   if (!plan.lift_feet) {
-    // the weight moves, the feet stay: the plan's steps only pass
+    // the weight moves, the feet stay: a step passes with its single support, and counts as
+    // done once its double support begins (or the final one)
     if (phase.type != GaitPhaseType::DoubleSupport && phase.step >= st.next_step) st.next_step = phase.step + 1;
+    if (phase.type == GaitPhaseType::DoubleSupport && phase.step >= st.steps_landed) {
+      st.steps_landed = std::min(phase.step + 1, static_cast<int>(plan.steps.size()));
+    }
   } else if (st.support == SupportState::Double && phase.type != GaitPhaseType::DoubleSupport &&
              phase.step == st.next_step) {
     const Side swing = *swingSide(phase.type);
@@ -56,7 +60,10 @@ WalkingPhaseEvents advanceWalkingPhase(const ContactEstimatorDef& def, const Foo
     FootContactInput& in = input[static_cast<size_t>(index(side))];
     in.f_normal = f_normal[index(side)];
     in.plan = stancePlan();
-    if (st.support != SupportState::Double && side == swingFoot(st.support)) {
+    if (!plan.lift_feet) {
+      // each foot in turn carries no weight while standing
+      in.plan = unloadedPlan();
+    } else if (st.support != SupportState::Double && side == swingFoot(st.support)) {
       const double T = plan.steps[static_cast<size_t>(st.swing_step)].single_support;
       in.plan = swingPlan(st.t_liftoff, st.t_liftoff + T);
     } else if (next_swing && *next_swing == side) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 
 namespace pushsim::control {
 namespace {
@@ -145,11 +146,20 @@ TEST(WalkingPhase, AStanceFootThatLosesItsLoadIsAnUnexpectedLiftoff) {
 TEST(WalkingPhase, APlanThatKeepsTheFeetDownNeverLiftsOff) {
   PhaseRun run;
   run.plan.lift_feet = false;
-  run.until(4.0, [](double, const WalkingPhaseState&, double f[2]) { f[0] = f[1] = 0.5 * kWeight; });
+  // the weight on the stance foot of each planned single support, nothing on the other
+  run.until(4.0, [&](double t, const WalkingPhaseState&, double f[2]) {
+    const GaitPhase& p = run.timeline.phases[static_cast<size_t>(phaseIndexAt(run.timeline, t))];
+    f[0] = f[1] = 0.5 * kWeight;
+    if (const std::optional<Side> swing = swingSide(p.type)) {
+      f[index(*swing)] = 0.0;
+      f[1 - index(*swing)] = kWeight;
+    }
+  });
   EXPECT_TRUE(run.liftoffs.empty());
   EXPECT_TRUE(run.touchdowns.empty());
   EXPECT_EQ(run.state.support, SupportState::Double);
   EXPECT_EQ(run.state.next_step, 2);  // both steps passed
+  EXPECT_EQ(run.state.steps_landed, 2);
   EXPECT_EQ(run.state.plan_delay, 0.0);
   EXPECT_EQ(run.state.unexpected_liftoffs, 0);
 }
