@@ -74,6 +74,9 @@ def mm(x):
 
 def walking_row(label, s):
     w = s["walking"]
+    if s["fell"]:
+        return (f"| {label} | {w['steps_landed']}/{w['steps_planned']} | yes, at {s['fall_time']:.2f} s "
+                f"({s['fall_reason']}) | - | - | - | - | {s['real_time_factor']:.1f}x |")
     return (f"| {label} | {w['steps_landed']}/{w['steps_planned']} | {'yes' if s['fell'] else 'no'} | "
             f"{mm(w['zmp_rmse'])} | {mm(w['max_landing_error'])} | {mm(w['com_rmse_x'])} / {mm(w['com_rmse_y'])} | "
             f"{w['max_torque_jump_at_switch']:.0f} | {s['real_time_factor']:.1f}x |")
@@ -102,7 +105,7 @@ def timing(out):
 
 def step(out):
     """The longest forward step (20 steps, no wall: the walk runs off its end)."""
-    lengths = [0.1, 0.2, 0.25, 0.3, 0.35]
+    lengths = [0.1, 0.125, 0.14, 0.15, 0.175, 0.2]
     jobs = []
     for length in lengths:
         g = {"pattern": "forward", "steps": 20, "step_length": length, "single_support": 1.0,
@@ -132,8 +135,10 @@ def table41(out):
     print("| SSP / DSP [s] | poses | CoM RMSE x [mm] | CoM RMSE y [mm] | ZMP RMSE [mm] | fell |\n|---|---|---|---|---|---|")
     for (ss, ds, poses), s in zip(cases, parallel(jobs)):
         w = s["walking"]
-        print(f"| {ss} / {ds} | {poses} | {mm(w['com_rmse_x'])} | {mm(w['com_rmse_y'])} | {mm(w['zmp_rmse'])} | "
-              f"{'yes' if s['fell'] else 'no'} |")
+        if s["fell"]:
+            print(f"| {ss} / {ds} | {poses} | - | - | - | yes, at {s['fall_time']:.2f} s |")
+        else:
+            print(f"| {ss} / {ds} | {poses} | {mm(w['com_rmse_x'])} | {mm(w['com_rmse_y'])} | {mm(w['zmp_rmse'])} | no |")
     print()
 
 

@@ -22,6 +22,7 @@ struct PlotArgs {
   std::string x = "t";
   std::vector<std::string> panels;  // comma-separated columns per panel
   std::string title;
+  std::string y_label;
   std::string footsteps;
   double from = -std::numeric_limits<double>::infinity();
   double to = std::numeric_limits<double>::infinity();
@@ -171,7 +172,8 @@ void runPlotCommand(const PlotArgs& args) {
       y_label += (k ? ", " : "") + y_name;
       p.series.push_back(std::move(s));
     }
-    p.y_label = y_label;
+    // several series are named by the legend; a long joined label would run off the axis
+    p.y_label = !args.y_label.empty() ? args.y_label : names.size() == 1 ? y_label : "";
     if (!args.footsteps.empty()) {
       std::vector<engine::PlotSeries> feet = footstepOutlines(args.footsteps);
       p.series.insert(p.series.begin(), feet.begin(), feet.end());
@@ -192,6 +194,7 @@ void registerPlotCommand(CLI::App& app) {
   cmd->add_option("--x", args->x, "column on the horizontal axis")->capture_default_str();
   cmd->add_option("--y", args->panels, "comma-separated columns of one panel (X:Y plots Y against X; --from/--to still select rows by --x); repeat for more panels")->required();
   cmd->add_option("--title", args->title, "figure title");
+  cmd->add_option("--ylabel", args->y_label, "label of every panel's vertical axis (default: the column, if one)");
   cmd->add_option("--footsteps", args->footsteps, "a run's footsteps.csv: sole outlines in every panel")
       ->check(CLI::ExistingFile);
   cmd->add_option("--from", args->from, "smallest x plotted");

@@ -64,8 +64,10 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "is a missing touchdown"},
       {"min_swing_fraction", PShape::Scalar, 1, 0.5, 0.0, 1.0, "-",
        "contact estimator: the earliest share of the swing at which a touchdown counts"},
-      {"poses_per_contact", PShape::Scalar, 1, 1.0, 1.0, 5.0, "-",
-       "gain library: linearization poses per contact state, 1, 3 or 5 (thesis sec. 4.3)"},
+      {"poses_per_contact", PShape::Scalar, 1, 3.0, 1.0, 5.0, "-",
+       "gain library: linearization poses per contact state, 1, 3 or 5 (thesis sec. 4.3); with 1 "
+       "the centred double-support design cannot hold the CoM over one foot for long (it fell in "
+       "the 1.8 s double supports and the thesis Table 4.1 shifts, docs/walking.md)"},
       {"single_support_lean", PShape::Scalar, 1, 0.7, 0.0, 1.0, "-",
        "gain library: the one-foot poses' CoM, as the share of the lateral way to the stance sole"},
       {"double_support_lean", PShape::Scalar, 1, 0.6, 0.0, 1.0, "-",

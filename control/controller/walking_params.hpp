@@ -33,7 +33,7 @@ struct WalkingControlDef {
   double touchdown_timeout = 0.3;   // after the planned touchdown, a missing touchdown [s]
   double min_swing_fraction = 0.5;  // earliest share of the swing a touchdown is accepted at
   // gain library
-  int poses_per_contact = 1;        // 1, 3 or 5 linearizations per contact state
+  int poses_per_contact = 3;        // 1, 3 or 5 linearizations per contact state
   double single_support_lean = 0.7; // one-foot poses: CoM this share of the way to the stance sole
   double double_support_lean = 0.6; // double-support poses: the outermost CoM shift, as a share
   bool plan_stances = false;        // double-support poses also at the plan's other stances

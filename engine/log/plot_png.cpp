@@ -282,10 +282,21 @@ void drawPanel(Canvas& canvas, const LinePlotDef& p, int width, int top, int hei
   const Ticks xt = makeTicks(x_lo, x_hi, 8);
   const Ticks yt = makeTicks(y_lo, y_hi, 6);
 
-  // margins from the text they must hold
+  // margins from the text they must hold; the legend goes right of the axes, where it hides
+  // no data
   const int label_h = kCapHeight * kLabelScale;
+  std::vector<const PlotSeries*> listed;
+  if (p.legend) {
+    for (const PlotSeries& s : p.series) {
+      if (!s.label.empty()) listed.push_back(&s);
+    }
+  }
+  int text_w = 0;
+  for (const PlotSeries* s : listed) text_w = std::max(text_w, textWidth(s->label, kLabelScale));
+  const int row = label_h + 10, swatch = 28;
+  const int box_w = listed.empty() ? 0 : 10 + swatch + 8 + text_w + 10;
   const int left = 12 + (p.y_label.empty() ? 0 : label_h + 12) + maxTextWidth(yt.labels, kLabelScale) + 10;
-  const int right = width - 24;
+  const int right = width - 24 - (listed.empty() ? 0 : box_w + 14);
   const int plot_top = top + (p.title.empty() ? 12 : label_h + 20);
   const int plot_bottom = top + height - 1 - (10 + label_h + 10 + (p.x_label.empty() ? 0 : label_h + 12));
   if (right - left < 60 || plot_bottom - plot_top < 40) {
@@ -332,19 +343,10 @@ void drawPanel(Canvas& canvas, const LinePlotDef& p, int width, int top, int hei
   drawText(canvas, 12, (plot_top + plot_bottom) / 2, p.y_label, kText, kLabelScale, Align::Center,
            Align::Start, true);
 
-  // legend, top right inside the axes
-  if (!p.legend) return;
-  std::vector<const PlotSeries*> listed;
-  for (const PlotSeries& s : p.series) {
-    if (!s.label.empty()) listed.push_back(&s);
-  }
+  // legend, right of the axes at their top
   if (listed.empty()) return;
-  int text_w = 0;
-  for (const PlotSeries* s : listed) text_w = std::max(text_w, textWidth(s->label, kLabelScale));
-  const int row = label_h + 10, swatch = 28;
-  const int box_w = 10 + swatch + 8 + text_w + 10;
   const int box_h = 8 + row * static_cast<int>(listed.size()) - 2;
-  const int bx = right - 10 - box_w, by = plot_top + 10;
+  const int bx = right + 14, by = plot_top;
   canvas.fillRect(bx, by, bx + box_w, by + box_h, kWhite);
   canvas.frame(bx, by, bx + box_w, by + box_h, kAxis);
   for (std::size_t k = 0; k < listed.size(); ++k) {

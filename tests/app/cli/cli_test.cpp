@@ -228,5 +228,42 @@ TEST(Cli, BadGaitExitsWithTwoAndNamesTheKey) {
   EXPECT_NE(o.output.find("walking_lqr"), std::string::npos) << o.output;
 }
 
+// a walking run writes its footsteps and summary figures; plot draws its columns and names a
+// missing one; gains writes the library's distance matrix
+TEST(Cli, WalkingRunFootstepsPlotAndGainLibrary) {
+  TempDir dir;
+  const std::string yaml = dir.write(
+      "walk.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                       "\n  posture: stand_centered\nworld:\n  wall: {enabled: false}\nduration: 2.5\n"
+                       "gait:\n  pattern: in_place\n  steps: 1\n  start: 0.2\n  initial_double_support: 0.5\n"
+                       "controller:\n  type: walking_lqr\n  poses_per_contact: 1\n");
+  const std::string out = (dir.path() / "run").string();
+  Outcome o = runPushsim("run " + yaml + " --out " + out);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const std::string summary = readFile(out + "/summary.json");
+  EXPECT_NE(summary.find("\"walking\": {\n    \"steps_planned\": 1,\n    \"steps_landed\": 1,"), std::string::npos)
+      << summary;
+  const std::string feet = readFile(out + "/footsteps.csv");
+  EXPECT_EQ(feet.substr(0, feet.find('\n')), "step,side,x,y,yaw,length,width,t_touchdown");
+  EXPECT_EQ(std::count(feet.begin(), feet.end(), '\n'), 1 + 2 + 1);  // header, two start soles, one step
+
+  const std::string png = (dir.path() / "zmp.png").string();
+  o = runPushsim("plot " + out + "/log.csv --out " + png + " --y zmp_y,ctl_zmp_ref_y --footsteps " + out +
+                 "/footsteps.csv");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(readFile(png).substr(1, 3), "PNG");
+  o = runPushsim("plot " + out + "/log.csv --out " + png + " --y no_such_column");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("log.csv: no column 'no_such_column'"), std::string::npos) << o.output;
+
+  o = runPushsim("gains " + yaml + " --out " + (dir.path() / "gains").string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const std::string d = readFile((dir.path() / "gains" / "gain_distances.csv").string());
+  // three sets (double, left, right), each at zero distance from itself
+  EXPECT_EQ(std::count(d.begin(), d.end(), '\n'), 4);
+  EXPECT_NE(d.find("0,\"double, CoM +0.000 m lateral\",double,0,"), std::string::npos) << d;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "gains" / "gain_distances.png"));
+}
+
 }  // namespace
 }  // namespace pushsim

@@ -90,17 +90,19 @@ TEST(PlotPng, FigureIsNotBlankAndHasTitleAndLegend) {
   EXPECT_GT(coloured, 1000);  // two lines of ~800 px, 2 px wide
   EXPECT_GT(dark, 2000);      // axes, ticks and text
   EXPECT_GT(title_dark, 50);  // the figure title
-  // legend swatches: both colours appear in the top-right corner, which the falling
-  // line leaves at the top-left and the rising line reaches only at the very corner
+  // legend swatches: both colours appear right of the plot area, at its top, so the legend
+  // covers no data
   bool red = false, blue = false;
-  for (int y = a.top + 10; y < a.top + 70; ++y) {
-    for (int x = a.right - 250; x < a.right - 60; ++x) {
+  for (int y = a.top; y < a.top + 70; ++y) {
+    for (int x = a.right + 2; x < r.image.width; ++x) {
       red = red || r.image.pixel(x, y) == kRed;
       blue = blue || r.image.pixel(x, y) == kBlue;
     }
   }
   EXPECT_TRUE(red);
   EXPECT_TRUE(blue);
+  // without a legend the plot area is wider
+  EXPECT_GT(renderFigure(twoLines(false)).panels[0].right, a.right + 50);
 }
 
 // every glyph is drawn whole: a title of four 8s has exactly four times the ink of one
