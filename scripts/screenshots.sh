@@ -20,3 +20,5 @@ shot wall_push 1.05 wall_push_during_push.png
 shot recorded_push 1.03 recorded_push.png --camera side
 shot stand 2.0 stand_front.png --camera front
 shot lqr_push_sideways 1.45 sideways_one_foot.png --camera front
+shot walk_in_place 4.1 walk_in_place.png
+shot walk_forward 8.3 walk_forward.png --camera follow

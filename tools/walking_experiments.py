@@ -10,7 +10,8 @@ Each experiment writes scenario variants into OUT/scenarios, runs `pushsim run` 
 Experiments: timing (60 s walks in place: the thesis timings, the fastest), step (the longest
 forward step), table41 (thesis Table 4.1: weight shifts without contact switching, 1/3/5
 poses), fig45 (desired vs measured CoP walking forward), gains (Frobenius distances between
-the gain sets), pushes (thesis Fig. 5.6 layout: the largest impulse while walking in place).
+the gain sets), pushes (thesis Fig. 5.6 layout: the largest impulse while walking in place),
+blend (direct against via-PD blending of the gain sets).
 """
 import argparse
 import concurrent.futures
@@ -88,8 +89,8 @@ HEADER = ("| walk | steps landed | fell | ZMP RMSE [mm] | max landing error [mm]
 
 def timing(out):
     """60 s of walking in place at several timings."""
-    timings = [(1.0, 0.1), (1.5, 1.8), (0.8, 0.1), (0.7, 0.1), (0.6, 0.1), (0.5, 0.1), (0.4, 0.1), (0.3, 0.1),
-               (0.5, 0.05)]
+    timings = [(1.0, 0.1), (1.5, 1.8), (0.8, 0.1), (0.6, 0.1), (0.5, 0.1), (0.4, 0.1), (0.3, 0.1), (0.25, 0.1),
+               (0.2, 0.1), (0.3, 0.05)]
     jobs = []
     for ss, ds in timings:
         g = {"pattern": "in_place", "single_support": ss, "double_support": ds, "start": 0.5}
@@ -153,11 +154,11 @@ def fig45(out):
     subprocess.run([str(PUSHSIM), "plot", str(folder / "log.csv"), "--out", str(out / "walk_forward_cop.png"),
                     "--footsteps", str(folder / "footsteps.csv"), "--y", "ctl_zmp_ref_x:ctl_zmp_ref_y,zmp_x:zmp_y",
                     "--title", "walk_forward.yaml: desired and measured CoP (ZMP) on the ground, with the footsteps",
-                    "--height", "520", "--width", "1400", "--from", "0.5", "--to", "14.0"], check=True)
+                    "--height", "520", "--width", "1400", "--from", "0.5", "--to", "19.5"], check=True)
     subprocess.run([str(PUSHSIM), "plot", str(folder / "log.csv"), "--out", str(out / "walk_forward_cop_time.png"),
                     "--y", "ctl_zmp_ref_x,zmp_x,com_x", "--y", "ctl_zmp_ref_y,zmp_y,com_y",
                     "--title", "walk_forward.yaml: ZMP reference, measured ZMP and CoM against time [m]",
-                    "--from", "0.5", "--to", "14.0"], check=True)
+                    "--from", "0.5", "--to", "19.5"], check=True)
 
 
 def gains(out):
@@ -208,7 +209,25 @@ def pushes(out, offsets=None):
                    check=True)
 
 
-EXPERIMENTS = {"timing": timing, "step": step, "table41": table41, "fig45": fig45, "gains": gains, "pushes": pushes}
+def blend(out):
+    """Gain-set blending at contact changes: direct against via the joint PD, several times."""
+    cases = [("direct", 0.001), ("direct", 0.005), ("direct", 0.01), ("direct", 0.02), ("direct", 0.05),
+             ("via_pd", 0.005), ("via_pd", 0.01), ("via_pd", 0.02), ("via_pd", 0.05), ("via_pd", 0.1)]
+    g = {"pattern": "in_place", "steps": 10, "single_support": 1.0, "double_support": 0.1, "start": 0.5}
+    jobs = []
+    for kind, t in cases:
+        name = f"blend_{kind}_{t}"
+        jobs.append(lambda name=name, kind=kind, t=t: run(
+            out, name, scenario_yaml(g, walk_duration(g, 10), {"gain_blend": kind, "blend_time": t})))
+    print("### Blending the gain sets at contact changes (10 steps in place, 1.0 / 0.1 s)\n\n" +
+          HEADER.replace("| walk |", "| blend, time [s] |"))
+    for (kind, t), s in zip(cases, parallel(jobs)):
+        print(walking_row(f"{kind}, {t}", s))
+    print()
+
+
+EXPERIMENTS = {"timing": timing, "step": step, "table41": table41, "fig45": fig45, "gains": gains, "pushes": pushes,
+               "blend": blend}
 
 
 def main():

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "control/actuator/actuation_params.hpp"
@@ -292,7 +293,9 @@ void SimLoop::detectFall() {
   const double base_z = record_.q[2];
   const engine::ContactReport& c = world_->contacts();
   if (base_z < scenario_.fall.min_base_height) {
-    fall_ = {true, record_.t, "base below " + std::to_string(scenario_.fall.min_base_height) + " m"};
+    char reason[64];
+    std::snprintf(reason, sizeof reason, "base below %g m", scenario_.fall.min_base_height);
+    fall_ = {true, record_.t, reason};
   } else if (c.non_foot_ground_contact) {
     for (const engine::ContactPoint& p : c.points) {
       if (p.surface == engine::ContactSurface::Ground && p.body != c.left_foot.body &&
