@@ -22,8 +22,10 @@ endif()
 
 # the session, physics thread and the GUI's geometry: no ImGui, no GLFW (tested headless)
 add_library(pushsim_gui_core STATIC
+  gait_edit.cpp
   gain_matrix.cpp
   gui_script.cpp
+  number_format.cpp
   param_tuner.cpp
   physics_thread.cpp
   picking.cpp
@@ -31,7 +33,8 @@ add_library(pushsim_gui_core STATIC
   plot_signals.cpp
   push_gesture.cpp
   sim_session.cpp
-  view_camera.cpp)
+  view_camera.cpp
+  window_fit.cpp)
 target_include_directories(pushsim_gui_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pushsim_gui_core PUBLIC pushsim_runner pushsim_options Threads::Threads)
 
@@ -40,6 +43,7 @@ add_library(pushsim_gui_app STATIC
   gui_app.cpp
   gui_panels.cpp
   heatmap_widget.cpp
+  imgui_util.cpp
   param_panel.cpp
   plot_widget.cpp
   script_runner.cpp)

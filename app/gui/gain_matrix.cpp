@@ -37,30 +37,15 @@ void labelGains(const control::Model& model, GainMatrix& g) {
 }
 
 std::shared_ptr<const GainMatrix> controllerGains(const control::Controller& controller,
-                                                  const control::Model& model,
-                                                  const control::ParamValues& params) {
+                                                  const control::Model& model) {
   const control::GainsInUse in_use = controller.gainsInUse();
-  if (in_use.K != nullptr && in_use.K->rows() == model.nj && in_use.K->cols() == 2 * model.nv) {
-    auto g = std::make_shared<GainMatrix>();
-    g->title = "K of " + std::string(controller.type());
-    if (!in_use.label.empty()) g->title += ": " + std::string(in_use.label);
-    g->K = *in_use.K;
-    labelGains(model, *g);
-    return g;
-  }
-  const auto kp = params.find("kp");
-  const auto kd = params.find("kd");
-  if (kp == params.end() || kd == params.end() || kp->second.size() != model.nj ||
-      kd->second.size() != model.nj) {
+  if (in_use.K == nullptr || in_use.K->rows() != model.nj || in_use.K->cols() != 2 * model.nv) {
     return nullptr;
   }
   auto g = std::make_shared<GainMatrix>();
-  g->title = "K of " + std::string(controller.type()) + " (joint PD)";
-  g->K = Eigen::MatrixXd::Zero(model.nj, 2 * model.nv);
-  for (int j = 0; j < model.nj; ++j) {
-    g->K(j, 6 + j) = kp->second[j];
-    g->K(j, model.nv + 6 + j) = kd->second[j];
-  }
+  g->title = "K of " + std::string(controller.type());
+  if (!in_use.label.empty()) g->title += ": " + std::string(in_use.label);
+  g->K = *in_use.K;
   labelGains(model, *g);
   return g;
 }

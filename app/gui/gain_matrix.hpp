@@ -20,13 +20,11 @@ struct GainMatrix {
   std::vector<int> row_breaks;    // rows where a new limb starts
 };
 
-/// The gains of `controller`, whose parameters in force are `params`, or nullptr if it has
-/// none. Controllers with a gain matrix give the one in use (Controller::gainsInUse: the LQR's,
-/// the one-foot law's, the walking controller's current gain set); joint PD controllers
-/// (per-joint kp and kd) give the equivalent block-diagonal K = [0 diag(kp) 0 diag(kd)].
+/// The gains `controller` uses now (Controller::gainsInUse: the LQR's, the one-foot law's,
+/// the walking controller's current gain set, PD-diag's diagonal, pd_posture's joint PD as
+/// K = [0 diag(kp) 0 diag(kd)]), or nullptr if it has none or its K is not nj x 2 nv.
 std::shared_ptr<const GainMatrix> controllerGains(const control::Controller& controller,
-                                                  const control::Model& model,
-                                                  const control::ParamValues& params);
+                                                  const control::Model& model);
 
 /// Something that changes when the controller's gains change other than through its
 /// parameters (the gain matrix in use); null if nothing does.

@@ -17,11 +17,13 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/gui/gait_edit.hpp"
 #include "app/gui/gui_panels.hpp"
 #include "app/gui/param_panel.hpp"
 #include "app/gui/physics_thread.hpp"
 #include "app/gui/picking.hpp"
 #include "app/gui/script_runner.hpp"
+#include "app/gui/window_fit.hpp"
 #include "engine/render/gl_renderer.hpp"
 #include "engine/render/image.hpp"
 #include "engine/scenario/scenario_loader.hpp"
@@ -88,7 +90,8 @@ class GuiApp final : public GuiActions, public ScriptHost {
     st_.view = viewFromPreset(scenario.camera);
     physics_ = std::make_unique<PhysicsThread>(scenario, def);
     physics_->setOverlays(st_.overlays);
-    physics_->setPlotChannels(plotChannelSelection(*scenario.model, st_.torque_joint), st_.plot_window);
+    // the references of a walking controller join once the first snapshot names the channels
+    physics_->setPlotChannels(plotChannelSelection({}, *scenario.model, st_.torque_joint), st_.plot_window);
     st_.scenario_files = listScenarios(options.scenarios_dir);
     for (int i = 0; i < static_cast<int>(st_.scenario_files.size()); ++i) {
       if (fs::equivalent(st_.scenario_files[i], scenario.path)) st_.scenario_index = i;
@@ -169,10 +172,16 @@ class GuiApp final : public GuiActions, public ScriptHost {
   void viewChanged() override {
     physics_->setOverlays(st_.overlays);
     if (st_.snapshot && st_.snapshot->model) {
-      physics_->setPlotChannels(plotChannelSelection(*st_.snapshot->model, st_.torque_joint),
-                                st_.plot_window);
+      physics_->setPlotChannels(
+          plotChannelSelection(st_.snapshot->plot_channels, *st_.snapshot->model, st_.torque_joint),
+          st_.plot_window);
     }
   }
+  void setGait(const control::GaitDef& gait) override {
+    st_.gait_edited = false;
+    physics_->setGait(gait);
+  }
+  void stopWalking() override { physics_->stopWalking(); }
   TunerStatus tuner() const override { return physics_->tunerStatus(); }
 
   // ScriptHost
@@ -222,6 +231,25 @@ class GuiApp final : public GuiActions, public ScriptHost {
     st_.torque_joint = j;
     viewChanged();
   }
+  void scriptGait(const std::string& field, const std::string& value) override {
+    setGaitField(st_.edit_gait, field, value);
+    st_.gait_edited = true;
+  }
+  void scriptWalk(const std::string& action) override {
+    const SimSnapshot& s = *st_.snapshot;
+    if (!s.walk) throw std::invalid_argument("walk " + action + ": the controller does not walk");
+    if (action == "stop") {
+      stopWalking();
+      return;
+    }
+    // as the panel's buttons: only a valid gait is sent (the panel shows the problems)
+    const std::vector<control::DefProblem> problems = control::gaitDefProblems(st_.edit_gait);
+    if (!problems.empty()) {
+      throw std::invalid_argument("walk " + action + ": gait " + problems.front().field + ": " +
+                                  problems.front().message);
+    }
+    setGait(st_.edit_gait);
+  }
   void scriptOpen(const std::string& path) override { open(path); }
   void scriptSaveSession(const std::string& path) override { saveSession(path); }
   void scriptSaveParams(const std::string& path) override { saveParams(path); }
@@ -249,11 +277,28 @@ class GuiApp final : public GuiActions, public ScriptHost {
     glfwWindowHint(GLFW_DEPTH_BITS, 0);  // the renderer draws offscreen and copies
     glfwWindowHint(GLFW_STENCIL_BITS, 0);
     glfwWindowHint(GLFW_SAMPLES, 0);
-    window_ = glfwCreateWindow(options_.width, options_.height, "pushsim", nullptr, nullptr);
+    // the window fits the monitor's work area (the screen less its task bars), shown once
+    // placed
+    std::optional<ScreenRect> work_area;
+    if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) {
+      ScreenRect a;
+      glfwGetMonitorWorkarea(monitor, &a.x, &a.y, &a.width, &a.height);
+      if (a.width > 0 && a.height > 0) work_area = a;
+    }
+    const ScreenRect placed = fitWindow(options_.width, options_.height, work_area);
+    if ((options_.width > 0 && placed.width != options_.width) ||
+        (options_.height > 0 && placed.height != options_.height)) {
+      std::cerr << "pushsim-gui: the window is " << placed.width << "x" << placed.height
+                << " px to fit the screen's work area\n";
+    }
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    window_ = glfwCreateWindow(placed.width, placed.height, "pushsim", nullptr, nullptr);
     if (window_ == nullptr) {
       glfwTerminate();
       throw std::runtime_error("pushsim-gui: cannot open a window with OpenGL 3.3 core: " + glfw_error);
     }
+    if (work_area) glfwSetWindowPos(window_, placed.x, placed.y);
+    glfwShowWindow(window_);
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(options_.vsync ? 1 : 0);
     IMGUI_CHECKVERSION();
@@ -292,6 +337,8 @@ class GuiApp final : public GuiActions, public ScriptHost {
     int w = 0;
     int h = 0;
     glfwGetWindowSize(window_, &w, &h);
+    window_w_ = w;
+    window_h_ = h;
     int fbw = 0;
     int fbh = 0;
     glfwGetFramebufferSize(window_, &fbw, &fbh);
@@ -338,6 +385,8 @@ class GuiApp final : public GuiActions, public ScriptHost {
       st_.edit_actuation = s.actuation_params;
       st_.requested_actuation_serial = 0;
       st_.aim.reset();
+      st_.edit_gait = s.gait.value_or(control::defaultGaitDef());
+      st_.gait_edited = false;
       const std::string stem = fs::path(s.scenario_path).stem().string();
       st_.session_path = (fs::path("out") / stem / "session.yaml").string();
       st_.params_path = (fs::path("out") / stem / "tuned.yaml").string();
@@ -355,6 +404,7 @@ class GuiApp final : public GuiActions, public ScriptHost {
     if (st_.requested_actuation_serial == 0 || s.applied_actuation_serial >= st_.requested_actuation_serial) {
       st_.edit_actuation = s.actuation_params;
     }
+    if (!st_.gait_edited && s.gait) st_.edit_gait = *s.gait;
   }
 
   void handleMouse(const engine::Camera& camera, int w, int h) {
@@ -435,6 +485,8 @@ class GuiApp final : public GuiActions, public ScriptHost {
 
   void handleKeys() {
     const ImGuiIO& io = ImGui::GetIO();
+    // Esc closes an open combo box first, and only then cancels a push being aimed
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) onEscape(st_, io.WantCaptureKeyboard);
     if (io.WantCaptureKeyboard) return;
     auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
     if (pressed(GLFW_KEY_W) || pressed(GLFW_KEY_UP)) presetPush(PresetDirection::Front);
@@ -450,7 +502,6 @@ class GuiApp final : public GuiActions, public ScriptHost {
     if (pressed(GLFW_KEY_4)) cameraPreset(engine::CameraPreset::Free);
     if (pressed(GLFW_KEY_G)) st_.show_gains = !st_.show_gains;
     if (pressed(GLFW_KEY_P)) st_.show_plots = !st_.show_plots;
-    if (pressed(GLFW_KEY_ESCAPE)) st_.aim.reset();
   }
 
   void render3d(const engine::Camera& camera, int fbw, int fbh) {
@@ -540,7 +591,7 @@ class GuiApp final : public GuiActions, public ScriptHost {
                   1e3 * percentile(stats_.frame_s, 0.95), 1e3 * median(stats_.ui_s),
                   1e3 * median(stats_.scene_s),
                   1e3 * median(stats_.render_s), 1e3 * median(stats_.swap_s),
-                  options_.width, options_.height, options_.render_scale, median(stats_.rtf),
+                  window_w_, window_h_, options_.render_scale, median(stats_.rtf),
                   stats_.rtf.size(), median(stats_.load), st_.snapshot ? st_.snapshot->t : 0.0);
     if (!options_.stats.empty()) {
       std::ofstream out(options_.stats);
@@ -562,6 +613,8 @@ class GuiApp final : public GuiActions, public ScriptHost {
   int fbo_w_ = 0;
   int fbo_h_ = 0;
   long frames_ = 0;
+  int window_w_ = 0;  // the window's size at the last frame [px]
+  int window_h_ = 0;
   double wall_ = 0.0;
   Stats stats_;
   int exit_code_ = 0;

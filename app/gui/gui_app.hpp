@@ -12,8 +12,8 @@ struct GuiOptions {
   std::filesystem::path log_dir;        // --log: the session's log.csv goes here; empty: none
   std::filesystem::path scenarios_dir;  // where "Open" lists scenarios; empty: the repo's
   std::filesystem::path stats;          // --stats: frame and physics timings as JSON at exit
-  int width = 1280;                     // window size [px]
-  int height = 720;
+  int width = 0;                        // window size [px]; 0: 1280 x 720, or less to fit
+  int height = 0;                       // the monitor's work area (window_fit.hpp)
   double speed = 1.0;                   // simulated seconds per wall second (0: max)
   bool paused = false;                  // start paused
   double max_fps = 60.0;                // frame rate cap [1/s]; 0: uncapped

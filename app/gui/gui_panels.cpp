@@ -1,11 +1,16 @@
 #include "app/gui/gui_panels.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ClosePopupToLevel: Esc closes combo boxes
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
+#include "app/gui/gait_edit.hpp"
+#include "app/gui/imgui_util.hpp"
+#include "app/gui/number_format.hpp"
 #include "app/gui/param_panel.hpp"
 #include "app/gui/plot_signals.hpp"
 #include "app/gui/plot_widget.hpp"
@@ -17,9 +22,10 @@ constexpr float kLeftWidth = 360.0f;
 constexpr float kRightWidth = 430.0f;
 constexpr float kMargin = 6.0f;
 
-// the order of plotChannelSelection()
+// the order of plotChannelSelection(): the references come last, when there are any
 enum Series { ComX, ZmpX, ComY, ZmpY, FnLeftFoot, FnRightFoot, FnLeftHand, FnRightHand, Push,
-              TauDesired, TauApplied, SeriesCount };
+              TauDesired, TauApplied, SeriesCount,
+              ComRefX = SeriesCount, ComRefY, ZmpRefX, ZmpRefY, SeriesWithReferences };
 
 const char* speedLabel(double s) {
   static char buf[32];
@@ -86,13 +92,14 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
   ImGui::Text("t = %.3f s  (scenario %.1f s)  ticks %ld", s.t, s.scenario_duration, s.ticks);
   ImGui::Text("%.0f fps, frame %.1f ms, physics load %.0f %%", st.fps, st.frame_ms,
               100.0 * s.physics_load);
+  // wrapped: a fall's reason names a body and can be longer than the panel is wide
   if (s.status == RunStatus::Fell) {
-    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "FELL: %s (Reset to start over)",
+    textWrappedColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "FELL: %s (Reset to start over)",
                        s.fall_reason.c_str());
   } else if (s.status == RunStatus::NumericalFailure) {
-    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "numerical failure");
+    textWrappedColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "numerical failure");
   } else if (!s.fall_reason.empty()) {
-    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "fell: %s", s.fall_reason.c_str());
+    textWrappedColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "fell: %s", s.fall_reason.c_str());
   }
 
   // recording
@@ -168,7 +175,7 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
     changed |= ImGui::Checkbox("text", &o.text);
     if (changed) act.viewChanged();
     ImGui::Checkbox("plots window (P)", &st.show_plots);
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("large gains window (G)"));
     ImGui::Checkbox("large gains window (G)", &st.show_gains);
   }
 
@@ -193,7 +200,7 @@ void controllerWindow(GuiState& st, GuiActions& act, int height) {
   if (tuner.busy) {
     ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "preparing the change in the background...");
   } else if (!tuner.error.empty()) {
-    ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "rejected: %s", tuner.error.c_str());
+    textWrappedColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "rejected: %s", tuner.error.c_str());
   } else if (tuner.last_done > 0) {
     ImGui::Text("last change prepared in %.1f ms, applied live", 1e3 * tuner.last_seconds);
   } else {
@@ -204,10 +211,12 @@ void controllerWindow(GuiState& st, GuiActions& act, int height) {
   }
   if (s.gains && ImGui::CollapsingHeader("Gain matrix K", ImGuiTreeNodeFlags_DefaultOpen)) {
     const GainMatrix& g = *s.gains;
-    ImGui::Text("%s: %d x %d", g.title.c_str(), static_cast<int>(g.K.rows()), static_cast<int>(g.K.cols()));
-    ImGui::SameLine();
+    // the title names the gain set and can fill the line: the controls follow where they fit
+    ImGui::TextWrapped("%s: %d x %d", g.title.c_str(), static_cast<int>(g.K.rows()),
+                       static_cast<int>(g.K.cols()));
+    sameLineIfFits(checkboxWidth("log"));
     ImGui::Checkbox("log", &st.heatmap.log_scale);
-    ImGui::SameLine();
+    sameLineIfFits(smallButtonWidth("larger (G)"));
     if (ImGui::SmallButton("larger (G)")) st.show_gains = !st.show_gains;
     heatmap("K_small", g.K, g.rows, g.cols, g.row_breaks, g.col_breaks, st.heatmap);
   }
@@ -239,12 +248,17 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
   ImGui::SetNextItemWidth(120.0f);
   if (ImGui::SliderFloat("window [s]", &st.plot_window, 1.0f, 10.0f, "%.0f")) act.viewChanged();
   const PlotSeries& p = s.plots;
-  if (p.values.size() != SeriesCount) {
+  if (p.values.size() != SeriesCount && p.values.size() != SeriesWithReferences) {
     ImGui::TextUnformatted("waiting for data...");
     ImGui::End();
     return;
   }
-  const float h = std::max(70.0f, (ImGui::GetContentRegionAvail().y - 5 * 24.0f) / 5.0f);
+  // a controller with CoM and ZMP references (walking) has them drawn beside the measured
+  const bool refs = p.values.size() == SeriesWithReferences;
+  // five plots share the height left, each under a title line and its legend (two rows at
+  // most in this width)
+  const float per_plot = 3.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
+  const float h = std::max(70.0f, (ImGui::GetContentRegionAvail().y - 5 * per_plot - 30.0f) / 5.0f);
   PlotStyle style;
   style.height = h;
   style.window = st.plot_window;
@@ -254,12 +268,23 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
   const ImU32 cyan = IM_COL32(60, 220, 220, 255);
   const ImU32 green = IM_COL32(90, 220, 90, 255);
   const ImU32 magenta = IM_COL32(240, 90, 200, 255);
-  style.unit = " m";
-  ImGui::TextUnformatted("CoM vs ZMP, x (forward)");
-  plotLines("x", p.t, {{"CoM", &p.values[ComX], yellow}, {"ZMP", &p.values[ZmpX], red}}, style);
-  ImGui::TextUnformatted("CoM vs ZMP, y (left)");
-  plotLines("y", p.t, {{"CoM", &p.values[ComY], yellow}, {"ZMP", &p.values[ZmpY], red}}, style);
-  style.unit = " N";
+  style.unit = "m";
+  // without ground contact (after a fall, in flight) there is no ZMP: the legend says so
+  const ImU32 pale_yellow = IM_COL32(255, 240, 170, 200);
+  const ImU32 orange = IM_COL32(255, 150, 60, 230);
+  auto comZmp = [&](Series com, Series zmp, Series com_ref, Series zmp_ref) {
+    std::vector<PlotLine> lines = {{"CoM", &p.values[com], yellow}, {"ZMP", &p.values[zmp], red, "no contact"}};
+    if (refs) {
+      lines.push_back({"CoM ref", &p.values[com_ref], pale_yellow});
+      lines.push_back({"ZMP ref", &p.values[zmp_ref], orange});
+    }
+    return lines;
+  };
+  ImGui::TextUnformatted(refs ? "CoM and ZMP vs their references, x (forward)" : "CoM vs ZMP, x (forward)");
+  plotLines("x", p.t, comZmp(ComX, ZmpX, ComRefX, ZmpRefX), style);
+  ImGui::TextUnformatted(refs ? "CoM and ZMP vs their references, y (left)" : "CoM vs ZMP, y (left)");
+  plotLines("y", p.t, comZmp(ComY, ZmpY, ComRefY, ZmpRefY), style);
+  style.unit = "N";
   style.include_zero = true;
   ImGui::TextUnformatted("normal contact forces");
   plotLines("fn", p.t,
@@ -268,7 +293,7 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
             style);
   ImGui::TextUnformatted("push force");
   plotLines("push", p.t, {{"|f|", &p.values[Push], red}}, style);
-  style.unit = " Nm";
+  style.unit = "N m";
   style.include_zero = false;
   if (s.model) {
     const int nj = s.model->nj;
@@ -289,6 +314,143 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
   ImGui::End();
 }
 
+// "left_single_support" -> "left single support"
+std::string spaced(std::string name) {
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return name;
+}
+
+bool dragSeconds(const char* label, double& v, double min, double max) {
+  const double before = v;
+  ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.005f, &min, &max, "%.3g", ImGuiSliderFlags_AlwaysClamp);
+  return v != before;
+}
+
+bool dragMetres(const char* label, double& v, double min, double max) {
+  const double before = v;
+  ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.002f, &min, &max, "%.3g", ImGuiSliderFlags_AlwaysClamp);
+  return v != before;
+}
+
+// the gait fields of the panel; @returns whether one changed
+bool gaitFields(control::GaitDef& g) {
+  using control::GaitPattern;
+  bool changed = false;
+  // the generated walks; an explicit list comes only from a scenario file
+  static const GaitPattern patterns[] = {GaitPattern::InPlace,       GaitPattern::Forward,
+                                         GaitPattern::Backward,      GaitPattern::SidewaysLeft,
+                                         GaitPattern::SidewaysRight, GaitPattern::TurnLeft,
+                                         GaitPattern::TurnRight};
+  if (ImGui::BeginCombo("pattern", control::toString(g.pattern))) {
+    for (const GaitPattern p : patterns) {
+      if (ImGui::Selectable(control::toString(p), p == g.pattern) && p != g.pattern) {
+        setGaitPattern(g, p);
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  const bool list = g.pattern == GaitPattern::List;
+  const bool takes_length = g.pattern == GaitPattern::Forward || g.pattern == GaitPattern::Backward ||
+                            g.pattern == GaitPattern::SidewaysLeft || g.pattern == GaitPattern::SidewaysRight;
+  const bool turning = g.pattern == GaitPattern::TurnLeft || g.pattern == GaitPattern::TurnRight;
+  if (list) {
+    ImGui::TextWrapped("the scenario's list of %d steps (pick a pattern to walk another way)",
+                       static_cast<int>(g.list.size()));
+  } else {
+    int steps = control::gaitStepCount(g);
+    if (ImGui::DragInt("steps", &steps, 0.1f, 1, 1000, "%d", ImGuiSliderFlags_AlwaysClamp)) {
+      g.steps = steps;
+      g.distance.reset();  // a count replaces a distance
+      changed = true;
+    }
+    if (g.distance && ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("from the distance %s; editing the count replaces it",
+                        formatQuantity(*g.distance, "m").c_str());
+    }
+  }
+  changed |= dragSeconds("single_support [s]", g.single_support, 0.05, 10.0);
+  changed |= dragSeconds("double_support [s]", g.double_support, 0.0, 10.0);
+  if (takes_length) changed |= dragMetres("step_length [m]", g.step_length, 0.005, 1.0);
+  if (turning) changed |= dragMetres("turn [rad]", g.turn, 0.01, 3.0);
+  if (!list && g.pattern != GaitPattern::InPlace) {
+    // step_width is optional: by default the width the feet stand at
+    bool automatic = !g.step_width.has_value();
+    if (ImGui::Checkbox("width of the stance", &automatic)) {
+      if (automatic) g.step_width.reset();
+      else g.step_width = 0.2;
+      changed = true;
+    }
+    if (!automatic) changed |= dragMetres("step_width [m]", *g.step_width, 0.05, 1.0);
+  }
+  return changed;
+}
+
+// only for a walking controller: where the walk is, and its gait, edited live
+void gaitWindow(GuiState& st, GuiActions& act, int width, int height) {
+  const SimSnapshot& s = *st.snapshot;
+  if (!s.walk || s.controller_type != "walking_lqr") return;
+  const SimSnapshot::WalkStatus& w = *s.walk;
+  const float middle = std::max(260.0f, width - kLeftWidth - kRightWidth - 4.0f * kMargin);
+  ImGui::SetNextWindowPos(ImVec2(kLeftWidth + 2.0f * kMargin, kMargin), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(std::min(middle, 330.0f), std::min(0.42f * height, 300.0f)),
+                           ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  if (!ImGui::Begin("Gait")) {
+    ImGui::End();
+    return;
+  }
+  // the walk now
+  ImGui::TextWrapped("%s", spaced(w.phase).c_str());
+  if (w.steps_planned > 0) {
+    const int step = std::clamp(w.current_step, 0, w.steps_planned - 1);
+    ImGui::Text("step %d of %d, %d landed%s", std::min(step + 1, w.steps_planned), w.steps_planned,
+                w.steps_landed, w.walking ? "" : " (standing)");
+  } else {
+    ImGui::Text("no steps planned, %d landed", w.steps_landed);
+  }
+  if (w.plan_delay > 1e-3) ImGui::Text("plan delay %s (late touchdowns)", formatQuantity(w.plan_delay, "s").c_str());
+
+  // only a valid gait is sent; its problems are listed under the fields
+  const bool valid = control::gaitDefProblems(st.edit_gait).empty();
+  const bool can_start = !w.walking && valid;
+  if (!can_start) ImGui::BeginDisabled();
+  if (ImGui::Button("Start walking")) act.setGait(st.edit_gait);
+  if (!can_start) ImGui::EndDisabled();
+  sameLineIfFits(buttonWidth("Stop walking"));
+  if (!w.walking) ImGui::BeginDisabled();
+  if (ImGui::Button("Stop walking")) act.stopWalking();
+  if (!w.walking) ImGui::EndDisabled();
+
+  // the gait: edited here, applied to the walk in progress with Apply
+  ImGui::Separator();
+  ImGui::PushItemWidth(110.0f);
+  if (gaitFields(st.edit_gait)) st.gait_edited = true;
+  ImGui::PopItemWidth();
+  const std::vector<control::DefProblem> problems = control::gaitDefProblems(st.edit_gait);
+  for (const control::DefProblem& p : problems) {
+    textWrappedColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "%s: %s", p.field.c_str(), p.message.c_str());
+  }
+  const bool can_apply = w.walking && st.gait_edited && problems.empty();
+  if (!can_apply) ImGui::BeginDisabled();
+  if (ImGui::Button("Apply")) act.setGait(st.edit_gait);
+  if (!can_apply) ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("the steps that have lifted off stay; the rest of the walk follows the new gait");
+  }
+  sameLineIfFits(buttonWidth("Revert"));
+  if (!st.gait_edited) ImGui::BeginDisabled();
+  if (ImGui::Button("Revert")) {
+    st.edit_gait = s.gait.value_or(control::defaultGaitDef());
+    st.gait_edited = false;
+  }
+  if (!st.gait_edited) ImGui::EndDisabled();
+  if (!w.walking) {
+    ImGui::TextWrapped("Standing: Start walking walks this gait from now.");
+  }
+  ImGui::End();
+}
+
 void gainsWindow(GuiState& st, int width, int height) {
   if (!st.show_gains) return;
   const SimSnapshot& s = *st.snapshot;
@@ -306,9 +468,9 @@ void gainsWindow(GuiState& st, int width, int height) {
     return;
   }
   const GainMatrix& g = *s.gains;
-  ImGui::Text("%s: %d joints x %d states", g.title.c_str(), static_cast<int>(g.K.rows()),
-              static_cast<int>(g.K.cols()));
-  ImGui::SameLine();
+  ImGui::TextWrapped("%s: %d joints x %d states", g.title.c_str(), static_cast<int>(g.K.rows()),
+                     static_cast<int>(g.K.cols()));
+  sameLineIfFits(checkboxWidth("log scale"));
   ImGui::Checkbox("log scale", &st.heatmap.log_scale);
   HeatmapStyle big = st.heatmap;
   big.cell = 12.0f;
@@ -318,15 +480,38 @@ void gainsWindow(GuiState& st, int width, int height) {
 
 }  // namespace
 
+EscapeAction onEscape(GuiState& st, bool keyboard_captured) {
+  if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) {
+    ImGui::ClosePopupToLevel(0, true);
+    return EscapeAction::ClosedPopups;
+  }
+  // a text field being edited takes Esc itself (it reverts the edit)
+  if (keyboard_captured) return EscapeAction::None;
+  if (st.aim) {
+    st.aim.reset();
+    return EscapeAction::CancelledAim;
+  }
+  return EscapeAction::None;
+}
+
 const std::vector<double>& speedChoices() {
   static const std::vector<double> choices = {0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 0.0};
   return choices;
 }
 
-std::vector<int> plotChannelSelection(const control::Model& model, int torque_joint) {
+std::vector<int> plotChannelSelection(const std::vector<std::string>& channels,
+                                      const control::Model& model, int torque_joint) {
   const int j = std::clamp(torque_joint, 0, std::max(0, model.nj - 1));
   // the order of enum Series
-  return {0, 2, 1, 3, 4, 5, 6, 7, 8, desiredTorqueChannel(j), appliedTorqueChannel(model, j)};
+  std::vector<int> out = {0, 2, 1, 3, 4, 5, 6, 7, 8, desiredTorqueChannel(j), appliedTorqueChannel(model, j)};
+  std::vector<int> refs;
+  for (const std::string& name : referenceSignals()) {
+    const auto it = std::find(channels.begin(), channels.end(), name);
+    if (it != channels.end()) refs.push_back(static_cast<int>(it - channels.begin()));
+  }
+  // all four or none: the plots show a reference beside each measured signal
+  if (refs.size() == referenceSignals().size()) out.insert(out.end(), refs.begin(), refs.end());
+  return out;
 }
 
 void drawPanels(GuiState& st, GuiActions& act, int width, int height) {
@@ -335,6 +520,7 @@ void drawPanels(GuiState& st, GuiActions& act, int width, int height) {
   controllerWindow(st, act, height);
   plotsWindow(st, act, width, height);
   gainsWindow(st, width, height);
+  gaitWindow(st, act, width, height);
 }
 
 }  // namespace pushsim::app

@@ -27,6 +27,9 @@ class GuiActions {
   virtual void cameraPreset(engine::CameraPreset preset) = 0;
   /// GuiState::overlays, torque_joint or plot_window changed.
   virtual void viewChanged() = 0;
+  /// A walking controller: walk on with `gait` from now (or start walking), or stop.
+  virtual void setGait(const control::GaitDef& gait) = 0;
+  virtual void stopWalking() = 0;
   virtual TunerStatus tuner() const = 0;
 };
 
@@ -36,7 +39,19 @@ const std::vector<double>& speedChoices();
 /// Draws every window for this frame; `width` x `height` is the window size [px].
 void drawPanels(GuiState& state, GuiActions& actions, int width, int height);
 
-/// The plot channels (PlotHistory indices, plot_signals.hpp) the plots window draws.
-std::vector<int> plotChannelSelection(const control::Model& model, int torque_joint);
+/// What Esc did.
+enum class EscapeAction { None, ClosedPopups, CancelledAim };
+
+/// Esc was pressed this frame (call after ImGui::NewFrame, before drawPanels): it closes the
+/// open popups (combo boxes) if there are any, and only when there are none cancels a push
+/// being aimed. While ImGui has the keyboard (`keyboard_captured`: a text field is being
+/// edited) Esc is ImGui's alone.
+EscapeAction onEscape(GuiState& state, bool keyboard_captured);
+
+/// The plot channels (PlotHistory indices, plot_signals.hpp) the plots window draws, of the
+/// history's `channels`: CoM, ZMP, forces, push, the torques of `torque_joint`, and the CoM
+/// and ZMP references when the history has them (a walking controller's telemetry).
+std::vector<int> plotChannelSelection(const std::vector<std::string>& channels,
+                                      const control::Model& model, int torque_joint);
 
 }  // namespace pushsim::app

@@ -24,7 +24,8 @@ const std::map<std::string, Arity>& commands() {
       {"param", {2, 2, 0}},        {"overlay", {2, 2, 0}},     {"camera", {1, 1, 0}},
       {"joint", {1, 1, 0}},        {"open", {1, 1, 0}},        {"save-session", {1, 1, 0}},
       {"save-params", {1, 1, 0}},  {"screenshot", {1, 1, 0}},  {"wait-frames", {1, 1, 1}},
-      {"wait-idle", {0, 0, 0}},    {"quit", {0, 0, 0}},
+      {"wait-idle", {0, 0, 0}},    {"quit", {0, 0, 0}},        {"gait", {2, 2, 0}},
+      {"walk", {1, 1, 0}},
   };
   return table;
 }
@@ -86,6 +87,9 @@ std::vector<ScriptCommand> parseGuiScript(const std::string& text, const std::st
     }
     if (c.name == "overlay" && c.args[1] != "on" && c.args[1] != "off") {
       fail("overlay: expected on or off, got '" + c.args[1] + "'");
+    }
+    if (c.name == "walk" && c.args[0] != "start" && c.args[0] != "stop" && c.args[0] != "apply") {
+      fail("walk: expected start, stop or apply, got '" + c.args[0] + "'");
     }
     out.push_back(std::move(c));
   }

@@ -23,6 +23,11 @@
 //                                support_polygon text
 //   camera PRESET                side front follow free
 //   joint NAME                   the joint whose torque is plotted
+//   gait FIELD VALUE             edits a field in the gait panel (walking_lqr): pattern,
+//                                steps, single_support, double_support, step_length,
+//                                step_width (a number or auto), turn
+//   walk start|stop|apply        the gait panel's buttons: start walking the edited gait,
+//                                stop, or apply the edited gait to the walk in progress
 //   open FILE                    opens another scenario
 //   save-session FILE | save-params FILE
 //   screenshot FILE              writes the window (panels included) as PNG

@@ -44,6 +44,9 @@ struct GuiState {
   std::uint64_t requested_serial = 0;
   control::ParamValues edit_actuation;  // torque loop and sensing, the same way
   std::uint64_t requested_actuation_serial = 0;
+  // walking: the gait being edited in the gait panel; it follows the snapshot's until edited
+  control::GaitDef edit_gait;
+  bool gait_edited = false;
   // plots
   int torque_joint = 0;
   float plot_window = 10.0f;  // [s]

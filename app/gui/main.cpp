@@ -16,8 +16,10 @@ int main(int argc, char** argv) {
   cli.add_option("--log", o.log_dir, "write the session's log.csv into this folder");
   cli.add_option("--scenarios", o.scenarios_dir, "folder listed by Open (default: the repo's scenarios/)");
   cli.add_option("--stats", o.stats, "write frame and physics timings as JSON at exit");
-  cli.add_option("--width", o.width, "window width [px]")->check(CLI::Range(320, 7680))->capture_default_str();
-  cli.add_option("--height", o.height, "window height [px]")->check(CLI::Range(240, 4320))->capture_default_str();
+  cli.add_option("--width", o.width, "window width [px] (default: 1280, less to fit the screen)")
+      ->check(CLI::Range(320, 7680));
+  cli.add_option("--height", o.height, "window height [px] (default: 720, less to fit the screen)")
+      ->check(CLI::Range(240, 4320));
   cli.add_option("--speed", o.speed, "simulated seconds per wall second, 0 for as fast as possible")
       ->check(CLI::Range(0.0, 100.0))->capture_default_str();
   cli.add_flag("--paused", o.paused, "start paused");

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/gui/number_format.hpp"
 #include "control/controller/controller_registry.hpp"
+#include "control/walking/walking_plan_view.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
 namespace pushsim::app {
@@ -144,13 +146,36 @@ void PhysicsThread::requestActuation(const control::ParamValues& params, std::ui
   });
 }
 
+void PhysicsThread::setGait(const control::GaitDef& gait) {
+  enqueue([this, gait](SimSession& s) {
+    try {
+      s.setGait(gait);
+      message("gait " + std::string(control::toString(gait.pattern)) + ", " +
+              std::to_string(control::gaitStepCount(gait)) + " steps from t = " + formatNumber(s.loop().time(), 4) + " s");
+    } catch (const std::exception& e) {
+      message(std::string("gait change refused: ") + e.what());
+    }
+  });
+}
+
+void PhysicsThread::stopWalking() {
+  enqueue([this](SimSession& s) {
+    try {
+      s.stopWalking();
+      message("stopping the walk at t = " + formatNumber(s.loop().time(), 4) + " s");
+    } catch (const std::exception& e) {
+      message(std::string("cannot stop: ") + e.what());
+    }
+  });
+}
+
 void PhysicsThread::saveSession(const std::filesystem::path& path) {
   enqueue([this, path](SimSession& s) {
     try {
       s.saveSession(path);
       message("saved the session (" + std::to_string(s.loop().scenario().pushes.size()) +
               " pushes, " + std::to_string(s.loop().scenario().events.size()) +
-              " parameter changes, " + std::to_string(s.loop().time()) + " s) to " + path.string());
+              " changes, t = " + formatNumber(s.loop().time(), 4) + " s) to " + path.string());
     } catch (const std::exception& e) {
       message("cannot save the session: " + std::string(e.what()));
     }
@@ -337,13 +362,28 @@ void PhysicsThread::publish() {
     snap.X_WB[b] = loop.world().bodyPose(static_cast<int>(b));
   }
   snap.p_WCom = loop.record().p_WCom;
+  snap.plot_channels = s.plots().channelNames();
+  snap.walk.reset();
+  if (const control::WalkingPlanView* v = loop.controller().walkingPlan()) {
+    SimSnapshot::WalkStatus w;
+    w.phase = v->phase;
+    w.current_step = v->current_step;
+    w.steps_started = v->steps_started;
+    w.steps_landed = v->steps_landed;
+    w.steps_planned = v->plan ? static_cast<int>(v->plan->steps.size()) : 0;
+    w.walking = v->walking;
+    w.plan_delay = v->plan_delay;
+    w.replans = v->replans;
+    snap.walk = w;
+  }
+  snap.gait = loop.gait();
   s.plots().copy(channels, window, snap.plots);
 
   // the gains change with the parameters, or when a controller swaps them in itself
   const void* identity = gainsIdentity(loop.controller());
   if (!gains_ || gains_generation_ != s.generation() || identity != gains_identity_ ||
       snap.controller_params != gains_params_) {
-    gains_ = controllerGains(loop.controller(), model, snap.controller_params);
+    gains_ = controllerGains(loop.controller(), model);
     gains_identity_ = identity;
     gains_params_ = snap.controller_params;
     gains_generation_ = s.generation();

@@ -58,6 +58,9 @@ class PhysicsThread {
   /// Replaces the torque-loop and sensing parameters between two ticks (cheap, no background
   /// work); `serial` comes back as SimSnapshot::applied_actuation_serial.
   void requestActuation(const control::ParamValues& params, std::uint64_t serial);
+  /// The walk goes on with `gait` (or stops) between two ticks; a refusal becomes a message.
+  void setGait(const control::GaitDef& gait);
+  void stopWalking();
   void saveSession(const std::filesystem::path& path);
   void saveParameters(const std::filesystem::path& path);
   /// Runs `fn` on the physics thread between two ticks (tests, scripted checks).

@@ -5,13 +5,28 @@ namespace {
 
 constexpr int kFixedChannels = 9;
 
+int telemetryIndex(const control::Telemetry& telemetry, const std::string& name) {
+  for (std::size_t i = 0; i < telemetry.names.size(); ++i) {
+    if (telemetry.names[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 }  // namespace
 
-std::vector<std::string> plotChannels(const control::Model& model) {
+const std::vector<std::string>& referenceSignals() {
+  static const std::vector<std::string> names = {"com_ref_x", "com_ref_y", "zmp_ref_x", "zmp_ref_y"};
+  return names;
+}
+
+std::vector<std::string> plotChannels(const control::Model& model, const control::Telemetry& telemetry) {
   std::vector<std::string> c = {"com_x",     "com_y",     "zmp_x",     "zmp_y", "fn_l_foot",
                                 "fn_r_foot", "fn_l_hand", "fn_r_hand", "push"};
   for (const std::string& j : model.joint_names) c.push_back("tau_des_" + j);
   for (const std::string& j : model.joint_names) c.push_back("tau_" + j);
+  for (const std::string& name : referenceSignals()) {
+    if (telemetryIndex(telemetry, name) >= 0) c.push_back(name);
+  }
   return c;
 }
 
@@ -21,9 +36,13 @@ int appliedTorqueChannel(const control::Model& model, int j) {
   return kFixedChannels + model.nj + j;
 }
 
-PlotSampler::PlotSampler(const control::Model& model, const std::string& left_hand,
-                         const std::string& right_hand)
-    : row_(plotChannels(model).size(), 0.0f) {
+PlotSampler::PlotSampler(const control::Model& model, const control::Telemetry& telemetry,
+                         const std::string& left_hand, const std::string& right_hand)
+    : row_(plotChannels(model, telemetry).size(), 0.0f) {
+  for (const std::string& name : referenceSignals()) {
+    const int i = telemetryIndex(telemetry, name);
+    if (i >= 0) telemetry_.push_back(i);
+  }
   const int l = model.findFrame(left_hand);
   const int r = model.findFrame(right_hand);
   if (l >= 0) left_hand_body_ = model.frames[l].body;
@@ -54,6 +73,10 @@ void PlotSampler::sample(const SimLoop& loop, PlotHistory& history) {
   for (int j = 0; j < nj; ++j) {
     v[kFixedChannels + j] = static_cast<float>(rec.tau_desired[j]);
     v[kFixedChannels + nj + j] = static_cast<float>(rec.tau_applied[j]);
+  }
+  const Eigen::VectorXd& tm = loop.controller().telemetry().values;
+  for (std::size_t i = 0; i < telemetry_.size(); ++i) {
+    v[kFixedChannels + 2 * nj + static_cast<int>(i)] = static_cast<float>(tm[telemetry_[i]]);
   }
   history.append(rec.t, v);
 }

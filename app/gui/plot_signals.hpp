@@ -1,7 +1,8 @@
 #pragma once
 // The signals of the GUI's live plots, read from a SimLoop after each tick: CoM and ZMP
-// (x, y), the normal contact force of each foot and hand, the push force, and the desired
-// and applied torque of every joint.
+// (x, y), the normal contact force of each foot and hand, the push force, the desired and
+// applied torque of every joint, and the CoM and ZMP references of a controller that
+// publishes them (bound by telemetry name, so nothing here knows the walking controller).
 #include <string>
 #include <vector>
 
@@ -11,8 +12,13 @@
 namespace pushsim::app {
 
 /// Channel names: com_x com_y zmp_x zmp_y fn_l_foot fn_r_foot fn_l_hand fn_r_hand push,
-/// then tau_des_<joint> and tau_<joint> for every joint, in joint order.
-std::vector<std::string> plotChannels(const control::Model& model);
+/// then tau_des_<joint> and tau_<joint> for every joint, in joint order, then the
+/// referenceSignals() the controller's telemetry publishes, by their telemetry names.
+std::vector<std::string> plotChannels(const control::Model& model, const control::Telemetry& telemetry);
+
+/// The telemetry signals plotted against the measured CoM and ZMP when a controller publishes
+/// them (the walking controller's references): com_ref_x com_ref_y zmp_ref_x zmp_ref_y.
+const std::vector<std::string>& referenceSignals();
 
 /// Index of the desired (applied) torque channel of joint j in plotChannels().
 int desiredTorqueChannel(int j);
@@ -22,14 +28,15 @@ class PlotSampler {
  public:
   /// The hands are the bodies of frames `left_hand` and `right_hand`; a missing frame
   /// gives a channel of zeros.
-  explicit PlotSampler(const control::Model& model, const std::string& left_hand = "l_hand",
-                       const std::string& right_hand = "r_hand");
+  explicit PlotSampler(const control::Model& model, const control::Telemetry& telemetry,
+                       const std::string& left_hand = "l_hand", const std::string& right_hand = "r_hand");
   /// Appends the loop's current tick to `history` (made with plotChannels()). No allocation.
   void sample(const SimLoop& loop, PlotHistory& history);
 
  private:
   int left_hand_body_ = -1;
   int right_hand_body_ = -1;
+  std::vector<int> telemetry_;  // the telemetry index of each reference channel
   std::vector<float> row_;
 };
 

@@ -100,6 +100,10 @@ void ScriptRunner::start(const ScriptCommand& c, ImGuiIO& io, ScriptHost& host) 
     host.scriptCamera(c.args[0]);
   } else if (n == "joint") {
     host.scriptJoint(c.args[0]);
+  } else if (n == "gait") {
+    host.scriptGait(c.args[0], c.args[1]);
+  } else if (n == "walk") {
+    host.scriptWalk(c.args[0]);
   } else if (n == "open") {
     host.scriptOpen(c.args[0]);
   } else if (n == "save-session") {

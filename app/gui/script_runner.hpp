@@ -23,6 +23,8 @@ class ScriptHost {
   virtual void scriptOverlay(const std::string& name, bool on) = 0;
   virtual void scriptCamera(const std::string& preset) = 0;
   virtual void scriptJoint(const std::string& name) = 0;
+  virtual void scriptGait(const std::string& field, const std::string& value) = 0;
+  virtual void scriptWalk(const std::string& action) = 0;  // start, stop, apply
   virtual void scriptOpen(const std::string& path) = 0;
   virtual void scriptSaveSession(const std::string& path) = 0;
   virtual void scriptSaveParams(const std::string& path) = 0;

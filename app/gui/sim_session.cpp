@@ -34,8 +34,9 @@ void SimSession::start() {
   const double dt = live.world.dt;
   const auto capacity = static_cast<std::size_t>(
       std::ceil(options_.plot_window / (dt * options_.plot_every))) + 1;
-  plots_ = std::make_unique<PlotHistory>(plotChannels(model), capacity);
-  sampler_ = std::make_unique<PlotSampler>(model);
+  const control::Telemetry& telemetry = loop_->controller().telemetry();
+  plots_ = std::make_unique<PlotHistory>(plotChannels(model, telemetry), capacity);
+  sampler_ = std::make_unique<PlotSampler>(model, telemetry);
   if (!options_.log_dir.empty() && base_.output.log) {
     std::filesystem::create_directories(options_.log_dir);
     const std::vector<std::string> columns = logColumns(*loop_);
@@ -92,6 +93,10 @@ void SimSession::applyActuation(std::uint64_t serial, const control::ParamValues
   applied_actuation_serial_ = serial;
   loop_->setActuationParams(params);
 }
+
+void SimSession::setGait(const control::GaitDef& gait) { loop_->setGait(gait); }
+
+void SimSession::stopWalking() { loop_->stopWalking(); }
 
 engine::Scenario SimSession::sessionScenario() const {
   if (loop_->ticks() == 0) throw std::logic_error("the session has not started: nothing to save");

@@ -64,6 +64,11 @@ class SimSession {
   /// @throws std::invalid_argument (nothing changes) for invalid values.
   void applyActuation(std::uint64_t serial, const control::ParamValues& params);
 
+  /// The walk of a walking controller goes on with `gait`, or stops, now (SimLoop::setGait,
+  /// stopWalking), and the change is recorded. @throws std::invalid_argument as those.
+  void setGait(const control::GaitDef& gait);
+  void stopWalking();
+
   /// The scenario that replays this session up to now: the live pushes and parameter
   /// changes, and the duration reached. @throws std::logic_error before the first tick.
   engine::Scenario sessionScenario() const;

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "app/runner/scene_builder.hpp"
 #include "app/runner/sim_loop.hpp"
 #include "control/controller/param_spec.hpp"
+#include "control/walking/gait_def.hpp"
 #include "engine/render/scene.hpp"
 
 namespace pushsim::app {
@@ -46,12 +48,28 @@ struct SimSnapshot {
   double real_time_factor = 0.0;  // measured over the last second
   double physics_load = 0.0;      // share of the physics thread's wall time spent ticking
 
+  // a walking controller's walk (control/walking/walking_plan_view.hpp), none for the
+  // balance controllers; and the gait in force (the scenario's, or the last one set)
+  struct WalkStatus {
+    std::string phase;       // "left_single_support", ...
+    int current_step = -1;   // the step swinging or next to lift off
+    int steps_started = 0;   // lifted off, of the plan in use
+    int steps_landed = 0;    // touchdowns since the start
+    int steps_planned = 0;   // of the plan in use
+    bool walking = false;    // between the first shift and the last step's double support
+    double plan_delay = 0.0; // the plan's clock behind the simulation's [s]
+    int replans = 0;
+  };
+  std::optional<WalkStatus> walk;
+  std::optional<control::GaitDef> gait;
+
   // drawing and picking
   engine::Scene scene;                      // built with the requested overlays
   std::vector<Eigen::Isometry3d> X_WB;      // pose of every body [m]
   Eigen::Vector3d p_WCom = Eigen::Vector3d::Zero();  // [m]
 
   // internals
+  std::vector<std::string> plot_channels;  // every channel of the session's plot history
   PlotSeries plots;    // the channels requested, see PhysicsThread::setPlotChannels
   std::shared_ptr<const GainMatrix> gains;  // nullptr if the controller has none
 };

@@ -2,19 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "control/actuator/actuation_params.hpp"
 #include "control/controller/controller_registry.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
+#include "control/walking/footstep_checks.hpp"
+#include "control/walking/footstep_replan.hpp"
+#include "control/walking/walking_plan_view.hpp"
 #include "engine/scenario/controller_context.hpp"
+#include "engine/scenario/gait_section.hpp"
 
 namespace pushsim::app {
 namespace {
 
 double horizontalDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return (a - b).head<2>().norm();
+}
+
+// a number for messages and summaries: "0.45", not "0.450000"
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", x);
+  return buf;
 }
 
 }  // namespace
@@ -49,6 +61,7 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   }
   controller_ = type->make(ctx, scenario_.controller.params);
   params_ = scenario_.controller.params;
+  gait_ = scenario_.gait;
 
   sensors_.q.resize(model.nq);
   sensors_.v.resize(model.nv);
@@ -103,7 +116,10 @@ void SimLoop::applyControllerUpdate(const control::ParamValues& params,
                                     const control::Controller::ParamUpdate& update) {
   update(*controller_);
   params_ = params;
-  scenario_.events.push_back({time(), params, {}});
+  engine::ControllerEvent e;
+  e.t = time();
+  e.params = params;
+  scenario_.events.push_back(std::move(e));
   next_event_ = scenario_.events.size();
 }
 
@@ -120,7 +136,52 @@ void SimLoop::applyDueEvents() {
       params_ = e.params;
     }
     if (!e.actuation.empty()) replaceActuation(e.actuation);
+    if (e.gait || e.stop_walking) {
+      // the file is read long before: name the event whose walk cannot go on
+      try {
+        replan(e.gait ? &*e.gait : nullptr);
+      } catch (const std::invalid_argument& err) {
+        throw std::invalid_argument("the event at t = " + number(e.t) + " s: " + err.what());
+      }
+    }
   }
+}
+
+// the walk in progress continued with `gait`, or stopped (nullptr), now
+void SimLoop::replan(const control::GaitDef* gait) {
+  const control::WalkingPlanView* view = controller_->walkingPlan();
+  if (view == nullptr || !view->plan) {
+    throw std::invalid_argument("the controller '" + scenario_.controller.type + "' does not walk");
+  }
+  // the plan's clock at the next tick
+  const double t_plan = time() - view->plan_delay;
+  const control::GaitDef def = gait ? *gait : gait_.value_or(control::defaultGaitDef());
+  auto plan = std::make_shared<const control::FootstepPlan>(
+      gait ? control::replanFootsteps(*view->plan, view->steps_started, def, t_plan)
+           : control::stopFootsteps(*view->plan, view->steps_started, def, t_plan));
+  const Eigen::Vector2d mid = 0.5 * (plan->start[0].p_W + plan->start[1].p_W);
+  control::requireValidFootstepPlan(*plan, control::footstepCheckDef(def),
+                                    engine::wallLineFacing(scenario_.world.wall, mid));
+  controller_->prepareWalkingPlan(plan)(*controller_);
+  if (gait) gait_ = *gait;
+}
+
+void SimLoop::setGait(const control::GaitDef& gait) {
+  replan(&gait);
+  engine::ControllerEvent e;
+  e.t = time();
+  e.gait = gait;
+  scenario_.events.push_back(std::move(e));
+  next_event_ = scenario_.events.size();
+}
+
+void SimLoop::stopWalking() {
+  replan(nullptr);
+  engine::ControllerEvent e;
+  e.t = time();
+  e.stop_walking = true;
+  scenario_.events.push_back(std::move(e));
+  next_event_ = scenario_.events.size();
 }
 
 std::vector<control::ParamSpec> SimLoop::actuationParamSpecs() const {
@@ -147,7 +208,10 @@ void SimLoop::replaceActuation(const control::ParamValues& params) {
 
 void SimLoop::setActuationParams(const control::ParamValues& params) {
   replaceActuation(params);
-  scenario_.events.push_back({time(), {}, params});
+  engine::ControllerEvent e;
+  e.t = time();
+  e.actuation = params;
+  scenario_.events.push_back(std::move(e));
   next_event_ = scenario_.events.size();
 }
 
@@ -197,7 +261,7 @@ void SimLoop::tick() {
   controller_->step(sensors_, command_);
   if (!command_.tau.allFinite()) {
     numerical_failure_ = "controller '" + scenario_.controller.type +
-                         "' returned a non-finite torque at t = " + std::to_string(t0) + " s";
+                         "' returned a non-finite torque at t = " + number(t0) + " s";
     return;
   }
   record_.tau_desired = command_.tau;
@@ -220,8 +284,7 @@ void SimLoop::measure() {
   world_->getState(record_.q, record_.v);
   record_.t = world_->time();
   if (!record_.q.allFinite() || !record_.v.allFinite()) {
-    numerical_failure_ = "the physics state became non-finite at t = " +
-                         std::to_string(record_.t) + " s";
+    numerical_failure_ = "the physics state became non-finite at t = " + number(record_.t) + " s";
     return;
   }
   const Eigen::Matrix3Xd& J_Com = control::jacobianCenterOfMass(*scenario_.model, data_, record_.q);
@@ -278,7 +341,7 @@ void SimLoop::detectFall() {
   const double base_z = record_.q[2];
   const engine::ContactReport& c = world_->contacts();
   if (base_z < scenario_.fall.min_base_height) {
-    fall_ = {true, record_.t, "base below " + std::to_string(scenario_.fall.min_base_height) + " m"};
+    fall_ = {true, record_.t, "base below " + number(scenario_.fall.min_base_height) + " m"};
   } else if (c.non_foot_ground_contact) {
     for (const engine::ContactPoint& p : c.points) {
       if (p.surface == engine::ContactSurface::Ground && p.body != c.left_foot.body &&

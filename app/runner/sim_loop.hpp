@@ -3,6 +3,7 @@
 // headless CLI and the GUI. It owns the world and the controller of one scenario run.
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,22 @@ class SimLoop {
   /// The controller parameters in force now.
   const control::ParamValues& controllerParams() const { return params_; }
 
+  /// A walking controller's walk changed between two ticks (control/walking/
+  /// footstep_replan.hpp): the steps that have lifted off stay, the rest follows `gait`; a
+  /// robot standing before or after its walk starts a new one shortly. The plan is checked
+  /// for reach and the wall like the scenario's, prepared and applied at once, and the change
+  /// is recorded in scenario().events (a saved session replays it).
+  /// @throws std::invalid_argument (nothing changes) when the controller does not walk, the
+  ///   gait is invalid, or its plan breaks a reach or wall limit or the walk so far.
+  void setGait(const control::GaitDef& gait);
+  /// Stops the walk: the steps that have lifted off and a closing step beside the last one
+  /// (none if the feet stand squared up already), with the timing of the gait in force;
+  /// before the first lift-off the walk is called off. Recorded like setGait.
+  /// @throws std::invalid_argument (nothing changes) when the robot is not walking.
+  void stopWalking();
+  /// The gait in force: the scenario's, or the last one set; none without a gait section.
+  const std::optional<control::GaitDef>& gait() const { return gait_; }
+
   /// The torque-loop and sensing parameters in force now, and their specs (whose defaults
   /// follow the current loop and sensing choices).
   const control::ParamValues& actuationParams() const { return actuation_params_; }
@@ -111,6 +128,7 @@ class SimLoop {
   void sense();
   void applyDueEvents();
   void replaceActuation(const control::ParamValues& params);
+  void replan(const control::GaitDef* gait);
   void resolvePush(const engine::PushDef& push);
   void applyPushes(double t0, double t1);
   void measure();
@@ -148,6 +166,7 @@ class SimLoop {
   control::TorqueLoopDef loop_def_;        // built from them
   control::JointSensingDef sensing_def_;
   std::size_t next_event_ = 0;    // first scenario event not yet applied
+  std::optional<control::GaitDef> gait_;  // in force (setGait, gait events)
 };
 
 const char* toString(RunStatus status);

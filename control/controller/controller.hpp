@@ -6,6 +6,7 @@
 #include <memory>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -107,6 +108,17 @@ class Controller {
   /// The gains in use (see GainsInUse); none by default. Valid until the next step() or
   /// parameter update.
   virtual GainsInUse gainsInUse() const { return {}; }
+  /// Replanning a walk (a gait changed live): checks `plan` against the walk so far and
+  /// prepares its use; the result swaps it in between two ticks, the walk's state carrying
+  /// on. Unlike prepareParams it reads that state, so call it between two ticks on the thread
+  /// that steps the controller, and apply the result before the next tick.
+  /// @throws std::invalid_argument "this controller does not walk" (the default), or, from a
+  ///   walking controller, why the plan cannot replace the one in use (it contradicts a step
+  ///   that has lifted off, or its timing does not match the walk so far).
+  virtual ParamUpdate prepareWalkingPlan(std::shared_ptr<const FootstepPlan> plan) const {
+    (void)plan;
+    throw std::invalid_argument("this controller does not walk");
+  }
 };
 
 }  // namespace pushsim::control

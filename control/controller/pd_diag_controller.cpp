@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "control/controller/lqr_controller.hpp"
+#include "control/controller/posture_pd.hpp"
 #include "control/controller/support_contacts.hpp"
 #include "control/model/gravity_compensation.hpp"
 
@@ -32,10 +33,15 @@ PdDiagGains pdDiagGains(const Model& model, const LqrGains& gains) {
   return pd;
 }
 
+Eigen::MatrixXd pdDiagGainMatrix(const Model& model, const PdDiagGains& pd) {
+  return jointPdGainMatrix(model, pd.kp, pd.kd);
+}
+
 PdDiagController::PdDiagController(const ControllerContext& ctx, const ParamValues& params)
     : ctx_(ctx),
       model_(*ctx.model),
       gains_(pdDiagGains(*ctx.model, *computeLqrGains(ctx, LqrCost::Momentum, params))),
+      K_(std::make_shared<const Eigen::MatrixXd>(pdDiagGainMatrix(*ctx.model, gains_))),
       guard_(copGuardFromParams(ctx, params)),
       q_ref_(ctx.q_ref),
       v_ref_(Eigen::VectorXd::Zero(ctx.model->nv)),
@@ -57,10 +63,13 @@ Controller::ParamUpdate PdDiagController::prepareParams(const ParamValues& param
   ContactWrenchGuard wrench_guard = wrenchGuardFromParams(ctx_, params);
   Eigen::VectorXd share;
   supportSet(ctx_, params, share);  // same feet: only the load share can change
-  return [gains = std::move(gains), guard = std::move(guard),
+  // made while the old matrix lives, so that its address differs (GainsInUse)
+  auto K = std::make_shared<const Eigen::MatrixXd>(pdDiagGainMatrix(model_, gains));
+  return [gains = std::move(gains), K = std::move(K), guard = std::move(guard),
           wrench_guard = std::move(wrench_guard), share = std::move(share)](Controller& c) {
     auto& pd = static_cast<PdDiagController&>(c);
     pd.gains_ = gains;
+    pd.K_ = K;
     pd.guard_ = guard;
     pd.wrench_guard_ = wrench_guard;
     pd.gc_share_ = share;

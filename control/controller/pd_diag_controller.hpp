@@ -39,6 +39,10 @@ struct PdDiagGains {
 /// The diagonal PD of LQR gains. @throws std::invalid_argument if the gains are not Ok.
 PdDiagGains pdDiagGains(const Model& model, const LqrGains& gains);
 
+/// The PD as a state-feedback gain, nj x 2 nv in GainsInUse's layout: kp on the joint angles,
+/// kd on the joint rates, zero on the base (the PD does not feed back the base).
+Eigen::MatrixXd pdDiagGainMatrix(const Model& model, const PdDiagGains& pd);
+
 class PdDiagController final : public Controller {
  public:
   static std::vector<ParamSpec> paramSpecs() { return lqrParamSpecs(LqrCost::Momentum); }
@@ -49,12 +53,16 @@ class PdDiagController final : public Controller {
   ParamUpdate prepareParams(const ParamValues& params) const override;
   void step(const Sensors& sensors, Command& cmd) override;
   const Telemetry& telemetry() const override { return telemetry_; }
+  /// pdDiagGainMatrix of the gains in force, labelled "PD diagonal".
+  GainsInUse gainsInUse() const override { return {K_.get(), "PD diagonal"}; }
   const PdDiagGains& gains() const { return gains_; }
 
  private:
   ControllerContext ctx_;
   const Model& model_;
   PdDiagGains gains_;
+  // as a matrix for gainsInUse; replaced, not overwritten, when the gains change
+  std::shared_ptr<const Eigen::MatrixXd> K_;
   CopGuard guard_;
   FootGuardsState guards_state_;
   Eigen::VectorXd q_ref_, v_ref_;

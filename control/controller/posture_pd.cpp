@@ -31,6 +31,7 @@ PosturePd::PosturePd(const ControllerContext& ctx, const ParamValues& params)
   v_ref_ = Eigen::VectorXd::Zero(model_.nv);
   kp_ = params.at("kp");
   kd_ = params.at("kd");
+  K_ = std::make_shared<const Eigen::MatrixXd>(jointPdGainMatrix(model_, kp_, kd_));
   tau_ff_ = params.at("gravity_compensation")[0] * gravityCompensationTorque(ctx, params.at("left_load_share")[0]);
   sig_max_error_ = telemetry_.add("pd_max_joint_error");
   telemetry_.state = "standing";
@@ -40,10 +41,13 @@ Controller::ParamUpdate PosturePd::prepareParams(const ParamValues& params) cons
   validateParams(paramSpecs(), params, model_.nj);
   Eigen::VectorXd tau_ff = params.at("gravity_compensation")[0] *
                            gravityCompensationTorque(ctx_, params.at("left_load_share")[0]);
-  return [kp = params.at("kp"), kd = params.at("kd"), tau_ff](Controller& c) {
+  // made here, while the old matrix lives: the new one has another address (GainsInUse)
+  auto K = std::make_shared<const Eigen::MatrixXd>(jointPdGainMatrix(model_, params.at("kp"), params.at("kd")));
+  return [kp = params.at("kp"), kd = params.at("kd"), tau_ff, K = std::move(K)](Controller& c) {
     auto& pd = static_cast<PosturePd&>(c);
     pd.kp_ = kp;
     pd.kd_ = kd;
+    pd.K_ = K;
     pd.tau_ff_ = tau_ff;
   };
 }
@@ -54,6 +58,18 @@ void PosturePd::step(const Sensors& s, Command& cmd) {
   const auto ed = v_ref_.tail(model_.nj) - s.v.tail(model_.nj);
   cmd.tau = kp_.cwiseProduct(e) + kd_.cwiseProduct(ed) + tau_ff_;
   telemetry_.values[sig_max_error_] = e.cwiseAbs().maxCoeff();
+}
+
+Eigen::MatrixXd jointPdGainMatrix(const Model& model, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd) {
+  if (kp.size() != model.nj || kd.size() != model.nj) {
+    throw std::invalid_argument("jointPdGainMatrix: kp and kd need one entry per joint");
+  }
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(model.nj, 2 * model.nv);
+  for (int j = 0; j < model.nj; ++j) {
+    K(j, 6 + j) = kp[j];
+    K(j, model.nv + 6 + j) = kd[j];
+  }
+  return K;
 }
 
 Eigen::VectorXd gravityCompensationTorque(const ControllerContext& ctx, double left_share) {

@@ -9,6 +9,7 @@
 #include "control/model/configuration.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
+#include "control/walking/footstep_checks.hpp"
 
 namespace pushsim::control {
 namespace {
@@ -102,8 +103,9 @@ std::shared_ptr<const WalkingDesign> makeWalkingDesign(const ControllerContext& 
 WalkingController::WalkingController(const ControllerContext& ctx, const ParamValues& params)
     : ctx_(ctx),
       model_(*ctx.model),
-      plan_(ctx.walking_plan ? *ctx.walking_plan : standingPlan(*ctx.model, ctx)),
-      timeline_(makeGaitTimeline(plan_)),
+      plan_(ctx.walking_plan ? ctx.walking_plan
+                             : std::make_shared<const FootstepPlan>(standingPlan(*ctx.model, ctx))),
+      timeline_(makeGaitTimeline(*plan_)),
       data_(*ctx.model),
       ik_(makeWholeBodyIkModel(*ctx.model, ctx.left_sole_frame, ctx.right_sole_frame)),
       ik_ws_(*ctx.model, ik_),
@@ -114,7 +116,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
       tau_ff_(Eigen::VectorXd::Zero(ctx.model->nj)),
       law_ws_(*ctx.model),
       tau_old_(Eigen::VectorXd::Zero(ctx.model->nj)) {
-  phase_ = initialWalkingPhase(plan_);
+  phase_ = initialWalkingPhase(*plan_);
   const std::string soles[2] = {ctx.left_sole_frame, ctx.right_sole_frame};
   for (int s = 0; s < 2; ++s) {
     ff_.sole_frame[s] = model_.frameIndex(soles[s]);
@@ -125,17 +127,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
   Data d(model_);
   preview_ = initialZmpPreviewState(design_->preview, centerOfMass(model_, d, ctx.q_ref).head<2>());
 
-  view_.footsteps.resize(2 + plan_.steps.size());
-  for (int s = 0; s < 2; ++s) {
-    view_.footsteps[static_cast<size_t>(s)] = {s == 0 ? Side::Left : Side::Right, plan_.start[s],
-                                               FootstepStatus::Start, 0.0};
-  }
-  int k = 0;
-  for (const GaitPhase& p : timeline_.phases) {
-    if (p.type == GaitPhaseType::DoubleSupport || p.step < 0) continue;
-    const Footstep& step = plan_.steps[static_cast<size_t>(p.step)];
-    view_.footsteps[static_cast<size_t>(2 + k++)] = {step.side, step.target, FootstepStatus::Planned, p.t_end};
-  }
+  planFootstepsView();
   view_.sole = ff_.sole[0];
   view_.phase.reserve(32);
   view_.gain_set.reserve(64);
@@ -173,6 +165,137 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
   g.updates = telemetry_.add("gain_updates");
   telemetry_.state.reserve(32);
   telemetry_.state = supportName(phase_.support);
+}
+
+// the plan's footsteps in the view: the start soles, then every step at its touchdown
+void WalkingController::planFootstepsView() {
+  const FootstepPlan& plan = *plan_;
+  view_.footsteps.resize(2 + plan.steps.size());
+  for (int s = 0; s < 2; ++s) {
+    view_.footsteps[static_cast<size_t>(s)] = {s == 0 ? Side::Left : Side::Right, plan.start[s],
+                                               FootstepStatus::Start, 0.0};
+  }
+  int k = 0;
+  for (const GaitPhase& p : timeline_.phases) {
+    if (p.type == GaitPhaseType::DoubleSupport || p.step < 0) continue;
+    const Footstep& step = plan.steps[static_cast<size_t>(p.step)];
+    view_.footsteps[static_cast<size_t>(2 + k++)] = {step.side, step.target, FootstepStatus::Planned, p.t_end};
+  }
+  view_.plan = plan_;
+  view_.replans = replans_;
+}
+
+int WalkingController::stepsStarted() const {
+  return phase_.support != SupportState::Double ? phase_.swing_step + 1 : phase_.next_step;
+}
+
+namespace {
+
+bool samePose(const SolePose2& a, const SolePose2& b) {
+  return (a.p_W - b.p_W).norm() <= 1e-9 && std::abs(wrapAngle(a.yaw - b.yaw)) <= 1e-9;
+}
+
+std::string poseText(const SolePose2& p) {
+  return "(" + formatNumber(p.p_W.x()) + ", " + formatNumber(p.p_W.y()) + ") m, yaw " +
+         formatNumber(p.yaw) + " rad";
+}
+
+std::string phaseText(const GaitPhase& p) {
+  std::string out = toString(p.type);
+  if (p.standing) out = p.step < 0 ? "standing before the walk" : "standing after the walk";
+  else if (p.step >= 0 && p.type != GaitPhaseType::DoubleSupport) out += " of step " + std::to_string(p.step);
+  else if (p.step >= 0) out += " after step " + std::to_string(p.step);
+  else out = "the initial double support";
+  if (std::isfinite(p.t_begin)) out += " from " + formatNumber(p.t_begin) + " s";
+  if (std::isfinite(p.t_end)) out += " to " + formatNumber(p.t_end) + " s";
+  return out;
+}
+
+}  // namespace
+
+Controller::ParamUpdate WalkingController::prepareWalkingPlan(std::shared_ptr<const FootstepPlan> plan) const {
+  if (!plan) throw std::invalid_argument("walking_lqr: no footstep plan given");
+  GaitTimeline timeline;
+  try {
+    timeline = makeGaitTimeline(*plan);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("walking_lqr: the new plan's timing: ") + e.what());
+  }
+  const FootstepPlan& old = *plan_;
+  const int k = stepsStarted();
+  const int n_old = static_cast<int>(old.steps.size());
+  const double t_plan = t_next_ - phase_.plan_delay;
+  // the soles the feet stand on once the started steps have landed
+  SolePose2 soles[2] = {old.start[0], old.start[1]};
+  for (int i = 0; i < k; ++i) soles[index(old.steps[static_cast<size_t>(i)].side)] = old.steps[static_cast<size_t>(i)].target;
+
+  // a new walk once nothing swings and nothing is left of the old one (or nothing began): it
+  // starts from where the feet stand, later than now, and its steps count from 0
+  const bool restart = phase_.support == SupportState::Double && (k == 0 || k == n_old) && plan->t_start >= t_plan;
+  if (restart) {
+    for (const Side side : {Side::Left, Side::Right}) {
+      if (!samePose(plan->start[index(side)], soles[index(side)])) {
+        throw std::invalid_argument("walking_lqr: the new walk starts the " + std::string(toString(side)) +
+                                    " sole at " + poseText(plan->start[index(side)]) +
+                                    ", but it stands at " + poseText(soles[index(side)]));
+      }
+    }
+  } else {
+    // a continuation: every step that lifted off stays, with the walk's timing so far
+    if (static_cast<int>(plan->steps.size()) < k) {
+      throw std::invalid_argument("walking_lqr: " + std::to_string(k) + " steps have lifted off, the new plan has " +
+                                  std::to_string(plan->steps.size()));
+    }
+    for (const Side side : {Side::Left, Side::Right}) {
+      if (!samePose(plan->start[index(side)], old.start[index(side)])) {
+        throw std::invalid_argument("walking_lqr: the walk started with the " + std::string(toString(side)) +
+                                    " sole at " + poseText(old.start[index(side)]) + ", the new plan at " +
+                                    poseText(plan->start[index(side)]));
+      }
+    }
+    for (int i = 0; i < k; ++i) {
+      const Footstep& was = old.steps[static_cast<size_t>(i)];
+      const Footstep& is = plan->steps[static_cast<size_t>(i)];
+      const std::string step = "step " + std::to_string(i) + " (" + toString(was.side) + ") has lifted off";
+      if (is.side != was.side) {
+        throw std::invalid_argument("walking_lqr: " + step + ", the new plan steps with the " +
+                                    toString(is.side) + " foot instead");
+      }
+      if (!samePose(is.target, was.target)) {
+        throw std::invalid_argument("walking_lqr: " + step + " towards " + poseText(was.target) +
+                                    ", the new plan lands it at " + poseText(is.target));
+      }
+    }
+    const GaitPhase& now_old = timeline_.phases[static_cast<size_t>(phaseIndexFrom(timeline_, phase_.phase_hint, t_plan))];
+    const GaitPhase& now_new = timeline.phases[static_cast<size_t>(phaseIndexAt(timeline, t_plan))];
+    const auto same = [](double a, double b) { return a == b || std::abs(a - b) <= 1e-9; };
+    if (now_old.type != now_new.type || now_old.step != now_new.step || !same(now_old.t_begin, now_new.t_begin) ||
+        !same(now_old.t_end, now_new.t_end)) {
+      throw std::invalid_argument("walking_lqr: at " + formatNumber(t_plan) + " s the walk is in " +
+                                  phaseText(now_old) + ", the new plan in " + phaseText(now_new));
+    }
+  }
+  auto shared = std::make_shared<const GaitTimeline>(std::move(timeline));
+  return [plan = std::move(plan), shared, restart, tick = tick_](Controller& c) {
+    auto& w = static_cast<WalkingController&>(c);
+    // checked against the walk of this tick: a tick in between may have lifted a foot off
+    if (w.tick_ != tick) {
+      throw std::logic_error("walking_lqr: a plan prepared before tick " + std::to_string(tick) +
+                             " applied before tick " + std::to_string(w.tick_));
+    }
+    w.usePlan(plan, *shared, restart);
+  };
+}
+
+void WalkingController::usePlan(std::shared_ptr<const FootstepPlan> plan, GaitTimeline timeline, bool restart) {
+  plan_ = std::move(plan);
+  timeline_ = std::move(timeline);
+  // the phase state indexes the plan's steps: a new walk's count from 0; the hint is only a
+  // search start (phaseIndexFrom gives the same answer from any)
+  if (restart) phase_.next_step = 0;
+  phase_.phase_hint = 0;
+  ++replans_;
+  planFootstepsView();
 }
 
 void WalkingController::install(std::shared_ptr<const WalkingDesign> design) {
@@ -287,7 +410,7 @@ void WalkingController::step(const Sensors& s, Command& cmd) {
   measureSoles(s);
   const double f[2] = {s.left_foot_normal_force, s.right_foot_normal_force};
   const SupportState before = phase_.support;
-  const WalkingPhaseEvents ev = advanceWalkingPhase(d.contacts, plan_, timeline_, phase_, s.t, ctx_.dt, f, measured_);
+  const WalkingPhaseEvents ev = advanceWalkingPhase(d.contacts, *plan_, timeline_, phase_, s.t, ctx_.dt, f, measured_);
   if (ev.touchdown) landed(swingFoot(before));
 
   // plan: the preview steps at its own period, on tick multiples
@@ -299,7 +422,7 @@ void WalkingController::step(const Sensors& s, Command& cmd) {
   com_ = zmpPreviewReferenceAt(d.preview, preview_, static_cast<double>(tick_ - preview_tick_) * ctx_.dt);
 
   // reference
-  walkingTargets(d.targets, plan_, phase_, com_, s.t, targets_, swing_);
+  walkingTargets(d.targets, *plan_, phase_, com_, s.t, targets_, swing_);
   ik_result_ = solveWholeBodyIk(model_, ik_, ik_def_, ik_ws_, targets_, ctx_.q_ref, q_ref_, v_ref_, a_ref_);
   const bool support[2] = {supports(phase_.support, Side::Left), supports(phase_.support, Side::Right)};
   ff_status_ = computeFeedforwardTorque(model_, ff_, d.def.distribution, ff_ws_, support, q_ref_, v_ref_,
@@ -308,6 +431,7 @@ void WalkingController::step(const Sensors& s, Command& cmd) {
   stabilize(s, cmd.tau);
   publish(s);
   ++tick_;
+  t_next_ = s.t + ctx_.dt;
 }
 
 void WalkingController::publish(const Sensors& s) {
@@ -349,7 +473,7 @@ void WalkingController::publish(const Sensors& s) {
   telemetry_.state = supportName(phase_.support);
 
   // the plan, for the renderer and the GUI
-  for (size_t k = 0; k < plan_.steps.size(); ++k) {
+  for (size_t k = 0; k < plan_->steps.size(); ++k) {
     const int step = static_cast<int>(k);
     FootstepStatus status = FootstepStatus::Planned;
     if (step == phase_.swing_step || (!swinging && step == phase_.next_step)) {
@@ -372,8 +496,12 @@ void WalkingController::publish(const Sensors& s) {
     view_.p_WSwingRef = swing_.p_W;
   }
   view_.plan_delay = phase_.plan_delay;
-  view_.phase = toString(timeline_.phases[static_cast<size_t>(phaseIndexFrom(timeline_, phase_.phase_hint, t_plan))].type);
+  const GaitPhase& now = timeline_.phases[static_cast<size_t>(phaseIndexFrom(timeline_, phase_.phase_hint, t_plan))];
+  view_.phase = toString(now.type);
   view_.gain_set = design_->library->sets[static_cast<size_t>(set_)].label;
+  view_.steps_started = stepsStarted();
+  view_.steps_landed = phase_.steps_landed;
+  view_.walking = !now.standing && now.step < static_cast<int>(plan_->steps.size());
 }
 
 }  // namespace pushsim::control

@@ -70,10 +70,18 @@ class WalkingController final : public Controller {
   const Telemetry& telemetry() const override { return telemetry_; }
   const WalkingPlanView* walkingPlan() const override { return &view_; }
   GainsInUse gainsInUse() const override;
+  /// A plan agrees with the walk so far when it keeps every step that has lifted off (side
+  /// and target pose, to 1e-9 m and rad) with the timing up to now (the same phase at the
+  /// plan's clock, begun at the same time), and starts from the same soles; or, once every
+  /// step of the plan in use has landed and the robot stands, when it is a new walk from the
+  /// soles where the feet stand that has not begun yet (its steps count from 0 again). The
+  /// phase state, the preview and the counters carry on. @throws std::invalid_argument with
+  /// the first disagreement, or on a null plan or one with bad timings.
+  ParamUpdate prepareWalkingPlan(std::shared_ptr<const FootstepPlan> plan) const override;
 
   const WalkingDesign& design() const { return *design_; }
   const WalkingPhaseState& phase() const { return phase_; }
-  const FootstepPlan& plan() const { return plan_; }
+  const FootstepPlan& plan() const { return *plan_; }
   const GaitTimeline& timeline() const { return timeline_; }
   /// The gain set in use (index into design().library->sets).
   int gainSet() const { return set_; }
@@ -83,6 +91,9 @@ class WalkingController final : public Controller {
 
  private:
   void install(std::shared_ptr<const WalkingDesign> design);
+  void usePlan(std::shared_ptr<const FootstepPlan> plan, GaitTimeline timeline, bool restart);
+  void planFootstepsView();
+  int stepsStarted() const;
   void measureSoles(const Sensors& s);
   void landed(Side side);
   void stabilize(const Sensors& s, Eigen::VectorXd& tau);
@@ -90,10 +101,11 @@ class WalkingController final : public Controller {
 
   ControllerContext ctx_;
   const Model& model_;
-  FootstepPlan plan_;
+  std::shared_ptr<const FootstepPlan> plan_;
   GaitTimeline timeline_;
   std::shared_ptr<const WalkingDesign> design_;
   long tick_ = 0;
+  double t_next_ = 0.0;  // the time of the next tick, for a replan between ticks [s]
   // contact state
   WalkingPhaseState phase_;
   Data data_;  // kinematics of the sensed state
@@ -138,6 +150,7 @@ class WalkingController final : public Controller {
         ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates;
   } sig_{};
   int updates_ = 0;
+  int replans_ = 0;
 };
 
 }  // namespace pushsim::control

@@ -9,3 +9,5 @@ target_sources(pushsim_control PRIVATE swing_trajectory.cpp contact_estimator.cp
 # the contact phase, the targets, the whole-body reference and its feed-forward torque
 target_sources(pushsim_control PRIVATE walking_phase.cpp walking_targets.cpp whole_body_ik.cpp
   feedforward_torque.cpp)
+# replanning a walk in progress (a gait changed live, a stop)
+target_sources(pushsim_control PRIVATE footstep_replan.cpp)

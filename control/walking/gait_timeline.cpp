@@ -90,11 +90,22 @@ std::optional<Side> swingSide(GaitPhaseType type) {
 }
 
 GaitTimeline makeGaitTimeline(const FootstepPlan& plan) {
-  const std::vector<FootstepViolation> bad = checkFootstepTimings(plan);
-  if (!bad.empty()) throw std::invalid_argument(bad.front().message);
+  // a plan without steps is a robot that stands (a walking controller before its first walk,
+  // or a walk stopped before its first lift-off); every other timing finding is an error
+  for (const FootstepViolation& v : checkFootstepTimings(plan)) {
+    if (v.kind != FootstepViolationKind::NoSteps) throw std::invalid_argument(v.message);
+  }
   const std::vector<Footstep>& steps = plan.steps;
   const int n = static_cast<int>(steps.size());
   PhaseBuilder b(plan.start);
+  if (n == 0) {
+    b.add(GaitPhaseType::DoubleSupport, -kInf, kInf, -1, WeightBearing::Both, WeightBearing::Both, true);
+    GaitTimeline standing;
+    standing.phases = std::move(b.phases);
+    standing.t_start = plan.t_start;
+    standing.t_end = plan.t_start;
+    return standing;
+  }
   b.phases.reserve(2 * steps.size() + 4);
   double t = plan.t_start;
   using WB = WeightBearing;

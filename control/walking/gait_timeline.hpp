@@ -57,7 +57,9 @@ struct GaitTimeline {
   double t_end = 0.0;             // the instant the robot stands again [s]
 };
 
-/// @throws std::invalid_argument with the first timing finding of checkFootstepTimings.
+/// @throws std::invalid_argument with the first timing finding of checkFootstepTimings, but
+/// for NoSteps: a plan without steps gives one standing phase over the whole time line
+/// (step -1, t_start = t_end = plan.t_start), a robot that stands.
 GaitTimeline makeGaitTimeline(const FootstepPlan& plan);
 
 /// The index of the phase containing t (binary search). @pre t is not NaN.

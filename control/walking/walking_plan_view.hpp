@@ -4,9 +4,11 @@
 // it and overwrites it in place (sized once, no allocation in a tick); readers copy it between
 // ticks.
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "control/walking/footstep_plan.hpp"
 #include "control/walking/sole_pose.hpp"
 
 namespace pushsim::control {
@@ -41,6 +43,13 @@ struct WalkingPlanView {
   double plan_delay = 0.0;  // how far the plan's clock lags the simulation's (late touchdowns) [s]
   std::string phase;        // "double_support", "left_single_support", ...
   std::string gain_set;     // label of the LQR gain set in use
+  // the plan in use (immutable, replaced whole by a replan) and how far the walk is through
+  // it: a new plan keeps the steps that have lifted off (footstep_replan.hpp)
+  std::shared_ptr<const FootstepPlan> plan;
+  int steps_started = 0;    // steps that lifted off (landed, or the swing in progress)
+  int steps_landed = 0;     // touchdowns since the start, over every plan
+  bool walking = false;     // the plan's clock is between its first shift and its standing end
+  int replans = 0;          // plans swapped in since the start
 };
 
 }  // namespace pushsim::control

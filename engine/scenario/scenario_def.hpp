@@ -34,12 +34,16 @@ struct ActuationDef {
   std::uint64_t seed = 1;              // sensing noise seed, from the scenario seed
 };
 
-/// A change of parameters during the run (recorded by the GUI, replayed by the CLI). It takes
-/// effect at the first tick that starts at or after t. Empty maps change nothing.
+/// A change during the run (recorded by the GUI, replayed by the CLI). It takes effect at the
+/// first tick that starts at or after t. Empty maps change nothing. A walking controller's
+/// gait change replans the walk in progress (control/walking/footstep_replan.hpp): the new
+/// gait from the steps that have lifted off on, or a stop.
 struct ControllerEvent {
   double t = 0.0;                  // [s]
   control::ParamValues params;     // controller: complete and validated, or empty
   control::ParamValues actuation;  // actuation: complete and validated, or empty
+  std::optional<control::GaitDef> gait;  // walk on with this gait; validated
+  bool stop_walking = false;       // stop the walk: the started steps and a closing step
 };
 
 struct FallDef {

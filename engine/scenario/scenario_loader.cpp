@@ -445,14 +445,28 @@ class Loader {
 
   // an event lists only the parameters it changes; the rest keep the values in force before it
   ControllerEvent loadEvent(const YamlNode& e, const Scenario& s) {
-    e.expectMap({"t", "controller", "actuation"});
+    e.expectMap({"t", "controller", "actuation", "gait", "stop_walking"});
     ControllerEvent event;
     event.t = e.child("t").asDouble();
     if (event.t < 0.0) e.child("t").fail("must be >= 0 [s]");
     if (!s.events.empty() && event.t < s.events.back().t) {
       e.child("t").fail("events must be in time order");
     }
-    if (!e.has("controller") && !e.has("actuation")) e.fail("changes nothing");
+    if (!e.has("controller") && !e.has("actuation") && !e.has("gait") && !e.has("stop_walking")) {
+      e.fail("changes nothing");
+    }
+    // a walk changed on the way (the GUI's gait panel): replanned when the event applies
+    for (const char* key : {"gait", "stop_walking"}) {
+      if (e.has(key) && s.controller.type != "walking_lqr") {
+        e.child(key).fail("the controller '" + s.controller.type + "' does not walk: a gait change needs walking_lqr");
+      }
+    }
+    if (e.has("gait") && e.has("stop_walking")) e.child("stop_walking").fail("an event changes the gait or stops the walk, not both");
+    if (e.has("gait")) event.gait = loadGaitSection(e.child("gait"));
+    if (e.has("stop_walking")) {
+      event.stop_walking = e.child("stop_walking").asBool();
+      if (!event.stop_walking) e.child("stop_walking").fail("is true or left out");
+    }
     // the values in force before this event
     control::ParamValues controller = s.controller.params;
     control::ParamValues actuation = s.actuation.params;

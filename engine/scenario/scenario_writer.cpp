@@ -357,48 +357,52 @@ std::string pushesSection(const Scenario& s, const fs::path& dir, const std::str
   return out;
 }
 
-// the gait as it was given, so that the reloaded plan is the same to the bit
-std::string gaitSection(const Scenario& s) {
-  if (!s.gait) return "";
-  const control::GaitDef& g = *s.gait;
-  auto num = [](double x, const char* key) { return number(x, std::string("gait.") + key); };
-  std::string out = "gait:\n";
-  out += std::string("  pattern: ") + control::toString(g.pattern) + "\n";
+// a gait as it was given, so that the reloaded plan is the same to the bit: the keys of the
+// gait section, each line indented by `in`; `field` names it in errors ("gait", "events[2].gait")
+std::string gaitKeys(const control::GaitDef& g, const std::string& in, const std::string& field) {
+  auto num = [&field](double x, const char* key) { return number(x, field + "." + key); };
+  std::string out;
+  out += in + "pattern: " + control::toString(g.pattern) + "\n";
   const bool list = g.pattern == control::GaitPattern::List;
   const bool turning = g.pattern == control::GaitPattern::TurnLeft || g.pattern == control::GaitPattern::TurnRight;
   const bool in_place = g.pattern == control::GaitPattern::InPlace;
   if (list) {
-    out += "  steps:\n";
+    out += in + "steps:\n";
     for (const control::GaitListStep& st : g.list) {
-      out += std::string("    - {side: ") + control::toString(st.side) + ", x: " + num(st.target_Start.p_W.x(), "steps.x") +
+      out += in + "  - {side: " + control::toString(st.side) + ", x: " + num(st.target_Start.p_W.x(), "steps.x") +
              ", y: " + num(st.target_Start.p_W.y(), "steps.y") + ", yaw: " + num(st.target_Start.yaw, "steps.yaw");
       if (st.single_support) out += ", single_support: " + num(*st.single_support, "steps.single_support");
       if (st.double_support) out += ", double_support: " + num(*st.double_support, "steps.double_support");
       out += "}\n";
     }
   } else if (g.distance) {
-    out += "  distance: " + num(*g.distance, "distance") + "\n";
+    out += in + "distance: " + num(*g.distance, "distance") + "\n";
   } else {
-    out += "  steps: " + std::to_string(g.steps) + "\n";
+    out += in + "steps: " + std::to_string(g.steps) + "\n";
   }
-  if (!list && !in_place && !turning) out += "  step_length: " + num(g.step_length, "step_length") + "\n";
-  if (!list && !in_place && g.step_width) out += "  step_width: " + num(*g.step_width, "step_width") + "\n";
+  if (!list && !in_place && !turning) out += in + "step_length: " + num(g.step_length, "step_length") + "\n";
+  if (!list && !in_place && g.step_width) out += in + "step_width: " + num(*g.step_width, "step_width") + "\n";
   if (turning) {
-    out += "  turn: " + num(g.turn, "turn") + "\n";
-    out += "  turn_radius: " + num(g.turn_radius, "turn_radius") + "\n";
+    out += in + "turn: " + num(g.turn, "turn") + "\n";
+    out += in + "turn_radius: " + num(g.turn_radius, "turn_radius") + "\n";
   }
-  if (!list) out += std::string("  first_foot: ") + control::toString(g.first_foot) + "\n";
-  out += "  single_support: " + num(g.single_support, "single_support") + "\n";
-  out += "  double_support: " + num(g.double_support, "double_support") + "\n";
-  out += "  start: " + num(g.start, "start") + "\n";
-  out += "  initial_double_support: " + num(g.initial_double_support, "initial_double_support") + "\n";
-  out += "  final_double_support: " + num(g.final_double_support, "final_double_support") + "\n";
-  out += "  wall_clearance: " + num(g.wall_clearance, "wall_clearance") + "\n";
+  if (!list) out += in + "first_foot: " + control::toString(g.first_foot) + "\n";
+  out += in + "single_support: " + num(g.single_support, "single_support") + "\n";
+  out += in + "double_support: " + num(g.double_support, "double_support") + "\n";
+  out += in + "start: " + num(g.start, "start") + "\n";
+  out += in + "initial_double_support: " + num(g.initial_double_support, "initial_double_support") + "\n";
+  out += in + "final_double_support: " + num(g.final_double_support, "final_double_support") + "\n";
+  out += in + "wall_clearance: " + num(g.wall_clearance, "wall_clearance") + "\n";
   const control::StepReachDef& r = g.reach;
-  out += "  reach: {forward: " + num(r.forward, "reach.forward") + ", backward: " + num(r.backward, "reach.backward") +
+  out += in + "reach: {forward: " + num(r.forward, "reach.forward") + ", backward: " + num(r.backward, "reach.backward") +
          ", width_min: " + num(r.width_min, "reach.width_min") + ", width_max: " + num(r.width_max, "reach.width_max") +
          ", yaw_max: " + num(r.yaw_max, "reach.yaw_max") + "}\n";
   return out;
+}
+
+std::string gaitSection(const Scenario& s) {
+  if (!s.gait) return "";
+  return "gait:\n" + gaitKeys(*s.gait, "  ", "gait");
 }
 
 std::string motionsSection(const Scenario& s) {
@@ -447,7 +451,9 @@ std::string eventsSection(const Scenario& s) {
   for (std::size_t i = 0; i < s.events.size(); ++i) {
     const ControllerEvent& e = s.events[i];
     const std::string field = "events[" + std::to_string(i) + "]";
-    if (e.params.empty() && e.actuation.empty()) unwritable(field, "changes nothing");
+    if (e.params.empty() && e.actuation.empty() && !e.gait && !e.stop_walking) {
+      unwritable(field, "changes nothing");
+    }
     out += "  - t: " + number(e.t, field + ".t") + "\n";
     if (!e.params.empty()) {
       const std::string changes = paramMap(specs, e.params, controller, *s.model, field, "      ");
@@ -460,6 +466,8 @@ std::string eventsSection(const Scenario& s) {
       out += changes.empty() ? "    actuation: {}\n" : "    actuation:\n" + changes;
       actuation = &e.actuation;
     }
+    if (e.gait) out += "    gait:\n" + gaitKeys(*e.gait, "      ", field + ".gait");
+    if (e.stop_walking) out += "    stop_walking: true\n";
   }
   return out;
 }

@@ -4,7 +4,7 @@
 // push arrow), and the saved session is replayed headless to the same log bytes.
 //
 // With PUSHSIM_UPDATE_SCREENSHOTS=1 the README's screenshots/gui.png is replaced by the
-// screenshot taken here.
+// walking session's screenshot.
 #include <gtest/gtest.h>
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -18,6 +18,7 @@
 
 #include "app/gui/view_camera.hpp"
 #include "app/runner/headless_run.hpp"
+#include "control/walking/walking_plan_view.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -178,7 +179,8 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
   const std::string script_path = dir.write("script.txt", script.str());
   const std::string command = xvfb + " -a -s \"-screen 0 " + std::to_string(kWidth) + "x" +
                               std::to_string(kHeight) + "x24\" " + PUSHSIM_GUI_BINARY + " " +
-                              scenario_path + " --script " + script_path + " --log " +
+                              scenario_path + " --width " + std::to_string(kWidth) + " --height " +
+                              std::to_string(kHeight) + " --script " + script_path + " --log " +
                               (d / "log").string() + " --stats " + (d / "stats.json").string() +
                               " > " + (d / "gui.log").string() + " 2>&1";
   const int rc = std::system(command.c_str());
@@ -253,10 +255,84 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
       << "the replayed log differs from the session's, first at " << firstDifference(session_log, replay_log)
       << "\n" << readFile((d / "saved" / "session.yaml").string());
 
-  if (const char* update = std::getenv("PUSHSIM_UPDATE_SCREENSHOTS"); update && std::string(update) == "1") {
-    fs::copy_file(d / "gui.png", sourcePath("screenshots/gui.png"), fs::copy_options::overwrite_existing);
-  }
   std::cout << readFile((d / "stats.json").string());
+}
+
+// walking_lqr in the app: the gait panel's single support shortened mid-walk by the script
+// (as the panel's fields and Apply do), the plots with the CoM and ZMP references, the saved
+// session replaying the walk and its gait change to the same log bytes
+TEST(GuiSmoke, AWalkChangesItsGaitLiveAndReplaysExactly) {
+  const std::string xvfb = findInPath("xvfb-run");
+  if (xvfb.empty()) {
+    GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb): the GUI smoke test needs it";
+  }
+  const TempDir dir;
+  const fs::path d = dir.path();
+  const std::string scenario_path = sourcePath("scenarios/walk_in_place.yaml");
+  std::ostringstream script;
+  // step 0 (left) swings over [1.5, 2.5) s: the change at 2.0 s keeps it and shortens the rest;
+  // the screenshot at 5.6 s is in the single support of step 3 (the right foot swinging)
+  script << "0.1 move 640 705\n"
+         << "1.9 gait single_support 0.8\n"
+         << "1.9 gait steps 8\n"
+         << "2.0 walk apply\n"
+         << "2.0 wait-idle\n"
+         << "5.6 pause\n"
+         << "5.6 wait-idle\n"
+         << "5.6 screenshot " << (d / "walk.png").string() << "\n"
+         << "5.6 save-session " << (d / "saved" / "session.yaml").string() << "\n"
+         << "5.6 wait-idle\n"
+         << "5.6 quit\n";
+  const std::string script_path = dir.write("script.txt", script.str());
+  const std::string command = xvfb + " -a -s \"-screen 0 " + std::to_string(kWidth) + "x" +
+                              std::to_string(kHeight) + "x24\" " + PUSHSIM_GUI_BINARY + " " +
+                              scenario_path + " --width " + std::to_string(kWidth) + " --height " +
+                              std::to_string(kHeight) + " --script " + script_path + " --log " +
+                              (d / "log").string() + " > " + (d / "gui.log").string() + " 2>&1";
+  const int rc = std::system(command.c_str());
+  ASSERT_EQ(rc, 0) << command << "\n" << readFile((d / "gui.log").string());
+  for (const char* f : {"walk.png", "log/log.csv", "saved/session.yaml"}) {
+    ASSERT_TRUE(fs::is_regular_file(d / f)) << f << "\n" << readFile((d / "gui.log").string());
+  }
+  const std::string gui_log = readFile((d / "gui.log").string());
+  EXPECT_EQ(gui_log.find("refused"), std::string::npos) << gui_log;
+
+  // the panels on both sides, the CoM trace and its reference in the plots
+  const Image walk = loadPng(d / "walk.png");
+  ASSERT_EQ(walk.w, kWidth);
+  ASSERT_EQ(walk.h, kHeight);
+  const Box left{12, 40, 340, 330};
+  const Box right{860, 40, 1268, 700};
+  EXPECT_GT(count(walk, left, dark), area(left) * 6 / 10);
+  EXPECT_GT(count(walk, right, dark), area(right) * 6 / 10);
+  EXPECT_GT(count(walk, right, yellowLine), 100);
+  const auto paleYellow = [](int r, int g, int b) { return r > 220 && g > 210 && b > 120 && b < 200; };
+  EXPECT_GT(count(walk, right, paleYellow), 50) << "the CoM reference";
+
+  // the saved session: the gait change at 2.0 s, replayed headless to the same bytes
+  const engine::Scenario saved = engine::loadScenario((d / "saved" / "session.yaml").string());
+  ASSERT_EQ(saved.events.size(), 1u);
+  ASSERT_TRUE(saved.events[0].gait.has_value());
+  EXPECT_EQ(saved.events[0].gait->single_support, 0.8);
+  EXPECT_EQ(saved.events[0].gait->steps, 8);
+  EXPECT_NEAR(saved.events[0].t, 2.0, 0.2);
+  SimLoop replay(saved);
+  RunOptions options;
+  options.out_dir = d / "replay";
+  const RunResult replayed = runHeadless(replay, options);
+  EXPECT_FALSE(replayed.fell) << "the walk on the shorter timing should not fall";
+  const control::WalkingPlanView* plan = replay.controller().walkingPlan();
+  ASSERT_NE(plan, nullptr);
+  EXPECT_GE(plan->steps_landed, 3);
+  const std::string session_log = readFile((d / "log" / "log.csv").string());
+  const std::string replay_log = readFile((d / "replay" / "log.csv").string());
+  EXPECT_GT(session_log.size(), 100000u);
+  EXPECT_TRUE(session_log == replay_log)
+      << "the replayed log differs from the session's, first at " << firstDifference(session_log, replay_log);
+
+  if (const char* update = std::getenv("PUSHSIM_UPDATE_SCREENSHOTS"); update && std::string(update) == "1") {
+    fs::copy_file(d / "walk.png", sourcePath("screenshots/gui.png"), fs::copy_options::overwrite_existing);
+  }
 }
 
 }  // namespace

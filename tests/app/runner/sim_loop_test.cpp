@@ -128,5 +128,18 @@ TEST(SimLoop, ScenarioEventsApplyAtTheirTick) {
   EXPECT_DOUBLE_EQ(loop.controllerParams().at("kp")[knee], 900.0);
 }
 
+// the reason is shown by the GUI and written to summary.json: the threshold reads as it was
+// given, not as std::to_string's "0.950000"
+TEST(SimLoop, AFallsReasonPrintsTheThresholdAsGiven) {
+  engine::Scenario s = engine::loadScenario(sourcePath("scenarios/stand.yaml"));
+  s.duration = 0.1;
+  s.fall.min_base_height = 0.95;  // above the standing base: a "fall" at the first tick
+  SimLoop loop(s);
+  ASSERT_LT(loop.record().q[2], 0.95);
+  loop.tick();
+  ASSERT_TRUE(loop.fall().fell);
+  EXPECT_EQ(loop.fall().reason, "base below 0.95 m");
+}
+
 }  // namespace
 }  // namespace pushsim::app

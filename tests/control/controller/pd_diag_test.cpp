@@ -126,5 +126,41 @@ TEST(PdDiag, StepAddsTheDiagonalPdToTheGravityCompensationOfTheMeasuredState) {
   }
 }
 
+// the GUI's heatmap shows the gains in use: PD-diag's are its diagonal as a full-state K,
+// joints only, and a parameter change replaces the matrix (a new address, GainsInUse)
+TEST(PdDiag, GainsInUseAreTheDiagonalAsAStateFeedbackMatrix) {
+  const engine::Scenario& s = shippedScenario("stand");
+  const Model& model = *s.model;
+  const ControllerContext ctx = contextOf(s);
+  PdDiagController pd(ctx, s.controller.params);
+  const GainsInUse in_use = pd.gainsInUse();
+  ASSERT_NE(in_use.K, nullptr);
+  EXPECT_EQ(in_use.label, "PD diagonal");
+  const Eigen::MatrixXd& K = *in_use.K;
+  ASSERT_EQ(K.rows(), model.nj);
+  ASSERT_EQ(K.cols(), 2 * model.nv);
+  EXPECT_EQ(K, diagonalGain(model, pd.gains()));
+  // the base columns are zero, each joint's row has its kp and kd alone
+  EXPECT_EQ(K.leftCols(6).norm(), 0.0);
+  EXPECT_EQ(K.middleCols(model.nv, 6).norm(), 0.0);
+  for (int j = 0; j < model.nj; ++j) {
+    EXPECT_GT(K(j, 6 + j), 0.0) << model.joint_names[j];
+    EXPECT_EQ(K.row(j).cwiseAbs().sum(), pd.gains().kp[j] + pd.gains().kd[j]) << model.joint_names[j];
+  }
+  // the LQR's own diagonal
+  const auto lqr = computeLqrGains(ctx, LqrCost::Momentum, s.controller.params);
+  EXPECT_EQ(K(3, 6 + 3), std::max(0.0, lqr->K(3, 6 + 3)));
+
+  ParamValues p = s.controller.params;
+  p["R"] *= 2.0;
+  pd.prepareParams(p)(pd);
+  const GainsInUse after = pd.gainsInUse();
+  ASSERT_NE(after.K, nullptr);
+  EXPECT_NE(after.K, in_use.K) << "a change gives a new matrix";
+  EXPECT_EQ(*after.K, diagonalGain(model, pd.gains()));
+  EXPECT_GT((*after.K - K).norm(), 1e-6) << "a costlier torque gives other gains";
+  EXPECT_EQ(pdDiagGainMatrix(model, pd.gains()), *after.K);
+}
+
 }  // namespace
 }  // namespace pushsim::control

@@ -10,3 +10,5 @@ pushsim_add_test(control_walking_no_allocation_tests
   SOURCES plan_no_allocation_test.cpp zmp_preview_alloc_test.cpp swing_no_allocation_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/counting_allocator.cpp
   LIBS pushsim_control)
+# replanning a walk in progress
+pushsim_add_test(control_walking_replan_tests SOURCES footstep_replan_test.cpp LIBS pushsim_control)

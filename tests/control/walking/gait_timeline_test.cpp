@@ -228,8 +228,38 @@ TEST(GaitTimeline, BadTimingsNameTheStep) {
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), "step 2 (left): single_support 0 s must be finite and > 0");
   }
+  // no steps is no error (a robot that stands), but other findings still are
   plan.steps.clear();
+  plan.initial_double_support = -1.0;
   EXPECT_THROW(makeGaitTimeline(plan), std::invalid_argument);
+}
+
+// a plan without steps: one standing phase over the whole time line, the ZMP between the feet
+TEST(GaitTimeline, APlanWithoutStepsStands) {
+  const auto start = standStart();
+  FootstepPlan plan = walkInPlace(start.data(), 2, Side::Left, thesisTiming());
+  plan.steps.clear();
+  const GaitTimeline tl = makeGaitTimeline(plan);
+  ASSERT_EQ(tl.phases.size(), 1u);
+  const GaitPhase& p = tl.phases[0];
+  EXPECT_TRUE(p.standing);
+  EXPECT_EQ(p.type, GaitPhaseType::DoubleSupport);
+  EXPECT_EQ(p.step, -1);
+  EXPECT_EQ(p.t_begin, -kInf);
+  EXPECT_EQ(p.t_end, kInf);
+  EXPECT_EQ(p.weight_from, WeightBearing::Both);
+  EXPECT_EQ(p.weight_to, WeightBearing::Both);
+  EXPECT_EQ(tl.t_start, plan.t_start);
+  EXPECT_EQ(tl.t_end, plan.t_start);
+  for (const double t : {-1e9, 0.0, 1.0, 1e9}) {
+    EXPECT_EQ(phaseIndexAt(tl, t), 0);
+    EXPECT_EQ(phaseIndexFrom(tl, 5, t), 0);
+    EXPECT_TRUE(inStanceAt(tl, t, Side::Left));
+    EXPECT_TRUE(inStanceAt(tl, t, Side::Right));
+    EXPECT_FALSE(swingSideAt(tl, t).has_value());
+  }
+  EXPECT_EQ(nextTouchdownAt(tl, 0.0), kInf);
+  EXPECT_THROW(resolvePhaseTrigger(tl, {GaitPhaseType::LeftSingleSupport, 0.5, 1}), std::invalid_argument);
 }
 
 }  // namespace

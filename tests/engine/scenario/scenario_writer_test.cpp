@@ -247,7 +247,7 @@ TEST(ScenarioWriter, LiveChangesAndProfilesWithoutSourceAreWritten) {
   recorded.recorded.f_W = {Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0 / 3.0, 50, 0),
                            Eigen::Vector3d::Zero()};
   s.pushes.push_back(recorded);
-  ControllerEvent e{0.7000000000000001, s.controller.params, {}};
+  ControllerEvent e{0.7000000000000001, s.controller.params, {}, {}, false};
   // two per-joint parameters of whatever controller the scenario uses
   std::vector<std::string> per_joint;
   for (const auto& [key, value] : s.controller.params) {
@@ -256,7 +256,7 @@ TEST(ScenarioWriter, LiveChangesAndProfilesWithoutSourceAreWritten) {
   ASSERT_GE(per_joint.size(), 2u);
   e.params[per_joint[1]] *= 1.1;
   s.events.push_back(e);
-  ControllerEvent torque_loop{1.0, {}, s.actuation.params};
+  ControllerEvent torque_loop{1.0, {}, s.actuation.params, {}, false};
   torque_loop.actuation["loop"][0] = 2.0;  // eq2_2
   torque_loop.actuation["crossover"][0] = 650.0;
   torque_loop.actuation["filter_velocity"][0] = 0.0;

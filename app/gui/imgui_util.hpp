@@ -1,0 +1,24 @@
+#pragma once
+// Small ImGui layout helpers shared by the panels, so that labels and messages fit their
+// windows instead of running off the right edge.
+#include <imgui.h>
+
+namespace pushsim::app {
+
+/// Call between two items: continues the line if `width` [px] more fits before the window's
+/// right edge (with the item spacing), else leaves the next item to start a new line.
+/// @returns whether the line continues.
+bool sameLineIfFits(float width);
+
+/// The width of a button with this label [px], as ImGui::Button sizes it.
+float buttonWidth(const char* label);
+/// The same for ImGui::SmallButton (no vertical padding, the same horizontal padding).
+float smallButtonWidth(const char* label);
+
+/// The width of a checkbox with this label [px]: the box, the inner spacing, the label.
+float checkboxWidth(const char* label);
+
+/// Text in `color`, wrapped at the window's right edge (TextColored does not wrap).
+void textWrappedColored(const ImVec4& color, const char* format, ...) IM_FMTARGS(2);
+
+}  // namespace pushsim::app

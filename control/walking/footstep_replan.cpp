@@ -1,0 +1,131 @@
+#include "control/walking/footstep_replan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "control/walking/footstep_checks.hpp"
+
+namespace pushsim::control {
+namespace {
+
+// when step k's single support begins (k = n: the final double support) [s, plan clock]
+double liftoffTime(const FootstepPlan& plan, int k) {
+  double t = plan.t_start + plan.initial_double_support;
+  for (int i = 0; i < k; ++i) {
+    const Footstep& s = plan.steps[static_cast<std::size_t>(i)];
+    t += s.single_support + s.double_support;
+  }
+  return t;
+}
+
+void checkArguments(const FootstepPlan& old, int k, double t_now) {
+  const int n = static_cast<int>(old.steps.size());
+  if (k < 0 || k > n) {
+    throw std::invalid_argument("replanning: " + std::to_string(k) + " steps started of a plan of " +
+                                std::to_string(n));
+  }
+  if (!std::isfinite(t_now)) throw std::invalid_argument("replanning: the time is not finite");
+  if (k < n && t_now >= liftoffTime(old, k)) {
+    const Footstep& s = old.steps[static_cast<std::size_t>(k)];
+    throw std::invalid_argument("replanning: step " + std::to_string(k) + " (" + toString(s.side) +
+                                ") should have lifted off at " + formatNumber(liftoffTime(old, k)) +
+                                " s, before " + formatNumber(t_now) + " s: the count of started steps (" +
+                                std::to_string(k) + ") is stale");
+  }
+}
+
+// the soles once the first k steps have landed
+void solesAfter(const FootstepPlan& plan, int k, SolePose2 out[2]) {
+  out[0] = plan.start[0];
+  out[1] = plan.start[1];
+  for (int i = 0; i < k; ++i) {
+    const Footstep& s = plan.steps[static_cast<std::size_t>(i)];
+    out[index(s.side)] = s.target;
+  }
+}
+
+FootstepPlan freshWalk(const GaitDef& def, const SolePose2 soles[2], double t_now) {
+  GaitDef d = def;
+  d.start = std::max(0.0, t_now + kReplanLead);
+  return makeFootstepPlan(d, soles);
+}
+
+// walks whose feet alternate by nature; sideways and turning lead with their own foot
+bool alternates(GaitPattern p) {
+  return p == GaitPattern::InPlace || p == GaitPattern::Forward || p == GaitPattern::Backward;
+}
+
+FirstFoot firstFootOf(Side side) { return side == Side::Left ? FirstFoot::Left : FirstFoot::Right; }
+
+}  // namespace
+
+bool walkingAt(const FootstepPlan& plan, int steps_started, double t_now) {
+  const int n = static_cast<int>(plan.steps.size());
+  if (n == 0) return false;
+  if (steps_started == 0 && t_now < plan.t_start) return false;
+  if (steps_started >= n && t_now >= liftoffTime(plan, n)) return false;
+  return true;
+}
+
+FootstepPlan replanFootsteps(const FootstepPlan& old, int steps_started, const GaitDef& def,
+                             double t_now) {
+  const int k = steps_started;
+  checkArguments(old, k, t_now);
+  validateGaitDef(def);
+  SolePose2 soles[2];
+  solesAfter(old, k, soles);
+  // standing before or after the walk: a fresh one
+  if (!walkingAt(old, k, t_now)) return freshWalk(def, soles, t_now);
+  // the first shift under way towards the other foot's stance: start over
+  if (k == 0 && firstFoot(def) != old.steps.front().side) return freshWalk(def, soles, t_now);
+
+  GaitDef d = def;
+  if (k > 0 && def.first_foot == FirstFoot::Auto && alternates(def.pattern)) {
+    d.first_foot = firstFootOf(otherSide(old.steps[static_cast<std::size_t>(k - 1)].side));
+  }
+  const FootstepPlan added = makeFootstepPlan(d, soles);
+  FootstepPlan out = old;
+  out.steps.resize(static_cast<std::size_t>(k));
+  out.steps.insert(out.steps.end(), added.steps.begin(), added.steps.end());
+  out.final_double_support = def.final_double_support;
+  return out;
+}
+
+FootstepPlan stopFootsteps(const FootstepPlan& old, int steps_started, const GaitDef& def, double t_now) {
+  const int k = steps_started;
+  checkArguments(old, k, t_now);
+  validateGaitDef(def);
+  const int n = static_cast<int>(old.steps.size());
+  if (!walkingAt(old, k, t_now)) {
+    if (n == 0) throw std::invalid_argument("not walking: the plan has no steps");
+    if (k == 0) {
+      throw std::invalid_argument("not walking yet: the walk begins at " + formatNumber(old.t_start) + " s");
+    }
+    throw std::invalid_argument("not walking: the last step has landed (the walk ends at " +
+                                formatNumber(planEndTime(old)) + " s)");
+  }
+  FootstepPlan out = old;
+  out.steps.resize(static_cast<std::size_t>(k));
+  out.final_double_support = def.final_double_support;
+  if (k == 0) {
+    // called off before the first lift-off: the robot stands from now on
+    out.t_start = t_now;
+    return out;
+  }
+  SolePose2 soles[2];
+  solesAfter(old, k, soles);
+  const Footstep& last = out.steps.back();
+  const Side other = otherSide(last.side);
+  const double width = def.step_width ? *def.step_width : stanceWidth(old.start);
+  // beside the last footprint, squared up: its heading, `width` to the other side
+  const SolePose2 target{last.target.toWorld(Eigen::Vector2d(0.0, last.side == Side::Left ? -width : width)),
+                         last.target.yaw};
+  const SolePose2& now = soles[index(other)];
+  const bool squared = (now.p_W - target.p_W).norm() <= 1e-6 && std::abs(wrapAngle(now.yaw - target.yaw)) <= 1e-6;
+  if (!squared) out.steps.push_back({other, target, def.single_support, def.double_support});
+  return out;
+}
+
+}  // namespace pushsim::control

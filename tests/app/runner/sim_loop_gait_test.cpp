@@ -1,0 +1,216 @@
+// A walk changed while it goes on, through SimLoop against Bullet: walk_in_place.yaml with its
+// single support shortened mid-walk keeps walking on the new timing without falling, the
+// walking controller refuses plans that contradict a step that has lifted off, a stop ends
+// the walk after the started steps, and the changes replay from the saved scenario.
+#include "app/runner/sim_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "app/runner/tick_log.hpp"
+#include "control/walking/footstep_plan.hpp"
+#include "control/walking/walking_plan_view.hpp"
+#include "engine/log/csv_writer.hpp"
+#include "engine/scenario/scenario_loader.hpp"
+#include "engine/scenario/scenario_writer.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace pushsim::app {
+namespace {
+
+using pushsim::testing::sourcePath;
+using pushsim::testing::TempDir;
+
+engine::Scenario walkInPlace(double duration) {
+  engine::Scenario s = engine::loadScenario(sourcePath("scenarios/walk_in_place.yaml"));
+  s.duration = duration;
+  return s;
+}
+
+const control::WalkingPlanView& view(const SimLoop& loop) {
+  const control::WalkingPlanView* v = loop.controller().walkingPlan();
+  EXPECT_NE(v, nullptr);
+  return *v;
+}
+
+void runUntil(SimLoop& loop, double t) {
+  while (!loop.finished() && loop.time() < t - 1e-9) loop.tick();
+}
+
+// every log row from now to the end, as text (for replays)
+std::string logToEnd(SimLoop& loop, double t_change, const std::function<void(SimLoop&)>& change) {
+  Eigen::VectorXd row(static_cast<Eigen::Index>(logColumns(loop).size()));
+  std::string text;
+  bool changed = false;
+  while (!loop.finished()) {
+    if (!changed && change && loop.time() >= t_change - 1e-9) {
+      change(loop);
+      changed = true;
+    }
+    loop.tick();
+    fillLogRow(loop, row);
+    for (Eigen::Index i = 0; i < row.size(); ++i) {
+      engine::appendNumber(text, row[i]);
+      text += ',';
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+// walk_in_place: the shift from 0.5 s, step k swings over [1.5 + 1.1 k, 2.5 + 1.1 k)
+TEST(SimLoopGait, ShorterSingleSupportMidWalkKeepsWalking) {
+  TempDir dir;
+  SimLoop loop(walkInPlace(7.0));
+  ASSERT_TRUE(loop.gait().has_value());
+  runUntil(loop, 2.0);  // step 0 (left) half-way through its swing
+  ASSERT_EQ(view(loop).steps_started, 1);
+  control::GaitDef faster = *loop.gait();
+  faster.single_support = 0.7;
+  faster.steps = 6;
+  loop.setGait(faster);
+  ASSERT_EQ(loop.scenario().events.size(), 1u);
+  EXPECT_TRUE(loop.scenario().events[0].gait.has_value());
+  EXPECT_EQ(loop.gait()->single_support, 0.7);
+  const control::FootstepPlan& plan = *view(loop).plan;
+  ASSERT_EQ(plan.steps.size(), 1u + 6u);
+  EXPECT_EQ(plan.steps[0].single_support, 1.0);  // the swing in progress keeps its timing
+  EXPECT_EQ(plan.steps[1].single_support, 0.7);
+  EXPECT_EQ(plan.steps[1].side, control::Side::Right);
+  EXPECT_EQ(view(loop).replans, 1);
+  const std::string live_log = logToEnd(loop, 0.0, {});
+  // 7 s: step 0 lands at 2.5 s, then a step every 0.8 s: steps 1..5 land by 6.5 s
+  EXPECT_FALSE(loop.fall().fell) << loop.fall().reason << " at " << loop.fall().time << " s";
+  EXPECT_GE(view(loop).steps_landed, 5);
+  EXPECT_LE(view(loop).steps_landed, 6);
+  const control::Telemetry& tm = loop.controller().telemetry();
+  const auto at = [&](const char* name) {
+    return tm.values[std::find(tm.names.begin(), tm.names.end(), name) - tm.names.begin()];
+  };
+  EXPECT_EQ(at("missing_touchdowns"), 0.0);
+  EXPECT_EQ(at("unexpected_liftoffs"), 0.0);
+  EXPECT_LT(at("max_landing_error"), 0.02);
+  EXPECT_LT(at("plan_delay"), 0.05);
+
+  // the saved scenario carries the change as an event and replays the run exactly
+  const std::filesystem::path saved = dir.path() / "session.yaml";
+  engine::Scenario session = loop.scenario();
+  session.duration = 7.0;
+  engine::writeScenario(session, saved);
+  const engine::Scenario back = engine::loadScenario(saved.string());
+  ASSERT_EQ(back.events.size(), 1u);
+  ASSERT_TRUE(back.events[0].gait.has_value());
+  EXPECT_EQ(back.events[0].gait->single_support, 0.7);
+  SimLoop replay(back);
+  runUntil(replay, 2.0);
+  const std::string replay_log = logToEnd(replay, 0.0, {});
+  EXPECT_TRUE(replay_log == live_log) << "the replay of the gait change differs";
+}
+
+TEST(SimLoopGait, APlanThatContradictsAStartedStepIsRefused) {
+  SimLoop loop(walkInPlace(3.0));
+  runUntil(loop, 2.0);
+  const control::WalkingPlanView& v = view(loop);
+  ASSERT_EQ(v.steps_started, 1);
+  const control::FootstepPlan& now = *v.plan;
+  auto refused = [&](const control::FootstepPlan& p, const std::string& why) {
+    try {
+      loop.controller().prepareWalkingPlan(std::make_shared<const control::FootstepPlan>(p));
+      ADD_FAILURE() << "accepted a plan that " << why;
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // the swinging step lands elsewhere
+  control::FootstepPlan moved = now;
+  moved.steps[0].target.p_W.x() += 0.05;
+  EXPECT_NE(refused(moved, "moves the swinging foot's target").find("step 0 (left) has lifted off"),
+            std::string::npos);
+  // with the other foot
+  control::FootstepPlan other = now;
+  other.steps[0].side = control::Side::Right;
+  EXPECT_NE(refused(other, "swings the other foot").find("the right foot instead"), std::string::npos);
+  // on another timing: the swing would have begun elsewhere
+  control::FootstepPlan late = now;
+  late.initial_double_support += 0.3;
+  EXPECT_NE(refused(late, "moves the swing in time").find("the walk is in right_single_support of step 0"),
+            std::string::npos);
+  // fewer steps than have lifted off
+  control::FootstepPlan none = now;
+  none.steps.clear();
+  none.t_start = 0.0;
+  EXPECT_FALSE(refused(none, "drops the swinging step").empty());
+  EXPECT_THROW(loop.controller().prepareWalkingPlan(nullptr), std::invalid_argument);
+  // later steps may change: accepted (and not applied)
+  control::FootstepPlan later = now;
+  later.steps[3].single_support = 0.6;
+  EXPECT_NO_THROW(loop.controller().prepareWalkingPlan(std::make_shared<const control::FootstepPlan>(later)));
+  // nothing changed
+  EXPECT_EQ(view(loop).plan.get(), &now);
+  EXPECT_EQ(view(loop).replans, 0);
+  EXPECT_TRUE(loop.scenario().events.empty());
+}
+
+TEST(SimLoopGait, StopEndsTheWalkAndStartWalksAgain) {
+  SimLoop loop(walkInPlace(8.0));
+  runUntil(loop, 2.0);
+  loop.stopWalking();
+  runUntil(loop, 4.2);  // step 0 lands at 2.5 s, the final recentring ends at 3.6 s
+  EXPECT_FALSE(view(loop).walking);
+  EXPECT_EQ(view(loop).steps_landed, 1);
+  EXPECT_EQ(view(loop).plan->steps.size(), 1u);
+  EXPECT_THROW(loop.stopWalking(), std::invalid_argument);  // nothing to stop
+  // standing: a new walk from where the feet are, beginning shortly
+  control::GaitDef two = *loop.gait();
+  two.steps = 2;
+  loop.setGait(two);
+  EXPECT_EQ(view(loop).plan->steps.size(), 2u);
+  EXPECT_GT(view(loop).plan->t_start, 4.2 - 1e-9);
+  runUntil(loop, 8.0);
+  EXPECT_FALSE(loop.fall().fell) << loop.fall().reason;
+  EXPECT_EQ(view(loop).steps_landed, 3);
+  ASSERT_EQ(loop.scenario().events.size(), 2u);
+  EXPECT_TRUE(loop.scenario().events[0].stop_walking);
+}
+
+TEST(SimLoopGait, BadGaitsAreRefusedAndChangeNothing) {
+  SimLoop walk(walkInPlace(2.0));
+  runUntil(walk, 1.0);
+  control::GaitDef far = *walk.gait();
+  far.pattern = control::GaitPattern::Forward;
+  far.step_length = 0.6;  // beyond reach.forward 0.35 m
+  try {
+    walk.setGait(far);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ahead"), std::string::npos) << e.what();
+  }
+  control::GaitDef odd = *walk.gait();
+  odd.pattern = control::GaitPattern::TurnLeft;
+  odd.steps = 3;
+  EXPECT_THROW(walk.setGait(odd), std::invalid_argument);
+  EXPECT_TRUE(walk.scenario().events.empty());
+  EXPECT_EQ(view(walk).replans, 0);
+  EXPECT_EQ(walk.gait()->pattern, control::GaitPattern::InPlace);
+
+  // a controller that does not walk
+  engine::Scenario stand = engine::loadScenario(sourcePath("scenarios/stand.yaml"));
+  SimLoop loop(stand);
+  try {
+    loop.setGait(control::defaultGaitDef());
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "the controller 'pd_posture' does not walk");
+  }
+  EXPECT_THROW(loop.stopWalking(), std::invalid_argument);
+  EXPECT_THROW(loop.controller().prepareWalkingPlan(nullptr), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pushsim::app
