@@ -212,6 +212,7 @@ class GuiApp final : public GuiActions, public ScriptHost {
                   : name == "com"             ? &o.com
                   : name == "zmp"             ? &o.zmp
                   : name == "support_polygon" ? &o.support_polygon
+                  : name == "plan"            ? &o.plan
                   : name == "text"            ? &o.text
                                               : nullptr;
     if (field == nullptr) throw std::invalid_argument("unknown overlay '" + name + "'");

@@ -27,6 +27,16 @@ enum Series { ComX, ZmpX, ComY, ZmpY, FnLeftFoot, FnRightFoot, FnLeftHand, FnRig
               TauDesired, TauApplied, SeriesCount,
               ComRefX = SeriesCount, ComRefY, ZmpRefX, ZmpRefY, SeriesWithReferences };
 
+// the left column: the simulation window, the gait window of a walking controller, the
+// controller window; as shares of the height (the view in the middle stays clear)
+bool hasGaitWindow(const SimSnapshot& s) { return s.walk.has_value() && s.controller_type == "walking_lqr"; }
+struct LeftColumn {
+  float sim = 0.5f, gait = 0.0f;  // shares of the height; the controller window takes the rest
+};
+LeftColumn leftColumn(const SimSnapshot& s) {
+  return hasGaitWindow(s) ? LeftColumn{0.40f, 0.30f} : LeftColumn{0.5f, 0.0f};
+}
+
 const char* speedLabel(double s) {
   static char buf[32];
   if (s <= 0.0) return "max";
@@ -45,7 +55,7 @@ bool inputPath(const char* label, std::string& path) {
 void simulationWindow(GuiState& st, GuiActions& act, int height) {
   const SimSnapshot& s = *st.snapshot;
   ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, 0.5f * height), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, leftColumn(s).sim * height), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.88f);
   if (!ImGui::Begin("pushsim")) {
     ImGui::End();
@@ -104,7 +114,7 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
 
   // recording
   ImGui::Separator();
-  ImGui::Text("recorded: %d pushes, %d parameter changes", s.pushes_recorded, s.events_recorded);
+  ImGui::Text("recorded: %d pushes, %d changes", s.pushes_recorded, s.events_recorded);
   if (ImGui::Button("Save session")) act.saveSession(st.session_path);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1.0f);
@@ -143,11 +153,11 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
   // view
   if (ImGui::CollapsingHeader("View")) {
     if (ImGui::Button("Side (1)")) act.cameraPreset(engine::CameraPreset::Side);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Front (2)"));
     if (ImGui::Button("Front (2)")) act.cameraPreset(engine::CameraPreset::Front);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Follow (3)"));
     if (ImGui::Button("Follow (3)")) act.cameraPreset(engine::CameraPreset::FollowCom);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Free (4)"));
     if (ImGui::Button("Free (4)")) act.cameraPreset(engine::CameraPreset::Free);
     ImGui::Checkbox("follow the CoM", &st.view.follow_com);
     ImGui::SetNextItemWidth(120.0f);
@@ -155,24 +165,20 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
     const double fmax = 100.0;
     ImGui::DragScalar("fov [deg]", ImGuiDataType_Double, &st.view.fovy_deg, 0.2f, &fmin, &fmax, "%.0f",
                       ImGuiSliderFlags_AlwaysClamp);
-    ImGui::TextUnformatted("left drag: orbit, right/middle drag: pan, wheel: zoom");
+    ImGui::TextWrapped("left drag: orbit, right/middle drag: pan, wheel: zoom");
+    // the overlays' toggles flow in lines as the width allows
     bool changed = false;
     SceneOverlays& o = st.overlays;
-    changed |= ImGui::Checkbox("robot", &o.robot);
-    ImGui::SameLine(110);
-    changed |= ImGui::Checkbox("wall", &o.wall);
-    ImGui::SameLine(220);
-    changed |= ImGui::Checkbox("candidates", &o.candidates);
-    changed |= ImGui::Checkbox("push arrows", &o.push_arrows);
-    ImGui::SameLine(110);
-    changed |= ImGui::Checkbox("contact arrows", &o.contact_arrows);
-    ImGui::SameLine(220);
-    changed |= ImGui::Checkbox("CoM", &o.com);
-    changed |= ImGui::Checkbox("ZMP, CoP", &o.zmp);
-    ImGui::SameLine(110);
-    changed |= ImGui::Checkbox("support polygon", &o.support_polygon);
-    ImGui::SameLine(220);
-    changed |= ImGui::Checkbox("text", &o.text);
+    const std::pair<const char*, bool*> toggles[] = {
+        {"robot", &o.robot},           {"wall", &o.wall},
+        {"candidates", &o.candidates}, {"push arrows", &o.push_arrows},
+        {"contact arrows", &o.contact_arrows}, {"CoM", &o.com},
+        {"ZMP, CoP", &o.zmp},          {"support polygon", &o.support_polygon},
+        {"plan", &o.plan},             {"text", &o.text}};
+    for (std::size_t i = 0; i < std::size(toggles); ++i) {
+      if (i > 0) sameLineIfFits(checkboxWidth(toggles[i].first));
+      changed |= ImGui::Checkbox(toggles[i].first, toggles[i].second);
+    }
     if (changed) act.viewChanged();
     ImGui::Checkbox("plots window (P)", &st.show_plots);
     sameLineIfFits(checkboxWidth("large gains window (G)"));
@@ -187,8 +193,10 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
 
 void controllerWindow(GuiState& st, GuiActions& act, int height) {
   const SimSnapshot& s = *st.snapshot;
-  ImGui::SetNextWindowPos(ImVec2(kMargin, 0.5f * height + 2.0f * kMargin), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, 0.5f * height - 3.0f * kMargin), ImGuiCond_FirstUseEver);
+  const LeftColumn column = leftColumn(s);
+  const float top = (column.sim + column.gait) * height + 2.0f * kMargin;
+  ImGui::SetNextWindowPos(ImVec2(kMargin, top), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, height - top - kMargin), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.88f);
   const std::string title = "Controller: " + s.controller_type + "###controller";
   if (!ImGui::Begin(title.c_str())) {
@@ -198,13 +206,14 @@ void controllerWindow(GuiState& st, GuiActions& act, int height) {
   ImGui::PushItemWidth(150.0f);
   const TunerStatus tuner = act.tuner();
   if (tuner.busy) {
-    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "preparing the change in the background...");
+    textWrappedColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "preparing the change in the background...");
   } else if (!tuner.error.empty()) {
     textWrappedColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "rejected: %s", tuner.error.c_str());
   } else if (tuner.last_done > 0) {
-    ImGui::Text("last change prepared in %.1f ms, applied live", 1e3 * tuner.last_seconds);
+    ImGui::TextWrapped("last change prepared in %s, applied live",
+                       formatQuantity(1e3 * tuner.last_seconds, "ms").c_str());
   } else {
-    ImGui::TextUnformatted("changes apply live and are recorded in the session");
+    ImGui::TextWrapped("changes apply live and are recorded in the session");
   }
   if (s.model && paramPanel("controller", s.controller_specs, st.edit_params, *s.model)) {
     act.paramsEdited();
@@ -387,33 +396,43 @@ bool gaitFields(control::GaitDef& g) {
 }
 
 // only for a walking controller: where the walk is, and its gait, edited live
-void gaitWindow(GuiState& st, GuiActions& act, int width, int height) {
+void gaitWindow(GuiState& st, GuiActions& act, int height) {
   const SimSnapshot& s = *st.snapshot;
-  if (!s.walk || s.controller_type != "walking_lqr") return;
+  if (!hasGaitWindow(s)) return;
   const SimSnapshot::WalkStatus& w = *s.walk;
-  const float middle = std::max(260.0f, width - kLeftWidth - kRightWidth - 4.0f * kMargin);
-  ImGui::SetNextWindowPos(ImVec2(kLeftWidth + 2.0f * kMargin, kMargin), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(std::min(middle, 330.0f), std::min(0.42f * height, 300.0f)),
-                           ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowBgAlpha(0.85f);
+  // in the left column, between the simulation and the controller windows
+  const LeftColumn column = leftColumn(s);
+  ImGui::SetNextWindowPos(ImVec2(kMargin, column.sim * height + kMargin), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, column.gait * height), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.88f);
   if (!ImGui::Begin("Gait")) {
     ImGui::End();
     return;
   }
-  // the walk now
-  ImGui::TextWrapped("%s", spaced(w.phase).c_str());
+  // the walk now: its phase, the step of the plan, and how late the plan's clock runs
+  std::string where = spaced(w.phase);
   if (w.steps_planned > 0) {
     const int step = std::clamp(w.current_step, 0, w.steps_planned - 1);
-    ImGui::Text("step %d of %d, %d landed%s", std::min(step + 1, w.steps_planned), w.steps_planned,
-                w.steps_landed, w.walking ? "" : " (standing)");
-  } else {
-    ImGui::Text("no steps planned, %d landed", w.steps_landed);
+    where += ", step " + std::to_string(step + 1) + " of " + std::to_string(w.steps_planned);
   }
-  if (w.plan_delay > 1e-3) ImGui::Text("plan delay %s (late touchdowns)", formatQuantity(w.plan_delay, "s").c_str());
+  ImGui::TextWrapped("%s%s", where.c_str(), w.walking ? "" : " (standing)");
+  std::string counts = std::to_string(w.steps_landed) + " landed";
+  if (w.plan_delay > 1e-3) counts += ", the plan " + formatQuantity(w.plan_delay, "s") + " late";
+  if (w.replans > 0) counts += ", replanned " + std::to_string(w.replans) + "x";
+  ImGui::TextWrapped("%s", counts.c_str());
 
-  // only a valid gait is sent; its problems are listed under the fields
-  const bool valid = control::gaitDefProblems(st.edit_gait).empty();
-  const bool can_start = !w.walking && valid;
+  // the gait: edited here; Start walks it from standing, Apply hands it to the walk
+  ImGui::Separator();
+  ImGui::PushItemWidth(110.0f);
+  if (gaitFields(st.edit_gait)) st.gait_edited = true;
+  ImGui::PopItemWidth();
+  // only a valid gait is sent: its problems are listed instead
+  const std::vector<control::DefProblem> problems = control::gaitDefProblems(st.edit_gait);
+  for (const control::DefProblem& p : problems) {
+    textWrappedColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "%s: %s", p.field.c_str(), p.message.c_str());
+  }
+  const bool can_start = !w.walking && problems.empty();
+  const bool can_apply = w.walking && st.gait_edited && problems.empty();
   if (!can_start) ImGui::BeginDisabled();
   if (ImGui::Button("Start walking")) act.setGait(st.edit_gait);
   if (!can_start) ImGui::EndDisabled();
@@ -421,22 +440,15 @@ void gaitWindow(GuiState& st, GuiActions& act, int width, int height) {
   if (!w.walking) ImGui::BeginDisabled();
   if (ImGui::Button("Stop walking")) act.stopWalking();
   if (!w.walking) ImGui::EndDisabled();
-
-  // the gait: edited here, applied to the walk in progress with Apply
-  ImGui::Separator();
-  ImGui::PushItemWidth(110.0f);
-  if (gaitFields(st.edit_gait)) st.gait_edited = true;
-  ImGui::PopItemWidth();
-  const std::vector<control::DefProblem> problems = control::gaitDefProblems(st.edit_gait);
-  for (const control::DefProblem& p : problems) {
-    textWrappedColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "%s: %s", p.field.c_str(), p.message.c_str());
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("the steps inside the ZMP preview's horizon stay, then the other foot closes the stance");
   }
-  const bool can_apply = w.walking && st.gait_edited && problems.empty();
+  sameLineIfFits(buttonWidth("Apply"));
   if (!can_apply) ImGui::BeginDisabled();
   if (ImGui::Button("Apply")) act.setGait(st.edit_gait);
   if (!can_apply) ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-    ImGui::SetTooltip("the steps that have lifted off stay; the rest of the walk follows the new gait");
+    ImGui::SetTooltip("the steps inside the ZMP preview's horizon stay; the walk goes on with this gait after them");
   }
   sameLineIfFits(buttonWidth("Revert"));
   if (!st.gait_edited) ImGui::BeginDisabled();
@@ -445,9 +457,6 @@ void gaitWindow(GuiState& st, GuiActions& act, int width, int height) {
     st.gait_edited = false;
   }
   if (!st.gait_edited) ImGui::EndDisabled();
-  if (!w.walking) {
-    ImGui::TextWrapped("Standing: Start walking walks this gait from now.");
-  }
   ImGui::End();
 }
 
@@ -520,7 +529,7 @@ void drawPanels(GuiState& st, GuiActions& act, int width, int height) {
   controllerWindow(st, act, height);
   plotsWindow(st, act, width, height);
   gainsWindow(st, width, height);
-  gaitWindow(st, act, width, height);
+  gaitWindow(st, act, height);
 }
 
 }  // namespace pushsim::app

@@ -20,7 +20,7 @@
 //   param KEY VALUE              sets every entry of a controller or actuation parameter (as
 //                                the tuning panels do; a choice by its index)
 //   overlay NAME on|off          robot wall candidates push_arrows contact_arrows com zmp
-//                                support_polygon text
+//                                support_polygon plan text
 //   camera PRESET                side front follow free
 //   joint NAME                   the joint whose torque is plotted
 //   gait FIELD VALUE             edits a field in the gait panel (walking_lqr): pattern,

@@ -6,14 +6,18 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "app/gui/imgui_util.hpp"
 #include "control/actuator/actuation_params.hpp"
 
 namespace pushsim::app {
 namespace {
 
-bool dragDouble(const char* label, double& v, const control::ParamSpec& spec) {
+// a drag field; a label too long to fit beside it goes on a line of its own
+bool dragDouble(const std::string& label, double& v, const control::ParamSpec& spec) {
   const double before = v;
-  ImGui::DragScalar(label, ImGuiDataType_Double, &v, dragSpeed(v, spec.min, spec.max), &spec.min,
+  const FittedLabel fit = fitLabel(label, ImGui::CalcItemWidth());
+  ImGui::SetNextItemWidth(fit.width);
+  ImGui::DragScalar(fit.id.c_str(), ImGuiDataType_Double, &v, dragSpeed(v, spec.min, spec.max), &spec.min,
                     &spec.max, "%.5g", ImGuiSliderFlags_AlwaysClamp);
   return v != before;
 }
@@ -57,7 +61,9 @@ bool paramPanel(const char* id, const std::vector<control::ParamSpec>& specs,
       const char* shown = current >= 0 && current < static_cast<int>(spec.choices.size())
                               ? spec.choices[current].c_str()
                               : "?";
-      if (ImGui::BeginCombo(label.c_str(), shown)) {
+      const FittedLabel fit = fitLabel(label, ImGui::CalcItemWidth());
+      ImGui::SetNextItemWidth(fit.width);
+      if (ImGui::BeginCombo(fit.id.c_str(), shown)) {
         for (int i = 0; i < static_cast<int>(spec.choices.size()); ++i) {
           if (ImGui::Selectable(spec.choices[i].c_str(), i == current) && i != current) {
             v[0] = i;
@@ -68,14 +74,14 @@ bool paramPanel(const char* id, const std::vector<control::ParamSpec>& specs,
       }
       tooltip(spec);
     } else if (v.size() == 1) {
-      changed |= dragDouble(label.c_str(), v[0], spec);
+      changed |= dragDouble(label, v[0], spec);
       tooltip(spec);
     } else {
       // the first entry stands for all: editing it sets every entry
       double all = v[0];
       const bool uniform = (v.array() == v[0]).all();
       const std::string all_label = label + (uniform ? " (all)" : " (all, mixed)");
-      if (dragDouble(all_label.c_str(), all, spec)) {
+      if (dragDouble(all_label, all, spec)) {
         v.setConstant(all);
         changed = true;
       }
@@ -86,7 +92,7 @@ bool paramPanel(const char* id, const std::vector<control::ParamSpec>& specs,
         for (Eigen::Index i = 0; i < v.size(); ++i) {
           const std::string name = per_joint ? model.joint_names[static_cast<std::size_t>(i)]
                                              : "[" + std::to_string(i) + "]";
-          changed |= dragDouble(name.c_str(), v[i], spec);
+          changed |= dragDouble(name, v[i], spec);
         }
         ImGui::TreePop();
       }

@@ -156,9 +156,11 @@ void SimLoop::replan(const control::GaitDef* gait) {
   // the plan's clock at the next tick
   const double t_plan = time() - view->plan_delay;
   const control::GaitDef def = gait ? *gait : gait_.value_or(control::defaultGaitDef());
+  // the steps inside the preview's window stay: its CoM is planned on them
+  const double horizon = view->preview_horizon;
   auto plan = std::make_shared<const control::FootstepPlan>(
-      gait ? control::replanFootsteps(*view->plan, view->steps_started, def, t_plan)
-           : control::stopFootsteps(*view->plan, view->steps_started, def, t_plan));
+      gait ? control::replanFootsteps(*view->plan, view->steps_started, def, t_plan, horizon)
+           : control::stopFootsteps(*view->plan, view->steps_started, def, t_plan, horizon));
   const Eigen::Vector2d mid = 0.5 * (plan->start[0].p_W + plan->start[1].p_W);
   control::requireValidFootstepPlan(*plan, control::footstepCheckDef(def),
                                     engine::wallLineFacing(scenario_.world.wall, mid));

@@ -311,6 +311,7 @@ void WalkingController::install(std::shared_ptr<const WalkingDesign> design) {
   }
   zmp_window_.setZero(2, design_->preview.def.preview_samples + 1);
   view_.preview_dt = design_->preview.def.period;
+  view_.preview_horizon = design_->preview.def.period * design_->preview.def.preview_samples;
   view_.zmp_ref_W.resize(static_cast<size_t>(zmp_window_.cols() / 8 + 1));
   set_ = -1;
   blend_from_ = -1;

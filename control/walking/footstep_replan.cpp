@@ -20,7 +20,18 @@ double liftoffTime(const FootstepPlan& plan, int k) {
   return t;
 }
 
-void checkArguments(const FootstepPlan& old, int k, double t_now) {
+// the steps started plus those lifting off before t_now + horizon
+int committedSteps(const FootstepPlan& old, int k, double t_now, double horizon) {
+  const int n = static_cast<int>(old.steps.size());
+  while (k < n && liftoffTime(old, k) < t_now + horizon) ++k;
+  return k;
+}
+
+void checkArguments(const FootstepPlan& old, int k, double t_now, double horizon) {
+  if (!(std::isfinite(horizon) && horizon >= 0.0)) {
+    throw std::invalid_argument("replanning: the commit horizon must be finite and >= 0 s, got " +
+                                formatNumber(horizon));
+  }
   const int n = static_cast<int>(old.steps.size());
   if (k < 0 || k > n) {
     throw std::invalid_argument("replanning: " + std::to_string(k) + " steps started of a plan of " +
@@ -70,15 +81,18 @@ bool walkingAt(const FootstepPlan& plan, int steps_started, double t_now) {
 }
 
 FootstepPlan replanFootsteps(const FootstepPlan& old, int steps_started, const GaitDef& def,
-                             double t_now) {
-  const int k = steps_started;
-  checkArguments(old, k, t_now);
+                             double t_now, double commit_horizon) {
+  checkArguments(old, steps_started, t_now, commit_horizon);
   validateGaitDef(def);
   SolePose2 soles[2];
-  solesAfter(old, k, soles);
   // standing before or after the walk: a fresh one
-  if (!walkingAt(old, k, t_now)) return freshWalk(def, soles, t_now);
-  // the first shift under way towards the other foot's stance: start over
+  if (!walkingAt(old, steps_started, t_now)) {
+    solesAfter(old, steps_started, soles);
+    return freshWalk(def, soles, t_now);
+  }
+  const int k = committedSteps(old, steps_started, t_now, commit_horizon);
+  solesAfter(old, k, soles);
+  // the first shift under way towards the other foot's stance, nothing committed: start over
   if (k == 0 && firstFoot(def) != old.steps.front().side) return freshWalk(def, soles, t_now);
 
   GaitDef d = def;
@@ -93,38 +107,38 @@ FootstepPlan replanFootsteps(const FootstepPlan& old, int steps_started, const G
   return out;
 }
 
-FootstepPlan stopFootsteps(const FootstepPlan& old, int steps_started, const GaitDef& def, double t_now) {
-  const int k = steps_started;
-  checkArguments(old, k, t_now);
+FootstepPlan stopFootsteps(const FootstepPlan& old, int steps_started, const GaitDef& def, double t_now,
+                           double commit_horizon) {
+  checkArguments(old, steps_started, t_now, commit_horizon);
   validateGaitDef(def);
   const int n = static_cast<int>(old.steps.size());
-  if (!walkingAt(old, k, t_now)) {
+  if (!walkingAt(old, steps_started, t_now)) {
     if (n == 0) throw std::invalid_argument("not walking: the plan has no steps");
-    if (k == 0) {
+    if (steps_started == 0) {
       throw std::invalid_argument("not walking yet: the walk begins at " + formatNumber(old.t_start) + " s");
     }
     throw std::invalid_argument("not walking: the last step has landed (the walk ends at " +
                                 formatNumber(planEndTime(old)) + " s)");
   }
+  const int k = committedSteps(old, steps_started, t_now, commit_horizon);
   FootstepPlan out = old;
   out.steps.resize(static_cast<std::size_t>(k));
-  out.final_double_support = def.final_double_support;
-  if (k == 0) {
-    // called off before the first lift-off: the robot stands from now on
-    out.t_start = t_now;
-    return out;
-  }
   SolePose2 soles[2];
   solesAfter(old, k, soles);
-  const Footstep& last = out.steps.back();
-  const Side other = otherSide(last.side);
+  // the foot after the last kept step comes beside it; before any step, the first foot
+  // steps where it stands (beside the other)
+  const Side last_side = k > 0 ? out.steps.back().side : otherSide(old.steps.front().side);
+  const SolePose2& last = soles[index(last_side)];
+  const Side other = otherSide(last_side);
   const double width = def.step_width ? *def.step_width : stanceWidth(old.start);
-  // beside the last footprint, squared up: its heading, `width` to the other side
-  const SolePose2 target{last.target.toWorld(Eigen::Vector2d(0.0, last.side == Side::Left ? -width : width)),
-                         last.target.yaw};
+  // squared up beside the last footprint: its heading, `width` to the other side
+  const SolePose2 target{last.toWorld(Eigen::Vector2d(0.0, last_side == Side::Left ? -width : width)), last.yaw};
   const SolePose2& now = soles[index(other)];
-  const bool squared = (now.p_W - target.p_W).norm() <= 1e-6 && std::abs(wrapAngle(now.yaw - target.yaw)) <= 1e-6;
-  if (!squared) out.steps.push_back({other, target, def.single_support, def.double_support});
+  const bool squared = (now.p_W - target.p_W).norm() <= 1e-9 && std::abs(wrapAngle(now.yaw - target.yaw)) <= 1e-9;
+  // the walk ends as planned within the horizon anyway
+  if (k == n && squared) return old;
+  out.final_double_support = def.final_double_support;
+  out.steps.push_back({other, target, def.single_support, def.double_support});
   return out;
 }
 

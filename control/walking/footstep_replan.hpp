@@ -4,15 +4,21 @@
 // comes from a gait def, so that a walking controller can swap the new plan in without its
 // phase state, preview or counters noticing (WalkingController::prepareWalkingPlan).
 //
-// Times are on the plan's clock (t_plan = t - plan_delay, walking_phase.hpp). With k steps
-// started (landed, or swinging) out of n:
-//   - standing before the walk (k = 0, t_now < t_start), standing after it (k = n, t_now at
-//     or past the last step's double support: the final recentring or later), or a plan
-//     without steps: a fresh walk from the soles where the feet stand, its weight shift
-//     beginning at t_now + kReplanLead; its steps count from 0;
-//   - the first weight shift under way (k = 0, t_now >= t_start): the shift carries on if the
-//     new def steps off with the same foot, else a fresh walk as above (the ZMP reference
-//     returns between the feet at once);
+// Times are on the plan's clock (t_plan = t - plan_delay, walking_phase.hpp). A walking
+// controller's ZMP preview (zmp_preview.hpp) has already planned the CoM on the reference of
+// its whole window, and its jerk answers a change inside the window at once: a step that lands
+// elsewhere 0.5 s ahead moved the cart-table's ZMP by 0.7 m within 10 ms, and the robot fell
+// (walk_in_place, a stop at 2.0 s). So a new plan keeps, besides the steps that have lifted
+// off, every step that lifts off within `commit_horizon` [s] from t_now (the preview's window:
+// SimLoop passes the controller's), and the new gait enters the window at its far end, where
+// the preview gains are small. With k steps kept out of n:
+//   - standing before the walk (no step started, t_now < t_start), after it (every step
+//     started and t_now at or past the last step's double support: the final recentring or
+//     later), or a plan without steps: a fresh walk from the soles where the feet stand, its
+//     weight shift beginning at t_now + kReplanLead; its steps count from 0. In the final
+//     recentring the reference returns between the feet at once;
+//   - the first weight shift under way, nothing committed yet and a def that steps off with
+//     the other foot: a fresh walk as above (the reference returns between the feet);
 //   - otherwise the walk goes on: steps 0..k-1 kept, the def's steps appended from the soles
 //     they leave (the def's start and initial double support do not apply: the walk has
 //     begun), the first new step lifting off when step k would have.
@@ -26,24 +32,30 @@
 
 namespace pushsim::control {
 
-/// The lead of a fresh walk: from the request to its first weight shift [s].
-inline constexpr double kReplanLead = 0.2;
+/// The lead of a fresh walk: from the request to its first weight shift [s]. As the shipped
+/// walk_in_place.yaml's start: its shift enters the preview window 0.5 s ahead, which moves the
+/// cart-table's ZMP by about 0.11 m sideways at first, within the feet.
+inline constexpr double kReplanLead = 0.5;
 
 /// The walk `old`, of which `steps_started` steps have lifted off by `t_now` [s, plan clock],
-/// continued with the steps of `def` (see the header).
+/// continued with the steps of `def`; the steps lifting off before t_now + commit_horizon [s]
+/// stay too (see the header).
 /// @throws std::invalid_argument when def is invalid (validateGaitDef), steps_started is
-///   outside 0..old.steps.size(), t_now is not finite, or step steps_started of `old` should
-///   already have lifted off at t_now (a stale count).
+///   outside 0..old.steps.size(), t_now is not finite, commit_horizon is negative or not
+///   finite, or step steps_started of `old` should already have lifted off at t_now (a stale
+///   count).
 FootstepPlan replanFootsteps(const FootstepPlan& old, int steps_started, const GaitDef& def,
-                             double t_now);
+                             double t_now, double commit_horizon = 0.0);
 
-/// Stopping `old`: its started steps and, unless the feet already stand squared up, one
-/// closing step that puts the other foot beside the last kept footprint at step_width
-/// (def.step_width, or the width of the starting soles), with def's timing. Before any lift-off
-/// (the first shift under way) the walk is called off: a plan without steps, the robot stands.
+/// Stopping `old`: its started steps and those lifting off before t_now + commit_horizon [s],
+/// then one closing step that puts the other foot beside the last kept footprint at step_width
+/// (def.step_width, or the width of the starting soles) with def's timing; in place that is a
+/// step where the foot stands. When every step of `old` is kept and its feet end squared up,
+/// `old` itself.
 /// @throws std::invalid_argument when the robot is not walking (standing before or after the
 ///   plan, or a plan without steps), or as replanFootsteps for bad arguments.
-FootstepPlan stopFootsteps(const FootstepPlan& old, int steps_started, const GaitDef& def, double t_now);
+FootstepPlan stopFootsteps(const FootstepPlan& old, int steps_started, const GaitDef& def, double t_now,
+                           double commit_horizon = 0.0);
 
 /// Whether `plan`, with `steps_started` steps started, is walking at t_now [s, plan clock]:
 /// past its start and before the last step's double support ends (what stopFootsteps stops).

@@ -35,6 +35,9 @@ struct WalkingPlanView {
   // of `preview_dt` [m]
   std::vector<Eigen::Vector2d> zmp_ref_W;
   double preview_dt = 0.0;                 // [s]
+  // how far ahead the preview plans: a replan keeps the steps lifting off within it, as the
+  // CoM is already planned on them (footstep_replan.hpp) [s]
+  double preview_horizon = 0.0;
   Eigen::Vector3d p_WCom_ref = Eigen::Vector3d::Zero();  // the CoM reference now [m]
   Eigen::Vector2d p_WZmp_ref = Eigen::Vector2d::Zero();  // the ZMP reference now [m]
   bool swinging = false;

@@ -44,7 +44,9 @@ TEST(GainMatrix, EveryControllerShowsTheGainsItUses) {
     EXPECT_EQ(g->cols.size(), static_cast<std::size_t>(2 * loop.model().nv));
     EXPECT_EQ(g->title.rfind("K of " + type.name, 0), 0u) << g->title;
     EXPECT_NE(g->title.find(std::string(in_use.label)), std::string::npos) << g->title;
-    if (!label.at(type.name).empty()) EXPECT_NE(g->title.find(label.at(type.name)), std::string::npos) << g->title;
+    if (!label.at(type.name).empty()) {
+      EXPECT_NE(g->title.find(label.at(type.name)), std::string::npos) << g->title;
+    }
     EXPECT_EQ(gainsIdentity(loop.controller()), in_use.K);
     // a joint PD has its gains on the joints' own columns alone
     if (type.name == "pd_posture" || type.name == "pd_diag") {

@@ -127,6 +127,15 @@ TEST(GuiPanels, EverythingFitsItsWindowIncludingAFallsMessage) {
   st.snapshot->fall_reason = "base below 0.45 m";
   drawFrames(gui, st, act, 3);
   expectEverythingFits("wall_push, fell earlier");
+  // a change being prepared, then one prepared
+  act.status.error.clear();
+  act.status.busy = true;
+  drawFrames(gui, st, act, 3);
+  expectEverythingFits("wall_push, preparing");
+  act.status.busy = false;
+  act.status.last_seconds = 0.0123456;
+  drawFrames(gui, st, act, 3);
+  expectEverythingFits("wall_push, prepared");
 }
 
 // walking_lqr: the plots get the CoM and ZMP references (by their telemetry names) and the

@@ -270,19 +270,20 @@ TEST(GuiSmoke, AWalkChangesItsGaitLiveAndReplaysExactly) {
   const fs::path d = dir.path();
   const std::string scenario_path = sourcePath("scenarios/walk_in_place.yaml");
   std::ostringstream script;
-  // step 0 (left) swings over [1.5, 2.5) s: the change at 2.0 s keeps it and shortens the rest;
-  // the screenshot at 5.6 s is in the single support of step 3 (the right foot swinging)
+  // step 0 (left) swings over [1.5, 2.5) s: the change at 2.0 s keeps it and step 1 (lifting
+  // off at 2.6 s, inside the preview's 1.6 s) and shortens the swings from step 2 on (3.7 s);
+  // the screenshot at 5.9 s is half-way through the swing of step 4 (the left foot)
   script << "0.1 move 640 705\n"
          << "1.9 gait single_support 0.8\n"
          << "1.9 gait steps 8\n"
          << "2.0 walk apply\n"
          << "2.0 wait-idle\n"
-         << "5.6 pause\n"
-         << "5.6 wait-idle\n"
-         << "5.6 screenshot " << (d / "walk.png").string() << "\n"
-         << "5.6 save-session " << (d / "saved" / "session.yaml").string() << "\n"
-         << "5.6 wait-idle\n"
-         << "5.6 quit\n";
+         << "5.9 pause\n"
+         << "5.9 wait-idle\n"
+         << "5.9 screenshot " << (d / "walk.png").string() << "\n"
+         << "5.9 save-session " << (d / "saved" / "session.yaml").string() << "\n"
+         << "5.9 wait-idle\n"
+         << "5.9 quit\n";
   const std::string script_path = dir.write("script.txt", script.str());
   const std::string command = xvfb + " -a -s \"-screen 0 " + std::to_string(kWidth) + "x" +
                               std::to_string(kHeight) + "x24\" " + PUSHSIM_GUI_BINARY + " " +

@@ -28,7 +28,9 @@ TEST(PlotWidget, TheLegendFlowsInRowsAboveTheDataArea) {
       EXPECT_LE(e1.y, l.data_min.y) << "entry " << i << " reaches into the data area, width " << width;
       EXPECT_FALSE(overlaps(e0, e1, l.data_min, l.data_max));
       // within the widget's width, unless the entry alone is wider than a row
-      if (kLegendMarker + texts[i] < width - 48.0f) EXPECT_LE(e1.x, width) << i << " at width " << width;
+      if (kLegendMarker + texts[i] < width - 48.0f) {
+        EXPECT_LE(e1.x, width) << i << " at width " << width;
+      }
       for (std::size_t j = 0; j < i; ++j) {
         const ImVec2 f0 = l.entry[j];
         const ImVec2 f1(f0.x + kLegendMarker + texts[j], f0.y + line);

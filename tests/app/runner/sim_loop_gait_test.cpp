@@ -42,6 +42,26 @@ void runUntil(SimLoop& loop, double t) {
   while (!loop.finished() && loop.time() < t - 1e-9) loop.tick();
 }
 
+double signal(const SimLoop& loop, const char* name) {
+  const control::Telemetry& tm = loop.controller().telemetry();
+  const auto it = std::find(tm.names.begin(), tm.names.end(), name);
+  EXPECT_NE(it, tm.names.end()) << name;
+  return tm.values[it - tm.names.begin()];
+}
+
+// runs to t, and returns the largest sideways excursion of the cart-table's ZMP (the one the
+// preview's CoM plan has) from between the feet [m]: a change of the reference inside the
+// preview's window makes it jump (0.75 m within 10 ms once, and the robot fell); the walk's
+// own shifts keep it within the feet (0.11 m at the start, the stance soles at +-0.1 m)
+double runWatchingTheCartZmp(SimLoop& loop, double t) {
+  double worst = 0.0;
+  while (!loop.finished() && loop.time() < t - 1e-9) {
+    loop.tick();
+    worst = std::max(worst, std::abs(signal(loop, "zmp_cart_y")));
+  }
+  return worst;
+}
+
 // every log row from now to the end, as text (for replays)
 std::string logToEnd(SimLoop& loop, double t_change, const std::function<void(SimLoop&)>& change) {
   Eigen::VectorXd row(static_cast<Eigen::Index>(logColumns(loop).size()));
@@ -70,6 +90,7 @@ TEST(SimLoopGait, ShorterSingleSupportMidWalkKeepsWalking) {
   ASSERT_TRUE(loop.gait().has_value());
   runUntil(loop, 2.0);  // step 0 (left) half-way through its swing
   ASSERT_EQ(view(loop).steps_started, 1);
+  EXPECT_NEAR(view(loop).preview_horizon, 1.6, 1e-12);
   control::GaitDef faster = *loop.gait();
   faster.single_support = 0.7;
   faster.steps = 6;
@@ -77,25 +98,25 @@ TEST(SimLoopGait, ShorterSingleSupportMidWalkKeepsWalking) {
   ASSERT_EQ(loop.scenario().events.size(), 1u);
   EXPECT_TRUE(loop.scenario().events[0].gait.has_value());
   EXPECT_EQ(loop.gait()->single_support, 0.7);
+  // the swing in progress and step 1, which lifts off at 2.6 s inside the preview's 1.6 s,
+  // keep their timing; the new gait starts with step 2 at 3.7 s
   const control::FootstepPlan& plan = *view(loop).plan;
-  ASSERT_EQ(plan.steps.size(), 1u + 6u);
-  EXPECT_EQ(plan.steps[0].single_support, 1.0);  // the swing in progress keeps its timing
-  EXPECT_EQ(plan.steps[1].single_support, 0.7);
-  EXPECT_EQ(plan.steps[1].side, control::Side::Right);
+  ASSERT_EQ(plan.steps.size(), 2u + 6u);
+  EXPECT_EQ(plan.steps[0].single_support, 1.0);
+  EXPECT_EQ(plan.steps[1].single_support, 1.0);
+  EXPECT_EQ(plan.steps[2].single_support, 0.7);
+  EXPECT_EQ(plan.steps[2].side, control::Side::Left);
   EXPECT_EQ(view(loop).replans, 1);
+  SimLoop watched(loop.scenario());  // the same run, replayed, to watch the cart ZMP
   const std::string live_log = logToEnd(loop, 0.0, {});
-  // 7 s: step 0 lands at 2.5 s, then a step every 0.8 s: steps 1..5 land by 6.5 s
+  // 7 s: steps 0 and 1 land at 2.5 and 3.6 s, then one every 0.8 s: steps 2..5 by 6.8 s
   EXPECT_FALSE(loop.fall().fell) << loop.fall().reason << " at " << loop.fall().time << " s";
-  EXPECT_GE(view(loop).steps_landed, 5);
-  EXPECT_LE(view(loop).steps_landed, 6);
-  const control::Telemetry& tm = loop.controller().telemetry();
-  const auto at = [&](const char* name) {
-    return tm.values[std::find(tm.names.begin(), tm.names.end(), name) - tm.names.begin()];
-  };
-  EXPECT_EQ(at("missing_touchdowns"), 0.0);
-  EXPECT_EQ(at("unexpected_liftoffs"), 0.0);
-  EXPECT_LT(at("max_landing_error"), 0.02);
-  EXPECT_LT(at("plan_delay"), 0.05);
+  EXPECT_EQ(view(loop).steps_landed, 6);
+  EXPECT_EQ(signal(loop, "missing_touchdowns"), 0.0);
+  EXPECT_LT(signal(loop, "max_landing_error"), 0.02);
+  EXPECT_LT(signal(loop, "plan_delay"), 0.05);
+  runUntil(watched, 2.0);
+  EXPECT_LT(runWatchingTheCartZmp(watched, 7.0), 0.15);
 
   // the saved scenario carries the change as an event and replays the run exactly
   const std::filesystem::path saved = dir.path() / "session.yaml";
@@ -158,25 +179,30 @@ TEST(SimLoopGait, APlanThatContradictsAStartedStepIsRefused) {
 }
 
 TEST(SimLoopGait, StopEndsTheWalkAndStartWalksAgain) {
-  SimLoop loop(walkInPlace(8.0));
+  SimLoop loop(walkInPlace(10.5));
   runUntil(loop, 2.0);
   loop.stopWalking();
-  runUntil(loop, 4.2);  // step 0 lands at 2.5 s, the final recentring ends at 3.6 s
+  // step 1 lifts off inside the preview's window (2.6 s) and stays, then the closing step:
+  // in place, the left foot where it stands, landing at 4.7 s; the recentring ends at 5.8 s
+  ASSERT_EQ(view(loop).plan->steps.size(), 3u);
+  EXPECT_EQ(view(loop).plan->steps[2].side, control::Side::Left);
+  EXPECT_LT(runWatchingTheCartZmp(loop, 6.0), 0.15);
+  EXPECT_FALSE(loop.fall().fell) << loop.fall().reason;
   EXPECT_FALSE(view(loop).walking);
-  EXPECT_EQ(view(loop).steps_landed, 1);
-  EXPECT_EQ(view(loop).plan->steps.size(), 1u);
+  EXPECT_EQ(view(loop).steps_landed, 3);
   EXPECT_THROW(loop.stopWalking(), std::invalid_argument);  // nothing to stop
-  // standing: a new walk from where the feet are, beginning shortly
+  // standing: a new walk from where the feet are, its shift beginning 0.5 s later
   control::GaitDef two = *loop.gait();
   two.steps = 2;
   loop.setGait(two);
   EXPECT_EQ(view(loop).plan->steps.size(), 2u);
-  EXPECT_GT(view(loop).plan->t_start, 4.2 - 1e-9);
-  runUntil(loop, 8.0);
+  EXPECT_NEAR(view(loop).plan->t_start, 6.5 - view(loop).plan_delay, 1e-9);
+  EXPECT_LT(runWatchingTheCartZmp(loop, 10.5), 0.15);
   EXPECT_FALSE(loop.fall().fell) << loop.fall().reason;
-  EXPECT_EQ(view(loop).steps_landed, 3);
+  EXPECT_EQ(view(loop).steps_landed, 5);  // steps 0 and 1 of the new walk by 9.6 s
   ASSERT_EQ(loop.scenario().events.size(), 2u);
   EXPECT_TRUE(loop.scenario().events[0].stop_walking);
+  EXPECT_TRUE(loop.scenario().events[1].gait.has_value());
 }
 
 TEST(SimLoopGait, BadGaitsAreRefusedAndChangeNothing) {

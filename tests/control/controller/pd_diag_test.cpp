@@ -136,7 +136,7 @@ TEST(PdDiag, GainsInUseAreTheDiagonalAsAStateFeedbackMatrix) {
   const GainsInUse in_use = pd.gainsInUse();
   ASSERT_NE(in_use.K, nullptr);
   EXPECT_EQ(in_use.label, "PD diagonal");
-  const Eigen::MatrixXd& K = *in_use.K;
+  const Eigen::MatrixXd K = *in_use.K;  // a copy: the update frees the matrix in use
   ASSERT_EQ(K.rows(), model.nj);
   ASSERT_EQ(K.cols(), 2 * model.nv);
   EXPECT_EQ(K, diagonalGain(model, pd.gains()));

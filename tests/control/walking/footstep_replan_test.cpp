@@ -165,13 +165,48 @@ TEST(FootstepReplan, BadRequestsAreErrors) {
   }
 }
 
+// the ZMP preview has planned on the steps in its window: those lifting off within the
+// horizon stay, and the new gait starts after them
+TEST(FootstepReplan, StepsInsideTheCommitHorizonStay) {
+  const FootstepPlan old = inPlaceWalk();
+  const double t = 2.0;  // step 0 swings; step 1 lifts off at 2.6 s, step 2 at 3.7 s
+  const FootstepPlan a = replanFootsteps(old, 1, inPlaceDef(4, 0.7), t, 1.6);
+  ASSERT_EQ(a.steps.size(), 2u + 4u);
+  for (int k = 0; k < 2; ++k) expectSameStep(a.steps[k], old.steps[k], k);
+  EXPECT_EQ(a.steps[2].side, Side::Left);
+  EXPECT_EQ(a.steps[2].single_support, 0.7);
+  // so the ZMP reference over the window is the old one to the bit
+  const GaitTimeline ta = makeGaitTimeline(old);
+  const GaitTimeline tb = makeGaitTimeline(a);
+  for (double s = t; s < t + 1.6; s += 0.005) {
+    const GaitPhase& pa = ta.phases[phaseIndexAt(ta, s)];
+    const GaitPhase& pb = tb.phases[phaseIndexAt(tb, s)];
+    ASSERT_EQ(pa.type, pb.type) << s;
+    ASSERT_EQ(pa.t_begin, pb.t_begin) << s;
+  }
+  // a longer horizon keeps more; none keeps the started ones alone
+  EXPECT_EQ(replanFootsteps(old, 1, inPlaceDef(4, 0.7), t, 2.0).steps[3].single_support, 0.7);
+  EXPECT_EQ(replanFootsteps(old, 1, inPlaceDef(4, 0.7), t, 1.8).steps[2].single_support, 1.0);
+  EXPECT_EQ(replanFootsteps(old, 1, inPlaceDef(4, 0.7), t, 0.0).steps[1].single_support, 0.7);
+  EXPECT_THROW(replanFootsteps(old, 1, inPlaceDef(4, 0.7), t, -1.0), std::invalid_argument);
+}
+
 TEST(FootstepReplan, StoppingKeepsTheStartedStepsAndClosesTheStance) {
   const FootstepPlan old = inPlaceWalk();
   const GaitDef def = inPlaceDef(4, 1.0);
-  // in place the feet stand squared up already: no closing step
+  // in place the closing step is the other foot's step where it stands
   const FootstepPlan stop = stopFootsteps(old, 3, def, swingStart(2) + 0.2);
-  ASSERT_EQ(stop.steps.size(), 3u);
-  for (int k = 0; k < 3; ++k) expectSameStep(stop.steps[k], old.steps[k], k);
+  ASSERT_EQ(stop.steps.size(), 4u);
+  for (int k = 0; k < 4; ++k) expectSameStep(stop.steps[k], old.steps[k], k);
+  // with the horizon: the steps in it, then the closing step
+  const FootstepPlan later = stopFootsteps(old, 3, def, swingStart(2) + 0.2, 1.6);
+  ASSERT_EQ(later.steps.size(), 5u);
+  for (int k = 0; k < 5; ++k) expectSameStep(later.steps[k], old.steps[k], k);
+  // a walk whose steps all lie in the horizon and end squared up ends as planned
+  const FootstepPlan two = inPlaceWalk(2);
+  const FootstepPlan same = stopFootsteps(two, 1, def, 2.0, 1.6);
+  ASSERT_EQ(same.steps.size(), 2u);
+  EXPECT_EQ(same.final_double_support, two.final_double_support);
   // a walk forward stopped after its second step: the other foot comes beside it
   GaitTiming timing;
   timing.t_start = 0.5;
@@ -182,13 +217,16 @@ TEST(FootstepReplan, StoppingKeepsTheStartedStepsAndClosesTheStance) {
   EXPECT_EQ(closed.steps[2].side, Side::Left);
   expectPoseNear(closed.steps[2].target, {Eigen::Vector2d(0.2, 0.1), 0.0}, 1e-12);
   EXPECT_EQ(closed.steps[2].single_support, def.single_support);
-  // before the first lift-off the walk is called off: no steps, the robot stands
-  const FootstepPlan off = stopFootsteps(old, 0, def, 1.0);
-  EXPECT_TRUE(off.steps.empty());
-  EXPECT_EQ(makeGaitTimeline(off).phases.size(), 1u);
+  // during the first shift: the first foot steps where it stands, as the walk would have
+  const FootstepPlan first = stopFootsteps(old, 0, def, 1.0);
+  ASSERT_EQ(first.steps.size(), 1u);
+  expectSameStep(first.steps[0], old.steps[0], 0);
+  EXPECT_EQ(first.t_start, old.t_start);
   // not walking: nothing to stop
   EXPECT_THROW(stopFootsteps(old, 0, def, 0.3), std::invalid_argument);
-  EXPECT_THROW(stopFootsteps(off, 0, def, 2.0), std::invalid_argument);
+  FootstepPlan none = old;
+  none.steps.clear();
+  EXPECT_THROW(stopFootsteps(none, 0, def, 2.0), std::invalid_argument);
   try {
     stopFootsteps(old, 10, def, 20.0);
     ADD_FAILURE() << "no throw";

@@ -29,6 +29,31 @@ Eigen::Vector3d fixedUnit(const Eigen::Vector3d& d) {
   return u;
 }
 
+void expectSameGait(const control::GaitDef& a, const control::GaitDef& b) {
+  EXPECT_EQ(a.pattern, b.pattern);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.distance, b.distance);
+  EXPECT_EQ(a.step_length, b.step_length);
+  EXPECT_EQ(a.step_width, b.step_width);
+  EXPECT_EQ(a.turn, b.turn);
+  EXPECT_EQ(a.turn_radius, b.turn_radius);
+  EXPECT_EQ(a.single_support, b.single_support);
+  EXPECT_EQ(a.double_support, b.double_support);
+  EXPECT_EQ(a.start, b.start);
+  EXPECT_EQ(a.initial_double_support, b.initial_double_support);
+  EXPECT_EQ(a.final_double_support, b.final_double_support);
+  EXPECT_EQ(a.first_foot, b.first_foot);
+  EXPECT_EQ(a.wall_clearance, b.wall_clearance);
+  EXPECT_EQ(a.reach.forward, b.reach.forward);
+  EXPECT_EQ(a.reach.width_max, b.reach.width_max);
+  ASSERT_EQ(a.list.size(), b.list.size());
+  for (std::size_t i = 0; i < a.list.size(); ++i) {
+    EXPECT_EQ(a.list[i].side, b.list[i].side);
+    EXPECT_EQ(a.list[i].target_Start.p_W, b.list[i].target_Start.p_W);
+    EXPECT_EQ(a.list[i].single_support, b.list[i].single_support);
+  }
+}
+
 // exact equality of everything a run depends on (path and hash name the file, not the run)
 void expectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.name, b.name);
@@ -102,6 +127,9 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.events[i].t, b.events[i].t);
     EXPECT_EQ(a.events[i].params, b.events[i].params);
     EXPECT_EQ(a.events[i].actuation, b.events[i].actuation);
+    EXPECT_EQ(a.events[i].stop_walking, b.events[i].stop_walking);
+    ASSERT_EQ(a.events[i].gait.has_value(), b.events[i].gait.has_value()) << i;
+    if (a.events[i].gait) expectSameGait(*a.events[i].gait, *b.events[i].gait);
   }
   EXPECT_EQ(a.actuation.params, b.actuation.params);
   EXPECT_EQ(a.actuation.seed, b.actuation.seed);
@@ -274,6 +302,60 @@ TEST(ScenarioWriter, LiveChangesAndProfilesWithoutSourceAreWritten) {
   const std::string first = readFile(path.string());
   writeScenario(back, dir.path() / "session.yaml");
   EXPECT_EQ(readFile(path.string()), first);
+}
+
+// the GUI's gait panel records walks changed on the way: a new gait (any pattern, with the
+// keys of the gait section) and a stop, read back equal
+TEST(ScenarioWriter, GaitChangesAndStopsReadBackEqual) {
+  const TempDir dir;
+  Scenario s = loadScenario(sourcePath("scenarios/walk_in_place.yaml"));
+  ControllerEvent faster;
+  faster.t = 2.0000000000000004;
+  faster.gait = *s.gait;
+  faster.gait->single_support = 0.7999999999999999;
+  faster.gait->steps = 6;
+  s.events.push_back(faster);
+  ControllerEvent forward;
+  forward.t = 5.5;
+  forward.gait = control::defaultGaitDef();
+  forward.gait->pattern = control::GaitPattern::Forward;
+  forward.gait->distance = 0.6;
+  forward.gait->step_length = 0.15;
+  forward.gait->step_width = 0.21;
+  s.events.push_back(forward);
+  ControllerEvent stop;
+  stop.t = 7.25;
+  stop.stop_walking = true;
+  s.events.push_back(stop);
+  const Scenario back = roundTrip(s, dir.path() / "walk.yaml");
+  expectSameScenario(s, back);
+  ASSERT_EQ(back.events.size(), 3u);
+  EXPECT_TRUE(back.events[0].params.empty());
+  EXPECT_TRUE(back.events[2].stop_walking);
+  EXPECT_FALSE(back.events[2].gait.has_value());
+  EXPECT_EQ(back.events[1].gait->distance, 0.6);
+}
+
+TEST(ScenarioWriter, GaitEventsNeedAWalkingController) {
+  const TempDir dir;
+  const std::string stand = "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") + "\n";
+  auto error = [&](const std::string& yaml) {
+    try {
+      loadScenario(dir.write("e.yaml", yaml));
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(stand + "events:\n  - {t: 1.0, stop_walking: true}\n").find("does not walk"), std::string::npos);
+  EXPECT_NE(error(stand + "events:\n  - {t: 1.0, gait: {pattern: in_place, steps: 2}}\n").find("does not walk"),
+            std::string::npos);
+  const std::string walk = stand + "controller: {type: walking_lqr}\n";
+  EXPECT_NE(error(walk + "events:\n  - {t: 1.0, gait: {pattern: hop}}\n").find("hop"), std::string::npos);
+  EXPECT_NE(error(walk + "events:\n  - {t: 1.0, stop_walking: false}\n").find("true or left out"), std::string::npos);
+  EXPECT_NE(error(walk + "events:\n  - {t: 1.0, stop_walking: true, gait: {pattern: in_place}}\n").find("not both"),
+            std::string::npos);
+  EXPECT_EQ(error(walk + "events:\n  - {t: 1.0, stop_walking: true}\n"), "");
 }
 
 TEST(ScenarioWriter, WhatHasNoYamlFormIsAnError) {
