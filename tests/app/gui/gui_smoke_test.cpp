@@ -298,13 +298,18 @@ TEST(GuiSmoke, AWalkChangesItsGaitLiveAndReplaysExactly) {
   const std::string gui_log = readFile((d / "gui.log").string());
   EXPECT_EQ(gui_log.find("refused"), std::string::npos) << gui_log;
 
-  // the panels on both sides, the CoM trace and its reference in the plots
+  // the panels on both sides (left: the simulation, gait and controller windows), the CoM
+  // trace and its reference in the plots
   const Image walk = loadPng(d / "walk.png");
   ASSERT_EQ(walk.w, kWidth);
   ASSERT_EQ(walk.h, kHeight);
-  const Box left{12, 40, 340, 330};
+  const Box left{12, 40, 340, 280};
+  const Box gait{12, 320, 340, 500};
   const Box right{860, 40, 1268, 700};
-  EXPECT_GT(count(walk, left, dark), area(left) * 6 / 10);
+  // (the simulation window's top is dense with buttons and fields: half of it dark)
+  EXPECT_GT(count(walk, left, dark), area(left) * 5 / 10);
+  EXPECT_GT(count(walk, gait, dark), area(gait) * 6 / 10);
+  EXPECT_GT(count(walk, gait, text), 300);
   EXPECT_GT(count(walk, right, dark), area(right) * 6 / 10);
   EXPECT_GT(count(walk, right, yellowLine), 100);
   const auto paleYellow = [](int r, int g, int b) { return r > 220 && g > 210 && b > 120 && b < 200; };
