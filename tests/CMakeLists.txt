@@ -2,8 +2,9 @@
 # One executable per tested folder; every TEST becomes its own ctest entry.
 # SERIAL: ctest runs the program's tests alone (for tests that drive a real-time app, whose
 # scripted timing suffers when other tests load the cores)
+# PREFIX: put before every ctest name (the GUI's tests are "gui/...", so `ctest -R gui` runs them)
 function(pushsim_add_test name)
-  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "PREFIX" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main pushsim_options)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -11,7 +12,7 @@ function(pushsim_add_test name)
   if(ARG_SERIAL)
     set(serial TRUE)
   endif()
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${ARG_PREFIX}"
     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL ${serial})
 endfunction()
 

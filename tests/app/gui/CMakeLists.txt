@@ -2,7 +2,7 @@
 if(NOT TARGET pushsim_gui_app)
   return()
 endif()
-pushsim_add_test(gui_tests
+pushsim_add_test(gui_tests PREFIX gui/
   SOURCES gui_script_test.cpp param_panel_test.cpp param_tuner_test.cpp physics_thread_test.cpp
           picking_test.cpp plot_history_test.cpp push_gesture_test.cpp sim_session_test.cpp
           view_camera_test.cpp number_format_test.cpp window_fit_test.cpp plot_widget_test.cpp
@@ -10,6 +10,6 @@ pushsim_add_test(gui_tests
   LIBS pushsim_gui_app)
 
 # the app under Xvfb (skips with a message when xvfb-run is missing)
-pushsim_add_test(gui_smoke_tests SERIAL SOURCES gui_smoke_test.cpp LIBS pushsim_gui_core PkgConfig::STB)
+pushsim_add_test(gui_smoke_tests SERIAL PREFIX gui/ SOURCES gui_smoke_test.cpp LIBS pushsim_gui_core PkgConfig::STB)
 target_compile_definitions(gui_smoke_tests PRIVATE PUSHSIM_GUI_BINARY="$<TARGET_FILE:pushsim-gui>")
 add_dependencies(gui_smoke_tests pushsim-gui)
