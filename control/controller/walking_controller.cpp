@@ -275,6 +275,17 @@ Controller::ParamUpdate WalkingController::prepareWalkingPlan(std::shared_ptr<co
                                   phaseText(now_old) + ", the new plan in " + phaseText(now_new));
     }
   }
+  // the preview's jerk answers a change of the reference inside its window at once: refuse a
+  // plan that would throw the CoM planned on the old one off (footstep_replan.hpp)
+  const ReferenceChange change = referenceChange(timeline, t_plan);
+  if (change.zmp_jump > kMaxReplanZmpJump) {
+    throw std::invalid_argument(
+        "walking_lqr: the new plan changes the ZMP reference from " + formatNumber(change.t_first) + " s on, " +
+        formatNumber(change.t_first - t_plan) + " s ahead inside the preview's " +
+        formatNumber(view_.preview_horizon) + " s: the CoM planned on the old one would move its ZMP by " +
+        formatNumber(change.zmp_jump) + " m at once (more than " + formatNumber(kMaxReplanZmpJump) +
+        " m). Change the walk earlier, or start a new one once the robot stands");
+  }
   auto shared = std::make_shared<const GaitTimeline>(std::move(timeline));
   return [plan = std::move(plan), shared, restart, tick = tick_](Controller& c) {
     auto& w = static_cast<WalkingController&>(c);
@@ -285,6 +296,27 @@ Controller::ParamUpdate WalkingController::prepareWalkingPlan(std::shared_ptr<co
     }
     w.usePlan(plan, *shared, restart);
   };
+}
+
+WalkingController::ReferenceChange WalkingController::referenceChange(const GaitTimeline& timeline,
+                                                                      double t_plan) const {
+  const WalkingDesign& d = *design_;
+  const ZmpPreviewGains& g = d.preview;
+  const Eigen::Index n = zmp_window_.cols();
+  Eigen::Matrix2Xd was(2, n), will(2, n);
+  zmpReferenceWindow(timeline_, d.zmp, t_plan, g.def.period, was);
+  zmpReferenceWindow(timeline, d.zmp, t_plan, g.def.period, will);
+  // u = -Gi E - Gx x - sum_j Gd(j) p_ref(j), E taking the error at sample 0: the change of u
+  // per axis, and the cart-table ZMP's answer over one period, h/g T du
+  Eigen::Vector2d du = g.Gi * (will.col(0) - was.col(0));
+  ReferenceChange out;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const bool differs = (will.col(j) - was.col(j)).cwiseAbs().maxCoeff() > 1e-9;
+    if (differs && !std::isfinite(out.t_first)) out.t_first = t_plan + static_cast<double>(j) * g.def.period;
+    if (j > 0) du -= g.Gd[j - 1] * (will.col(j) - was.col(j));
+  }
+  out.zmp_jump = g.def.com_height / g.def.gravity * g.def.period * du.norm();
+  return out;
 }
 
 void WalkingController::usePlan(std::shared_ptr<const FootstepPlan> plan, GaitTimeline timeline, bool restart) {

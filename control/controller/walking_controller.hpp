@@ -18,6 +18,7 @@
 // The footsteps come from the context (the scenario's gait section); without one the robot
 // stands. Parameters: walking_params.hpp. Live tuning redesigns the gain library and the
 // preview on any thread and swaps them in between two ticks; the walk's state carries on.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -72,12 +73,20 @@ class WalkingController final : public Controller {
   GainsInUse gainsInUse() const override;
   /// A plan agrees with the walk so far when it keeps every step that has lifted off (side
   /// and target pose, to 1e-9 m and rad) with the timing up to now (the same phase at the
-  /// plan's clock, begun at the same time), and starts from the same soles; or, once every
-  /// step of the plan in use has landed and the robot stands, when it is a new walk from the
-  /// soles where the feet stand that has not begun yet (its steps count from 0 again). The
-  /// phase state, the preview and the counters carry on. @throws std::invalid_argument with
-  /// the first disagreement, or on a null plan or one with bad timings.
+  /// plan's clock, beginning and ending at the same times), and starts from the same soles;
+  /// or, when nothing swings and every step of the plan in use has landed (or none has lifted
+  /// off), when it is a new walk from the soles where the feet stand that has not begun yet
+  /// (its steps count from 0 again). And the ZMP preview must be able to take it: its jerk
+  /// answers a change of the reference inside its window at once, and the change may move the
+  /// cart-table's ZMP by kMaxReplanZmpJump at most (estimated over one preview period,
+  /// h/g T |du|; it matched the simulated jumps of walk_in_place from 0.01 to 1.1 m). The phase
+  /// state, the preview and the counters carry on. @throws std::invalid_argument with the
+  /// first disagreement, or on a null plan or one with bad timings.
   ParamUpdate prepareWalkingPlan(std::shared_ptr<const FootstepPlan> plan) const override;
+
+  /// The largest move of the cart-table's ZMP a new plan may ask of the preview at once [m]:
+  /// well inside a sole (0.10 m wide), and above the 0.01 m of a new walk started 1 s ahead.
+  static constexpr double kMaxReplanZmpJump = 0.05;
 
   const WalkingDesign& design() const { return *design_; }
   const WalkingPhaseState& phase() const { return phase_; }
@@ -92,6 +101,13 @@ class WalkingController final : public Controller {
  private:
   void install(std::shared_ptr<const WalkingDesign> design);
   void usePlan(std::shared_ptr<const FootstepPlan> plan, GaitTimeline timeline, bool restart);
+  // how a new timeline changes the preview's window at t_plan: from when, and the move of the
+  // cart-table's ZMP the preview's answer would make over its first period [s, m]
+  struct ReferenceChange {
+    double t_first = std::numeric_limits<double>::infinity();
+    double zmp_jump = 0.0;
+  };
+  ReferenceChange referenceChange(const GaitTimeline& timeline, double t_plan) const;
   void planFootstepsView();
   int stepsStarted() const;
   void measureSoles(const Sensors& s);

@@ -11,12 +11,14 @@
 // (walk_in_place, a stop at 2.0 s). So a new plan keeps, besides the steps that have lifted
 // off, every step that lifts off within `commit_horizon` [s] from t_now (the preview's window:
 // SimLoop passes the controller's), and the new gait enters the window at its far end, where
-// the preview gains are small. With k steps kept out of n:
+// the preview gains are small (a walking controller refuses a plan whose change would move the
+// cart-table's ZMP by more than a few centimetres at once). With k steps kept out of n:
 //   - standing before the walk (no step started, t_now < t_start), after it (every step
 //     started and t_now at or past the last step's double support: the final recentring or
 //     later), or a plan without steps: a fresh walk from the soles where the feet stand, its
 //     weight shift beginning at t_now + kReplanLead; its steps count from 0. In the final
-//     recentring the reference returns between the feet at once;
+//     recentring the reference would return between the feet at once (the controller refuses
+//     that until the recentring is nearly over);
 //   - the first weight shift under way, nothing committed yet and a def that steps off with
 //     the other foot: a fresh walk as above (the reference returns between the feet);
 //   - otherwise the walk goes on: steps 0..k-1 kept, the def's steps appended from the soles
@@ -32,10 +34,10 @@
 
 namespace pushsim::control {
 
-/// The lead of a fresh walk: from the request to its first weight shift [s]. As the shipped
-/// walk_in_place.yaml's start: its shift enters the preview window 0.5 s ahead, which moves the
-/// cart-table's ZMP by about 0.11 m sideways at first, within the feet.
-inline constexpr double kReplanLead = 0.5;
+/// The lead of a fresh walk: from the request to its first weight shift [s]. Its shift enters
+/// the preview's window this far ahead; the preview's answer moves the cart-table's ZMP by
+/// 0.01 m at 1.0 s, 0.1 m at 0.5 s (the shipped walk_in_place.yaml's start, at t = 0).
+inline constexpr double kReplanLead = 1.0;
 
 /// The walk `old`, of which `steps_started` steps have lifted off by `t_now` [s, plan clock],
 /// continued with the steps of `def`; the steps lifting off before t_now + commit_horizon [s]

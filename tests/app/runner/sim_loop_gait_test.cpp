@@ -191,18 +191,48 @@ TEST(SimLoopGait, StopEndsTheWalkAndStartWalksAgain) {
   EXPECT_FALSE(view(loop).walking);
   EXPECT_EQ(view(loop).steps_landed, 3);
   EXPECT_THROW(loop.stopWalking(), std::invalid_argument);  // nothing to stop
-  // standing: a new walk from where the feet are, its shift beginning 0.5 s later
+  // standing: a new walk from where the feet are, its shift beginning 1 s later
   control::GaitDef two = *loop.gait();
   two.steps = 2;
   loop.setGait(two);
   EXPECT_EQ(view(loop).plan->steps.size(), 2u);
-  EXPECT_NEAR(view(loop).plan->t_start, 6.5 - view(loop).plan_delay, 1e-9);
+  EXPECT_NEAR(view(loop).plan->t_start, 7.0 - view(loop).plan_delay, 1e-9);
   EXPECT_LT(runWatchingTheCartZmp(loop, 10.5), 0.15);
   EXPECT_FALSE(loop.fall().fell) << loop.fall().reason;
-  EXPECT_EQ(view(loop).steps_landed, 5);  // steps 0 and 1 of the new walk by 9.6 s
+  EXPECT_EQ(view(loop).steps_landed, 5);  // steps 0 and 1 of the new walk by 10.1 s
   ASSERT_EQ(loop.scenario().events.size(), 2u);
   EXPECT_TRUE(loop.scenario().events[0].stop_walking);
   EXPECT_TRUE(loop.scenario().events[1].gait.has_value());
+}
+
+// too close to the end of a walk, a new gait would change the reference right ahead: the
+// preview's answer would throw the CoM off (at 12.0 s it moved the cart ZMP 1.1 m and the
+// robot fell), so the controller refuses; once the robot stands a new walk starts
+TEST(SimLoopGait, ChangesTooLateForThePreviewAreRefused) {
+  SimLoop loop(walkInPlace(14.0));
+  runUntil(loop, 12.0);  // the last step (9) swings until 12.4 s; the recentring 12.5..13.5 s
+  control::GaitDef more = *loop.gait();
+  more.steps = 2;
+  more.single_support = 0.8;
+  try {
+    loop.setGait(more);
+    ADD_FAILURE() << "accepted a change 0.5 s ahead";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("the CoM planned on the old one would move its ZMP by"), std::string::npos) << what;
+    // the last step's double support (12.4 s on the plan's clock) would shift to a next step
+    EXPECT_NE(what.find("from 12.4"), std::string::npos) << what;
+  }
+  EXPECT_TRUE(loop.scenario().events.empty());
+  EXPECT_EQ(view(loop).replans, 0);
+  runUntil(loop, 12.7);  // recentring: a new walk would send the reference back at once
+  EXPECT_FALSE(view(loop).walking);
+  EXPECT_THROW(loop.setGait(more), std::invalid_argument);
+  runUntil(loop, 13.6);  // standing
+  loop.setGait(more);
+  EXPECT_EQ(view(loop).replans, 1);
+  EXPECT_LT(runWatchingTheCartZmp(loop, 14.0), 0.15);
+  EXPECT_FALSE(loop.fall().fell) << loop.fall().reason;
 }
 
 TEST(SimLoopGait, BadGaitsAreRefusedAndChangeNothing) {
