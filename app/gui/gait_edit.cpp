@@ -34,6 +34,7 @@ void setGaitPattern(control::GaitDef& g, GaitPattern p) {
   g.list.clear();
   if (p == GaitPattern::InPlace) g.step_width.reset();
   if (!takesDistance(p)) g.distance.reset();
+  if (p != GaitPattern::InPlace) g.lift = true;  // weight shifts without steps: in place only
   g.first_foot = control::FirstFoot::Auto;
 }
 

@@ -9,8 +9,9 @@
 namespace pushsim::app {
 
 /// The pattern of `g` becomes `p` (not List: a list comes from a scenario file only); what the
-/// new pattern does not take is dropped (a list's steps, a distance, step_width in place) and
-/// the first foot goes back to auto. @throws std::invalid_argument for List.
+/// new pattern does not take is dropped (a list's steps, a distance, step_width in place, lift
+/// false but in place) and the first foot goes back to auto. @throws std::invalid_argument for
+/// List.
 void setGaitPattern(control::GaitDef& g, control::GaitPattern p);
 
 /// Sets field `field` of `g` from text: pattern (a name), steps (an integer; replaces a

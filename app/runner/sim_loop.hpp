@@ -11,6 +11,7 @@
 #include "control/actuator/torque_loop.hpp"
 #include "control/controller/controller.hpp"
 #include "control/model/data.hpp"
+#include "app/runner/walking_metrics.hpp"
 #include "engine/scenario/scenario_def.hpp"
 #include "engine/world/physics_world.hpp"
 
@@ -123,6 +124,8 @@ class SimLoop {
   /// The measured ZMP of the last 1.5 s, oldest first, every 20 ms while it exists [m].
   std::vector<Eigen::Vector2d> zmpTrail() const;
   std::string numericalFailure() const { return numerical_failure_; }
+  /// The walk's figures so far (a scenario with a gait section); none otherwise.
+  std::optional<WalkingFigures> walkingFigures() const;
 
  private:
   void sense();
@@ -167,6 +170,7 @@ class SimLoop {
   control::JointSensingDef sensing_def_;
   std::size_t next_event_ = 0;    // first scenario event not yet applied
   std::optional<control::GaitDef> gait_;  // in force (setGait, gait events)
+  std::optional<WalkingMetrics> walking_metrics_;  // with a gait section
 };
 
 const char* toString(RunStatus status);

@@ -246,6 +246,11 @@ Controller::ParamUpdate WalkingController::prepareWalkingPlan(std::shared_ptr<co
       throw std::invalid_argument("walking_lqr: " + std::to_string(k) + " steps have lifted off, the new plan has " +
                                   std::to_string(plan->steps.size()));
     }
+    if (plan->lift_feet != old.lift_feet) {
+      throw std::invalid_argument(std::string("walking_lqr: the walk ") +
+                                  (old.lift_feet ? "steps, the new plan only shifts the weight"
+                                                 : "only shifts the weight, the new plan steps"));
+    }
     for (const Side side : {Side::Left, Side::Right}) {
       if (!samePose(plan->start[index(side)], old.start[index(side)])) {
         throw std::invalid_argument("walking_lqr: the walk started with the " + std::string(toString(side)) +

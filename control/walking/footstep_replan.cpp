@@ -95,6 +95,13 @@ FootstepPlan replanFootsteps(const FootstepPlan& old, int steps_started, const G
   // the first shift under way towards the other foot's stance, nothing committed: start over
   if (k == 0 && firstFoot(def) != old.steps.front().side) return freshWalk(def, soles, t_now);
 
+  // a plan either steps or only shifts the weight (FootstepPlan::lift_feet), throughout
+  if (def.lift != old.lift_feet) {
+    throw std::invalid_argument(std::string("lift: the walk in progress ") +
+                                (old.lift_feet ? "steps" : "only shifts its weight") +
+                                "; a gait with lift " + (def.lift ? "true" : "false") +
+                                " can follow it once it stands");
+  }
   GaitDef d = def;
   if (k > 0 && def.first_foot == FirstFoot::Auto && alternates(def.pattern)) {
     d.first_foot = firstFootOf(otherSide(old.steps[static_cast<std::size_t>(k - 1)].side));

@@ -26,7 +26,8 @@
 //     begun), the first new step lifting off when step k would have.
 // The new def's first foot: as the def says (firstFoot()), except that for auto in place,
 // forward and backward walks, which alternate, a continued walk steps off with the foot
-// after the last kept step.
+// after the last kept step. A continued walk keeps `old`'s lift_feet: a def that lifts
+// differently (GaitDef::lift) is an error until the robot stands.
 //
 // The results are not checked for reach or a wall: see checkFootstepPlan.
 #include "control/walking/footstep_plan.hpp"
@@ -44,8 +45,8 @@ inline constexpr double kReplanLead = 1.0;
 /// stay too (see the header).
 /// @throws std::invalid_argument when def is invalid (validateGaitDef), steps_started is
 ///   outside 0..old.steps.size(), t_now is not finite, commit_horizon is negative or not
-///   finite, or step steps_started of `old` should already have lifted off at t_now (a stale
-///   count).
+///   finite, step steps_started of `old` should already have lifted off at t_now (a stale
+///   count), or a continued walk would change lift_feet.
 FootstepPlan replanFootsteps(const FootstepPlan& old, int steps_started, const GaitDef& def,
                              double t_now, double commit_horizon = 0.0);
 

@@ -393,6 +393,7 @@ std::string gaitKeys(const control::GaitDef& g, const std::string& in, const std
   out += in + "initial_double_support: " + num(g.initial_double_support, "initial_double_support") + "\n";
   out += in + "final_double_support: " + num(g.final_double_support, "final_double_support") + "\n";
   out += in + "wall_clearance: " + num(g.wall_clearance, "wall_clearance") + "\n";
+  if (!g.lift) out += in + "lift: false\n";
   const control::StepReachDef& r = g.reach;
   out += in + "reach: {forward: " + num(r.forward, "reach.forward") + ", backward: " + num(r.backward, "reach.backward") +
          ", width_min: " + num(r.width_min, "reach.width_min") + ", width_max: " + num(r.width_max, "reach.width_max") +

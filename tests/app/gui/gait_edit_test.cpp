@@ -37,6 +37,10 @@ TEST(GaitEdit, FieldsByTheirScenarioKeys) {
   setGaitField(g, "pattern", "in_place");
   EXPECT_FALSE(g.step_width.has_value());
   EXPECT_TRUE(control::gaitDefProblems(g).empty());
+  // lift false (weight shifts, the feet down) is for in place only: another pattern drops it
+  g.lift = false;
+  setGaitField(g, "pattern", "forward");
+  EXPECT_TRUE(g.lift);
   // an odd count for a walk in pairs is a problem of the def, not of the edit
   setGaitField(g, "pattern", "turn_left");
   setGaitField(g, "steps", "3");

@@ -155,6 +155,17 @@ TEST(FootstepReplan, BadRequestsAreErrors) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("single_support"), std::string::npos) << e.what();
   }
+  // a walk that steps cannot go on shifting its weight only (or the other way round)
+  GaitDef shift = def;
+  shift.lift = false;
+  try {
+    replanFootsteps(old, 1, shift, 2.0);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lift: the walk in progress steps"), std::string::npos) << e.what();
+  }
+  // but a fresh walk may, once the robot stands
+  EXPECT_FALSE(replanFootsteps(old, 0, shift, 0.2).lift_feet);
   // one step counted while the second should have lifted off at 2.6 s already
   try {
     replanFootsteps(old, 1, def, 3.0);

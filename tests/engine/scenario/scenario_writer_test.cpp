@@ -44,6 +44,7 @@ void expectSameGait(const control::GaitDef& a, const control::GaitDef& b) {
   EXPECT_EQ(a.final_double_support, b.final_double_support);
   EXPECT_EQ(a.first_foot, b.first_foot);
   EXPECT_EQ(a.wall_clearance, b.wall_clearance);
+  EXPECT_EQ(a.lift, b.lift);
   EXPECT_EQ(a.reach.forward, b.reach.forward);
   EXPECT_EQ(a.reach.width_max, b.reach.width_max);
   ASSERT_EQ(a.list.size(), b.list.size());
@@ -323,17 +324,23 @@ TEST(ScenarioWriter, GaitChangesAndStopsReadBackEqual) {
   forward.gait->step_length = 0.15;
   forward.gait->step_width = 0.21;
   s.events.push_back(forward);
+  ControllerEvent shift;  // the weight from foot to foot, the feet down
+  shift.t = 6.0;
+  shift.gait = control::defaultGaitDef();
+  shift.gait->lift = false;
+  s.events.push_back(shift);
   ControllerEvent stop;
   stop.t = 7.25;
   stop.stop_walking = true;
   s.events.push_back(stop);
   const Scenario back = roundTrip(s, dir.path() / "walk.yaml");
   expectSameScenario(s, back);
-  ASSERT_EQ(back.events.size(), 3u);
+  ASSERT_EQ(back.events.size(), 4u);
   EXPECT_TRUE(back.events[0].params.empty());
-  EXPECT_TRUE(back.events[2].stop_walking);
-  EXPECT_FALSE(back.events[2].gait.has_value());
+  EXPECT_TRUE(back.events[3].stop_walking);
+  EXPECT_FALSE(back.events[3].gait.has_value());
   EXPECT_EQ(back.events[1].gait->distance, 0.6);
+  EXPECT_FALSE(back.events[2].gait->lift);
 }
 
 TEST(ScenarioWriter, GaitEventsNeedAWalkingController) {
