@@ -1,11 +1,16 @@
 #include "app/gui/gui_panels.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ClosePopupToLevel: Esc closes combo boxes
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
+#include "app/gui/gait_edit.hpp"
+#include "app/gui/imgui_util.hpp"
+#include "app/gui/number_format.hpp"
 #include "app/gui/param_panel.hpp"
 #include "app/gui/plot_signals.hpp"
 #include "app/gui/plot_widget.hpp"
@@ -17,9 +22,20 @@ constexpr float kLeftWidth = 360.0f;
 constexpr float kRightWidth = 430.0f;
 constexpr float kMargin = 6.0f;
 
-// the order of plotChannelSelection()
+// the order of plotChannelSelection(): the references come last, when there are any
 enum Series { ComX, ZmpX, ComY, ZmpY, FnLeftFoot, FnRightFoot, FnLeftHand, FnRightHand, Push,
-              TauDesired, TauApplied, SeriesCount };
+              TauDesired, TauApplied, SeriesCount,
+              ComRefX = SeriesCount, ComRefY, ZmpRefX, ZmpRefY, SeriesWithReferences };
+
+// the left column: the simulation window, the gait window of a walking controller, the
+// controller window; as shares of the height (the view in the middle stays clear)
+bool hasGaitWindow(const SimSnapshot& s) { return s.walk.has_value() && s.controller_type == "walking_lqr"; }
+struct LeftColumn {
+  float sim = 0.5f, gait = 0.0f;  // shares of the height; the controller window takes the rest
+};
+LeftColumn leftColumn(const SimSnapshot& s) {
+  return hasGaitWindow(s) ? LeftColumn{0.40f, 0.30f} : LeftColumn{0.5f, 0.0f};
+}
 
 const char* speedLabel(double s) {
   static char buf[32];
@@ -39,7 +55,7 @@ bool inputPath(const char* label, std::string& path) {
 void simulationWindow(GuiState& st, GuiActions& act, int height) {
   const SimSnapshot& s = *st.snapshot;
   ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, 0.5f * height), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, leftColumn(s).sim * height), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.88f);
   if (!ImGui::Begin("pushsim")) {
     ImGui::End();
@@ -86,18 +102,19 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
   ImGui::Text("t = %.3f s  (scenario %.1f s)  ticks %ld", s.t, s.scenario_duration, s.ticks);
   ImGui::Text("%.0f fps, frame %.1f ms, physics load %.0f %%", st.fps, st.frame_ms,
               100.0 * s.physics_load);
+  // wrapped: a fall's reason names a body and can be longer than the panel is wide
   if (s.status == RunStatus::Fell) {
-    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "FELL: %s (Reset to start over)",
+    textWrappedColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "FELL: %s (Reset to start over)",
                        s.fall_reason.c_str());
   } else if (s.status == RunStatus::NumericalFailure) {
-    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "numerical failure");
+    textWrappedColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "numerical failure");
   } else if (!s.fall_reason.empty()) {
-    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "fell: %s", s.fall_reason.c_str());
+    textWrappedColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "fell: %s", s.fall_reason.c_str());
   }
 
   // recording
   ImGui::Separator();
-  ImGui::Text("recorded: %d pushes, %d parameter changes", s.pushes_recorded, s.events_recorded);
+  ImGui::Text("recorded: %d pushes, %d changes", s.pushes_recorded, s.events_recorded);
   if (ImGui::Button("Save session")) act.saveSession(st.session_path);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1.0f);
@@ -136,11 +153,11 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
   // view
   if (ImGui::CollapsingHeader("View")) {
     if (ImGui::Button("Side (1)")) act.cameraPreset(engine::CameraPreset::Side);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Front (2)"));
     if (ImGui::Button("Front (2)")) act.cameraPreset(engine::CameraPreset::Front);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Follow (3)"));
     if (ImGui::Button("Follow (3)")) act.cameraPreset(engine::CameraPreset::FollowCom);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Free (4)"));
     if (ImGui::Button("Free (4)")) act.cameraPreset(engine::CameraPreset::Free);
     ImGui::Checkbox("follow the CoM", &st.view.follow_com);
     ImGui::SetNextItemWidth(120.0f);
@@ -148,27 +165,23 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
     const double fmax = 100.0;
     ImGui::DragScalar("fov [deg]", ImGuiDataType_Double, &st.view.fovy_deg, 0.2f, &fmin, &fmax, "%.0f",
                       ImGuiSliderFlags_AlwaysClamp);
-    ImGui::TextUnformatted("left drag: orbit, right/middle drag: pan, wheel: zoom");
+    ImGui::TextWrapped("left drag: orbit, right/middle drag: pan, wheel: zoom");
+    // the overlays' toggles flow in lines as the width allows
     bool changed = false;
     SceneOverlays& o = st.overlays;
-    changed |= ImGui::Checkbox("robot", &o.robot);
-    ImGui::SameLine(110);
-    changed |= ImGui::Checkbox("wall", &o.wall);
-    ImGui::SameLine(220);
-    changed |= ImGui::Checkbox("candidates", &o.candidates);
-    changed |= ImGui::Checkbox("push arrows", &o.push_arrows);
-    ImGui::SameLine(110);
-    changed |= ImGui::Checkbox("contact arrows", &o.contact_arrows);
-    ImGui::SameLine(220);
-    changed |= ImGui::Checkbox("CoM", &o.com);
-    changed |= ImGui::Checkbox("ZMP, CoP", &o.zmp);
-    ImGui::SameLine(110);
-    changed |= ImGui::Checkbox("support polygon", &o.support_polygon);
-    ImGui::SameLine(220);
-    changed |= ImGui::Checkbox("text", &o.text);
+    const std::pair<const char*, bool*> toggles[] = {
+        {"robot", &o.robot},           {"wall", &o.wall},
+        {"candidates", &o.candidates}, {"push arrows", &o.push_arrows},
+        {"contact arrows", &o.contact_arrows}, {"CoM", &o.com},
+        {"ZMP, CoP", &o.zmp},          {"support polygon", &o.support_polygon},
+        {"plan", &o.plan},             {"text", &o.text}};
+    for (std::size_t i = 0; i < std::size(toggles); ++i) {
+      if (i > 0) sameLineIfFits(checkboxWidth(toggles[i].first));
+      changed |= ImGui::Checkbox(toggles[i].first, toggles[i].second);
+    }
     if (changed) act.viewChanged();
     ImGui::Checkbox("plots window (P)", &st.show_plots);
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("large gains window (G)"));
     ImGui::Checkbox("large gains window (G)", &st.show_gains);
   }
 
@@ -180,8 +193,10 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
 
 void controllerWindow(GuiState& st, GuiActions& act, int height) {
   const SimSnapshot& s = *st.snapshot;
-  ImGui::SetNextWindowPos(ImVec2(kMargin, 0.5f * height + 2.0f * kMargin), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, 0.5f * height - 3.0f * kMargin), ImGuiCond_FirstUseEver);
+  const LeftColumn column = leftColumn(s);
+  const float top = (column.sim + column.gait) * height + 2.0f * kMargin;
+  ImGui::SetNextWindowPos(ImVec2(kMargin, top), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, height - top - kMargin), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.88f);
   const std::string title = "Controller: " + s.controller_type + "###controller";
   if (!ImGui::Begin(title.c_str())) {
@@ -191,23 +206,26 @@ void controllerWindow(GuiState& st, GuiActions& act, int height) {
   ImGui::PushItemWidth(150.0f);
   const TunerStatus tuner = act.tuner();
   if (tuner.busy) {
-    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "preparing the change in the background...");
+    textWrappedColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "preparing the change in the background...");
   } else if (!tuner.error.empty()) {
-    ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "rejected: %s", tuner.error.c_str());
+    textWrappedColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "rejected: %s", tuner.error.c_str());
   } else if (tuner.last_done > 0) {
-    ImGui::Text("last change prepared in %.1f ms, applied live", 1e3 * tuner.last_seconds);
+    ImGui::TextWrapped("last change prepared in %s, applied live",
+                       formatQuantity(1e3 * tuner.last_seconds, "ms").c_str());
   } else {
-    ImGui::TextUnformatted("changes apply live and are recorded in the session");
+    ImGui::TextWrapped("changes apply live and are recorded in the session");
   }
   if (s.model && paramPanel("controller", s.controller_specs, st.edit_params, *s.model)) {
     act.paramsEdited();
   }
   if (s.gains && ImGui::CollapsingHeader("Gain matrix K", ImGuiTreeNodeFlags_DefaultOpen)) {
     const GainMatrix& g = *s.gains;
-    ImGui::Text("%s: %d x %d", g.title.c_str(), static_cast<int>(g.K.rows()), static_cast<int>(g.K.cols()));
-    ImGui::SameLine();
+    // the title names the gain set and can fill the line: the controls follow where they fit
+    ImGui::TextWrapped("%s: %d x %d", g.title.c_str(), static_cast<int>(g.K.rows()),
+                       static_cast<int>(g.K.cols()));
+    sameLineIfFits(checkboxWidth("log"));
     ImGui::Checkbox("log", &st.heatmap.log_scale);
-    ImGui::SameLine();
+    sameLineIfFits(smallButtonWidth("larger (G)"));
     if (ImGui::SmallButton("larger (G)")) st.show_gains = !st.show_gains;
     heatmap("K_small", g.K, g.rows, g.cols, g.row_breaks, g.col_breaks, st.heatmap);
   }
@@ -239,12 +257,17 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
   ImGui::SetNextItemWidth(120.0f);
   if (ImGui::SliderFloat("window [s]", &st.plot_window, 1.0f, 10.0f, "%.0f")) act.viewChanged();
   const PlotSeries& p = s.plots;
-  if (p.values.size() != SeriesCount) {
+  if (p.values.size() != SeriesCount && p.values.size() != SeriesWithReferences) {
     ImGui::TextUnformatted("waiting for data...");
     ImGui::End();
     return;
   }
-  const float h = std::max(70.0f, (ImGui::GetContentRegionAvail().y - 5 * 24.0f) / 5.0f);
+  // a controller with CoM and ZMP references (walking) has them drawn beside the measured
+  const bool refs = p.values.size() == SeriesWithReferences;
+  // five plots share the height left, each under a title line and its legend (two rows at
+  // most in this width)
+  const float per_plot = 3.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
+  const float h = std::max(70.0f, (ImGui::GetContentRegionAvail().y - 5 * per_plot - 30.0f) / 5.0f);
   PlotStyle style;
   style.height = h;
   style.window = st.plot_window;
@@ -254,12 +277,23 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
   const ImU32 cyan = IM_COL32(60, 220, 220, 255);
   const ImU32 green = IM_COL32(90, 220, 90, 255);
   const ImU32 magenta = IM_COL32(240, 90, 200, 255);
-  style.unit = " m";
-  ImGui::TextUnformatted("CoM vs ZMP, x (forward)");
-  plotLines("x", p.t, {{"CoM", &p.values[ComX], yellow}, {"ZMP", &p.values[ZmpX], red}}, style);
-  ImGui::TextUnformatted("CoM vs ZMP, y (left)");
-  plotLines("y", p.t, {{"CoM", &p.values[ComY], yellow}, {"ZMP", &p.values[ZmpY], red}}, style);
-  style.unit = " N";
+  style.unit = "m";
+  // without ground contact (after a fall, in flight) there is no ZMP: the legend says so
+  const ImU32 pale_yellow = IM_COL32(255, 240, 170, 200);
+  const ImU32 orange = IM_COL32(255, 150, 60, 230);
+  auto comZmp = [&](Series com, Series zmp, Series com_ref, Series zmp_ref) {
+    std::vector<PlotLine> lines = {{"CoM", &p.values[com], yellow}, {"ZMP", &p.values[zmp], red, "no contact"}};
+    if (refs) {
+      lines.push_back({"CoM ref", &p.values[com_ref], pale_yellow});
+      lines.push_back({"ZMP ref", &p.values[zmp_ref], orange});
+    }
+    return lines;
+  };
+  ImGui::TextUnformatted(refs ? "CoM and ZMP vs their references, x (forward)" : "CoM vs ZMP, x (forward)");
+  plotLines("x", p.t, comZmp(ComX, ZmpX, ComRefX, ZmpRefX), style);
+  ImGui::TextUnformatted(refs ? "CoM and ZMP vs their references, y (left)" : "CoM vs ZMP, y (left)");
+  plotLines("y", p.t, comZmp(ComY, ZmpY, ComRefY, ZmpRefY), style);
+  style.unit = "N";
   style.include_zero = true;
   ImGui::TextUnformatted("normal contact forces");
   plotLines("fn", p.t,
@@ -268,7 +302,7 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
             style);
   ImGui::TextUnformatted("push force");
   plotLines("push", p.t, {{"|f|", &p.values[Push], red}}, style);
-  style.unit = " Nm";
+  style.unit = "N m";
   style.include_zero = false;
   if (s.model) {
     const int nj = s.model->nj;
@@ -289,6 +323,143 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
   ImGui::End();
 }
 
+// "left_single_support" -> "left single support"
+std::string spaced(std::string name) {
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return name;
+}
+
+bool dragSeconds(const char* label, double& v, double min, double max) {
+  const double before = v;
+  ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.005f, &min, &max, "%.3g", ImGuiSliderFlags_AlwaysClamp);
+  return v != before;
+}
+
+bool dragMetres(const char* label, double& v, double min, double max) {
+  const double before = v;
+  ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.002f, &min, &max, "%.3g", ImGuiSliderFlags_AlwaysClamp);
+  return v != before;
+}
+
+// the gait fields of the panel; @returns whether one changed
+bool gaitFields(control::GaitDef& g) {
+  using control::GaitPattern;
+  bool changed = false;
+  // the generated walks; an explicit list comes only from a scenario file
+  static const GaitPattern patterns[] = {GaitPattern::InPlace,       GaitPattern::Forward,
+                                         GaitPattern::Backward,      GaitPattern::SidewaysLeft,
+                                         GaitPattern::SidewaysRight, GaitPattern::TurnLeft,
+                                         GaitPattern::TurnRight};
+  if (ImGui::BeginCombo("pattern", control::toString(g.pattern))) {
+    for (const GaitPattern p : patterns) {
+      if (ImGui::Selectable(control::toString(p), p == g.pattern) && p != g.pattern) {
+        setGaitPattern(g, p);
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  const bool list = g.pattern == GaitPattern::List;
+  const bool takes_length = g.pattern == GaitPattern::Forward || g.pattern == GaitPattern::Backward ||
+                            g.pattern == GaitPattern::SidewaysLeft || g.pattern == GaitPattern::SidewaysRight;
+  const bool turning = g.pattern == GaitPattern::TurnLeft || g.pattern == GaitPattern::TurnRight;
+  if (list) {
+    ImGui::TextWrapped("the scenario's list of %d steps (pick a pattern to walk another way)",
+                       static_cast<int>(g.list.size()));
+  } else {
+    int steps = control::gaitStepCount(g);
+    if (ImGui::DragInt("steps", &steps, 0.1f, 1, 1000, "%d", ImGuiSliderFlags_AlwaysClamp)) {
+      g.steps = steps;
+      g.distance.reset();  // a count replaces a distance
+      changed = true;
+    }
+    if (g.distance && ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("from the distance %s; editing the count replaces it",
+                        formatQuantity(*g.distance, "m").c_str());
+    }
+  }
+  changed |= dragSeconds("single_support [s]", g.single_support, 0.05, 10.0);
+  changed |= dragSeconds("double_support [s]", g.double_support, 0.0, 10.0);
+  if (takes_length) changed |= dragMetres("step_length [m]", g.step_length, 0.005, 1.0);
+  if (turning) changed |= dragMetres("turn [rad]", g.turn, 0.01, 3.0);
+  if (!list && g.pattern != GaitPattern::InPlace) {
+    // step_width is optional: by default the width the feet stand at
+    bool automatic = !g.step_width.has_value();
+    if (ImGui::Checkbox("width of the stance", &automatic)) {
+      if (automatic) g.step_width.reset();
+      else g.step_width = 0.2;
+      changed = true;
+    }
+    if (!automatic) changed |= dragMetres("step_width [m]", *g.step_width, 0.05, 1.0);
+  }
+  return changed;
+}
+
+// only for a walking controller: where the walk is, and its gait, edited live
+void gaitWindow(GuiState& st, GuiActions& act, int height) {
+  const SimSnapshot& s = *st.snapshot;
+  if (!hasGaitWindow(s)) return;
+  const SimSnapshot::WalkStatus& w = *s.walk;
+  // in the left column, between the simulation and the controller windows
+  const LeftColumn column = leftColumn(s);
+  ImGui::SetNextWindowPos(ImVec2(kMargin, column.sim * height + kMargin), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, column.gait * height), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.88f);
+  if (!ImGui::Begin("Gait")) {
+    ImGui::End();
+    return;
+  }
+  // the walk now: its phase, the step of the plan, and how late the plan's clock runs
+  std::string where = spaced(w.phase);
+  if (w.steps_planned > 0) {
+    const int step = std::clamp(w.current_step, 0, w.steps_planned - 1);
+    where += ", step " + std::to_string(step + 1) + " of " + std::to_string(w.steps_planned);
+  }
+  ImGui::TextWrapped("%s%s", where.c_str(), w.walking ? "" : " (standing)");
+  std::string counts = std::to_string(w.steps_landed) + " landed";
+  if (w.plan_delay > 1e-3) counts += ", the plan " + formatQuantity(w.plan_delay, "s") + " late";
+  if (w.replans > 0) counts += ", replanned " + std::to_string(w.replans) + "x";
+  ImGui::TextWrapped("%s", counts.c_str());
+
+  // the gait: edited here; Start walks it from standing, Apply hands it to the walk
+  ImGui::Separator();
+  ImGui::PushItemWidth(110.0f);
+  if (gaitFields(st.edit_gait)) st.gait_edited = true;
+  ImGui::PopItemWidth();
+  // only a valid gait is sent: its problems are listed instead
+  const std::vector<control::DefProblem> problems = control::gaitDefProblems(st.edit_gait);
+  for (const control::DefProblem& p : problems) {
+    textWrappedColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "%s: %s", p.field.c_str(), p.message.c_str());
+  }
+  const bool can_start = !w.walking && problems.empty();
+  const bool can_apply = w.walking && st.gait_edited && problems.empty();
+  if (!can_start) ImGui::BeginDisabled();
+  if (ImGui::Button("Start walking")) act.setGait(st.edit_gait);
+  if (!can_start) ImGui::EndDisabled();
+  sameLineIfFits(buttonWidth("Stop walking"));
+  if (!w.walking) ImGui::BeginDisabled();
+  if (ImGui::Button("Stop walking")) act.stopWalking();
+  if (!w.walking) ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("the steps inside the ZMP preview's horizon stay, then the other foot closes the stance");
+  }
+  sameLineIfFits(buttonWidth("Apply"));
+  if (!can_apply) ImGui::BeginDisabled();
+  if (ImGui::Button("Apply")) act.setGait(st.edit_gait);
+  if (!can_apply) ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("the steps inside the ZMP preview's horizon stay; the walk goes on with this gait after them");
+  }
+  sameLineIfFits(buttonWidth("Revert"));
+  if (!st.gait_edited) ImGui::BeginDisabled();
+  if (ImGui::Button("Revert")) {
+    st.edit_gait = s.gait.value_or(control::defaultGaitDef());
+    st.gait_edited = false;
+  }
+  if (!st.gait_edited) ImGui::EndDisabled();
+  ImGui::End();
+}
+
 void gainsWindow(GuiState& st, int width, int height) {
   if (!st.show_gains) return;
   const SimSnapshot& s = *st.snapshot;
@@ -306,9 +477,9 @@ void gainsWindow(GuiState& st, int width, int height) {
     return;
   }
   const GainMatrix& g = *s.gains;
-  ImGui::Text("%s: %d joints x %d states", g.title.c_str(), static_cast<int>(g.K.rows()),
-              static_cast<int>(g.K.cols()));
-  ImGui::SameLine();
+  ImGui::TextWrapped("%s: %d joints x %d states", g.title.c_str(), static_cast<int>(g.K.rows()),
+                     static_cast<int>(g.K.cols()));
+  sameLineIfFits(checkboxWidth("log scale"));
   ImGui::Checkbox("log scale", &st.heatmap.log_scale);
   HeatmapStyle big = st.heatmap;
   big.cell = 12.0f;
@@ -318,15 +489,38 @@ void gainsWindow(GuiState& st, int width, int height) {
 
 }  // namespace
 
+EscapeAction onEscape(GuiState& st, bool keyboard_captured) {
+  if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) {
+    ImGui::ClosePopupToLevel(0, true);
+    return EscapeAction::ClosedPopups;
+  }
+  // a text field being edited takes Esc itself (it reverts the edit)
+  if (keyboard_captured) return EscapeAction::None;
+  if (st.aim) {
+    st.aim.reset();
+    return EscapeAction::CancelledAim;
+  }
+  return EscapeAction::None;
+}
+
 const std::vector<double>& speedChoices() {
   static const std::vector<double> choices = {0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 0.0};
   return choices;
 }
 
-std::vector<int> plotChannelSelection(const control::Model& model, int torque_joint) {
+std::vector<int> plotChannelSelection(const std::vector<std::string>& channels,
+                                      const control::Model& model, int torque_joint) {
   const int j = std::clamp(torque_joint, 0, std::max(0, model.nj - 1));
   // the order of enum Series
-  return {0, 2, 1, 3, 4, 5, 6, 7, 8, desiredTorqueChannel(j), appliedTorqueChannel(model, j)};
+  std::vector<int> out = {0, 2, 1, 3, 4, 5, 6, 7, 8, desiredTorqueChannel(j), appliedTorqueChannel(model, j)};
+  std::vector<int> refs;
+  for (const std::string& name : referenceSignals()) {
+    const auto it = std::find(channels.begin(), channels.end(), name);
+    if (it != channels.end()) refs.push_back(static_cast<int>(it - channels.begin()));
+  }
+  // all four or none: the plots show a reference beside each measured signal
+  if (refs.size() == referenceSignals().size()) out.insert(out.end(), refs.begin(), refs.end());
+  return out;
 }
 
 void drawPanels(GuiState& st, GuiActions& act, int width, int height) {
@@ -335,6 +529,7 @@ void drawPanels(GuiState& st, GuiActions& act, int width, int height) {
   controllerWindow(st, act, height);
   plotsWindow(st, act, width, height);
   gainsWindow(st, width, height);
+  gaitWindow(st, act, height);
 }
 
 }  // namespace pushsim::app

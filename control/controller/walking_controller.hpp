@@ -18,6 +18,7 @@
 // The footsteps come from the context (the scenario's gait section); without one the robot
 // stands. Parameters: walking_params.hpp. Live tuning redesigns the gain library and the
 // preview on any thread and swaps them in between two ticks; the walk's state carries on.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -70,10 +71,26 @@ class WalkingController final : public Controller {
   const Telemetry& telemetry() const override { return telemetry_; }
   const WalkingPlanView* walkingPlan() const override { return &view_; }
   GainsInUse gainsInUse() const override;
+  /// A plan agrees with the walk so far when it keeps every step that has lifted off (side
+  /// and target pose, to 1e-9 m and rad) with the timing up to now (the same phase at the
+  /// plan's clock, beginning and ending at the same times), and starts from the same soles;
+  /// or, when nothing swings and every step of the plan in use has landed (or none has lifted
+  /// off), when it is a new walk from the soles where the feet stand that has not begun yet
+  /// (its steps count from 0 again). And the ZMP preview must be able to take it: its jerk
+  /// answers a change of the reference inside its window at once, and the change may move the
+  /// cart-table's ZMP by kMaxReplanZmpJump at most (estimated over one preview period,
+  /// h/g T |du|; it matched the simulated jumps of walk_in_place from 0.01 to 1.1 m). The phase
+  /// state, the preview and the counters carry on. @throws std::invalid_argument with the
+  /// first disagreement, or on a null plan or one with bad timings.
+  ParamUpdate prepareWalkingPlan(std::shared_ptr<const FootstepPlan> plan) const override;
+
+  /// The largest move of the cart-table's ZMP a new plan may ask of the preview at once [m]:
+  /// well inside a sole (0.10 m wide), and above the 0.01 m of a new walk started 1 s ahead.
+  static constexpr double kMaxReplanZmpJump = 0.05;
 
   const WalkingDesign& design() const { return *design_; }
   const WalkingPhaseState& phase() const { return phase_; }
-  const FootstepPlan& plan() const { return plan_; }
+  const FootstepPlan& plan() const { return *plan_; }
   const GaitTimeline& timeline() const { return timeline_; }
   /// The gain set in use (index into design().library->sets).
   int gainSet() const { return set_; }
@@ -83,6 +100,16 @@ class WalkingController final : public Controller {
 
  private:
   void install(std::shared_ptr<const WalkingDesign> design);
+  void usePlan(std::shared_ptr<const FootstepPlan> plan, GaitTimeline timeline, bool restart);
+  // how a new timeline changes the preview's window at t_plan: from when, and the move of the
+  // cart-table's ZMP the preview's answer would make over its first period [s, m]
+  struct ReferenceChange {
+    double t_first = std::numeric_limits<double>::infinity();
+    double zmp_jump = 0.0;
+  };
+  ReferenceChange referenceChange(const GaitTimeline& timeline, double t_plan) const;
+  void planFootstepsView();
+  int stepsStarted() const;
   void measureSoles(const Sensors& s);
   void landed(Side side);
   void stabilize(const Sensors& s, Eigen::VectorXd& tau);
@@ -90,10 +117,11 @@ class WalkingController final : public Controller {
 
   ControllerContext ctx_;
   const Model& model_;
-  FootstepPlan plan_;
+  std::shared_ptr<const FootstepPlan> plan_;
   GaitTimeline timeline_;
   std::shared_ptr<const WalkingDesign> design_;
   long tick_ = 0;
+  double t_next_ = 0.0;  // the time of the next tick, for a replan between ticks [s]
   // contact state
   WalkingPhaseState phase_;
   Data data_;  // kinematics of the sensed state
@@ -138,6 +166,7 @@ class WalkingController final : public Controller {
         ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates;
   } sig_{};
   int updates_ = 0;
+  int replans_ = 0;
 };
 
 }  // namespace pushsim::control
