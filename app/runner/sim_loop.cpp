@@ -87,10 +87,8 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   sole_on_ground_[1] = scenario_.right_support;
   p_WCom0_ = control::centerOfMass(model, data_, record_.q);
   record_.p_WCom = p_WCom0_;
-  if (scenario_.gait_timeline && controller_->walkingPlan() != nullptr) {
-    walking_metrics_.emplace(*controller_, model.nj, scenario_.world.dt, scenario_.gait_timeline->t_start,
-                             scenario_.gait_timeline->t_end,
-                             static_cast<int>(scenario_.walking_plan->steps.size()));
+  if (controller_->walkingPlan() != nullptr) {
+    walking_metrics_.emplace(*controller_, model.nj, scenario_.world.dt);
   }
 }
 

@@ -1,5 +1,8 @@
 #include "app/runner/walking_metrics.hpp"
 
+#include "control/walking/footstep_plan.hpp"
+#include "control/walking/walking_plan_view.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -18,9 +21,11 @@ int signalIndex(const control::Telemetry& tm, const char* name) {
 
 }  // namespace
 
-WalkingMetrics::WalkingMetrics(const control::Controller& controller, int nj, double dt, double t_begin,
-                               double t_end, int steps_planned, double switch_window)
-    : tm_(&controller.telemetry()), t_begin_(t_begin), t_end_(t_end), window_(switch_window) {
+WalkingMetrics::WalkingMetrics(const control::Controller& controller, int nj, double dt, double switch_window)
+    : controller_(&controller), tm_(&controller.telemetry()), window_(switch_window) {
+  if (controller.walkingPlan() == nullptr) {
+    throw std::invalid_argument("walking metrics: the controller publishes no walking plan");
+  }
   const control::Telemetry& tm = *tm_;
   sig_support_ = signalIndex(tm, "support");
   sig_zmp_x_ = signalIndex(tm, "zmp_ref_x");
@@ -36,7 +41,6 @@ WalkingMetrics::WalkingMetrics(const control::Controller& controller, int nj, do
   sig_missing_ = signalIndex(tm, "missing_touchdowns");
   sig_unexpected_ = signalIndex(tm, "unexpected_liftoffs");
   sig_delay_ = signalIndex(tm, "plan_delay");
-  f_.steps_planned = steps_planned;
   tau_last_ = Eigen::VectorXd::Zero(nj);
   const std::size_t n = static_cast<std::size_t>(std::ceil(switch_window / dt)) + 2;
   pending_jump_.assign(n, 0.0);
@@ -83,7 +87,9 @@ void WalkingMetrics::add(double t, const Eigen::VectorXd& tau_desired, const Eig
   tau_last_ = tau_desired;
   have_last_ = true;
 
-  if (t >= t_begin_ && t <= t_end_) {
+  const control::WalkingPlanView& view = *controller_->walkingPlan();
+  f_.steps_planned = view.plan ? static_cast<int>(view.plan->steps.size()) : 0;
+  if (view.walking) {
     const Eigen::Vector2d e_com = p_WCom.head<2>() - Eigen::Vector2d(v[sig_com_x_], v[sig_com_y_]);
     com_sq_ += e_com.cwiseAbs2();
     if (p_WZmp.allFinite()) {

@@ -31,10 +31,11 @@ struct WalkingFigures {
 
 class WalkingMetrics {
  public:
-  /// @pre the controller publishes the walking telemetry (walkingPlan() != nullptr).
-  /// Samples from t_begin to t_end [s] count in the tracking figures.
-  WalkingMetrics(const control::Controller& controller, int nj, double dt, double t_begin,
-                 double t_end, int steps_planned, double switch_window = 0.03);
+  /// @pre the controller publishes the walking telemetry and its plan (walkingPlan()).
+  /// The ticks while its plan view says `walking` count in the tracking figures, and the
+  /// steps planned are those of the plan in use, so a live replan counts as it walks.
+  /// @throws std::invalid_argument if a signal or the plan view is missing.
+  WalkingMetrics(const control::Controller& controller, int nj, double dt, double switch_window = 0.03);
 
   /// After each tick: the time at its end [s], the desired torque [N m], the measured ZMP
   /// (NaN without ground contact) and CoM [m].
@@ -45,10 +46,10 @@ class WalkingMetrics {
   WalkingFigures figures() const;
 
  private:
+  const control::Controller* controller_;
   const control::Telemetry* tm_;
   int sig_support_, sig_zmp_x_, sig_zmp_y_, sig_com_x_, sig_com_y_, sig_ik_, sig_ff_;
   int sig_landed_, sig_landing_, sig_early_, sig_late_, sig_missing_, sig_unexpected_, sig_delay_;
-  double t_begin_, t_end_;
   WalkingFigures f_;
   Eigen::Vector2d zmp_sq_ = Eigen::Vector2d::Zero(), com_sq_ = Eigen::Vector2d::Zero();
   int zmp_samples_ = 0;  // ticks with a measured ZMP

@@ -5,6 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+
+#include "control/walking/footstep_plan.hpp"
+#include "control/walking/walking_plan_view.hpp"
 
 namespace pushsim::app {
 namespace {
@@ -23,18 +27,32 @@ class ScriptedWalker final : public control::Controller {
   ParamUpdate prepareParams(const control::ParamValues&) const override { return {}; }
   void step(const control::Sensors&, control::Command&) override {}
   const control::Telemetry& telemetry() const override { return tm; }
+  const control::WalkingPlanView* walkingPlan() const override { return &view; }
   void set(const char* name, double value) {
     for (std::size_t i = 0; i < tm.names.size(); ++i) {
       if (tm.names[i] == name) tm.values[static_cast<Eigen::Index>(i)] = value;
     }
   }
   control::Telemetry tm;
+  control::WalkingPlanView view;
 };
+
+// a plan of `steps` steps in place, its view walking
+void walkingView(ScriptedWalker& w, int steps, bool walking) {
+  auto plan = std::make_shared<control::FootstepPlan>();
+  plan->steps.resize(static_cast<std::size_t>(steps));
+  w.view.plan = plan;
+  w.view.walking = walking;
+}
 
 TEST(WalkingMetrics, RmseOfConstantOffsetsAndNoContactTicksLeftOut) {
   ScriptedWalker w;
-  WalkingMetrics m(w, 1, 1e-3, 0.0, 1.0, 4);
+  walkingView(w, 4, false);
+  WalkingMetrics m(w, 1, 1e-3);
   const Eigen::VectorXd tau = Eigen::VectorXd::Zero(1);
+  // standing before the walk: not counted
+  m.add(0.0, tau, Eigen::Vector3d(1.0, 1.0, 0.0), Eigen::Vector3d(1.0, 1.0, 0.8));
+  w.view.walking = true;
   for (int k = 1; k <= 100; ++k) {
     const double t = k * 1e-3;
     // the ZMP 3 mm off in x and 4 mm in y; every other tick no ground contact (NaN)
@@ -49,12 +67,17 @@ TEST(WalkingMetrics, RmseOfConstantOffsetsAndNoContactTicksLeftOut) {
   EXPECT_NEAR(f.com_rmse.y(), 0.001, 1e-15);
   EXPECT_EQ(f.com_rmse.x(), 0.0);
   EXPECT_EQ(f.steps_planned, 4);
+  // a replan that adds steps is what is planned now
+  walkingView(w, 6, true);
+  m.add(0.2, tau, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  EXPECT_EQ(m.figures().steps_planned, 6);
 }
 
 TEST(WalkingMetrics, JumpsNearASwitchCountAtTheSwitchBeforeOrAfterIt) {
   ScriptedWalker w;
+  walkingView(w, 1, true);
   const double dt = 1e-3;
-  WalkingMetrics m(w, 2, dt, 0.0, 10.0, 1, 0.03);
+  WalkingMetrics m(w, 2, dt, 0.03);
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(2);
   const Eigen::Vector3d zmp = Eigen::Vector3d::Zero(), com = Eigen::Vector3d::Zero();
   // tick k at t = k dt: a 5 N m jump at k = 100 (far from any switch), a 20 N m jump at
@@ -83,7 +106,18 @@ TEST(WalkingMetrics, RejectsAControllerWithoutWalkingTelemetry) {
     const control::Telemetry& telemetry() const override { return tm; }
     control::Telemetry tm;
   } standing;
-  EXPECT_THROW(WalkingMetrics(standing, 1, 1e-3, 0.0, 1.0, 1), std::invalid_argument);
+  EXPECT_THROW(WalkingMetrics(standing, 1, 1e-3), std::invalid_argument);
+  ScriptedWalker no_view;  // the signals without the plan view are not enough either
+  class Blind final : public control::Controller {
+   public:
+    explicit Blind(const control::Telemetry& t) : tm(t) {}
+    std::string_view type() const override { return "blind"; }
+    ParamUpdate prepareParams(const control::ParamValues&) const override { return {}; }
+    void step(const control::Sensors&, control::Command&) override {}
+    const control::Telemetry& telemetry() const override { return tm; }
+    control::Telemetry tm;
+  } blind(no_view.tm);
+  EXPECT_THROW(WalkingMetrics(blind, 1, 1e-3), std::invalid_argument);
 }
 
 }  // namespace
