@@ -7,7 +7,7 @@ target_link_libraries(pushsim_control
   PRIVATE PkgConfig::URDFDOM ${PUSHSIM_TINYXML})
 
 # each sub-folder adds its sources with target_sources(pushsim_control PRIVATE ...)
-foreach(sub model actuator qp hand lqr walking controller)
+foreach(sub model actuator qp hand lqr walking wbc controller)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

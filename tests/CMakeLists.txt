@@ -17,6 +17,7 @@ endfunction()
 
 foreach(sub
     control/urdf control/model control/actuator control/qp control/hand control/lqr control/walking
+    control/wbc
     control/controller engine/world engine/scenario engine/log engine/render
     app/runner app/cli app/gui integration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)

@@ -8,4 +8,4 @@ target_sources(pushsim_control PRIVATE cart_table.cpp zmp_preview.cpp)
 target_sources(pushsim_control PRIVATE swing_trajectory.cpp contact_estimator.cpp)
 # the contact phase, the targets, the whole-body reference and its feed-forward torque
 target_sources(pushsim_control PRIVATE walking_phase.cpp walking_targets.cpp whole_body_ik.cpp
-  feedforward_torque.cpp)
+  sole_wrench.cpp feedforward_torque.cpp)

@@ -4,8 +4,6 @@
 #include <Eigen/LU>
 #include <cassert>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "control/model/dynamics.hpp"
 #include "control/model/kinematics.hpp"
@@ -13,51 +11,7 @@
 namespace pushsim::control {
 namespace {
 
-constexpr int kRowsPerSole = 9;
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
-  Eigen::Matrix3d S;
-  S << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
-  return S;
-}
-
-// the cost of one sole's wrench (f; n) at its origin o, with the moment taken about c:
-// [f; n_c] = T [f; n], T = [I 0; -[c - o]x I], cost = [f; n]^T T^T W T [f; n]
-Eigen::Matrix<double, 6, 6> wrenchCost(const ContactForceDistributionDef& def,
-                                       const Eigen::Matrix3d& R_WS, const Eigen::Vector3d& d_W) {
-  Eigen::Matrix<double, 6, 6> T = Eigen::Matrix<double, 6, 6>::Identity();
-  T.block<3, 3>(3, 0) = -skew(d_W);
-  Eigen::Matrix3d Wf = R_WS * Eigen::Vector3d(def.tangential_weight, def.tangential_weight,
-                                              def.normal_weight).asDiagonal() * R_WS.transpose();
-  Eigen::Matrix<double, 6, 6> W = Eigen::Matrix<double, 6, 6>::Zero();
-  W.block<3, 3>(0, 0) = Wf;
-  W.block<3, 3>(3, 3).setConstant(0.0);
-  W.block<3, 3>(3, 3).diagonal().setConstant(1.0 / (def.cop_length * def.cop_length));
-  return T.transpose() * W * T;
-}
-
-// 9 rows C [f; n] >= d of one sole: load, CoP inside the shrunk rectangle, friction pyramid
-void soleRows(const ContactForceDistributionDef& def, const SoleRectangle& sole,
-              const Eigen::Matrix3d& R_WS, Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> d) {
-  const Eigen::RowVector3d sx = R_WS.col(0).transpose(), sy = R_WS.col(1).transpose(),
-                           sz = R_WS.col(2).transpose();
-  const Eigen::RowVector3d zero = Eigen::RowVector3d::Zero();
-  const double x_lo = sole.x_min + def.margin, x_hi = sole.x_max - def.margin;
-  const double y_lo = sole.y_min + def.margin, y_hi = sole.y_max - def.margin;
-  const double mu = def.friction;
-  // CoP x = -n_y / f_n, y = n_x / f_n (a flat sole on the ground, moments at its origin)
-  C.row(0) << sz, zero;
-  C.row(1) << -x_lo * sz, -sy;
-  C.row(2) << x_hi * sz, sy;
-  C.row(3) << -y_lo * sz, sx;
-  C.row(4) << y_hi * sz, -sx;
-  C.row(5) << mu * sz + sx, zero;
-  C.row(6) << mu * sz - sx, zero;
-  C.row(7) << mu * sz + sy, zero;
-  C.row(8) << mu * sz - sy, zero;
-  d.setZero();
-  d[0] = def.min_force;
-}
+constexpr int kRowsPerSole = kSoleWrenchRows;  // sole_wrench.hpp
 
 }  // namespace
 
@@ -68,24 +22,6 @@ const char* toString(FeedforwardStatus status) {
     case FeedforwardStatus::Singular: return "singular";
   }
   return "?";
-}
-
-void validateContactForceDistributionDef(const ContactForceDistributionDef& def) {
-  auto positive = [](double x, const char* name) {
-    if (!(std::isfinite(x) && x > 0.0)) {
-      throw std::invalid_argument(std::string("contact force distribution: ") + name + " must be > 0");
-    }
-  };
-  positive(def.tangential_weight, "tangential_weight");
-  positive(def.normal_weight, "normal_weight");
-  positive(def.cop_length, "cop_length");
-  positive(def.friction, "friction");
-  if (!(std::isfinite(def.min_force) && def.min_force >= 0.0)) {
-    throw std::invalid_argument("contact force distribution: min_force must be >= 0 [N]");
-  }
-  if (!(std::isfinite(def.margin) && def.margin >= 0.0)) {
-    throw std::invalid_argument("contact force distribution: margin must be >= 0 [m]");
-  }
 }
 
 FeedforwardData::FeedforwardData(const Model& model)
@@ -129,11 +65,12 @@ FeedforwardStatus computeFeedforwardTorque(const Model& model, const Feedforward
       const Eigen::Matrix3d R_WS = X_WS.linear();
       const Eigen::Vector2d& c = ff.p_SCentre[s];
       const Eigen::Vector3d d_W = R_WS * Eigen::Vector3d(c.x(), c.y(), 0.0);
-      p.H.block<6, 6>(6 * s, 6 * s) = wrenchCost(def, R_WS, d_W);
+      p.H.block<6, 6>(6 * s, 6 * s) = soleWrenchCost(def, R_WS, d_W);
       p.A_eq.block<6, 6>(0, 6 * s) = ws.J[s].leftCols<6>().transpose();
       p.C_in.block(kRowsPerSole * s, 6 * s, kRowsPerSole, 6).setZero();
-      soleRows(def, ff.sole[s], R_WS, p.C_in.block(kRowsPerSole * s, 6 * s, kRowsPerSole, 6),
-               p.d_in.segment(kRowsPerSole * s, kRowsPerSole));
+      soleWrenchRows(ff.sole[s], R_WS, def.min_force, def.margin, def.friction,
+                     p.C_in.block(kRowsPerSole * s, 6 * s, kRowsPerSole, 6),
+                     p.d_in.segment(kRowsPerSole * s, kRowsPerSole));
       p.C_in.block(kRowsPerSole * s, 6 * (1 - s), kRowsPerSole, 6).setZero();
     }
     p.b_eq = base;

@@ -23,21 +23,12 @@
 #include "control/qp/qp_problem.hpp"
 #include "control/qp/qp_solver.hpp"
 #include "control/walking/sole_pose.hpp"
+#include "control/walking/sole_wrench.hpp"
 
 namespace pushsim::control {
 
-struct ContactForceDistributionDef {
-  double tangential_weight = 1.0;  // w_t [1/N^2]
-  double normal_weight = 1e-4;     // w_n [1/N^2]; > 0 keeps the QP strictly convex
-  double cop_length = 0.05;        // L: CoP offset that costs like a tangential force equal
-                                   // to the load [m]
-  double min_force = 0.0;          // [N]
-  double margin = 0.01;            // the soles shrunk by this [m]
-  double friction = 0.7;           // mu of the pyramid [-]
-};
-
-/// @throws std::invalid_argument naming the field.
-void validateContactForceDistributionDef(const ContactForceDistributionDef& def);
+// ContactForceDistributionDef (the cost and the rows) lives in sole_wrench.hpp, shared with the
+// whole-body inverse-dynamics QP (control/wbc/id_qp.hpp).
 
 struct FeedforwardModel {
   int sole_frame[2] = {-1, -1};            // left, right
