@@ -8,7 +8,9 @@
 // over the cycle (the active set changes, as when the robot is pushed or shifts its weight).
 // - BM_IdQpSolve: one solveIdQp per tick, warm (the last tick's active set) or cold (reset
 //   before each tick). Besides the mean, the per-solve median, 99th percentile and worst
-//   (p50_us, p99_us, max_us, from steady_clock around each call) and the mean QP iterations.
+//   (p50_us, p99_us, max_us, from steady_clock around each call), the worst tick of the
+//   sequence by its fastest solve over all passes (worst_tick_us: the cost of the hardest
+//   tick without the preemptions of a shared machine), and the mean and largest QP iterations.
 // - BM_IdQpModelTerms: the model part of a solve alone (computeAllTerms, both sole Jacobians
 //   and drifts, the torso Jacobian and drift).
 // - BM_IdQpQpOnly: the dense QP alone on the problems the solve assembled, warm (from the
@@ -56,8 +58,8 @@ Sequence makeSequence(SupportState support) {
   seq.support = support;
   const Eigen::VectorXd q0 = f.posture(support == SupportState::Double ? "stand_centered" : "one_foot_left");
   // double support: +-2 m/s^2 sideways puts the ZMP 0.16 m out (beyond the sole centres);
-  // on one foot +-0.5 m/s^2 takes the CoP to the sole's side edges
-  const double a_amp = support == SupportState::Double ? 2.0 : 0.5;
+  // on one foot +-1 m/s^2 would put it 0.08 m out, past the sole's side edges
+  const double a_amp = support == SupportState::Double ? 2.0 : 1.0;
   for (int k = 0; k < kTicks; ++k) {
     const double t = k * kDt;
     const double w = 2.0 * kPi * kSwayHz;
@@ -91,7 +93,9 @@ void BM_IdQpSolve(benchmark::State& state, SupportState support, bool warm) {
   resetIdQpWarmStart(f.ws);
   std::vector<double> us;
   us.reserve(1 << 20);
+  std::vector<double> fastest(kTicks, 1e300);
   long iterations = 0, solves = 0, not_ok = 0;
+  int max_iterations = 0;
   int k = 0;
   for (auto _ : state) {
     const Tick& t = seq.ticks[static_cast<size_t>(k)];
@@ -100,8 +104,11 @@ void BM_IdQpSolve(benchmark::State& state, SupportState support, bool warm) {
     const IdQpStatus st = solveIdQp(f.model, f.idm, f.def, f.ws, seq.support, t.q, t.v, t.refs, f.out);
     const auto t1 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(f.out.tau.data());
-    if (us.size() < us.capacity()) us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    const double dt_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    if (us.size() < us.capacity()) us.push_back(dt_us);
+    fastest[static_cast<size_t>(k)] = std::min(fastest[static_cast<size_t>(k)], dt_us);
     iterations += f.out.iterations;
+    max_iterations = std::max(max_iterations, f.out.iterations);
     ++solves;
     not_ok += st != IdQpStatus::Ok;
     if (++k == kTicks) k = 0;
@@ -110,7 +117,13 @@ void BM_IdQpSolve(benchmark::State& state, SupportState support, bool warm) {
   state.counters["p50_us"] = percentile(us, 0.5);
   state.counters["p99_us"] = percentile(us, 0.99);
   state.counters["max_us"] = *std::max_element(us.begin(), us.end());
+  double worst_tick = 0.0;
+  for (const double t : fastest) {
+    if (t < 1e300) worst_tick = std::max(worst_tick, t);
+  }
+  state.counters["worst_tick_us"] = worst_tick;
   state.counters["qp_iterations"] = static_cast<double>(iterations) / static_cast<double>(solves);
+  state.counters["max_qp_iterations"] = max_iterations;
 }
 BENCHMARK_CAPTURE(BM_IdQpSolve, double_warm, SupportState::Double, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_IdQpSolve, double_cold, SupportState::Double, false)->Unit(benchmark::kMicrosecond);

@@ -70,8 +70,10 @@ struct IdQpDef {
   IdQpTask base{1.0, 100.0, 20.0};      // pelvis orientation, omega 10 rad/s
   IdQpTask torso{1.0, 100.0, 20.0};     // only with a torso frame
   IdQpTask hand{1.0, 100.0, 20.0};      // only with a hand frame and hand_active
-  IdQpTask posture{0.01, 25.0, 10.0};   // joints, omega 5 rad/s; weak: it only fills the
-                                        // redundancy the other tasks leave
+  IdQpTask posture{1e-4, 25.0, 10.0};   // joints, omega 5 rad/s; weak: it only fills the
+                                        // redundancy the other tasks leave (its 31 rows at
+                                        // 0.01 cost 13 % of a CoM command on one foot, at
+                                        // 1e-4 0.2 %; docs/id_qp.md)
   // regularization: keeps H positive definite; small so that the tasks dominate
   double qdd_regularization = 1e-6;     // weight of |qdd|^2 [-]
   double wrench_regularization = 1e-4;  // weight of each sole's distribution cost, forces in

@@ -79,7 +79,7 @@ TEST(IdQp, AtRestInDoubleSupportItHoldsStillOnTheStaticSplit) {
   ASSERT_EQ(solveIdQp(f.model, f.idm, f.def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
   expectPhysical(f, f.def, SupportState::Double, q, v);
   // every task asks for zero and zero is reachable: the robot stays still
-  EXPECT_LT(f.out.qdd.norm(), 1e-9);
+  EXPECT_LT(f.out.qdd.norm(), 1e-8);
   const double weight = f.model.total_mass * 9.81;
   EXPECT_NEAR(f.out.wrench[0].z() + f.out.wrench[1].z(), weight, 1e-7);
   EXPECT_NEAR(f.out.wrench[0].z(), f.out.wrench[1].z(), 0.01 * weight);
@@ -166,10 +166,12 @@ TEST(IdQp, AComAccelerationBeyondTheFeetIsClippedWithTheCopOnTheEdge) {
     refs.targets.a_WCom = Eigen::Vector3d(0.0, 4.0, 0.0);
     ASSERT_EQ(solveIdQp(f.model, f.idm, f.def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
     expectPhysical(f, f.def, SupportState::Double, q, v);
+    // less than asked (more than the LIPM's (c - ZMP) g / z: the upper body's angular
+    // momentum adds some, the hip strategy)
     const double a_y = comAcceleration(f.model, q, v, f.out.qdd).y();
     EXPECT_GT(a_y, 0.5);
-    EXPECT_LT(a_y, 3.0);
-    EXPECT_GT(f.out.residual.com, 1.0);
+    EXPECT_LT(a_y, 4.0 - 0.1);
+    EXPECT_GT(f.out.residual.com, 0.1);
     // the right sole carries the robot with its CoP on its right edge, the left keeps min_force
     EXPECT_NEAR(f.out.p_SCop[1].y(), f.idm.feet.sole[1].y_min + margin, 1e-8);
     EXPECT_NEAR(f.out.wrench[0].z(), f.def.contact.min_force, 1e-6);
@@ -183,7 +185,8 @@ TEST(IdQp, AComAccelerationBeyondTheFeetIsClippedWithTheCopOnTheEdge) {
     expectPhysical(f, f.def, SupportState::Left, q, v);
     const double a_x = comAcceleration(f.model, q, v, f.out.qdd).x();
     EXPECT_GT(a_x, 0.1);
-    EXPECT_LT(a_x, 2.0);
+    EXPECT_LT(a_x, 3.0 - 0.1);
+    EXPECT_GT(f.out.residual.com, 0.1);
     EXPECT_NEAR(f.out.p_SCop[0].x(), f.idm.feet.sole[0].x_min + margin, 1e-8);
   }
 }
