@@ -4,6 +4,8 @@ target_sources(pushsim_control PRIVATE
   footstep_plan.cpp footstep_checks.cpp gait_def.cpp gait_timeline.cpp zmp_reference.cpp)
 # the CoM: cart-table model and ZMP preview control
 target_sources(pushsim_control PRIVATE cart_table.cpp zmp_preview.cpp)
+# the MPC of the CoM and the footsteps with ZMP slack (thesis sec. 5.3.1)
+target_sources(pushsim_control PRIVATE footstep_mpc.cpp)
 # swing trajectories and the contact estimator
 target_sources(pushsim_control PRIVATE swing_trajectory.cpp contact_estimator.cpp)
 # the contact phase, the targets, the whole-body reference and its feed-forward torque

@@ -1,0 +1,582 @@
+#include "control/walking/footstep_mpc.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace pushsim::control {
+namespace {
+
+constexpr int kMaxSamples = 1000;
+constexpr int kMaxSteps = 100;
+
+[[noreturn]] void defError(const std::string& field, const std::string& what) {
+  throw std::invalid_argument("FootstepMpcDef." + field + ": " + what);
+}
+
+void requirePositive(double value, const char* field) {
+  if (!(std::isfinite(value) && value > 0.0)) {
+    defError(field, "must be finite and > 0, got " + formatNumber(value));
+  }
+}
+
+void requireNonNegative(double value, const char* field) {
+  if (!(std::isfinite(value) && value >= 0.0)) {
+    defError(field, "must be finite and >= 0, got " + formatNumber(value));
+  }
+}
+
+bool finitePose(const SolePose2& X) { return X.p_W.allFinite() && std::isfinite(X.yaw); }
+
+// what carries one sample: a pose that is known, or a previewed step whose position is a
+// decision variable
+struct Carrier {
+  double yaw = 0.0;                                    // [rad]
+  Eigen::Vector2d p_known_W = Eigen::Vector2d::Zero(); // valid when variable < 0 [m]
+  int variable = -1;                                   // the step j whose position is free
+};
+
+// step j's position is a decision variable: in use and not frozen
+bool stepIsFree(const FootstepMpcInput& in, int j) {
+  return j < in.num_steps && !(j == 0 && in.frozen_first_step_p_W.has_value());
+}
+
+// the pose of `ref`: a current sole (kMpcLeftSole, kMpcRightSole) or previewed step j
+Carrier carrierOf(const FootstepMpcInput& in, int ref) {
+  Carrier c;
+  if (ref < 0) {
+    const SolePose2& X = in.sole[ref == kMpcLeftSole ? index(Side::Left) : index(Side::Right)];
+    c.yaw = X.yaw;
+    c.p_known_W = X.p_W;
+    return c;
+  }
+  c.yaw = in.steps[static_cast<std::size_t>(ref)].yaw;
+  if (stepIsFree(in, ref)) {
+    c.variable = ref;
+  } else {
+    c.p_known_W = *in.frozen_first_step_p_W;
+  }
+  return c;
+}
+
+// nullptr if the input is consistent with `mpc`, else the field at fault
+const char* inputProblem(const FootstepMpc& mpc, const FootstepMpcInput& in) {
+  const int N = mpc.def.samples;
+  const int M = mpc.def.max_steps;
+  if (!std::isfinite(in.t)) return "t";
+  if (!in.x0_W.allFinite()) return "x0_W";
+  if (!in.v_WComRef.allFinite()) return "v_WComRef";
+  if (!finitePose(in.sole[0]) || !finitePose(in.sole[1])) return "sole";
+  if (in.num_steps < 0 || in.num_steps > M) return "num_steps";
+  if (static_cast<int>(in.steps.size()) < in.num_steps) return "steps (fewer than num_steps)";
+  if (in.support.size() != N) return "support (size)";
+  if (in.fixed_slack_samples < 0 || in.fixed_slack_samples > N) return "fixed_slack_samples";
+  for (int k = 0; k < N; ++k) {
+    const int s = in.support(k);
+    if (!(s == kMpcLeftSole || s == kMpcRightSole || (s >= 0 && s < in.num_steps))) {
+      return "support (entry)";
+    }
+  }
+  for (int j = 0; j < in.num_steps; ++j) {
+    const FootstepMpcStep& st = in.steps[static_cast<std::size_t>(j)];
+    if (!std::isfinite(st.yaw)) return "steps.yaw";
+    if (!(st.reach_from == kMpcLeftSole || st.reach_from == kMpcRightSole ||
+          (st.reach_from >= 0 && st.reach_from < j))) {
+      return "steps.reach_from";
+    }
+    bool carries = false;
+    for (int k = 0; k < N && !carries; ++k) carries = in.support(k) == j;
+    // a step that carries no sample has no cost and would make the Hessian singular
+    if (!carries) return "support (a previewed step carries no sample)";
+  }
+  if (in.frozen_first_step_p_W) {
+    if (in.num_steps < 1) return "frozen_first_step_p_W (no previewed step)";
+    if (!in.frozen_first_step_p_W->allFinite()) return "frozen_first_step_p_W";
+  }
+  if (in.wall) {
+    if (!in.wall->p_W.allFinite() || !in.wall->n_W.allFinite() ||
+        std::abs(in.wall->n_W.norm() - 1.0) > 1e-9) {
+      return "wall (normal not unit length)";
+    }
+  }
+  return nullptr;
+}
+
+bool sizedFor(const FootstepMpc& mpc, const FootstepMpcWorkspace& ws) {
+  const QpDims d = dimsOf(ws.qp);
+  return d.n == mpc.n_variables && d.n_eq == 0 && d.n_in == mpc.n_inequalities &&
+         ws.e_zmp.size() == mpc.def.samples && ws.warm_ids.size() == mpc.n_variables &&
+         ws.last_step_ids.size() == mpc.def.max_steps;
+}
+
+bool sizedFor(const FootstepMpc& mpc, const FootstepMpcResult& r) {
+  return r.jerk_W.cols() == mpc.def.samples && r.p_WStep.cols() == mpc.def.max_steps &&
+         r.p_WZmp.cols() == mpc.def.samples;
+}
+
+// the Hessian blocks of one axis that depend on the schedule: step columns and diagonal;
+// a fixed step keeps a unit diagonal and no coupling, so it rests at zero
+void writeHessian(const FootstepMpc& mpc, const FootstepMpcInput& in, int axis, QpProblem& qp) {
+  const int N = mpc.def.samples;
+  const int M = mpc.def.max_steps;
+  const double beta = mpc.def.zmp_weight;
+  const int u0 = mpcJerkIndex(mpc, axis, 0);
+  qp.H.block(u0, u0, N, N) = mpc.H_uu;
+  for (int j = 0; j < M; ++j) {
+    const int f = mpcStepIndex(mpc, axis, j);
+    qp.H.block(u0, f, N, 1).setZero();
+    qp.H.block(f, u0, 1, N).setZero();
+    for (int jj = 0; jj < M; ++jj) qp.H(f, mpcStepIndex(mpc, axis, jj)) = 0.0;
+    if (!stepIsFree(in, j)) {
+      qp.H(f, f) = 1.0;
+      continue;
+    }
+    // beta |Pzu U - F_j|^2 over the samples of step j: -beta Pzu(i, :)' per sample, and
+    // beta per sample on the diagonal
+    int count = 0;
+    for (int k = 0; k < N; ++k) {
+      if (in.support(k) != j) continue;
+      ++count;
+      for (int c = 0; c <= k; ++c) qp.H(u0 + c, f) -= beta * mpc.Pzu(k, c);
+    }
+    qp.H(f, f) = beta * count;
+    qp.H.block(f, u0, 1, N) = qp.H.block(u0, f, N, 1).transpose();
+  }
+}
+
+}  // namespace
+
+FootstepMpcDef defaultFootstepMpcDef() { return FootstepMpcDef{}; }
+
+void validateFootstepMpcDef(const FootstepMpcDef& def) {
+  if (def.samples < 1 || def.samples > kMaxSamples) {
+    defError("samples", "must be in [1, " + std::to_string(kMaxSamples) + "], got " +
+                            std::to_string(def.samples));
+  }
+  requirePositive(def.period, "period");
+  requirePositive(def.com_height, "com_height");
+  requirePositive(def.gravity, "gravity");
+  if (def.max_steps < 0 || def.max_steps > kMaxSteps) {
+    defError("max_steps", "must be in [0, " + std::to_string(kMaxSteps) + "], got " +
+                              std::to_string(def.max_steps));
+  }
+  requireNonNegative(def.velocity_weight, "velocity_weight");
+  requirePositive(def.zmp_weight, "zmp_weight");
+  requirePositive(def.jerk_weight, "jerk_weight");
+  requirePositive(def.slack_weight, "slack_weight");
+  const SoleRectangle& r = def.support;
+  const struct {
+    double value;
+    const char* field;
+  } corners[] = {{r.x_min, "support.x_min"},
+                 {r.x_max, "support.x_max"},
+                 {r.y_min, "support.y_min"},
+                 {r.y_max, "support.y_max"}};
+  for (const auto& [value, field] : corners) {
+    if (!std::isfinite(value)) defError(field, "must be finite, got " + formatNumber(value));
+  }
+  if (!(r.x_max > r.x_min)) {
+    defError("support.x_max", "must be greater than x_min " + formatNumber(r.x_min) +
+                                  " m, got " + formatNumber(r.x_max));
+  }
+  if (!(r.y_max > r.y_min)) {
+    defError("support.y_max", "must be greater than y_min " + formatNumber(r.y_min) +
+                                  " m, got " + formatNumber(r.y_max));
+  }
+  if (!(std::isfinite(def.support_scale) && def.support_scale > 0.0 && def.support_scale <= 1.0)) {
+    defError("support_scale", "must be in (0, 1], got " + formatNumber(def.support_scale));
+  }
+  const std::vector<DefProblem> reach = stepReachDefProblems(def.reach);
+  if (!reach.empty()) defError(reach.front().field, reach.front().message);
+  requireNonNegative(def.wall_clearance, "wall_clearance");
+  try {
+    validateQpSettings(def.qp);
+  } catch (const std::invalid_argument& e) {
+    defError("qp", e.what());
+  }
+}
+
+FootstepMpc makeFootstepMpc(const FootstepMpcDef& def) {
+  validateFootstepMpcDef(def);
+  FootstepMpc mpc;
+  mpc.def = def;
+  mpc.model = makeCartTable(def.com_height, def.period, def.gravity);
+  const int N = def.samples;
+  const int M = def.max_steps;
+  const double T = def.period;
+  const double h = def.com_height / def.gravity;  // z_c / g [s^2]
+  mpc.Ps.setZero(N, 3);
+  mpc.Pvs.setZero(N, 3);
+  mpc.Pas.setZero(N, 3);
+  mpc.Pu.setZero(N, N);
+  mpc.Pvu.setZero(N, N);
+  mpc.Pau.setZero(N, N);
+  for (int r = 0; r < N; ++r) {
+    const double i = r + 1.0;
+    mpc.Ps.row(r) << 1.0, i * T, i * i * T * T / 2.0;
+    mpc.Pvs.row(r) << 0.0, 1.0, i * T;
+    mpc.Pas.row(r) << 0.0, 0.0, 1.0;
+    for (int c = 0; c <= r; ++c) {
+      const double n = r - c;  // i - j
+      mpc.Pu(r, c) = (1.0 + 3.0 * n + 3.0 * n * n) * T * T * T / 6.0;
+      mpc.Pvu(r, c) = (1.0 + 2.0 * n) * T * T / 2.0;
+      mpc.Pau(r, c) = T;
+    }
+  }
+  mpc.Pzs = mpc.Ps - h * mpc.Pas;
+  mpc.Pzu = mpc.Pu - h * mpc.Pau;
+  mpc.H_uu = def.velocity_weight * mpc.Pvu.transpose() * mpc.Pvu +
+             def.zmp_weight * mpc.Pzu.transpose() * mpc.Pzu +
+             def.jerk_weight * Eigen::MatrixXd::Identity(N, N);
+  mpc.support_center_S = def.support.center();
+  mpc.support_half_S << 0.5 * def.support_scale * (def.support.x_max - def.support.x_min),
+      0.5 * def.support_scale * (def.support.y_max - def.support.y_min);
+  mpc.n_variables = 2 * (N + M) + 2 * N;
+  mpc.n_inequalities = 4 * N + 5 * M;
+  return mpc;
+}
+
+int mpcJerkIndex(const FootstepMpc& mpc, int axis, int k) {
+  return axis * (mpc.def.samples + mpc.def.max_steps) + k;
+}
+int mpcStepIndex(const FootstepMpc& mpc, int axis, int j) {
+  return axis * (mpc.def.samples + mpc.def.max_steps) + mpc.def.samples + j;
+}
+int mpcSlackIndex(const FootstepMpc& mpc, int axis, int k) {
+  return 2 * (mpc.def.samples + mpc.def.max_steps) + axis * mpc.def.samples + k;
+}
+int mpcZmpRow(const FootstepMpc&, int k, int edge) { return 4 * k + edge; }
+int mpcReachRow(const FootstepMpc& mpc, int j, int row) {
+  return 4 * mpc.def.samples + 5 * j + row;
+}
+int mpcWallRow(const FootstepMpc& mpc, int j) { return 4 * mpc.def.samples + 5 * j + 4; }
+
+FootstepMpcInput makeFootstepMpcInput(const FootstepMpc& mpc) {
+  FootstepMpcInput in;
+  in.support = Eigen::VectorXi::Constant(mpc.def.samples, kMpcLeftSole);
+  in.steps.resize(static_cast<std::size_t>(mpc.def.max_steps));
+  return in;
+}
+
+void setWalkingSchedule(const FootstepMpc& mpc, Side stance, std::span<const double> t_transfer,
+                        FootstepMpcInput& input) {
+  const int N = mpc.def.samples;
+  const double T = mpc.def.period;
+  const double eps = 1e-9 * T;
+  const int available = std::min(static_cast<int>(t_transfer.size()), mpc.def.max_steps);
+  int m = 0;
+  while (m < available && t_transfer[static_cast<std::size_t>(m)] <= N * T + eps) ++m;
+  input.num_steps = m;
+  for (int k = 0; k < N; ++k) {
+    const double t = (k + 1) * T;
+    int carrier = mpcSole(stance);
+    for (int j = 0; j < m; ++j) {
+      if (t >= t_transfer[static_cast<std::size_t>(j)] - eps) carrier = j;
+    }
+    input.support(k) = carrier;
+  }
+  Side side = otherSide(stance);
+  for (int j = 0; j < m; ++j) {
+    FootstepMpcStep& st = input.steps[static_cast<std::size_t>(j)];
+    st.side = side;
+    // the other foot was last placed by the previous step, or stands where it is now
+    st.reach_from = j == 0 ? mpcSole(stance) : j - 1;
+    side = otherSide(side);
+  }
+}
+
+const char* toString(FootstepMpcStatus status) {
+  switch (status) {
+    case FootstepMpcStatus::Optimal: return "optimal";
+    case FootstepMpcStatus::Infeasible: return "infeasible";
+    case FootstepMpcStatus::MaxIterations: return "max_iterations";
+    case FootstepMpcStatus::NumericalFailure: return "numerical_failure";
+    case FootstepMpcStatus::InvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+FootstepMpcResult makeFootstepMpcResult(const FootstepMpc& mpc) {
+  const int N = mpc.def.samples;
+  const int M = mpc.def.max_steps;
+  FootstepMpcResult r;
+  r.jerk_W = Eigen::Matrix2Xd::Zero(2, N);
+  r.p_WStep = Eigen::Matrix2Xd::Zero(2, M);
+  r.slack_W = Eigen::Matrix2Xd::Zero(2, N);
+  r.p_WCom = Eigen::Matrix2Xd::Zero(2, N);
+  r.v_WCom = Eigen::Matrix2Xd::Zero(2, N);
+  r.a_WCom = Eigen::Matrix2Xd::Zero(2, N);
+  r.p_WZmp = Eigen::Matrix2Xd::Zero(2, N);
+  return r;
+}
+
+FootstepMpcWorkspace makeFootstepMpcWorkspace(const FootstepMpc& mpc) {
+  const int N = mpc.def.samples;
+  const QpDims dims{mpc.n_variables, 0, mpc.n_inequalities};
+  FootstepMpcWorkspace ws;
+  ws.qp = makeQpProblem(dims);
+  ws.qp.H.setZero();
+  // the slack block is constant and decoupled from everything: in the scaled slack
+  // sigma = sqrt(w_S) S it is the identity (see solveFootstepMpc)
+  for (int a = 0; a < 2; ++a) {
+    for (int k = 0; k < N; ++k) {
+      const int s = mpcSlackIndex(mpc, a, k);
+      ws.qp.H(s, s) = 1.0;
+    }
+  }
+  ws.qp_workspace = makeQpWorkspace(dims);
+  ws.qp_result = makeQpResult(dims);
+  ws.e_zmp = Eigen::VectorXd::Zero(N);
+  ws.e_vel = Eigen::VectorXd::Zero(N);
+  ws.tmp = Eigen::VectorXd::Zero(N);
+  ws.warm_ids = Eigen::VectorXi::Constant(mpc.n_variables, -1);
+  ws.last_active_rows = Eigen::VectorXi::Constant(mpc.n_variables, -1);
+  ws.last_step_ids = Eigen::VectorXi::Constant(mpc.def.max_steps, -1);
+  return ws;
+}
+
+void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
+                      FootstepMpcWorkspace& ws, FootstepMpcResult& out) {
+  out.invalid_field = nullptr;
+  if (!sizedFor(mpc, out)) {
+    // nothing of the right size to report the plan into
+    out.status = FootstepMpcStatus::InvalidInput;
+    out.invalid_field = "result";
+    return;
+  }
+  out.iterations = 0;
+  out.warm_rows_kept = 0;
+  out.n_active = 0;
+  out.objective = 0.0;
+  out.num_steps = in.num_steps;
+  if (!sizedFor(mpc, ws)) {
+    out.status = FootstepMpcStatus::InvalidInput;
+    out.invalid_field = "workspace";
+    return;
+  }
+  if (const char* field = inputProblem(mpc, in)) {
+    out.status = FootstepMpcStatus::InvalidInput;
+    out.qp_status = QpStatus::InvalidInput;
+    out.invalid_field = field;
+    ws.has_last = false;
+    return;
+  }
+  const FootstepMpcDef& def = mpc.def;
+  const int N = def.samples;
+  const int M = def.max_steps;
+  const int n_fixed_slack = in.fixed_slack_samples;
+  QpProblem& qp = ws.qp;
+
+  // Hessian: the two axes share their block; the slack block was set at creation
+  writeHessian(mpc, in, 0, qp);
+  writeHessian(mpc, in, 1, qp);
+
+  // gradient, one axis at a time: g_U = alpha Pvu' e_v + beta Pzu' e_z, g_F = -beta sum e_z
+  qp.g.setZero();
+  for (int a = 0; a < 2; ++a) {
+    const Eigen::Vector3d x0 = in.x0_W.col(a);
+    ws.e_vel.noalias() = mpc.Pvs * x0;
+    ws.e_vel.array() -= in.v_WComRef(a);
+    ws.e_zmp.noalias() = mpc.Pzs * x0;
+    for (int k = 0; k < N; ++k) {
+      // the support centre, known except for the free step's position
+      const Carrier c = carrierOf(in, in.support(k));
+      const Eigen::Vector2d center_W = Eigen::Rotation2Dd(c.yaw) * mpc.support_center_S;
+      ws.e_zmp(k) -= center_W(a) + (c.variable < 0 ? c.p_known_W(a) : 0.0);
+    }
+    auto g_u = qp.g.segment(mpcJerkIndex(mpc, a, 0), N);
+    g_u.noalias() = def.velocity_weight * mpc.Pvu.transpose() * ws.e_vel;
+    g_u.noalias() += def.zmp_weight * mpc.Pzu.transpose() * ws.e_zmp;
+    for (int k = 0; k < N; ++k) {
+      const int j = in.support(k);
+      if (j >= 0 && stepIsFree(in, j)) qp.g(mpcStepIndex(mpc, a, j)) -= def.zmp_weight * ws.e_zmp(k);
+    }
+  }
+
+  // inequality rows C_in z >= d_in; unused rows stay zero with d = 0 (always true)
+  qp.C_in.setZero();
+  qp.d_in.setZero();
+  // the QP's slack variable is sigma = sqrt(w_S) S: its Hessian block is the identity
+  // whatever w_S, so a huge slack weight (nearly hard bounds) does not ruin the Hessian's
+  // conditioning, and S enters the rows as sigma / sqrt(w_S)
+  const double inv_sqrt_ws = 1.0 / std::sqrt(def.slack_weight);
+  const Eigen::Vector2d& ctr = mpc.support_center_S;
+  const Eigen::Vector2d& half = mpc.support_half_S;
+  for (int k = 0; k < N; ++k) {
+    // eq. 5.10 in the foot's frame: lo <= R' (Z + S - p_foot) <= hi, as four >= rows
+    const Carrier c = carrierOf(in, in.support(k));
+    const double cs = std::cos(c.yaw), sn = std::sin(c.yaw);
+    const Eigen::Vector2d w[4] = {{cs, sn}, {-cs, -sn}, {-sn, cs}, {sn, -cs}};
+    const double bound[4] = {ctr.x() - half.x(), -(ctr.x() + half.x()), ctr.y() - half.y(),
+                             -(ctr.y() + half.y())};
+    const double zs[2] = {mpc.Pzs.row(k).dot(in.x0_W.col(0)), mpc.Pzs.row(k).dot(in.x0_W.col(1))};
+    for (int e = 0; e < 4; ++e) {
+      const int row = mpcZmpRow(mpc, k, e);
+      double d = bound[e] - w[e].x() * zs[0] - w[e].y() * zs[1];
+      for (int a = 0; a < 2; ++a) {
+        const int u0 = mpcJerkIndex(mpc, a, 0);
+        for (int col = 0; col <= k; ++col) qp.C_in(row, u0 + col) = w[e](a) * mpc.Pzu(k, col);
+        if (k >= n_fixed_slack) qp.C_in(row, mpcSlackIndex(mpc, a, k)) = w[e](a) * inv_sqrt_ws;
+        if (c.variable >= 0) {
+          qp.C_in(row, mpcStepIndex(mpc, a, c.variable)) = -w[e](a);
+        } else {
+          d += w[e](a) * c.p_known_W(a);
+        }
+      }
+      qp.d_in(row) = d;
+    }
+  }
+  for (int j = 0; j < in.num_steps; ++j) {
+    if (!stepIsFree(in, j)) continue;
+    const FootstepMpcStep& st = in.steps[static_cast<std::size_t>(j)];
+    // reach: A R_P' (F_j - F_P) <= b in the previous foot's frame P, as -A R_P' F_j
+    // + A R_P' F_P >= -b
+    const StepReachPolygon poly = stepReachPolygon(def.reach, st.side);
+    const Carrier P = carrierOf(in, st.reach_from);
+    const Eigen::Matrix2d R_WP = Eigen::Rotation2Dd(P.yaw).toRotationMatrix();
+    const Eigen::Matrix<double, 4, 2> A_W = poly.A * R_WP.transpose();
+    for (int r = 0; r < 4; ++r) {
+      const int row = mpcReachRow(mpc, j, r);
+      double d = -poly.b(r);
+      for (int a = 0; a < 2; ++a) {
+        qp.C_in(row, mpcStepIndex(mpc, a, j)) = -A_W(r, a);
+        if (P.variable >= 0) {
+          qp.C_in(row, mpcStepIndex(mpc, a, P.variable)) = A_W(r, a);
+        } else {
+          d -= A_W(r, a) * P.p_known_W(a);
+        }
+      }
+      qp.d_in(row) = d;
+    }
+    // wall: n' (F_j - p_wall) >= clearance
+    if (in.wall) {
+      const int row = mpcWallRow(mpc, j);
+      for (int a = 0; a < 2; ++a) qp.C_in(row, mpcStepIndex(mpc, a, j)) = in.wall->n_W(a);
+      qp.d_in(row) = def.wall_clearance + in.wall->n_W.dot(in.wall->p_W);
+    }
+  }
+
+  // warm start: the last active rows, ZMP rows moved back by the samples elapsed, step rows
+  // following their step's id
+  int n_warm = 0;
+  if (in.warm_start && ws.has_last) {
+    const double elapsed = (in.t - ws.last_t) / def.period;
+    const long shift = std::lround(elapsed);
+    if (shift >= 0 && shift < N) {
+      for (int q = 0; q < ws.last_n_active; ++q) {
+        const int row = ws.last_active_rows(q);
+        int mapped = -1;
+        if (row < 4 * N) {
+          const int k = row / 4 - static_cast<int>(shift);
+          if (k >= 0) mapped = mpcZmpRow(mpc, k, row % 4);
+        } else {
+          const int j_last = (row - 4 * N) / 5;
+          const int r = (row - 4 * N) % 5;
+          const int id = ws.last_step_ids(j_last);
+          int j_new = -1;
+          if (id < 0) {
+            j_new = j_last;
+          } else {
+            for (int j = 0; j < in.num_steps; ++j) {
+              if (in.steps[static_cast<std::size_t>(j)].id == id) j_new = j;
+            }
+          }
+          if (j_new >= 0 && j_new < in.num_steps) mapped = 4 * N + 5 * j_new + r;
+        }
+        if (mapped >= 0 && n_warm < ws.warm_ids.size()) {
+          ws.warm_ids(n_warm++) = inequalityId(dimsOf(qp), mapped);
+        }
+      }
+    }
+  }
+
+  QpResult& qr = ws.qp_result;
+  solveQp(qp, def.qp, ws.qp_workspace, qr,
+          std::span<const int>(ws.warm_ids.data(), static_cast<std::size_t>(n_warm)));
+
+  out.qp_status = qr.status;
+  switch (qr.status) {
+    case QpStatus::Optimal: out.status = FootstepMpcStatus::Optimal; break;
+    case QpStatus::Infeasible: out.status = FootstepMpcStatus::Infeasible; break;
+    case QpStatus::MaxIterations: out.status = FootstepMpcStatus::MaxIterations; break;
+    case QpStatus::NotPositiveDefinite:
+    case QpStatus::InvalidInput: out.status = FootstepMpcStatus::NumericalFailure; break;
+  }
+  out.iterations = qr.iterations;
+  out.warm_rows_kept = qr.warm_rows_kept;
+  out.n_active = qr.n_active;
+  out.objective = qr.objective;
+
+  // remember the active rows for the next warm start (only after an optimum)
+  ws.has_last = qr.status == QpStatus::Optimal;
+  ws.last_t = in.t;
+  ws.last_n_active = 0;
+  if (ws.has_last) {
+    for (int q = 0; q < qr.n_active; ++q) {
+      const QpConstraintRef ref = decodeConstraintId(dimsOf(qp), qr.active(q));
+      if (ref.kind == QpConstraintKind::Inequality) ws.last_active_rows(ws.last_n_active++) = ref.index;
+    }
+    for (int j = 0; j < M; ++j) {
+      ws.last_step_ids(j) = j < in.num_steps ? in.steps[static_cast<std::size_t>(j)].id : -1;
+    }
+  }
+
+  // the plan; fixed variables report their value
+  const Eigen::VectorXd& z = qr.x;
+  out.max_slack = 0.0;
+  for (int a = 0; a < 2; ++a) {
+    for (int k = 0; k < N; ++k) {
+      out.jerk_W(a, k) = z(mpcJerkIndex(mpc, a, k));
+      out.slack_W(a, k) =
+          k >= n_fixed_slack ? z(mpcSlackIndex(mpc, a, k)) / std::sqrt(def.slack_weight) : 0.0;
+    }
+    for (int j = 0; j < M; ++j) {
+      if (stepIsFree(in, j)) {
+        out.p_WStep(a, j) = z(mpcStepIndex(mpc, a, j));
+      } else if (j < in.num_steps) {
+        out.p_WStep(a, j) = (*in.frozen_first_step_p_W)(a);
+      } else {
+        out.p_WStep(a, j) = 0.0;
+      }
+    }
+    const Eigen::Vector3d x0 = in.x0_W.col(a);
+    const auto U = z.segment(mpcJerkIndex(mpc, a, 0), N);
+    ws.tmp.noalias() = mpc.Ps * x0;
+    ws.tmp.noalias() += mpc.Pu * U;
+    out.p_WCom.row(a) = ws.tmp.transpose();
+    ws.tmp.noalias() = mpc.Pvs * x0;
+    ws.tmp.noalias() += mpc.Pvu * U;
+    out.v_WCom.row(a) = ws.tmp.transpose();
+    ws.tmp.noalias() = mpc.Pas * x0;
+    ws.tmp.noalias() += mpc.Pau * U;
+    out.a_WCom.row(a) = ws.tmp.transpose();
+    ws.tmp.noalias() = mpc.Pzs * x0;
+    ws.tmp.noalias() += mpc.Pzu * U;
+    out.p_WZmp.row(a) = ws.tmp.transpose();
+  }
+  for (int k = 0; k < N; ++k) out.max_slack = std::max(out.max_slack, out.slack_W.col(k).norm());
+  out.x0_W = in.x0_W;
+  out.jerk0_W = out.jerk_W.col(0);
+}
+
+ComZmp2 footstepMpcStateAt(const FootstepMpc& mpc, const Eigen::Matrix<double, 3, 2>& x0_W,
+                           const Eigen::Vector2d& jerk_W, double tau) {
+  const double t = std::clamp(tau, 0.0, mpc.def.period);
+  ComZmp2 out;
+  for (int a = 0; a < 2; ++a) {
+    const Eigen::Vector3d x = cartTableStateAt(x0_W.col(a), jerk_W(a), t);
+    out.p_WCom(a) = x(0);
+    out.v_WCom(a) = x(1);
+    out.a_WCom(a) = x(2);
+    out.p_WZmp(a) = cartTableZmp(mpc.model, x);
+  }
+  return out;
+}
+
+ComZmp2 footstepMpcReferenceAt(const FootstepMpc& mpc, const FootstepMpcResult& result,
+                               double tau) {
+  return footstepMpcStateAt(mpc, result.x0_W, result.jerk0_W, tau);
+}
+
+}  // namespace pushsim::control

@@ -1,0 +1,247 @@
+#pragma once
+// The MPC of the CoM and the footsteps (thesis sec. 5.3.1, stage 1 of Algorithm 1): Herdt et
+// al. 2010, "Online walking motion generation with automatic footstep placement", with the
+// thesis' slack on the ZMP bounds (eq. 5.10). The working form is CONTROL_NOTES sec. 5.2.
+//
+// Model, per horizontal axis a in {x, y}: the cart-table of cart_table.hpp, the state
+// x = [c, cd, cdd] (the CoM's position, velocity and acceleration), the jerk u_k held over the
+// period [kT, (k+1)T], the ZMP z = c - (z_c / g) cdd (eq. 4.3). Condensed over the samples
+// i = 1..N (rows), jerks j = 1..i (columns), n = i - j:
+//     C  = Ps x0 + Pu U,    Ps(i) = [1, iT, i^2 T^2/2],          Pu(i,j) = (1 + 3n + 3n^2) T^3/6
+//     Cd = Pvs x0 + Pvu U,  Pvs(i) = [0, 1, iT],                 Pvu(i,j) = (1 + 2n) T^2/2
+//     Cdd = Pas x0 + Pau U, Pas(i) = [0, 0, 1],                  Pau(i,j) = T
+//     Z  = Pzs x0 + Pzu U,  Pzs = Ps - (z_c/g) Pas,              Pzu = Pu - (z_c/g) Pau
+//
+// Decision vector (n = 2 (N + M) + 2 N, M = def.max_steps):
+//     [Ux (N), Fx (M), Uy (N), Fy (M), Sx (N), Sy (N)]
+// the jerks, the landing positions of the previewed steps (their yaws come from the plan) and
+// the slack S_i of every sample. Cost (the x and y parts are identical in form and decoupled):
+//     alpha/2 |Cd - v_ref|^2 + beta/2 |Z - Zc|^2 + gamma/2 |U|^2 + w_S/2 |S|^2
+// where Zc(i) is the centre of the support rectangle of sample i's foot (linear in that foot's
+// position, since its yaw is known). Constraints, all linear:
+//  - eq. 5.10, ZMP + slack inside the conservative support rectangle (the sole's CoP rectangle
+//    with its half-sizes scaled by support_scale about its centre), rotated by the foot's yaw:
+//    4 rows per sample in the jerks, the foot's position and S_i;
+//  - S_i = 0 for the first N_D samples (the time the hand needs to reach the wall);
+//  - each previewed step inside the kinematic reach polygon of footstep_checks.hpp, in the
+//    frame of its previous foot, mirrored for its side (4 rows, linear in both positions);
+//  - each previewed step at least wall_clearance from the wall's face (1 row).
+//
+// Fixed quantities stay in the decision vector so that every size is fixed at creation: a
+// step slot beyond num_steps, a frozen step and a slack with i <= N_D are substituted by their
+// value in the cost and the rows, which leaves the variable decoupled (its own unit or w_S
+// diagonal, zero gradient, zero columns) at exactly its value; the result reports the value.
+//
+// Schedule: input.support(i - 1) says which foot carries sample i (time iT after x0): one of the
+// two soles where they stand now (kMpcLeftSole, kMpcRightSole) or previewed step j >= 0. The
+// MPC takes any assignment; setWalkingSchedule() writes the convention of this project: a
+// sample belongs to the foot that bears the weight at that instant, and in a double support
+// the weight passes to the landing foot at the *end* of the double support. With the thesis'
+// timing (double support 0.1 s = T) the ZMP therefore moves from foot to foot within the
+// double support, while both feet are down; assigning the double support to the landing foot
+// instead would move it during the last period of the swing, with the landing foot in the air.
+//
+// Memory: makeFootstepMpcWorkspace() sizes everything once; solveFootstepMpc() never
+// allocates, never throws and never prints. Failures are statuses in the result.
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/qp/qp_solver.hpp"
+#include "control/walking/cart_table.hpp"
+#include "control/walking/footstep_checks.hpp"
+#include "control/walking/sole_pose.hpp"
+#include "control/walking/zmp_preview.hpp"
+
+namespace pushsim::control {
+
+/// input.support entries other than a previewed step index j >= 0: the soles as they stand.
+inline constexpr int kMpcLeftSole = -1;
+inline constexpr int kMpcRightSole = -2;
+/// kMpcLeftSole or kMpcRightSole.
+inline int mpcSole(Side side) { return side == Side::Left ? kMpcLeftSole : kMpcRightSole; }
+
+/// Parameters of one MPC. The defaults are the thesis' (sec. 5.4: horizon 1.6 s at 0.1 s, CoM
+/// height 0.78 m, footsteps 0.35 m from the wall, the foot scaled by 0.1) and our humanoid's
+/// sole; the weights are discussed in docs/mpc.md.
+struct FootstepMpcDef {
+  int samples = 16;          // N, samples in the horizon
+  double period = 0.1;       // T, the sample period [s]
+  double com_height = 0.78;  // z_c, CoM height above the ground [m]
+  double gravity = 9.81;     // g [m/s^2]
+  int max_steps = 2;         // M, previewed steps the workspace has room for (m <= M)
+  double velocity_weight = 1.0;  // alpha on (cd - v_ref)^2 per sample [s^2/m^2], >= 0
+  double zmp_weight = 1.0;       // beta on (z - support centre)^2 per sample [1/m^2], > 0
+  double jerk_weight = 1e-5;     // gamma on u^2 per sample [s^6/m^2], > 0
+  double slack_weight = 1e4;     // w_S on S^2 per sample and axis [1/m^2], > 0
+  SoleRectangle support;         // the sole's CoP rectangle, sole frame [m]
+  double support_scale = 0.1;    // in (0, 1]: the rectangle's half-sizes are scaled by it about
+                                 // its centre (the conservative bounds of eq. 5.10) [-]
+  StepReachDef reach;            // where a step may land from its previous foot
+  double wall_clearance = 0.35;  // least distance of a step's sole origin from the wall [m]
+  QpSettings qp;                 // the QP solver's settings
+};
+
+FootstepMpcDef defaultFootstepMpcDef();
+
+/// @throws std::invalid_argument "FootstepMpcDef.<field>: ..." unless 1 <= samples <= 1000,
+///   0 <= max_steps <= 100, period, com_height and gravity are finite and > 0, zmp_weight,
+///   jerk_weight and slack_weight are finite and > 0, velocity_weight is finite and >= 0, the
+///   support rectangle is finite with x_min < x_max and y_min < y_max, 0 < support_scale <= 1,
+///   the reach is valid (stepReachDefProblems), wall_clearance is finite and >= 0 and the QP
+///   settings are valid.
+void validateFootstepMpcDef(const FootstepMpcDef& def);
+
+/// One MPC design, as data: the parameters and everything that depends on them alone. It does
+/// not change after makeFootstepMpc().
+struct FootstepMpc {
+  FootstepMpcDef def;
+  CartTable model;  // A, B, C per axis
+  // the condensed predictions of samples 1..N (header): N x 3 and N x N lower triangular
+  Eigen::MatrixXd Ps, Pu, Pvs, Pvu, Pas, Pau, Pzs, Pzu;
+  // alpha Pvu' Pvu + beta Pzu' Pzu + gamma I, the jerk block of the Hessian of one axis
+  Eigen::MatrixXd H_uu;
+  Eigen::Vector2d support_center_S = Eigen::Vector2d::Zero();  // the rectangle's centre [m]
+  Eigen::Vector2d support_half_S = Eigen::Vector2d::Zero();    // scaled half-sizes [m]
+  int n_variables = 0;     // 2 (N + M) + 2 N
+  int n_inequalities = 0;  // 4 N + 5 M
+};
+
+/// @throws std::invalid_argument from validateFootstepMpcDef.
+FootstepMpc makeFootstepMpc(const FootstepMpcDef& def);
+
+/// Index of a variable in the decision vector (axis 0 = x, 1 = y).
+int mpcJerkIndex(const FootstepMpc& mpc, int axis, int k);   // k = 0..N-1
+int mpcStepIndex(const FootstepMpc& mpc, int axis, int j);   // j = 0..M-1
+int mpcSlackIndex(const FootstepMpc& mpc, int axis, int k);  // k = 0..N-1
+/// Index of an inequality row: sample k's 4 ZMP rows (x_lo, x_hi, y_lo, y_hi of the rotated
+/// rectangle, edge 0..3), then step j's 4 reach rows and its wall row.
+int mpcZmpRow(const FootstepMpc& mpc, int k, int edge);
+int mpcReachRow(const FootstepMpc& mpc, int j, int row);  // row 0..3 as in stepReachPolygon
+int mpcWallRow(const FootstepMpc& mpc, int j);
+
+/// A previewed step: a foot that will land and carry the ZMP inside the horizon.
+struct FootstepMpcStep {
+  Side side = Side::Left;  // the foot that lands
+  double yaw = 0.0;        // its heading, from the plan, not optimized [rad]
+  // the foot whose frame its reach polygon is written in (the stance foot of its swing):
+  // kMpcLeftSole / kMpcRightSole, or a previewed step j' < j
+  int reach_from = kMpcLeftSole;
+  // the caller's name for the step (e.g. its index in the FootstepPlan), >= 0, or -1: a step
+  // with the same id in the next solve inherits this one's active reach and wall rows as its
+  // warm start
+  int id = -1;
+};
+
+/// Everything one solve needs. Make it with makeFootstepMpcInput() (which sizes `support` and
+/// `steps`) and overwrite the values each period; filling it does not allocate.
+struct FootstepMpcInput {
+  double t = 0.0;  // time of x0_W [s]; a solve k periods after the last one shifts its
+                   // active ZMP rows by k samples for the warm start
+  // the measured CoM state [c; cd; cdd] per axis, column 0 world x, column 1 world y
+  // [m, m/s, m/s^2]
+  Eigen::Matrix<double, 3, 2> x0_W = Eigen::Matrix<double, 3, 2>::Zero();
+  Eigen::Vector2d v_WComRef = Eigen::Vector2d::Zero();  // reference CoM velocity [m/s]
+  SolePose2 sole[2];          // the soles where they stand now, indexed by index(Side)
+  Eigen::VectorXi support;    // N entries: the foot carrying sample i = 1..N (header)
+  int num_steps = 0;          // m, previewed steps in use, 0 <= m <= max_steps
+  std::vector<FootstepMpcStep> steps;  // max_steps entries, the first num_steps used
+  std::optional<WallLine> wall;        // the wall's face, if there is one (unit normal)
+  int fixed_slack_samples = 0;         // N_D: S_i = 0 for i = 1..N_D, 0 <= N_D <= N
+  // the step about to land, fixed to this position [m] (e.g. shortly before touchdown):
+  // step 0's position is not optimized and its own reach and wall rows are left out (the
+  // caller committed to it); the next step's reach from it remains
+  std::optional<Eigen::Vector2d> frozen_first_step_p_W;
+  bool warm_start = true;  // false: solve cold, ignoring the last active set
+};
+
+/// An input sized for `mpc`: every sample on the left sole, no previewed step, no wall.
+FootstepMpcInput makeFootstepMpcInput(const FootstepMpc& mpc);
+
+/// The walking schedule (the convention in the header): the weight on the sole `stance` until
+/// t_transfer[0], then on previewed step j from t_transfer[j] [s, after x0] until the next;
+/// sample i belongs to the last transfer with t_transfer[j] <= iT (times within 1e-9 T of a
+/// sample count as reached). Sets support, num_steps (the transfers inside the horizon, at most
+/// max_steps), the sides (alternating, the first the other side of `stance`) and reach_from
+/// (each step from the last placement of the other foot). Yaws and ids are left to the caller.
+/// Does not allocate. @pre t_transfer is increasing.
+void setWalkingSchedule(const FootstepMpc& mpc, Side stance, std::span<const double> t_transfer,
+                        FootstepMpcInput& input);
+
+enum class FootstepMpcStatus {
+  Optimal,           // the QP's optimum
+  Infeasible,        // no jerks, steps and slack satisfy the constraints (e.g. N_D = N)
+  MaxIterations,     // the QP ran out of iterations
+  NumericalFailure,  // the QP found its Hessian not positive definite or its data invalid
+  InvalidInput,      // the input is inconsistent (see invalid_field); nothing was solved
+};
+
+/// "optimal", "infeasible", ... (static strings).
+const char* toString(FootstepMpcStatus status);
+
+/// The outcome of one solve, as data. Sized once by makeFootstepMpcResult().
+struct FootstepMpcResult {
+  FootstepMpcStatus status = FootstepMpcStatus::InvalidInput;
+  QpStatus qp_status = QpStatus::InvalidInput;
+  const char* invalid_field = nullptr;  // on InvalidInput: which input field (static string)
+  int iterations = 0;       // QP active-set changes
+  int warm_rows_kept = 0;   // warm-start rows that survived into the QP's dual loop
+  int n_active = 0;         // active QP rows at the end
+  double objective = 0.0;   // the QP's objective (the constant part of the cost left out)
+  int num_steps = 0;        // m of the input
+  // the plan; on a status other than Optimal the last QP iterate (or zero), not a plan
+  Eigen::Matrix2Xd jerk_W;    // 2 x N, u_k per axis over [kT, (k+1)T] [m/s^3]
+  Eigen::Matrix2Xd p_WStep;   // 2 x M, landing positions (first num_steps valid) [m]
+  Eigen::Matrix2Xd slack_W;   // 2 x N, S_i of samples i = 1..N [m]
+  double max_slack = 0.0;     // max_i |S_i| (Euclidean per sample) [m]
+  // the predictions at samples i = 1..N (column i - 1)
+  Eigen::Matrix2Xd p_WCom;    // [m]
+  Eigen::Matrix2Xd v_WCom;    // [m/s]
+  Eigen::Matrix2Xd a_WCom;    // [m/s^2]
+  Eigen::Matrix2Xd p_WZmp;    // cart-table ZMP, without the slack [m]
+  // what a 1 kHz loop interpolates within the first period (footstepMpcReferenceAt)
+  Eigen::Matrix<double, 3, 2> x0_W = Eigen::Matrix<double, 3, 2>::Zero();
+  Eigen::Vector2d jerk0_W = Eigen::Vector2d::Zero();  // jerk_W.col(0) [m/s^3]
+};
+
+FootstepMpcResult makeFootstepMpcResult(const FootstepMpc& mpc);
+
+/// Scratch of the solver, sized once: the QP, its workspace and result, and the last active
+/// set for the warm start. One workspace per MPC instance; not shared by concurrent solves.
+struct FootstepMpcWorkspace {
+  QpProblem qp;
+  QpWorkspace qp_workspace;
+  QpResult qp_result;
+  // per axis, per sample: the known part of the ZMP target and the row offsets [m]
+  Eigen::VectorXd e_zmp;      // N, Pzs x0 - known support centre, one axis at a time
+  Eigen::VectorXd e_vel;      // N, Pvs x0 - v_ref, one axis at a time
+  Eigen::VectorXd tmp;        // N
+  Eigen::VectorXi warm_ids;   // capacity n: the warm start of the next solve
+  // the last solve's active inequality rows and the step ids they belonged to
+  Eigen::VectorXi last_active_rows;  // capacity n
+  int last_n_active = 0;
+  Eigen::VectorXi last_step_ids;     // M
+  double last_t = 0.0;
+  bool has_last = false;
+};
+
+FootstepMpcWorkspace makeFootstepMpcWorkspace(const FootstepMpc& mpc);
+
+/// Solves one MPC period into `result`. Never throws, never prints, never allocates.
+/// @pre workspace and result were made for `mpc` (checked: InvalidInput "workspace"/"result").
+void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& input,
+                      FootstepMpcWorkspace& workspace, FootstepMpcResult& result);
+
+/// The model's CoM and ZMP at tau [s] after the state x0_W when each axis holds the jerk
+/// jerk_W [m/s^3]: the exact cubic (cartTableStateAt), so tau = T gives sample 1 of the plan.
+/// tau is clamped to [0, T]. Does not allocate.
+ComZmp2 footstepMpcStateAt(const FootstepMpc& mpc, const Eigen::Matrix<double, 3, 2>& x0_W,
+                           const Eigen::Vector2d& jerk_W, double tau);
+
+/// The same for the first period of a solved plan (its x0_W and jerk0_W).
+ComZmp2 footstepMpcReferenceAt(const FootstepMpc& mpc, const FootstepMpcResult& result,
+                               double tau);
+
+}  // namespace pushsim::control

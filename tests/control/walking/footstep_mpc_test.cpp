@@ -1,0 +1,592 @@
+#include "control/walking/footstep_mpc.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "tests/control/qp/qp_test_support.hpp"
+#include "tests/control/walking/footstep_mpc_test_support.hpp"
+
+namespace pushsim::control {
+namespace {
+
+using testing::MpcWalker;
+
+const FootstepMpc& defaultMpc() {
+  static const FootstepMpc mpc = makeFootstepMpc(defaultFootstepMpcDef());
+  return mpc;
+}
+
+SolePose2 pose(double x, double y, double yaw = 0.0) { return SolePose2{{x, y}, yaw}; }
+
+// --- the model ------------------------------------------------------------------------
+
+// the condensed matrices are the discrete cart-table stepped sample by sample
+TEST(FootstepMpc, PredictionsAreTheModelSteppedSampleBySample) {
+  const FootstepMpc& mpc = defaultMpc();
+  const int N = mpc.def.samples;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> N01(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Vector3d x0(N01(rng), N01(rng), N01(rng));
+    Eigen::VectorXd U(N);
+    for (int k = 0; k < N; ++k) U(k) = 10.0 * N01(rng);
+    const Eigen::VectorXd C = mpc.Ps * x0 + mpc.Pu * U;
+    const Eigen::VectorXd Cd = mpc.Pvs * x0 + mpc.Pvu * U;
+    const Eigen::VectorXd Cdd = mpc.Pas * x0 + mpc.Pau * U;
+    const Eigen::VectorXd Z = mpc.Pzs * x0 + mpc.Pzu * U;
+    Eigen::Vector3d x = x0;
+    for (int k = 0; k < N; ++k) {
+      x = stepCartTable(mpc.model, x, U(k));
+      EXPECT_NEAR(C(k), x(0), 1e-12) << k;
+      EXPECT_NEAR(Cd(k), x(1), 1e-12) << k;
+      EXPECT_NEAR(Cdd(k), x(2), 1e-12) << k;
+      EXPECT_NEAR(Z(k), cartTableZmp(mpc.model, x), 1e-12) << k;
+    }
+  }
+  // and the closed forms of CONTROL_NOTES sec. 5.2 entry by entry (i = 3, j = 1: n = 2)
+  const double T = mpc.def.period, h = mpc.def.com_height / mpc.def.gravity;
+  EXPECT_NEAR(mpc.Pu(2, 0), 19.0 * T * T * T / 6.0, 1e-16);
+  EXPECT_NEAR(mpc.Pvu(2, 0), 5.0 * T * T / 2.0, 1e-16);
+  EXPECT_NEAR(mpc.Pzu(2, 0), 19.0 * T * T * T / 6.0 - T * h, 1e-16);
+  EXPECT_NEAR(mpc.Pzs(2, 2), 9.0 * T * T / 2.0 - h, 1e-16);
+  EXPECT_EQ(mpc.Pu(0, 1), 0.0);  // causal
+}
+
+// the exact constant-jerk motion inside the first period, for the 1 kHz loop
+TEST(FootstepMpc, FirstPeriodInterpolationIsTheExactCubic) {
+  const FootstepMpc& mpc = defaultMpc();
+  MpcWalker w(mpc, pose(0, 0.1), pose(0, -0.1), {0.0, -0.05}, 0.5);
+  w.in.x0_W.col(0) << 0.01, 0.2, 0.3;
+  w.in.x0_W.col(1) << -0.05, 0.1, -0.4;
+  w.in.v_WComRef << 0.2, 0.0;
+  w.prepare();
+  w.solve();
+  ASSERT_EQ(w.res.status, FootstepMpcStatus::Optimal);
+  const double T = mpc.def.period;
+  const ComZmp2 s0 = footstepMpcReferenceAt(mpc, w.res, 0.0);
+  const ComZmp2 s1 = footstepMpcReferenceAt(mpc, w.res, T);
+  for (int a = 0; a < 2; ++a) {
+    EXPECT_EQ(s0.p_WCom(a), w.in.x0_W(0, a));
+    EXPECT_EQ(s0.v_WCom(a), w.in.x0_W(1, a));
+    EXPECT_EQ(s0.a_WCom(a), w.in.x0_W(2, a));
+    EXPECT_NEAR(s1.p_WCom(a), w.res.p_WCom(a, 0), 1e-14);
+    EXPECT_NEAR(s1.v_WCom(a), w.res.v_WCom(a, 0), 1e-14);
+    EXPECT_NEAR(s1.a_WCom(a), w.res.a_WCom(a, 0), 1e-13);
+    EXPECT_NEAR(s1.p_WZmp(a), w.res.p_WZmp(a, 0), 1e-14);
+  }
+  // velocity and acceleration are the derivatives of the position (central differences of
+  // a cubic are exact up to rounding for the velocity's h^2 term: jerk h^2 / 6)
+  const double dt = 1e-4;
+  for (double tau : {0.013, 0.05, 0.087}) {
+    const ComZmp2 m = footstepMpcReferenceAt(mpc, w.res, tau - dt);
+    const ComZmp2 c = footstepMpcReferenceAt(mpc, w.res, tau);
+    const ComZmp2 p = footstepMpcReferenceAt(mpc, w.res, tau + dt);
+    for (int a = 0; a < 2; ++a) {
+      EXPECT_NEAR((p.p_WCom(a) - m.p_WCom(a)) / (2 * dt), c.v_WCom(a),
+                  std::abs(w.res.jerk0_W(a)) * dt * dt / 6.0 + 1e-9);
+      EXPECT_NEAR((p.v_WCom(a) - m.v_WCom(a)) / (2 * dt), c.a_WCom(a), 1e-8);
+      EXPECT_NEAR(c.p_WZmp(a),
+                  c.p_WCom(a) - mpc.def.com_height / mpc.def.gravity * c.a_WCom(a), 1e-15);
+    }
+  }
+  // clamped outside the period
+  EXPECT_EQ(footstepMpcReferenceAt(mpc, w.res, -1.0).p_WCom, s0.p_WCom);
+  EXPECT_EQ(footstepMpcReferenceAt(mpc, w.res, 5.0).p_WCom, s1.p_WCom);
+}
+
+// --- the schedule ---------------------------------------------------------------------
+
+TEST(FootstepMpc, WalkingScheduleAssignsSamplesFromTheirTransfer) {
+  const FootstepMpc& mpc = defaultMpc();  // N = 16, T = 0.1 s, M = 2
+  FootstepMpcInput in = makeFootstepMpcInput(mpc);
+  // on the right foot until 0.3 s, then step 0 (left) until 1.4 s, then step 1 (right);
+  // a third transfer at 2.5 s is beyond the 1.6 s horizon
+  const std::array<double, 3> tt{0.3, 1.4, 2.5};
+  setWalkingSchedule(mpc, Side::Right, tt, in);
+  ASSERT_EQ(in.num_steps, 2);
+  for (int k = 0; k < 16; ++k) {
+    const int i = k + 1;  // sample i at iT; on a transfer instant it belongs to the new foot
+    const int expected = i < 3 ? kMpcRightSole : i < 14 ? 0 : 1;
+    EXPECT_EQ(in.support(k), expected) << "sample " << i;
+  }
+  EXPECT_EQ(in.steps[0].side, Side::Left);
+  EXPECT_EQ(in.steps[0].reach_from, kMpcRightSole);
+  EXPECT_EQ(in.steps[1].side, Side::Right);
+  EXPECT_EQ(in.steps[1].reach_from, 0);
+  // only room for max_steps: a schedule of three transfers in the horizon keeps two
+  const std::array<double, 3> tight{0.1, 0.5, 0.9};
+  setWalkingSchedule(mpc, Side::Left, tight, in);
+  EXPECT_EQ(in.num_steps, 2);
+  EXPECT_EQ(in.support(15), 1);
+  EXPECT_EQ(in.steps[0].reach_from, kMpcLeftSole);
+}
+
+// --- optimality and constraints on random states ----------------------------------------
+
+// a random walking state: stance foot and yaws, CoM near it with up to 0.6 m/s, a wall on
+// the left with room for the steps, random transfer times and N_D
+FootstepMpcInput randomInput(const FootstepMpc& mpc, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::uniform_real_distribution<double> U01(0.0, 1.0);
+  FootstepMpcInput in = makeFootstepMpcInput(mpc);
+  const Side stance = U01(rng) < 0.5 ? Side::Left : Side::Right;
+  const double s = stance == Side::Left ? 1.0 : -1.0;
+  const double yaw = 0.3 * U(rng);
+  in.sole[index(stance)] = pose(0.2 * U(rng), s * 0.1 + 0.05 * U(rng), yaw);
+  in.sole[index(otherSide(stance))] = pose(0.0, -s * 0.1, 0.0);  // swinging, not used
+  const Eigen::Vector2d p_st = in.sole[index(stance)].p_W;
+  in.x0_W.col(0) << p_st.x() + 0.05 * U(rng), 0.6 * U(rng), 0.5 * U(rng);
+  in.x0_W.col(1) << p_st.y() - s * 0.06 + 0.03 * U(rng), 0.3 * U(rng), 0.5 * U(rng);
+  in.v_WComRef << 0.3 * U(rng), 0.1 * U(rng);
+  const double t0 = 0.1 + 1.0 * U01(rng);
+  const std::array<double, 3> tt{t0, t0 + 1.1, t0 + 2.2};
+  setWalkingSchedule(mpc, stance, tt, in);
+  for (int j = 0; j < in.num_steps; ++j) {
+    in.steps[static_cast<std::size_t>(j)].yaw = yaw + 0.2 * U(rng);
+  }
+  if (U01(rng) < 0.7) {
+    // the wall's face 0.6 .. 1.0 m to the left of the stance foot, facing -y (slightly turned)
+    WallLine wall;
+    const double turn = 0.1 * U(rng);
+    wall.n_W = Eigen::Vector2d(std::sin(turn), -std::cos(turn));
+    wall.p_W = p_st + Eigen::Vector2d(0.0, 0.6 + 0.4 * U01(rng));
+    in.wall = wall;
+  }
+  in.fixed_slack_samples = static_cast<int>(U01(rng) * 6.0);
+  return in;
+}
+
+// the rotated support rectangle of a sample's foot, ZMP + slack inside it
+double zmpViolation(const FootstepMpc& mpc, const FootstepMpcInput& in,
+                    const FootstepMpcResult& r, int k) {
+  const int s = in.support(k);
+  SolePose2 foot;
+  if (s < 0) {
+    foot = in.sole[s == kMpcLeftSole ? 0 : 1];
+  } else {
+    foot = SolePose2{r.p_WStep.col(s), in.steps[static_cast<std::size_t>(s)].yaw};
+  }
+  const Eigen::Vector2d p_S = foot.toSole(r.p_WZmp.col(k) + r.slack_W.col(k));
+  const Eigen::Vector2d lo = mpc.support_center_S - mpc.support_half_S;
+  const Eigen::Vector2d hi = mpc.support_center_S + mpc.support_half_S;
+  return std::max({lo.x() - p_S.x(), p_S.x() - hi.x(), lo.y() - p_S.y(), p_S.y() - hi.y()});
+}
+
+// the reach polygon and the wall, checked as footstep_checks does: in the previous foot's frame
+void expectStepsAllowed(const FootstepMpc& mpc, const FootstepMpcInput& in,
+                        const FootstepMpcResult& r, double tol) {
+  for (int j = 0; j < in.num_steps; ++j) {
+    if (j == 0 && in.frozen_first_step_p_W) continue;
+    const FootstepMpcStep& st = in.steps[static_cast<std::size_t>(j)];
+    SolePose2 prev;
+    if (st.reach_from < 0) {
+      prev = in.sole[st.reach_from == kMpcLeftSole ? 0 : 1];
+    } else {
+      prev = SolePose2{r.p_WStep.col(st.reach_from),
+                       in.steps[static_cast<std::size_t>(st.reach_from)].yaw};
+    }
+    const Eigen::Vector2d p_S = prev.toSole(r.p_WStep.col(j));
+    const double width = (st.side == Side::Left ? 1.0 : -1.0) * p_S.y();
+    EXPECT_LE(p_S.x(), mpc.def.reach.forward + tol) << j;
+    EXPECT_LE(-p_S.x(), mpc.def.reach.backward + tol) << j;
+    EXPECT_GE(width, mpc.def.reach.width_min - tol) << j;
+    EXPECT_LE(width, mpc.def.reach.width_max + tol) << j;
+    if (in.wall) {
+      EXPECT_GE(wallDistance(*in.wall, r.p_WStep.col(j)), mpc.def.wall_clearance - tol) << j;
+    }
+  }
+}
+
+TEST(FootstepMpc, RandomStatesSatisfyKktAndEveryConstraint) {
+  const FootstepMpc& mpc = defaultMpc();
+  FootstepMpcWorkspace ws = makeFootstepMpcWorkspace(mpc);
+  FootstepMpcResult r = makeFootstepMpcResult(mpc);
+  std::mt19937_64 rng(5);
+  int with_slack = 0;
+  double worst_stationarity = 0.0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const FootstepMpcInput in = randomInput(mpc, rng);
+    solveFootstepMpc(mpc, in, ws, r);
+    ASSERT_EQ(r.status, FootstepMpcStatus::Optimal) << trial;
+    // KKT of the QP that was solved, with its multipliers
+    const testing::KktResiduals k = testing::kktResiduals(ws.qp, ws.qp_result);
+    const double scale = 1.0 + ws.qp.g.lpNorm<Eigen::Infinity>() +
+                         ws.qp.H.lpNorm<Eigen::Infinity>();
+    EXPECT_LE(k.stationarity, 1e-9 * scale) << trial;
+    EXPECT_LE(k.primal, 1e-9) << trial;
+    EXPECT_LE(k.dual, 1e-12) << trial;
+    EXPECT_LE(k.complementarity, 1e-9 * scale) << trial;
+    worst_stationarity = std::max(worst_stationarity, k.stationarity / scale);
+    // and the constraints in their own terms
+    for (int s = 0; s < mpc.def.samples; ++s) EXPECT_LE(zmpViolation(mpc, in, r, s), 1e-9) << trial;
+    expectStepsAllowed(mpc, in, r, 1e-9);
+    for (int s = 0; s < in.fixed_slack_samples; ++s) {
+      EXPECT_EQ(r.slack_W(0, s), 0.0);
+      EXPECT_EQ(r.slack_W(1, s), 0.0);
+    }
+    // the reported trajectories are the model driven by the reported jerks
+    for (int a = 0; a < 2; ++a) {
+      Eigen::Vector3d x = in.x0_W.col(a);
+      for (int s = 0; s < mpc.def.samples; ++s) {
+        x = stepCartTable(mpc.model, x, r.jerk_W(a, s));
+        EXPECT_NEAR(r.p_WCom(a, s), x(0), 1e-12);
+        EXPECT_NEAR(r.v_WCom(a, s), x(1), 1e-12);
+        EXPECT_NEAR(r.p_WZmp(a, s), cartTableZmp(mpc.model, x), 1e-12);
+      }
+    }
+    if (r.max_slack > 1e-6) ++with_slack;
+  }
+  // the random states span both regimes
+  EXPECT_GT(with_slack, 10);
+  EXPECT_LT(with_slack, 290);
+  RecordProperty("worst_relative_stationarity", std::to_string(worst_stationarity));
+}
+
+// the optimum is the minimum: no feasible perturbation of it lowers the cost
+TEST(FootstepMpc, NoFeasibleNeighbourIsCheaper) {
+  const FootstepMpc& mpc = defaultMpc();
+  FootstepMpcWorkspace ws = makeFootstepMpcWorkspace(mpc);
+  FootstepMpcResult r = makeFootstepMpcResult(mpc);
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> N01(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const FootstepMpcInput in = randomInput(mpc, rng);
+    solveFootstepMpc(mpc, in, ws, r);
+    ASSERT_EQ(r.status, FootstepMpcStatus::Optimal);
+    const QpProblem& p = ws.qp;
+    const Eigen::VectorXd x = ws.qp_result.x;
+    const double f0 = 0.5 * x.dot(p.H * x) + p.g.dot(x);
+    for (int k = 0; k < 200; ++k) {
+      Eigen::VectorXd dx(x.size());
+      for (int i = 0; i < dx.size(); ++i) dx(i) = 1e-4 * N01(rng);
+      const Eigen::VectorXd y = x + dx;
+      if (((p.C_in * y - p.d_in).array() < 0.0).any()) continue;
+      EXPECT_GE(0.5 * y.dot(p.H * y) + p.g.dot(y), f0 - 1e-12 * (1.0 + std::abs(f0)));
+    }
+  }
+}
+
+// --- walking ---------------------------------------------------------------------------
+
+// A constant velocity reference, walked on the model from rest: in steady state the CoM's
+// mean velocity matches the reference and every step advances by v T_step.
+//
+// The bound. In a periodic walk the CoM moves as c(t) = v_mean t + p(t) with p periodic, so the
+// mean of the predicted velocity over the horizon H = N T = 1.6 s is v_mean + (p(H) - p(0)) / H
+// and |p(H) - p(0)| <= max p - min p. For the LIPM with the ZMP held at the foot's centre over
+// a step of Ts = 1.1 s (the conservative rectangle is 2.2 cm long, so nearly so), the forward
+// deviation is p = (L/2) sinh(w tau) / sinh(w Ts/2) - L tau / Ts, tau in [-Ts/2, Ts/2],
+// w = sqrt(g / z_c) = 3.546 1/s: its extremes are at cosh(w tau) = 2 sinh(w Ts/2) / (w Ts),
+// p = -+0.0888 L, so max p - min p = 0.178 L and with L = v Ts the mean over the horizon is
+// within 0.178 Ts / H v = 0.122 v of v_mean. The executed mean over whole steps is v_mean
+// itself; it may differ from v_ref as much as the cost trades velocity against ZMP centring,
+// which the test bounds by 5 % (measured: see docs/mpc.md).
+TEST(FootstepMpc, ConstantVelocityReferenceIsReachedWhileStepping) {
+  const FootstepMpc& mpc = defaultMpc();
+  const double v_ref = 0.2;
+  MpcWalker w(mpc, pose(0, 0.1), pose(0, -0.1), {0.0, 0.0}, 0.5);
+  w.in.v_WComRef << v_ref, 0.0;
+  const int ticks = 300;  // 30 s
+  std::vector<double> x_com, t_step_x;
+  std::vector<double> transfer_x;
+  std::vector<double> horizon_mean;
+  double max_slack_late = 0.0;
+  for (int k = 0; k < ticks; ++k) {
+    const int before = w.touchdowns;
+    w.tick();
+    ASSERT_EQ(w.res.status, FootstepMpcStatus::Optimal) << k;
+    if (w.touchdowns > before) transfer_x.push_back(w.in.sole[index(w.stance)].p_W.x());
+    if (k >= 150) {
+      horizon_mean.push_back(w.res.v_WCom.row(0).mean());
+      max_slack_late = std::max(max_slack_late, w.res.max_slack);
+      EXPECT_NEAR(w.res.v_WCom.row(1).mean(), 0.0, 0.122 * 0.45);
+    }
+    x_com.push_back(w.in.x0_W(0, 0));
+  }
+  for (double m : horizon_mean) EXPECT_NEAR(m, v_ref, 0.122 * v_ref + 0.02 * v_ref);
+  // the executed mean over the last 10 whole steps (11 samples each)
+  const int span = 10 * 11;
+  const double v_exec = (x_com[ticks - 1] - x_com[ticks - 1 - span]) / (span * mpc.def.period);
+  EXPECT_NEAR(v_exec, v_ref, 0.05 * v_ref);
+  // every late step advances by about v Ts
+  ASSERT_GT(transfer_x.size(), 20u);
+  for (std::size_t s = transfer_x.size() - 10; s < transfer_x.size(); ++s) {
+    EXPECT_NEAR(transfer_x[s] - transfer_x[s - 1], v_ref * 1.1, 0.05 * v_ref * 1.1) << s;
+  }
+  // steady walking needs no slack beyond rounding of the penalty's trade (S = lambda / w_S)
+  RecordProperty("v_exec", std::to_string(v_exec));
+  RecordProperty("max_slack_late", std::to_string(max_slack_late));
+}
+
+// walking beside the wall: no step ever comes closer than the clearance or leaves the reach
+TEST(FootstepMpc, WalkingBesideAWallKeepsClearanceAndReach) {
+  const FootstepMpc& mpc = defaultMpc();
+  MpcWalker w(mpc, pose(0, 0.1), pose(0, -0.1), {0.0, 0.0}, 0.5);
+  WallLine wall;
+  wall.p_W = {0.0, 0.5};
+  wall.n_W = {0.0, -1.0};
+  w.in.wall = wall;
+  // a reference towards the wall, which the steps cannot follow past the clearance
+  w.in.v_WComRef << 0.1, 0.15;
+  for (int k = 0; k < 150; ++k) {
+    w.prepare();
+    w.solve();
+    ASSERT_EQ(w.res.status, FootstepMpcStatus::Optimal) << k;
+    expectStepsAllowed(mpc, w.in, w.res, 1e-9);
+    w.advance();
+  }
+  EXPECT_GE(wallDistance(wall, w.in.sole[0].p_W), mpc.def.wall_clearance - 1e-9);
+  EXPECT_GE(wallDistance(wall, w.in.sole[1].p_W), mpc.def.wall_clearance - 1e-9);
+}
+
+// --- slack ----------------------------------------------------------------------------
+
+// a lateral push: 1.5 m/s to the left with the weight on the left foot. The capture point is
+// v / w = 0.42 m beyond the CoM, while a right-stance step can land at most width_max = 0.45 m
+// from the stance foot, after the 0.3 s the left foot still carries the weight: no footstep
+// captures it, the ZMP must leave the conservative rectangle.
+FootstepMpcInput pushedInput(const FootstepMpc& mpc) {
+  FootstepMpcInput in = makeFootstepMpcInput(mpc);
+  in.sole[index(Side::Left)] = pose(0.0, 0.1);
+  in.sole[index(Side::Right)] = pose(0.0, -0.1);
+  in.x0_W.col(0) << 0.04, 0.0, 0.0;
+  in.x0_W.col(1) << 0.1, 1.5, 0.0;
+  const std::array<double, 3> tt{0.3, 1.4, 2.5};
+  setWalkingSchedule(mpc, Side::Left, tt, in);
+  return in;
+}
+
+TEST(FootstepMpc, AnUncapturableVelocityNeedsSlack) {
+  const FootstepMpc& mpc = defaultMpc();
+  FootstepMpcWorkspace ws = makeFootstepMpcWorkspace(mpc);
+  FootstepMpcResult r = makeFootstepMpcResult(mpc);
+  FootstepMpcInput in = pushedInput(mpc);
+  solveFootstepMpc(mpc, in, ws, r);
+  ASSERT_EQ(r.status, FootstepMpcStatus::Optimal);
+  EXPECT_GT(r.max_slack, 0.01);  // centimetres, not the penalty's rounding
+  // the steps are at their reach: the right foot as far right as... it is a left push, so
+  // the second (left) step is pushed to its widest from the first
+  expectStepsAllowed(mpc, in, r, 1e-9);
+  // the first N_D slacks are exactly zero, the rest carry the shift
+  in.fixed_slack_samples = 6;
+  solveFootstepMpc(mpc, in, ws, r);
+  ASSERT_EQ(r.status, FootstepMpcStatus::Optimal);
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(r.slack_W(0, k), 0.0);
+    EXPECT_EQ(r.slack_W(1, k), 0.0);
+    // the QP's own variables: decoupled, they stay at (rounding of) zero
+    EXPECT_LT(std::abs(ws.qp_result.x(mpcSlackIndex(mpc, 0, k))), 1e-12);
+    EXPECT_LT(std::abs(ws.qp_result.x(mpcSlackIndex(mpc, 1, k))), 1e-12);
+  }
+  EXPECT_GT(r.max_slack, 0.01);
+  for (int k = 0; k < mpc.def.samples; ++k) EXPECT_LE(zmpViolation(mpc, in, r, k), 1e-9);
+  // with no slack allowed at all, the bounds cannot hold: a status, no throw
+  in.fixed_slack_samples = mpc.def.samples;
+  EXPECT_NO_THROW(solveFootstepMpc(mpc, in, ws, r));
+  EXPECT_EQ(r.status, FootstepMpcStatus::Infeasible);
+  EXPECT_EQ(r.qp_status, QpStatus::Infeasible);
+  // and the next solve starts cold and succeeds again
+  in.fixed_slack_samples = 0;
+  solveFootstepMpc(mpc, in, ws, r);
+  EXPECT_EQ(r.status, FootstepMpcStatus::Optimal);
+}
+
+// a huge slack weight makes the bounds nearly hard: the scaled slack keeps the Hessian at the
+// identity in that block, so the solve still succeeds, with the least slack that is needed
+TEST(FootstepMpc, AHugeSlackWeightStillSolvesWithTheLeastSlack) {
+  FootstepMpcDef def = defaultFootstepMpcDef();
+  const FootstepMpc normal = makeFootstepMpc(def);
+  def.slack_weight = 1e12;
+  const FootstepMpc hard = makeFootstepMpc(def);
+  FootstepMpcResult r_normal = makeFootstepMpcResult(normal);
+  FootstepMpcResult r_hard = makeFootstepMpcResult(hard);
+  FootstepMpcWorkspace ws_normal = makeFootstepMpcWorkspace(normal);
+  FootstepMpcWorkspace ws_hard = makeFootstepMpcWorkspace(hard);
+  const FootstepMpcInput in = pushedInput(normal);
+  solveFootstepMpc(normal, in, ws_normal, r_normal);
+  EXPECT_NO_THROW(solveFootstepMpc(hard, in, ws_hard, r_hard));
+  ASSERT_EQ(r_hard.status, FootstepMpcStatus::Optimal) << toString(r_hard.status);
+  EXPECT_GT(r_hard.max_slack, 0.005);
+  // sum |S|^2 is what the hard weight minimizes first
+  EXPECT_LE(r_hard.slack_W.squaredNorm(), r_normal.slack_W.squaredNorm() * (1.0 + 1e-6));
+  for (int k = 0; k < hard.def.samples; ++k) EXPECT_LE(zmpViolation(hard, in, r_hard, k), 1e-7);
+}
+
+// --- frozen step ------------------------------------------------------------------------
+
+TEST(FootstepMpc, AFrozenStepStaysWhereItWasPut) {
+  const FootstepMpc& mpc = defaultMpc();
+  FootstepMpcWorkspace ws = makeFootstepMpcWorkspace(mpc);
+  FootstepMpcResult r = makeFootstepMpcResult(mpc);
+  FootstepMpcInput in = makeFootstepMpcInput(mpc);
+  in.sole[index(Side::Left)] = pose(0.0, 0.1);
+  in.sole[index(Side::Right)] = pose(0.0, -0.1);
+  in.x0_W.col(0) << 0.02, 0.2, 0.0;
+  in.x0_W.col(1) << 0.06, -0.15, -0.5;
+  in.v_WComRef << 0.2, 0.0;
+  const std::array<double, 2> tt{0.2, 1.3};
+  setWalkingSchedule(mpc, Side::Left, tt, in);
+  solveFootstepMpc(mpc, in, ws, r);
+  ASSERT_EQ(r.status, FootstepMpcStatus::Optimal);
+  const Eigen::Vector2d free_step = r.p_WStep.col(0);
+  // freeze it 3 cm off where the MPC wants it
+  const Eigen::Vector2d frozen = free_step + Eigen::Vector2d(0.03, -0.02);
+  in.frozen_first_step_p_W = frozen;
+  solveFootstepMpc(mpc, in, ws, r);
+  ASSERT_EQ(r.status, FootstepMpcStatus::Optimal);
+  EXPECT_EQ(r.p_WStep.col(0), frozen);
+  // the QP's variable for it is decoupled and rests at zero
+  EXPECT_LT(std::abs(ws.qp_result.x(mpcStepIndex(mpc, 0, 0))), 1e-12);
+  // the ZMP of its samples sits in its rectangle around the frozen position, and the next
+  // step keeps its reach from it
+  for (int k = 0; k < mpc.def.samples; ++k) EXPECT_LE(zmpViolation(mpc, in, r, k), 1e-9);
+  expectStepsAllowed(mpc, in, r, 1e-9);
+  EXPECT_NE(r.p_WStep.col(1), Eigen::Vector2d::Zero());
+  // a walk that freezes each step 0.3 s before touchdown lands every step where it was frozen
+  MpcWalker w(mpc, pose(0, 0.1), pose(0, -0.1), {0.0, 0.0}, 0.5);
+  w.in.v_WComRef << 0.15, 0.0;
+  w.freeze_before = 0.3;
+  for (int k = 0; k < 80; ++k) {
+    w.prepare();
+    const bool was_frozen = w.frozen;
+    const Eigen::Vector2d frozen_at = w.frozen_p_W;
+    w.solve();
+    ASSERT_EQ(w.res.status, FootstepMpcStatus::Optimal) << k;
+    if (was_frozen) {
+      EXPECT_EQ(w.res.p_WStep.col(0), frozen_at) << k;
+    }
+    w.advance();
+  }
+  EXPECT_GE(w.touchdowns, 6);
+}
+
+// --- warm start -------------------------------------------------------------------------
+
+TEST(FootstepMpc, WarmStartGivesTheColdSolution) {
+  const FootstepMpc& mpc = defaultMpc();
+  MpcWalker w(mpc, pose(0, 0.1), pose(0, -0.1), {0.0, 0.0}, 0.5);
+  w.in.v_WComRef << 0.2, 0.05;
+  FootstepMpcWorkspace cold_ws = makeFootstepMpcWorkspace(mpc);
+  FootstepMpcResult cold = makeFootstepMpcResult(mpc);
+  long warm_iterations = 0, cold_iterations = 0, kept = 0;
+  for (int k = 0; k < 120; ++k) {
+    w.prepare();
+    w.solve();
+    ASSERT_EQ(w.res.status, FootstepMpcStatus::Optimal) << k;
+    FootstepMpcInput cold_in = w.in;
+    cold_in.warm_start = false;
+    solveFootstepMpc(mpc, cold_in, cold_ws, cold);
+    ASSERT_EQ(cold.status, FootstepMpcStatus::Optimal) << k;
+    EXPECT_LT((w.res.jerk_W - cold.jerk_W).cwiseAbs().maxCoeff(), 1e-8) << k;
+    EXPECT_LT((w.res.p_WStep - cold.p_WStep).cwiseAbs().maxCoeff(), 1e-10) << k;
+    EXPECT_LT((w.res.slack_W - cold.slack_W).cwiseAbs().maxCoeff(), 1e-10) << k;
+    warm_iterations += w.res.iterations;
+    cold_iterations += cold.iterations;
+    kept += w.res.warm_rows_kept;
+    w.advance();
+  }
+  EXPECT_LT(warm_iterations, cold_iterations);
+  EXPECT_GT(kept, 0);
+  RecordProperty("warm_iterations", std::to_string(warm_iterations));
+  RecordProperty("cold_iterations", std::to_string(cold_iterations));
+  // the same input again: its own active set, no iteration at all
+  w.prepare();
+  w.solve();
+  ASSERT_EQ(w.res.status, FootstepMpcStatus::Optimal);
+  const int active = w.res.n_active;
+  w.solve();
+  EXPECT_EQ(w.res.iterations, 0);
+  EXPECT_EQ(w.res.warm_rows_kept, active);
+}
+
+// --- bad input and bad parameters --------------------------------------------------------
+
+TEST(FootstepMpc, InconsistentInputIsAStatusNamingTheField) {
+  const FootstepMpc& mpc = defaultMpc();
+  FootstepMpcWorkspace ws = makeFootstepMpcWorkspace(mpc);
+  FootstepMpcResult r = makeFootstepMpcResult(mpc);
+  const FootstepMpcInput good = pushedInput(mpc);
+  solveFootstepMpc(mpc, good, ws, r);
+  ASSERT_EQ(r.status, FootstepMpcStatus::Optimal);
+  struct Case {
+    const char* field;
+    void (*spoil)(FootstepMpcInput&);
+  };
+  const Case cases[] = {
+      {"x0_W", [](FootstepMpcInput& in) { in.x0_W(1, 0) = std::nan(""); }},
+      {"v_WComRef", [](FootstepMpcInput& in) { in.v_WComRef(1) = INFINITY; }},
+      {"num_steps", [](FootstepMpcInput& in) { in.num_steps = 3; }},
+      {"support (entry)", [](FootstepMpcInput& in) { in.support(4) = 5; }},
+      {"support (a previewed step carries no sample)",
+       [](FootstepMpcInput& in) { in.support.setConstant(kMpcLeftSole); }},
+      {"steps.reach_from", [](FootstepMpcInput& in) { in.steps[1].reach_from = 1; }},
+      {"fixed_slack_samples", [](FootstepMpcInput& in) { in.fixed_slack_samples = 17; }},
+      {"wall (normal not unit length)",
+       [](FootstepMpcInput& in) { in.wall = WallLine{{0.0, 1.0}, {0.0, -2.0}}; }},
+      {"frozen_first_step_p_W",
+       [](FootstepMpcInput& in) { in.frozen_first_step_p_W = Eigen::Vector2d(NAN, 0.0); }},
+  };
+  for (const Case& c : cases) {
+    FootstepMpcInput in = good;
+    c.spoil(in);
+    EXPECT_NO_THROW(solveFootstepMpc(mpc, in, ws, r));
+    EXPECT_EQ(r.status, FootstepMpcStatus::InvalidInput) << c.field;
+    ASSERT_NE(r.invalid_field, nullptr) << c.field;
+    EXPECT_EQ(std::string(r.invalid_field), c.field);
+  }
+  // a workspace of another MPC
+  FootstepMpcDef small = defaultFootstepMpcDef();
+  small.samples = 8;
+  FootstepMpcWorkspace other = makeFootstepMpcWorkspace(makeFootstepMpc(small));
+  solveFootstepMpc(mpc, good, other, r);
+  EXPECT_EQ(r.status, FootstepMpcStatus::InvalidInput);
+  EXPECT_EQ(std::string(r.invalid_field), "workspace");
+}
+
+TEST(FootstepMpc, BadDefValuesThrowNamingTheField) {
+  struct Case {
+    const char* field;
+    void (*spoil)(FootstepMpcDef&);
+  };
+  const Case cases[] = {
+      {"FootstepMpcDef.samples", [](FootstepMpcDef& d) { d.samples = 0; }},
+      {"FootstepMpcDef.period", [](FootstepMpcDef& d) { d.period = -0.1; }},
+      {"FootstepMpcDef.com_height", [](FootstepMpcDef& d) { d.com_height = 0.0; }},
+      {"FootstepMpcDef.gravity", [](FootstepMpcDef& d) { d.gravity = NAN; }},
+      {"FootstepMpcDef.max_steps", [](FootstepMpcDef& d) { d.max_steps = -1; }},
+      {"FootstepMpcDef.velocity_weight", [](FootstepMpcDef& d) { d.velocity_weight = -1.0; }},
+      {"FootstepMpcDef.zmp_weight", [](FootstepMpcDef& d) { d.zmp_weight = 0.0; }},
+      {"FootstepMpcDef.jerk_weight", [](FootstepMpcDef& d) { d.jerk_weight = 0.0; }},
+      {"FootstepMpcDef.slack_weight", [](FootstepMpcDef& d) { d.slack_weight = INFINITY; }},
+      {"FootstepMpcDef.support.x_max", [](FootstepMpcDef& d) { d.support.x_max = -0.1; }},
+      {"FootstepMpcDef.support.y_min", [](FootstepMpcDef& d) { d.support.y_min = NAN; }},
+      {"FootstepMpcDef.support_scale", [](FootstepMpcDef& d) { d.support_scale = 1.5; }},
+      {"FootstepMpcDef.support_scale", [](FootstepMpcDef& d) { d.support_scale = 0.0; }},
+      {"FootstepMpcDef.reach.width_max", [](FootstepMpcDef& d) { d.reach.width_max = 0.1; }},
+      {"FootstepMpcDef.reach.forward", [](FootstepMpcDef& d) { d.reach.forward = -0.3; }},
+      {"FootstepMpcDef.wall_clearance", [](FootstepMpcDef& d) { d.wall_clearance = -0.01; }},
+      {"FootstepMpcDef.qp", [](FootstepMpcDef& d) { d.qp.feasibility_tol = 0.0; }},
+  };
+  for (const Case& c : cases) {
+    FootstepMpcDef def = defaultFootstepMpcDef();
+    c.spoil(def);
+    try {
+      makeFootstepMpc(def);
+      ADD_FAILURE() << c.field << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(std::string(c.field) + ":", 0), 0u)
+          << "expected '" << c.field << "', got '" << e.what() << "'";
+    }
+  }
+  EXPECT_NO_THROW(makeFootstepMpc(defaultFootstepMpcDef()));
+}
+
+}  // namespace
+}  // namespace pushsim::control
