@@ -233,7 +233,10 @@ FootstepMpc makeFootstepMpc(const FootstepMpcDef& def) {
   mpc.support_half_S << 0.5 * def.support_scale * (def.support.x_max - def.support.x_min),
       0.5 * def.support_scale * (def.support.y_max - def.support.y_min);
   mpc.n_variables = 2 * (N + M) + 2 * N;
-  mpc.n_inequalities = 4 * N + 5 * M;
+  mpc.n_inequalities = 4 * N + 5 * M + 5;
+  mpc.omega = std::sqrt(def.gravity / def.com_height);
+  mpc.Pxs = mpc.Ps.row(N - 1) + mpc.Pvs.row(N - 1) / mpc.omega;
+  mpc.Pxu = mpc.Pu.row(N - 1) + mpc.Pvu.row(N - 1) / mpc.omega;
   return mpc;
 }
 
@@ -251,6 +254,9 @@ int mpcReachRow(const FootstepMpc& mpc, int j, int row) {
   return 4 * mpc.def.samples + 5 * j + row;
 }
 int mpcWallRow(const FootstepMpc& mpc, int j) { return 4 * mpc.def.samples + 5 * j + 4; }
+int mpcCaptureRow(const FootstepMpc& mpc, int row) {
+  return 4 * mpc.def.samples + 5 * mpc.def.max_steps + row;
+}
 
 FootstepMpcInput makeFootstepMpcInput(const FootstepMpc& mpc) {
   FootstepMpcInput in;
@@ -457,6 +463,52 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
     }
   }
 
+  if (def.capture_constraint) {
+    // the DCM at sample N inside the box, in the last support's frame L, that holds its sole
+    // and the reach of the next swing foot (the other side): x in [-backward, forward], y from
+    // the sole's inner edge to width_max on the swing side (the box of the union: a little
+    // more than the hull near its corners, which the capture approximation does not resolve)
+    const int last = in.support(N - 1);
+    const Carrier L = carrierOf(in, last);
+    const Side last_side = last < 0 ? (last == kMpcLeftSole ? Side::Left : Side::Right)
+                                    : in.steps[static_cast<std::size_t>(last)].side;
+    const bool next_left = otherSide(last_side) == Side::Left;
+    const SoleRectangle& sole = def.support;
+    const double x_lo = std::min(-def.reach.backward, sole.x_min);
+    const double x_hi = std::max(def.reach.forward, sole.x_max);
+    const double y_lo = next_left ? sole.y_min : -def.reach.width_max;
+    const double y_hi = next_left ? def.reach.width_max : sole.y_max;
+    const double cs = std::cos(L.yaw), sn = std::sin(L.yaw);
+    const Eigen::Vector2d w[4] = {{cs, sn}, {-cs, -sn}, {-sn, cs}, {sn, -cs}};
+    const double bound[4] = {x_lo, -x_hi, y_lo, -y_hi};
+    const double xs[2] = {mpc.Pxs.dot(in.x0_W.col(0)), mpc.Pxs.dot(in.x0_W.col(1))};
+    for (int e = 0; e < 4; ++e) {
+      const int row = mpcCaptureRow(mpc, e);
+      double d = bound[e] - w[e].x() * xs[0] - w[e].y() * xs[1];
+      for (int a = 0; a < 2; ++a) {
+        const int u0 = mpcJerkIndex(mpc, a, 0);
+        for (int col = 0; col < N; ++col) qp.C_in(row, u0 + col) = w[e](a) * mpc.Pxu(col);
+        if (L.variable >= 0) {
+          qp.C_in(row, mpcStepIndex(mpc, a, L.variable)) = -w[e](a);
+        } else {
+          d += w[e](a) * L.p_known_W(a);
+        }
+      }
+      qp.d_in(row) = d;
+    }
+    // the next foot goes where the DCM is: it keeps the wall clearance too
+    if (in.wall) {
+      const int row = mpcCaptureRow(mpc, 4);
+      double d = def.wall_clearance + in.wall->n_W.dot(in.wall->p_W);
+      for (int a = 0; a < 2; ++a) {
+        const int u0 = mpcJerkIndex(mpc, a, 0);
+        for (int col = 0; col < N; ++col) qp.C_in(row, u0 + col) = in.wall->n_W(a) * mpc.Pxu(col);
+        d -= in.wall->n_W(a) * xs[a];
+      }
+      qp.d_in(row) = d;
+    }
+  }
+
   // warm start: the last active rows, ZMP rows moved back by the samples elapsed, step rows
   // following their step's id
   int n_warm = 0;
@@ -470,6 +522,8 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
         if (row < 4 * N) {
           const int k = row / 4 - static_cast<int>(shift);
           if (k >= 0) mapped = mpcZmpRow(mpc, k, row % 4);
+        } else if (row >= mpcCaptureRow(mpc, 0)) {
+          mapped = row;
         } else {
           const int j_last = (row - 4 * N) / 5;
           const int r = (row - 4 * N) % 5;

@@ -75,12 +75,17 @@ struct FootstepMpcDef {
   double velocity_weight = 1.0;  // alpha on (cd - v_ref)^2 per sample [s^2/m^2], >= 0
   double zmp_weight = 1.0;       // beta on (z - support centre)^2 per sample [1/m^2], > 0
   double jerk_weight = 1e-5;     // gamma on u^2 per sample [s^6/m^2], > 0
-  double slack_weight = 1e4;     // w_S on S^2 per sample and axis [1/m^2], > 0
+  double slack_weight = 1e6;     // w_S on S^2 per sample and axis [1/m^2], > 0
   SoleRectangle support;         // the sole's CoP rectangle, sole frame [m]
   double support_scale = 0.1;    // in (0, 1]: the rectangle's half-sizes are scaled by it about
                                  // its centre (the conservative bounds of eq. 5.10) [-]
   StepReachDef reach;            // where a step may land from its previous foot
   double wall_clearance = 0.35;  // least distance of a step's sole origin from the wall [m]
+  // terminal capturability (not in Herdt 2010; see the header): the DCM at sample N lies
+  // where the last support foot stands or where the next step can land from it, and keeps the
+  // wall clearance. Without it every ZMP trajectory is feasible (Pzu is invertible), so the
+  // plan may let the CoM diverge inside the horizon and the slack only trades cost
+  bool capture_constraint = true;
   QpSettings qp;                 // the QP solver's settings
 };
 
@@ -103,10 +108,14 @@ struct FootstepMpc {
   Eigen::MatrixXd Ps, Pu, Pvs, Pvu, Pas, Pau, Pzs, Pzu;
   // alpha Pvu' Pvu + beta Pzu' Pzu + gamma I, the jerk block of the Hessian of one axis
   Eigen::MatrixXd H_uu;
+  // the DCM xi = c + cd / w, w = sqrt(g / z_c), at sample N: xi = Pxs x0 + Pxu U
+  Eigen::RowVector3d Pxs = Eigen::RowVector3d::Zero();
+  Eigen::RowVectorXd Pxu;
+  double omega = 0.0;  // w [1/s]
   Eigen::Vector2d support_center_S = Eigen::Vector2d::Zero();  // the rectangle's centre [m]
   Eigen::Vector2d support_half_S = Eigen::Vector2d::Zero();    // scaled half-sizes [m]
   int n_variables = 0;     // 2 (N + M) + 2 N
-  int n_inequalities = 0;  // 4 N + 5 M
+  int n_inequalities = 0;  // 4 N + 5 M + 5
 };
 
 /// @throws std::invalid_argument from validateFootstepMpcDef.
@@ -121,6 +130,9 @@ int mpcSlackIndex(const FootstepMpc& mpc, int axis, int k);  // k = 0..N-1
 int mpcZmpRow(const FootstepMpc& mpc, int k, int edge);
 int mpcReachRow(const FootstepMpc& mpc, int j, int row);  // row 0..3 as in stepReachPolygon
 int mpcWallRow(const FootstepMpc& mpc, int j);
+/// The terminal capture rows: 4 for the region in the last support's frame (x_lo, x_hi, y_lo,
+/// y_hi), row 4 the wall.
+int mpcCaptureRow(const FootstepMpc& mpc, int row);
 
 /// A previewed step: a foot that will land and carry the ZMP inside the horizon.
 struct FootstepMpcStep {

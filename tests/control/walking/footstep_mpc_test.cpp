@@ -204,29 +204,103 @@ void expectStepsAllowed(const FootstepMpc& mpc, const FootstepMpcInput& in,
   }
 }
 
+// the DCM at sample N inside the capture box of the last support (see the header)
+double captureViolation(const FootstepMpc& mpc, const FootstepMpcInput& in,
+                        const FootstepMpcResult& r) {
+  const int N = mpc.def.samples;
+  const int last = in.support(N - 1);
+  SolePose2 foot;
+  Side side;
+  if (last < 0) {
+    foot = in.sole[last == kMpcLeftSole ? 0 : 1];
+    side = last == kMpcLeftSole ? Side::Left : Side::Right;
+  } else {
+    foot = SolePose2{r.p_WStep.col(last), in.steps[static_cast<std::size_t>(last)].yaw};
+    side = in.steps[static_cast<std::size_t>(last)].side;
+  }
+  const Eigen::Vector2d xi = r.p_WCom.col(N - 1) + r.v_WCom.col(N - 1) / mpc.omega;
+  const Eigen::Vector2d p_S = foot.toSole(xi);
+  const StepReachDef& reach = mpc.def.reach;
+  const bool next_left = side == Side::Right;
+  const double y_lo = next_left ? mpc.def.support.y_min : -reach.width_max;
+  const double y_hi = next_left ? reach.width_max : mpc.def.support.y_max;
+  double v = std::max({-reach.backward - p_S.x(), p_S.x() - reach.forward, y_lo - p_S.y(),
+                       p_S.y() - y_hi});
+  if (in.wall) v = std::max(v, mpc.def.wall_clearance - wallDistance(*in.wall, xi));
+  return v;
+}
+
+// the whole scene turned by yaw about the world origin
+FootstepMpcInput rotated(const FootstepMpcInput& in, double yaw) {
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+  FootstepMpcInput out = in;
+  out.x0_W = in.x0_W * R.transpose();
+  out.v_WComRef = R * in.v_WComRef;
+  for (int s = 0; s < 2; ++s) out.sole[s] = SolePose2{R * in.sole[s].p_W, in.sole[s].yaw + yaw};
+  for (auto& st : out.steps) st.yaw += yaw;
+  if (in.wall) out.wall = WallLine{R * in.wall->p_W, R * in.wall->n_W};
+  if (in.frozen_first_step_p_W) out.frozen_first_step_p_W = R * *in.frozen_first_step_p_W;
+  return out;
+}
+
+// Random states of two kinds. Half are states of a walk beside a wall, turned by a random
+// yaw, with the CoM velocity perturbed by up to 0.02 m/s per axis, turning steps (+-0.2 rad)
+// and a random N_D: mostly no slack is needed. The other half are violent (randomInput):
+// mostly the steps cannot capture them and slack is needed. Every one must be a KKT point of
+// its QP and satisfy every constraint in its own terms.
 TEST(FootstepMpc, RandomStatesSatisfyKktAndEveryConstraint) {
   const FootstepMpc& mpc = defaultMpc();
+  std::vector<FootstepMpcInput> walk_states;
+  {
+    MpcWalker w(mpc, pose(0, 0.1), pose(0, -0.1), {0.0, 0.0}, 0.5);
+    w.in.v_WComRef << 0.15, 0.0;
+    w.in.wall = WallLine{{0.0, 0.55}, {0.0, -1.0}};
+    w.freeze_before = 0.2;
+    for (int k = 0; k < 120; ++k) {
+      w.prepare();
+      if (k >= 20) walk_states.push_back(w.in);
+      w.solve();
+      w.advance();
+    }
+    ASSERT_EQ(w.failures, 0);
+  }
   FootstepMpcWorkspace ws = makeFootstepMpcWorkspace(mpc);
   FootstepMpcResult r = makeFootstepMpcResult(mpc);
   std::mt19937_64 rng(5);
-  int with_slack = 0;
-  double worst_stationarity = 0.0;
-  for (int trial = 0; trial < 300; ++trial) {
-    const FootstepMpcInput in = randomInput(mpc, rng);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  int with_slack = 0, without_slack = 0;
+  double worst_stationarity = 0.0, worst_complementarity = 0.0;
+  for (int trial = 0; trial < 400; ++trial) {
+    FootstepMpcInput in;
+    if (trial % 2 == 0) {
+      in = walk_states[static_cast<std::size_t>(trial / 2) % walk_states.size()];
+      in.x0_W(1, 0) += 0.02 * U(rng);
+      in.x0_W(1, 1) += 0.02 * U(rng);
+      for (auto& st : in.steps) st.yaw += 0.2 * U(rng);
+      in.fixed_slack_samples = static_cast<int>(3.0 * (1.0 + U(rng)));
+      in = rotated(in, M_PI * U(rng));
+    } else {
+      in = randomInput(mpc, rng);
+    }
+    in.warm_start = trial % 3 != 0;
     solveFootstepMpc(mpc, in, ws, r);
     ASSERT_EQ(r.status, FootstepMpcStatus::Optimal) << trial;
-    // KKT of the QP that was solved, with its multipliers
+    // KKT of the QP that was solved, with its multipliers; complementarity relative to the
+    // multipliers, which reach w_S |S| ~ 1e5 on rows whose slack is rounding
     const testing::KktResiduals k = testing::kktResiduals(ws.qp, ws.qp_result);
     const double scale = 1.0 + ws.qp.g.lpNorm<Eigen::Infinity>() +
                          ws.qp.H.lpNorm<Eigen::Infinity>();
+    const double y_max = 1.0 + ws.qp_result.y_in.lpNorm<Eigen::Infinity>();
     EXPECT_LE(k.stationarity, 1e-9 * scale) << trial;
     EXPECT_LE(k.primal, 1e-9) << trial;
     EXPECT_LE(k.dual, 1e-12) << trial;
-    EXPECT_LE(k.complementarity, 1e-9 * scale) << trial;
+    EXPECT_LE(k.complementarity, 1e-12 * y_max) << trial;
     worst_stationarity = std::max(worst_stationarity, k.stationarity / scale);
+    worst_complementarity = std::max(worst_complementarity, k.complementarity / y_max);
     // and the constraints in their own terms
     for (int s = 0; s < mpc.def.samples; ++s) EXPECT_LE(zmpViolation(mpc, in, r, s), 1e-9) << trial;
     expectStepsAllowed(mpc, in, r, 1e-9);
+    EXPECT_LE(captureViolation(mpc, in, r), 1e-9) << trial;
     for (int s = 0; s < in.fixed_slack_samples; ++s) {
       EXPECT_EQ(r.slack_W(0, s), 0.0);
       EXPECT_EQ(r.slack_W(1, s), 0.0);
@@ -241,12 +315,14 @@ TEST(FootstepMpc, RandomStatesSatisfyKktAndEveryConstraint) {
         EXPECT_NEAR(r.p_WZmp(a, s), cartTableZmp(mpc.model, x), 1e-12);
       }
     }
-    if (r.max_slack > 1e-6) ++with_slack;
+    if (r.max_slack > 1e-3) ++with_slack;
+    if (r.max_slack < 1e-5) ++without_slack;
   }
   // the random states span both regimes
-  EXPECT_GT(with_slack, 10);
-  EXPECT_LT(with_slack, 290);
+  EXPECT_GT(with_slack, 50);
+  EXPECT_GT(without_slack, 50);
   RecordProperty("worst_relative_stationarity", std::to_string(worst_stationarity));
+  RecordProperty("worst_relative_complementarity", std::to_string(worst_complementarity));
 }
 
 // the optimum is the minimum: no feasible perturbation of it lowers the cost
@@ -275,54 +351,106 @@ TEST(FootstepMpc, NoFeasibleNeighbourIsCheaper) {
 
 // --- walking ---------------------------------------------------------------------------
 
-// A constant velocity reference, walked on the model from rest: in steady state the CoM's
-// mean velocity matches the reference and every step advances by v T_step.
-//
-// The bound. In a periodic walk the CoM moves as c(t) = v_mean t + p(t) with p periodic, so the
-// mean of the predicted velocity over the horizon H = N T = 1.6 s is v_mean + (p(H) - p(0)) / H
-// and |p(H) - p(0)| <= max p - min p. For the LIPM with the ZMP held at the foot's centre over
-// a step of Ts = 1.1 s (the conservative rectangle is 2.2 cm long, so nearly so), the forward
-// deviation is p = (L/2) sinh(w tau) / sinh(w Ts/2) - L tau / Ts, tau in [-Ts/2, Ts/2],
-// w = sqrt(g / z_c) = 3.546 1/s: its extremes are at cosh(w tau) = 2 sinh(w Ts/2) / (w Ts),
-// p = -+0.0888 L, so max p - min p = 0.178 L and with L = v Ts the mean over the horizon is
-// within 0.178 Ts / H v = 0.122 v of v_mean. The executed mean over whole steps is v_mean
-// itself; it may differ from v_ref as much as the cost trades velocity against ZMP centring,
-// which the test bounds by 5 % (measured: see docs/mpc.md).
-TEST(FootstepMpc, ConstantVelocityReferenceIsReachedWhileStepping) {
-  const FootstepMpc& mpc = defaultMpc();
-  const double v_ref = 0.2;
+// Walks on the model from rest at a constant reference velocity and returns the steady state.
+struct SteadyWalk {
+  double v_exec = 0.0;            // mean CoM velocity over the last 10 steps [m/s]
+  double step_min = 0.0, step_max = 0.0;  // forward advance of the last 10 steps [m]
+  double horizon_mean_min = 0.0, horizon_mean_max = 0.0;  // of v_x over each horizon [m/s]
+  double horizon_mean_y = 0.0;    // largest |mean v_y| over a horizon [m/s]
+  double width = 0.0;             // lateral distance of the feet at the end [m]
+  double max_slack = 0.0;         // over the last half [m]
+};
+
+SteadyWalk walkSteadily(const FootstepMpc& mpc, double v_ref) {
   MpcWalker w(mpc, pose(0, 0.1), pose(0, -0.1), {0.0, 0.0}, 0.5);
   w.in.v_WComRef << v_ref, 0.0;
-  const int ticks = 300;  // 30 s
-  std::vector<double> x_com, t_step_x;
-  std::vector<double> transfer_x;
-  std::vector<double> horizon_mean;
-  double max_slack_late = 0.0;
+  const int ticks = 300;  // 30 s, 27 steps
+  std::vector<double> x_com, transfer_x;
+  SteadyWalk out;
+  out.horizon_mean_min = 1e9;
+  out.horizon_mean_max = -1e9;
   for (int k = 0; k < ticks; ++k) {
     const int before = w.touchdowns;
     w.tick();
-    ASSERT_EQ(w.res.status, FootstepMpcStatus::Optimal) << k;
+    EXPECT_EQ(w.res.status, FootstepMpcStatus::Optimal) << k;
     if (w.touchdowns > before) transfer_x.push_back(w.in.sole[index(w.stance)].p_W.x());
-    if (k >= 150) {
-      horizon_mean.push_back(w.res.v_WCom.row(0).mean());
-      max_slack_late = std::max(max_slack_late, w.res.max_slack);
-      EXPECT_NEAR(w.res.v_WCom.row(1).mean(), 0.0, 0.122 * 0.45);
+    if (k >= ticks / 2) {
+      const double m = w.res.v_WCom.row(0).mean();
+      out.horizon_mean_min = std::min(out.horizon_mean_min, m);
+      out.horizon_mean_max = std::max(out.horizon_mean_max, m);
+      out.horizon_mean_y = std::max(out.horizon_mean_y, std::abs(w.res.v_WCom.row(1).mean()));
+      out.max_slack = std::max(out.max_slack, w.res.max_slack);
     }
     x_com.push_back(w.in.x0_W(0, 0));
   }
-  for (double m : horizon_mean) EXPECT_NEAR(m, v_ref, 0.122 * v_ref + 0.02 * v_ref);
-  // the executed mean over the last 10 whole steps (11 samples each)
-  const int span = 10 * 11;
-  const double v_exec = (x_com[ticks - 1] - x_com[ticks - 1 - span]) / (span * mpc.def.period);
-  EXPECT_NEAR(v_exec, v_ref, 0.05 * v_ref);
-  // every late step advances by about v Ts
-  ASSERT_GT(transfer_x.size(), 20u);
+  const int span = 10 * 11;  // 10 whole steps of 11 samples
+  out.v_exec = (x_com[ticks - 1] - x_com[ticks - 1 - span]) / (span * mpc.def.period);
+  out.step_min = 1e9;
+  out.step_max = -1e9;
   for (std::size_t s = transfer_x.size() - 10; s < transfer_x.size(); ++s) {
-    EXPECT_NEAR(transfer_x[s] - transfer_x[s - 1], v_ref * 1.1, 0.05 * v_ref * 1.1) << s;
+    out.step_min = std::min(out.step_min, transfer_x[s] - transfer_x[s - 1]);
+    out.step_max = std::max(out.step_max, transfer_x[s] - transfer_x[s - 1]);
   }
-  // steady walking needs no slack beyond rounding of the penalty's trade (S = lambda / w_S)
-  RecordProperty("v_exec", std::to_string(v_exec));
-  RecordProperty("max_slack_late", std::to_string(max_slack_late));
+  out.width = std::abs(w.in.sole[0].p_W.y() - w.in.sole[1].p_W.y());
+  return out;
+}
+
+// A constant velocity reference, from rest: in steady state the CoM walks at a derived
+// fraction of it and the steps advance by the same amount each.
+//
+// The executed velocity. The conservative rectangle is 2.2 cm x 1 cm, so the ZMP is nearly
+// pinned to each foot's centre for the Ts = 1.1 s that foot carries the weight. The periodic
+// LIPM gait of mean velocity v then has, at tau in [-Ts/2, Ts/2] from the middle of a step,
+// the velocity v phi(tau) with phi = a cosh(w tau) / sinh(a), a = w Ts / 2 = 1.950,
+// w = sqrt(g / z_c) = 3.546 1/s, and mean(phi) = 1. The cost alpha sum_i (v_i - v_ref)^2 over
+// samples that sweep all phases is least over the gait's scale at
+//     v = v_ref mean(phi) / mean(phi^2),  mean(phi^2) = (a^2 / sinh^2 a)(1 + sinh(2a) / 2a) / 2
+//       = 1.1758,   so v = 0.850 v_ref,
+// below v_ref because the cost weighs the fast ends of each step more than the slow middle.
+// The ZMP's freedom inside the rectangle can only flatten phi, towards v_ref: the bound is
+// 0.850 v_ref (less 1 % for the sampling) <= v_exec <= v_ref.
+//
+// The horizon's mean. c(t) = v t + p(t) with p periodic; over H = N T = 1.6 s the mean of the
+// predicted velocity is v + (p(H) - p(0)) / H, and for the pinned gait
+// p = (L/2) sinh(w tau) / sinh(a) - L tau / Ts has max p - min p = 0.178 L (extremes at
+// cosh(w tau) = 2 sinh(a) / (w Ts)), L = v Ts: within 0.178 Ts / H = 12.2 % of v.
+// Sideways the ZMP alternates between the feet W apart; the periodic sway
+// c = (W/2)(1 - cosh(w tau) / cosh(a)) spans 0.72 W, so |mean v_y| <= 0.72 W / H.
+TEST(FootstepMpc, ConstantVelocityReferenceIsReachedWhileStepping) {
+  const FootstepMpc& mpc = defaultMpc();
+  const double a = mpc.omega * 1.1 / 2.0;
+  const double mean_phi2 =
+      (a * a / (std::sinh(a) * std::sinh(a))) * (1.0 + std::sinh(2 * a) / (2 * a)) / 2.0;
+  EXPECT_NEAR(mean_phi2, 1.1758, 1e-4);
+  for (double v_ref : {0.1, 0.2, 0.3}) {
+    const SteadyWalk s = walkSteadily(mpc, v_ref);
+    EXPECT_GE(s.v_exec, 0.99 * v_ref / mean_phi2) << v_ref;
+    EXPECT_LE(s.v_exec, v_ref) << v_ref;
+    // the steps advance, each by what the CoM covers in a step (a periodic gait)
+    EXPECT_NEAR(s.step_min, s.v_exec * 1.1, 2e-3) << v_ref;
+    EXPECT_NEAR(s.step_max, s.v_exec * 1.1, 2e-3) << v_ref;
+    EXPECT_GE(s.horizon_mean_min, (1.0 - 0.122) * s.v_exec) << v_ref;
+    EXPECT_LE(s.horizon_mean_max, (1.0 + 0.122) * s.v_exec) << v_ref;
+    EXPECT_LE(s.horizon_mean_y, 0.72 * s.width / 1.6) << v_ref;
+    // steady walking needs no slack (what there is, is the penalty's S = lambda / w_S)
+    EXPECT_LT(s.max_slack, 1e-5) << v_ref;
+    RecordProperty("v_exec_over_v_ref_" + std::to_string(v_ref), std::to_string(s.v_exec / v_ref));
+  }
+}
+
+// With the whole sole as the bound (support_scale 1) and little ZMP centring, the ZMP can run
+// under the CoM (z = c makes cdd = 0): the velocity can be the reference at every instant as
+// long as a step is no longer than the 0.22 m sole, and it is.
+TEST(FootstepMpc, WithTheWholeSoleTheReferenceIsTrackedExactly) {
+  FootstepMpcDef def = defaultFootstepMpcDef();
+  def.support_scale = 1.0;
+  def.zmp_weight = 1e-3;
+  const FootstepMpc mpc = makeFootstepMpc(def);
+  const SteadyWalk s = walkSteadily(mpc, 0.15);
+  EXPECT_NEAR(s.v_exec, 0.15, 0.01 * 0.15);
+  EXPECT_NEAR(s.horizon_mean_min, 0.15, 0.01 * 0.15);
+  EXPECT_NEAR(s.horizon_mean_max, 0.15, 0.01 * 0.15);
+  EXPECT_NEAR(s.step_min, 0.15 * 1.1, 2e-3);
 }
 
 // walking beside the wall: no step ever comes closer than the clearance or leaves the reach
