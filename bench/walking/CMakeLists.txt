@@ -1,2 +1,3 @@
 pushsim_add_bench(walking_bench SOURCES walking_bench.cpp LIBS pushsim_control)
 pushsim_add_bench(walking_stack_bench SOURCES walking_stack_bench.cpp LIBS pushsim_runner)
+pushsim_add_bench(footstep_mpc_bench SOURCES footstep_mpc_bench.cpp LIBS pushsim_control)

@@ -17,12 +17,49 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // noise and must not block a step
 constexpr double kRTiny = 1e-12;
 
+// H = U' U with U upper triangular, reading the upper triangle of H's leading n x n block;
+// then J = L^-T = U^-1. Both loops run down columns, which are contiguous in memory. U and J
+// may be larger than n (a workspace's capacity).
+bool choleskyInverse(const Eigen::Ref<const Eigen::MatrixXd>& H, int n, double pd_tol,
+                     Eigen::MatrixXd& U, Eigen::MatrixXd& J) {
+  double diag_max = 0.0;
+  for (int i = 0; i < n; ++i) diag_max = std::max(diag_max, H(i, i));
+  if (!(diag_max > 0.0)) return false;
+  const double pivot_min = pd_tol * diag_max;
+  for (int j = 0; j < n; ++j) {
+    const double* uj = &U(0, j);
+    for (int k = 0; k < j; ++k) {
+      const double* uk = &U(0, k);
+      double t = H(k, j);
+      for (int m = 0; m < k; ++m) t -= uk[m] * uj[m];
+      U(k, j) = t / uk[k];
+    }
+    double s = H(j, j);
+    for (int m = 0; m < j; ++m) s -= uj[m] * uj[m];
+    if (!(s > pivot_min)) return false;
+    U(j, j) = std::sqrt(s);
+  }
+  // column c of J solves U J(:, c) = e_c; back substitution in column (axpy) form
+  for (int c = 0; c < n; ++c) {
+    double* jc = &J(0, c);
+    for (int i = 0; i < n; ++i) jc[i] = 0.0;
+    jc[c] = 1.0;
+    for (int k = c; k >= 0; --k) {
+      const double v = jc[k] / U(k, k);
+      jc[k] = v;
+      const double* uk = &U(0, k);
+      for (int i = 0; i < k; ++i) jc[i] -= v * uk[i];
+    }
+  }
+  return true;
+}
+
 // the state of one solve: problem, workspace, sizes and the active count q
 class GiSolve {
  public:
   GiSolve(const QpProblem& problem, const QpSettings& settings, QpWorkspace& ws,
-          QpResult& result)
-      : P_(problem), S_(settings), W_(ws), out_(result), x_(result.x) {
+          QpResult& result, const QpHessianFactor* factor = nullptr)
+      : P_(problem), S_(settings), W_(ws), out_(result), x_(result.x), factor_(factor) {
     const QpDims dims = dimsOf(problem);
     n_ = dims.n;
     n_eq_ = dims.n_eq;
@@ -60,6 +97,7 @@ class GiSolve {
   QpWorkspace& W_;
   QpResult& out_;
   Eigen::VectorXd& x_;
+  const QpHessianFactor* factor_;  // given by the caller, or null: factorize H here
   QpDims dims_;
   int n_ = 0, n_eq_ = 0, n_in_ = 0, m_ = 0;
   int q_ = 0;           // active rows
@@ -81,6 +119,10 @@ const char* GiSolve::validate(std::span<const int> warm_active) const {
   if (P_.ub.size() != n_) return "ub";
   if (n_ > W_.capacity.n || n_eq_ > W_.capacity.n_eq || n_in_ > W_.capacity.n_in) {
     return "workspace";
+  }
+  if (factor_ != nullptr &&
+      (factor_->n != n_ || factor_->J0.rows() < n_ || factor_->J0.cols() < n_)) {
+    return "factor";
   }
   if (out_.x.size() != n_ || out_.y_eq.size() != n_eq_ || out_.y_in.size() != n_in_ ||
       out_.y_bnd.size() != n_ || out_.active.size() < n_) {
@@ -111,42 +153,16 @@ const char* GiSolve::validate(std::span<const int> warm_active) const {
   return nullptr;
 }
 
-// H = U' U with U upper triangular (U = L'), reading the upper triangle of H; then
-// J = L^-T = U^-1. Both loops run down columns, which are contiguous in memory.
+// the caller's factor, copied into the workspace (the dual loop rotates J), or a new one
 bool GiSolve::factorHessian() {
-  Eigen::MatrixXd& U = W_.L;
-  const Eigen::MatrixXd& H = P_.H;
-  double diag_max = 0.0;
-  for (int i = 0; i < n_; ++i) diag_max = std::max(diag_max, H(i, i));
-  if (!(diag_max > 0.0)) return false;
-  const double pivot_min = S_.pd_tol * diag_max;
-  for (int j = 0; j < n_; ++j) {
-    const double* uj = &U(0, j);
-    for (int k = 0; k < j; ++k) {
-      const double* uk = &U(0, k);
-      double t = H(k, j);
-      for (int m = 0; m < k; ++m) t -= uk[m] * uj[m];
-      U(k, j) = t / uk[k];
-    }
-    double s = H(j, j);
-    for (int m = 0; m < j; ++m) s -= uj[m] * uj[m];
-    if (!(s > pivot_min)) return false;
-    U(j, j) = std::sqrt(s);
+  if (factor_ != nullptr) {
+    if (!factor_->positive_definite) return false;
+    W_.J.topLeftCorner(n_, n_).triangularView<Eigen::Upper>() =
+        factor_->J0.topLeftCorner(n_, n_);
+    W_.J.topLeftCorner(n_, n_).triangularView<Eigen::StrictlyLower>().setZero();
+    return true;
   }
-  // column c of J solves U J(:, c) = e_c; back substitution in column (axpy) form
-  Eigen::MatrixXd& J = W_.J;
-  for (int c = 0; c < n_; ++c) {
-    double* jc = &J(0, c);
-    for (int i = 0; i < n_; ++i) jc[i] = 0.0;
-    jc[c] = 1.0;
-    for (int k = c; k >= 0; --k) {
-      const double v = jc[k] / U(k, k);
-      jc[k] = v;
-      const double* uk = &U(0, k);
-      for (int i = 0; i < k; ++i) jc[i] -= v * uk[i];
-    }
-  }
-  return true;
+  return choleskyInverse(P_.H, n_, S_.pd_tol, W_.L, W_.J);
 }
 
 // transposed, normalized copies of the general rows: normals become contiguous columns
@@ -576,6 +592,37 @@ QpWorkspace makeQpWorkspace(const QpDims& max_dims) {
 void solveQp(const QpProblem& problem, const QpSettings& settings, QpWorkspace& workspace,
              QpResult& result, std::span<const int> warm_active) {
   GiSolve solve(problem, settings, workspace, result);
+  solve.run(warm_active);
+}
+
+QpHessianFactor makeQpHessianFactor(int n) {
+  if (n < 1) {
+    throw std::invalid_argument("makeQpHessianFactor: n must be >= 1, got " + std::to_string(n));
+  }
+  QpHessianFactor f;
+  f.n = n;
+  f.U = Eigen::MatrixXd::Zero(n, n);
+  f.J0 = Eigen::MatrixXd::Zero(n, n);
+  return f;
+}
+
+bool factorQpHessian(const Eigen::Ref<const Eigen::MatrixXd>& H, const QpSettings& settings,
+                     QpHessianFactor& factor) {
+  const int n = static_cast<int>(H.rows());
+  factor.positive_definite = false;
+  if (n < 1 || H.cols() != n || factor.U.rows() < n || factor.U.cols() < n ||
+      factor.J0.rows() < n || factor.J0.cols() < n) {
+    return false;
+  }
+  factor.n = n;
+  factor.positive_definite = choleskyInverse(H, n, settings.pd_tol, factor.U, factor.J0);
+  return factor.positive_definite;
+}
+
+void solveQpFactored(const QpProblem& problem, const QpHessianFactor& factor,
+                     const QpSettings& settings, QpWorkspace& workspace, QpResult& result,
+                     std::span<const int> warm_active) {
+  GiSolve solve(problem, settings, workspace, result, &factor);
   solve.run(warm_active);
 }
 

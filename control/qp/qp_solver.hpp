@@ -64,6 +64,28 @@ struct QpWorkspace {
 /// @throws std::invalid_argument if max_dims.n < 1 or a size is negative.
 QpWorkspace makeQpWorkspace(const QpDims& max_dims);
 
+/// The factor the dual method starts from, for reuse: H = U' U with U upper triangular, and
+/// J0 = U^-1 (upper triangular). factorQpHessian() is the O(n^3) part of every solveQp() (its
+/// dot-product reductions do not vectorize), so a caller whose H is unchanged between solves,
+/// or who knows a cheaper way to the factor (e.g. a block-diagonal H, factor by block), can pass
+/// it to solveQpFactored() instead. The results are the same bit for bit as solveQp()'s.
+struct QpHessianFactor {
+  int n = 0;                       // size of the factored H
+  bool positive_definite = false;  // false: the last factorization found H not PD
+  Eigen::MatrixXd U;               // n x n, upper triangle valid
+  Eigen::MatrixXd J0;              // n x n, U^-1, upper triangle valid
+};
+
+/// A factor with room for an n x n H. @throws std::invalid_argument if n < 1.
+QpHessianFactor makeQpHessianFactor(int n);
+
+/// Factorizes H (its upper triangle is read) exactly as solveQp() does; pivots below
+/// settings.pd_tol * max(diag H) leave positive_definite false. Never allocates.
+/// @pre factor.U and factor.J0 are at least H.rows() square (checked: returns false).
+/// @returns factor.positive_definite.
+bool factorQpHessian(const Eigen::Ref<const Eigen::MatrixXd>& H, const QpSettings& settings,
+                     QpHessianFactor& factor);
+
 /// Solves `problem` into `result`. Never throws, never prints, never allocates.
 /// @param warm_active constraint ids of a previous active set (e.g.
 ///   result.active.head(result.n_active) of the last solve; it may alias `result`).
@@ -74,5 +96,14 @@ QpWorkspace makeQpWorkspace(const QpDims& max_dims);
 /// MaxIterations they hold the last iterate.
 void solveQp(const QpProblem& problem, const QpSettings& settings, QpWorkspace& workspace,
              QpResult& result, std::span<const int> warm_active = {});
+
+/// solveQp() with the factor of problem.H given instead of computed. Never throws, never
+/// prints, never allocates.
+/// @pre factor was computed from problem.H (not checked beyond its size: a factor of another H
+///   gives a wrong answer); factor.n == n (checked: InvalidInput "factor"). A factor with
+///   positive_definite false reports NotPositiveDefinite.
+void solveQpFactored(const QpProblem& problem, const QpHessianFactor& factor,
+                     const QpSettings& settings, QpWorkspace& workspace, QpResult& result,
+                     std::span<const int> warm_active = {});
 
 }  // namespace pushsim::control

@@ -107,7 +107,9 @@ bool sizedFor(const FootstepMpc& mpc, const FootstepMpcWorkspace& ws) {
   const QpDims d = dimsOf(ws.qp);
   return d.n == mpc.n_variables && d.n_eq == 0 && d.n_in == mpc.n_inequalities &&
          ws.e_zmp.size() == mpc.def.samples && ws.warm_ids.size() == mpc.n_variables &&
-         ws.last_step_ids.size() == mpc.def.max_steps;
+         ws.last_step_ids.size() == mpc.def.max_steps &&
+         ws.axis_factor.U.rows() == mpc.def.samples + mpc.def.max_steps &&
+         ws.factor.J0.rows() == mpc.n_variables;
 }
 
 bool sizedFor(const FootstepMpc& mpc, const FootstepMpcResult& r) {
@@ -331,6 +333,9 @@ FootstepMpcWorkspace makeFootstepMpcWorkspace(const FootstepMpc& mpc) {
       ws.qp.H(s, s) = 1.0;
     }
   }
+  ws.axis_factor = makeQpHessianFactor(N + mpc.def.max_steps);
+  ws.factor = makeQpHessianFactor(mpc.n_variables);
+  ws.factor.J0.setIdentity();  // the slack block stays the identity
   ws.qp_workspace = makeQpWorkspace(dims);
   ws.qp_result = makeQpResult(dims);
   ws.e_zmp = Eigen::VectorXd::Zero(N);
@@ -545,9 +550,19 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
     }
   }
 
+  // the factor of H from the factor of one axis' block: (N + M)^3 instead of n^3 work, and
+  // the same numbers as factorizing H whole (the zero blocks add exact zeros)
+  const int na = N + M;
+  factorQpHessian(qp.H.topLeftCorner(na, na), def.qp, ws.axis_factor);
+  ws.factor.positive_definite = ws.axis_factor.positive_definite;
+  for (int a = 0; a < 2; ++a) {
+    const int o = mpcJerkIndex(mpc, a, 0);
+    ws.factor.J0.block(o, o, na, na) = ws.axis_factor.J0.topLeftCorner(na, na);
+  }
+
   QpResult& qr = ws.qp_result;
-  solveQp(qp, def.qp, ws.qp_workspace, qr,
-          std::span<const int>(ws.warm_ids.data(), static_cast<std::size_t>(n_warm)));
+  solveQpFactored(qp, ws.factor, def.qp, ws.qp_workspace, qr,
+                  std::span<const int>(ws.warm_ids.data(), static_cast<std::size_t>(n_warm)));
 
   out.qp_status = qr.status;
   switch (qr.status) {

@@ -226,6 +226,10 @@ struct FootstepMpcWorkspace {
   QpProblem qp;
   QpWorkspace qp_workspace;
   QpResult qp_result;
+  // H = blkdiag(H_a, H_a, I): the x and y blocks are equal and the scaled slack's is the
+  // identity, so H's factor is assembled from the (N + M)-square factor of H_a alone
+  QpHessianFactor axis_factor;  // of H_a
+  QpHessianFactor factor;       // of H: blkdiag(J0_a, J0_a, I)
   // per axis, per sample: the known part of the ZMP target and the row offsets [m]
   Eigen::VectorXd e_zmp;      // N, Pzs x0 - known support centre, one axis at a time
   Eigen::VectorXd e_vel;      // N, Pvs x0 - v_ref, one axis at a time

@@ -87,5 +87,32 @@ TEST(QpSolverAllocation, SolvesDoNotAllocate) {
   EXPECT_LE(k.primal, 1e-8);
 }
 
+TEST(QpSolverAllocation, FactorAndFactoredSolvesDoNotAllocate) {
+  if (!pushsim::testing::kMallocCounting)
+    GTEST_SKIP() << "malloc is owned by the address sanitizer";
+  std::mt19937_64 rng(7);
+  const QpDims dims{60, 4, 80};
+  const QpProblem p = testing::randomFeasibleProblem(rng, dims);
+  Eigen::MatrixXd big = Eigen::MatrixXd::Identity(70, 70);
+  big.topLeftCorner(60, 60) = p.H;
+  QpHessianFactor f = makeQpHessianFactor(60);
+  QpWorkspace ws = makeQpWorkspace(dims);
+  QpResult r = makeQpResult(dims);
+  bool pd = false;
+  long allocations = -1;
+  {
+    pushsim::testing::AllocationCounter counter;
+    pd = factorQpHessian(big.topLeftCorner(60, 60), defaultQpSettings(), f);
+    solveQpFactored(p, f, defaultQpSettings(), ws, r);
+    solveQpFactored(p, f, defaultQpSettings(), ws, r,
+                    std::span<const int>(r.active.data(), r.n_active));
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_TRUE(pd);
+  EXPECT_EQ(r.status, QpStatus::Optimal);
+  EXPECT_EQ(r.iterations, 0);
+}
+
 }  // namespace
 }  // namespace pushsim::control

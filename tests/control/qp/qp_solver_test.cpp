@@ -539,5 +539,75 @@ TEST(QpSolver, OneWorkspaceServesSmallerProblems) {
   }
 }
 
+// --- a given Hessian factor -------------------------------------------------------
+
+// the factored path is the same computation: the same numbers bit for bit, cold and warm
+TEST(QpSolver, AGivenFactorGivesTheSameSolutionBitForBit) {
+  std::mt19937_64 rng(21);
+  for (int trial = 0; trial < 20; ++trial) {
+    const QpDims dims{4 + 3 * trial, trial % 4, 2 * trial + 3};
+    const QpProblem p = randomFeasibleProblem(rng, dims);
+    QpHessianFactor f = makeQpHessianFactor(dims.n);
+    ASSERT_TRUE(factorQpHessian(p.H, defaultQpSettings(), f));
+    QpWorkspace ws = makeQpWorkspace(dims);
+    QpResult a = makeQpResult(dims);
+    QpResult b = makeQpResult(dims);
+    solveQp(p, defaultQpSettings(), ws, a);
+    solveQpFactored(p, f, defaultQpSettings(), ws, b);
+    ASSERT_EQ(a.status, QpStatus::Optimal);
+    EXPECT_EQ(b.status, a.status);
+    EXPECT_EQ(b.x, a.x) << trial;
+    EXPECT_EQ(b.y_in, a.y_in) << trial;
+    EXPECT_EQ(b.y_eq, a.y_eq) << trial;
+    EXPECT_EQ(b.iterations, a.iterations);
+    // the factor is only read: warm solves from it again agree too
+    QpResult c = makeQpResult(dims);
+    solveQpFactored(p, f, defaultQpSettings(), ws, c,
+                    std::span<const int>(a.active.data(), a.n_active));
+    solveQp(p, defaultQpSettings(), ws, b, std::span<const int>(a.active.data(), a.n_active));
+    EXPECT_EQ(c.x, b.x) << trial;
+    EXPECT_EQ(c.iterations, 0);
+  }
+}
+
+TEST(QpSolver, ABadOrMismatchedFactorIsAStatus) {
+  QpProblem p = makeQpProblem({3, 0, 0});
+  p.H(2, 2) = -1.0;
+  QpHessianFactor f = makeQpHessianFactor(3);
+  EXPECT_FALSE(factorQpHessian(p.H, defaultQpSettings(), f));
+  EXPECT_FALSE(f.positive_definite);
+  QpWorkspace ws = makeQpWorkspace({3, 0, 0});
+  QpResult r = makeQpResult({3, 0, 0});
+  solveQpFactored(p, f, defaultQpSettings(), ws, r);
+  EXPECT_EQ(r.status, QpStatus::NotPositiveDefinite);
+  // a factor of another size
+  p.H.setIdentity();
+  QpHessianFactor small = makeQpHessianFactor(2);
+  ASSERT_TRUE(factorQpHessian(Eigen::MatrixXd::Identity(2, 2), defaultQpSettings(), small));
+  solveQpFactored(p, small, defaultQpSettings(), ws, r);
+  EXPECT_EQ(r.status, QpStatus::InvalidInput);
+  EXPECT_STREQ(r.invalid_field, "factor");
+  // a factor too small for the matrix is refused, not overrun
+  EXPECT_FALSE(factorQpHessian(Eigen::MatrixXd::Identity(3, 3), defaultQpSettings(), small));
+  EXPECT_THROW(makeQpHessianFactor(0), std::invalid_argument);
+}
+
+// a block of a larger matrix factors without a copy, like the matrix itself
+TEST(QpSolver, FactorOfABlockIsTheFactorOfTheBlock) {
+  std::mt19937_64 rng(4);
+  const QpProblem p = randomFeasibleProblem(rng, {6, 0, 0});
+  Eigen::MatrixXd big = Eigen::MatrixXd::Identity(10, 10);
+  big.block(2, 2, 6, 6) = p.H;
+  QpHessianFactor whole = makeQpHessianFactor(6);
+  QpHessianFactor block = makeQpHessianFactor(6);
+  ASSERT_TRUE(factorQpHessian(p.H, defaultQpSettings(), whole));
+  ASSERT_TRUE(factorQpHessian(big.block(2, 2, 6, 6), defaultQpSettings(), block));
+  EXPECT_EQ(block.J0, whole.J0);
+  const Eigen::MatrixXd Ui = block.J0.triangularView<Eigen::Upper>();
+  const Eigen::MatrixXd U = block.U.triangularView<Eigen::Upper>();
+  EXPECT_LT((U.transpose() * U - p.H).cwiseAbs().maxCoeff(), 1e-12 * p.H.cwiseAbs().maxCoeff());
+  EXPECT_LT((U * Ui - Eigen::MatrixXd::Identity(6, 6)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 }  // namespace
 }  // namespace pushsim::control
