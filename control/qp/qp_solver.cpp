@@ -106,6 +106,19 @@ class GiSolve {
 
 bool finiteTol(double v) { return std::isfinite(v) && v > 0.0; }
 
+// no NaN or infinity among the entries: one pass that vectorizes (Eigen's allFinite()
+// evaluates x - x twice and compares, which showed as 7 % of a 68-variable MPC solve)
+template <typename Dense>
+bool allFinite(const Dense& m) {
+  const double* p = m.data();
+  const Eigen::Index size = m.size();
+  bool finite = true;
+  for (Eigen::Index i = 0; i < size; ++i) {
+    finite &= std::abs(p[i]) <= std::numeric_limits<double>::max();
+  }
+  return finite;
+}
+
 const char* GiSolve::validate(std::span<const int> warm_active) const {
   if (!finiteTol(S_.feasibility_tol) || !finiteTol(S_.dependency_tol) ||
       !finiteTol(S_.pd_tol) || !finiteTol(S_.symmetry_tol) || S_.max_iterations < 0) {
@@ -128,12 +141,12 @@ const char* GiSolve::validate(std::span<const int> warm_active) const {
       out_.y_bnd.size() != n_ || out_.active.size() < n_) {
     return "result";
   }
-  if (!P_.H.allFinite()) return "H";
-  if (!P_.g.allFinite()) return "g";
-  if (!P_.A_eq.allFinite()) return "A_eq";
-  if (!P_.b_eq.allFinite()) return "b_eq";
-  if (!P_.C_in.allFinite()) return "C_in";
-  if (!P_.d_in.allFinite()) return "d_in";
+  if (!allFinite(P_.H)) return "H";
+  if (!allFinite(P_.g)) return "g";
+  if (!allFinite(P_.A_eq)) return "A_eq";
+  if (!allFinite(P_.b_eq)) return "b_eq";
+  if (!allFinite(P_.C_in)) return "C_in";
+  if (!allFinite(P_.d_in)) return "d_in";
   for (int k = 0; k < n_; ++k) {
     // NaN, or a bound that excludes every real number, is bad data rather than infeasibility
     if (std::isnan(P_.lb(k)) || P_.lb(k) == kInf) return "lb";
@@ -330,7 +343,9 @@ void GiSolve::warmStart(int n_warm) {
     if (ref.kind == QpConstraintKind::LowerBound && !std::isfinite(P_.lb(ref.index))) continue;
     if (ref.kind == QpConstraintKind::UpperBound && !std::isfinite(P_.ub(ref.index))) continue;
     loadNormal(id);
-    computeStep();
+    // no step is taken here: d = J' np decides dependence and feeds addActive; the step
+    // direction z and the multiplier change r are not needed
+    W_.d.head(n_).noalias() = W_.J.topLeftCorner(n_, n_).transpose() * W_.np.head(n_);
     if (dependent()) continue;
     W_.u(q_) = 0.0;
     addActive(id);

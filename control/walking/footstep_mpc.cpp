@@ -103,13 +103,22 @@ const char* inputProblem(const FootstepMpc& mpc, const FootstepMpcInput& in) {
   return nullptr;
 }
 
+// the rows of an axis QP at most: per sample 2 ZMP rows, per step 2 reach rows and the wall
+// row, 2 capture rows and the capture wall row
+int axisRowCapacity(const FootstepMpc& mpc) {
+  return 2 * mpc.def.samples + 3 * mpc.def.max_steps + 3;
+}
+int axisVariables(const FootstepMpc& mpc) { return 2 * mpc.def.samples + mpc.def.max_steps; }
+
 bool sizedFor(const FootstepMpc& mpc, const FootstepMpcWorkspace& ws) {
   const QpDims d = dimsOf(ws.qp);
   return d.n == mpc.n_variables && d.n_eq == 0 && d.n_in == mpc.n_inequalities &&
          ws.e_zmp.size() == mpc.def.samples && ws.warm_ids.size() == mpc.n_variables &&
          ws.last_step_ids.size() == mpc.def.max_steps &&
          ws.axis_factor.U.rows() == mpc.def.samples + mpc.def.max_steps &&
-         ws.factor.J0.rows() == mpc.n_variables;
+         ws.factor.J0.rows() == mpc.n_variables && ws.zmp_warm.size() == 4 * mpc.def.samples &&
+         ws.axis_qp_factor.J0.rows() == axisVariables(mpc) &&
+         ws.row_axis.size() == mpc.n_inequalities;
 }
 
 bool sizedFor(const FootstepMpc& mpc, const FootstepMpcResult& r) {
@@ -145,6 +154,119 @@ void writeHessian(const FootstepMpc& mpc, const FootstepMpcInput& in, int axis, 
     qp.H(f, f) = beta * count;
     qp.H.block(f, u0, 1, N) = qp.H.block(u0, f, N, 1).transpose();
   }
+}
+
+// variable l of the axis-a QP ([U_a, F_a, sigma_a]) in the whole decision vector
+int coupledIndex(const FootstepMpc& mpc, int a, int l) {
+  const int N = mpc.def.samples, M = mpc.def.max_steps;
+  if (l < N + M) return a * (N + M) + l;
+  return mpcSlackIndex(mpc, a, l - N - M);
+}
+
+// which axis each row of the whole QP touches; false if a row touches both (or an axis QP
+// would overflow), in which case the whole QP is solved
+bool classifyRows(const FootstepMpc& mpc, FootstepMpcWorkspace& ws) {
+  const QpProblem& qp = ws.qp;
+  const int n_in = static_cast<int>(qp.C_in.rows());
+  Eigen::VectorXi& mask = ws.row_axis;  // bit a set: the row has a coefficient on axis a
+  mask.setZero();
+  for (int a = 0; a < 2; ++a) {
+    for (int l = 0; l < axisVariables(mpc); ++l) {
+      const double* col = &qp.C_in(0, coupledIndex(mpc, a, l));
+      for (int r = 0; r < n_in; ++r) mask(r) |= (col[r] != 0.0) << a;
+    }
+  }
+  ws.axis_row_count[0] = ws.axis_row_count[1] = 0;
+  const int cap = axisRowCapacity(mpc);
+  for (int r = 0; r < n_in; ++r) {
+    const int m = mask(r);
+    if (m == 3) return false;
+    if (m == 0) {
+      mask(r) = -1;
+      continue;
+    }
+    const int a = m == 1 ? 0 : 1;
+    if (ws.axis_row_count[a] == cap) return false;
+    mask(r) = a;
+    ws.row_local(r) = ws.axis_row_count[a];
+    ws.axis_rows(ws.axis_row_count[a]++, a) = r;
+  }
+  return true;
+}
+
+QpStatus worse(QpStatus a, QpStatus b) {
+  const auto rank = [](QpStatus s) {
+    switch (s) {
+      case QpStatus::Optimal: return 0;
+      case QpStatus::MaxIterations: return 1;
+      case QpStatus::Infeasible: return 2;
+      case QpStatus::NotPositiveDefinite: return 3;
+      case QpStatus::InvalidInput: return 4;
+    }
+    return 4;
+  };
+  return rank(a) >= rank(b) ? a : b;
+}
+
+// the whole QP (built in ws.qp, its warm start in ws.warm_ids) solved as its two axis QPs,
+// the outcome written into ws.qp_result as if the whole had been solved
+void solveSeparated(const FootstepMpc& mpc, int n_warm, FootstepMpcWorkspace& ws) {
+  const QpProblem& qp = ws.qp;
+  const QpDims dims = dimsOf(qp);
+  const int na = mpc.def.samples + mpc.def.max_steps;
+  const int nv = axisVariables(mpc);
+  QpResult& out = ws.qp_result;
+  out.status = QpStatus::Optimal;
+  out.invalid_field = nullptr;
+  out.x.setZero();
+  out.y_in.setZero();
+  out.y_bnd.setZero();
+  out.n_active = 0;
+  out.iterations = 0;
+  out.warm_rows_kept = 0;
+  out.objective = 0.0;
+  ws.axis_qp_factor.positive_definite = ws.axis_factor.positive_definite;
+  ws.axis_qp_factor.J0.topLeftCorner(na, na) = ws.axis_factor.J0.topLeftCorner(na, na);
+  for (int a = 0; a < 2; ++a) {
+    QpProblem& P = ws.axis_qp[a];
+    const int rows = ws.axis_row_count[a];
+    const int o = mpcJerkIndex(mpc, a, 0);
+    P.H.topLeftCorner(na, na) = qp.H.block(o, o, na, na);
+    P.C_in.setZero();
+    P.d_in.setZero();
+    for (int l = 0; l < nv; ++l) {
+      const int c = coupledIndex(mpc, a, l);
+      P.g(l) = qp.g(c);
+      const double* src = &qp.C_in(0, c);
+      double* dst = &P.C_in(0, l);
+      for (int i = 0; i < rows; ++i) dst[i] = src[ws.axis_rows(i, a)];
+    }
+    for (int i = 0; i < rows; ++i) P.d_in(i) = qp.d_in(ws.axis_rows(i, a));
+    // the warm rows of this axis, in the order given
+    int n_axis_warm = 0;
+    for (int w = 0; w < n_warm && n_axis_warm < nv; ++w) {
+      const int row = decodeConstraintId(dims, ws.warm_ids(w)).index;
+      if (ws.row_axis(row) == a) ws.axis_warm(n_axis_warm++) = ws.row_local(row);
+    }
+    QpResult& r = ws.axis_qp_result[a];
+    solveQpFactored(P, ws.axis_qp_factor, mpc.def.qp, ws.axis_qp_workspace, r,
+                    std::span<const int>(ws.axis_warm.data(), static_cast<std::size_t>(n_axis_warm)));
+    // back into the whole: x, multipliers and the active rows (the axis QPs have no
+    // equalities and no finite bounds, so every active id is a row)
+    if (r.status == QpStatus::InvalidInput && out.invalid_field == nullptr) {
+      out.invalid_field = r.invalid_field;
+    }
+    out.status = worse(out.status, r.status);
+    for (int l = 0; l < nv; ++l) out.x(coupledIndex(mpc, a, l)) = r.x(l);
+    for (int i = 0; i < rows; ++i) out.y_in(ws.axis_rows(i, a)) = r.y_in(i);
+    for (int q = 0; q < r.n_active; ++q) {
+      out.active(out.n_active++) = inequalityId(dims, ws.axis_rows(r.active(q), a));
+    }
+    out.iterations += r.iterations;
+    out.warm_rows_kept += r.warm_rows_kept;
+    out.objective += r.objective;
+  }
+  for (int j = out.n_active; j < out.active.size(); ++j) out.active(j) = -1;
 }
 
 }  // namespace
@@ -249,7 +371,7 @@ int mpcStepIndex(const FootstepMpc& mpc, int axis, int j) {
   return axis * (mpc.def.samples + mpc.def.max_steps) + mpc.def.samples + j;
 }
 int mpcSlackIndex(const FootstepMpc& mpc, int axis, int k) {
-  return 2 * (mpc.def.samples + mpc.def.max_steps) + axis * mpc.def.samples + k;
+  return 2 * (mpc.def.samples + mpc.def.max_steps) + 2 * k + axis;
 }
 int mpcZmpRow(const FootstepMpc&, int k, int edge) { return 4 * k + edge; }
 int mpcReachRow(const FootstepMpc& mpc, int j, int row) {
@@ -337,11 +459,25 @@ FootstepMpcWorkspace makeFootstepMpcWorkspace(const FootstepMpc& mpc) {
   ws.factor = makeQpHessianFactor(mpc.n_variables);
   ws.factor.J0.setIdentity();  // the slack block stays the identity
   ws.qp_workspace = makeQpWorkspace(dims);
+  // the two axis QPs: H = blkdiag(H_a, I), the identity part set here once
+  const QpDims axis_dims{axisVariables(mpc), 0, axisRowCapacity(mpc)};
+  for (int a = 0; a < 2; ++a) {
+    ws.axis_qp[a] = makeQpProblem(axis_dims);
+    ws.axis_qp_result[a] = makeQpResult(axis_dims);
+  }
+  ws.axis_qp_workspace = makeQpWorkspace(axis_dims);
+  ws.axis_qp_factor = makeQpHessianFactor(axis_dims.n);
+  ws.axis_qp_factor.J0.setIdentity();
+  ws.row_axis = Eigen::VectorXi::Zero(mpc.n_inequalities);
+  ws.row_local = Eigen::VectorXi::Zero(mpc.n_inequalities);
+  ws.axis_rows = Eigen::MatrixXi::Zero(axisRowCapacity(mpc), 2);
+  ws.axis_warm = Eigen::VectorXi::Zero(axis_dims.n);
   ws.qp_result = makeQpResult(dims);
   ws.e_zmp = Eigen::VectorXd::Zero(N);
   ws.e_vel = Eigen::VectorXd::Zero(N);
   ws.tmp = Eigen::VectorXd::Zero(N);
   ws.warm_ids = Eigen::VectorXi::Constant(mpc.n_variables, -1);
+  ws.zmp_warm = Eigen::VectorXi::Zero(4 * N);
   ws.last_active_rows = Eigen::VectorXi::Constant(mpc.n_variables, -1);
   ws.last_step_ids = Eigen::VectorXi::Constant(mpc.def.max_steps, -1);
   return ws;
@@ -360,6 +496,7 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
   out.warm_rows_kept = 0;
   out.n_active = 0;
   out.objective = 0.0;
+  out.separated = false;
   out.num_steps = in.num_steps;
   if (!sizedFor(mpc, ws)) {
     out.status = FootstepMpcStatus::InvalidInput;
@@ -515,8 +652,13 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
   }
 
   // warm start: the last active rows, ZMP rows moved back by the samples elapsed, step rows
-  // following their step's id
+  // following their step's id. They are handed over step and capture rows first, then ZMP
+  // rows by sample: the QP's Givens rotations for a new row sweep J's columns from the row's
+  // last nonzero down, and with the slack stored sample by sample at the end of the vector a
+  // ZMP row of sample k reaches no further than sample k's slack, so the columns of later
+  // samples' slack stay untouched until their rows come (about a third less work)
   int n_warm = 0;
+  ws.zmp_warm.setZero();
   if (in.warm_start && ws.has_last) {
     const double elapsed = (in.t - ws.last_t) / def.period;
     const long shift = std::lround(elapsed);
@@ -543,9 +685,15 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
           }
           if (j_new >= 0 && j_new < in.num_steps) mapped = 4 * N + 5 * j_new + r;
         }
-        if (mapped >= 0 && n_warm < ws.warm_ids.size()) {
+        if (mapped < 0) continue;
+        if (mapped < 4 * N) {
+          ws.zmp_warm(mapped) = 1;
+        } else if (n_warm < ws.warm_ids.size()) {
           ws.warm_ids(n_warm++) = inequalityId(dimsOf(qp), mapped);
         }
+      }
+      for (int row = 0; row < 4 * N && n_warm < ws.warm_ids.size(); ++row) {
+        if (ws.zmp_warm(row)) ws.warm_ids(n_warm++) = inequalityId(dimsOf(qp), row);
       }
     }
   }
@@ -554,15 +702,20 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
   // the same numbers as factorizing H whole (the zero blocks add exact zeros)
   const int na = N + M;
   factorQpHessian(qp.H.topLeftCorner(na, na), def.qp, ws.axis_factor);
-  ws.factor.positive_definite = ws.axis_factor.positive_definite;
-  for (int a = 0; a < 2; ++a) {
-    const int o = mpcJerkIndex(mpc, a, 0);
-    ws.factor.J0.block(o, o, na, na) = ws.axis_factor.J0.topLeftCorner(na, na);
-  }
 
   QpResult& qr = ws.qp_result;
-  solveQpFactored(qp, ws.factor, def.qp, ws.qp_workspace, qr,
-                  std::span<const int>(ws.warm_ids.data(), static_cast<std::size_t>(n_warm)));
+  out.separated = classifyRows(mpc, ws);
+  if (out.separated) {
+    solveSeparated(mpc, n_warm, ws);
+  } else {
+    ws.factor.positive_definite = ws.axis_factor.positive_definite;
+    for (int a = 0; a < 2; ++a) {
+      const int o = mpcJerkIndex(mpc, a, 0);
+      ws.factor.J0.block(o, o, na, na) = ws.axis_factor.J0.topLeftCorner(na, na);
+    }
+    solveQpFactored(qp, ws.factor, def.qp, ws.qp_workspace, qr,
+                    std::span<const int>(ws.warm_ids.data(), static_cast<std::size_t>(n_warm)));
+  }
 
   out.qp_status = qr.status;
   switch (qr.status) {

@@ -13,7 +13,7 @@
 //     Z  = Pzs x0 + Pzu U,  Pzs = Ps - (z_c/g) Pas,              Pzu = Pu - (z_c/g) Pau
 //
 // Decision vector (n = 2 (N + M) + 2 N, M = def.max_steps):
-//     [Ux (N), Fx (M), Uy (N), Fy (M), Sx (N), Sy (N)]
+//     [Ux (N), Fx (M), Uy (N), Fy (M), sigma_x,1, sigma_y,1, ..., sigma_x,N, sigma_y,N]
 // the jerks, the landing positions of the previewed steps (their yaws come from the plan) and
 // the slack S_i of every sample. Cost (the x and y parts are identical in form and decoupled):
 //     alpha/2 |Cd - v_ref|^2 + beta/2 |Z - Zc|^2 + gamma/2 |U|^2 + w_S/2 |S|^2
@@ -201,6 +201,7 @@ struct FootstepMpcResult {
   int iterations = 0;       // QP active-set changes
   int warm_rows_kept = 0;   // warm-start rows that survived into the QP's dual loop
   int n_active = 0;         // active QP rows at the end
+  bool separated = false;   // solved as one QP per axis (see FootstepMpcWorkspace)
   double objective = 0.0;   // the QP's objective (the constant part of the cost left out)
   int num_steps = 0;        // m of the input
   // the plan; on a status other than Optimal the last QP iterate (or zero), not a plan
@@ -230,11 +231,26 @@ struct FootstepMpcWorkspace {
   // identity, so H's factor is assembled from the (N + M)-square factor of H_a alone
   QpHessianFactor axis_factor;  // of H_a
   QpHessianFactor factor;       // of H: blkdiag(J0_a, J0_a, I)
+  // When no row mixes the axes (every yaw is 0 and the wall, if any, faces along x or y:
+  // straight walking along world x), the QP is two independent QPs, one per axis, of
+  // n_a = 2 N + M variables: [U_a, F_a, sigma_a]. Each costs about a quarter of the whole
+  // (Goldfarb-Idnani's work grows with n^2 per active row), so they are solved apart and
+  // their solutions and multipliers written back into qp_result.
+  QpProblem axis_qp[2];
+  QpResult axis_qp_result[2];
+  QpWorkspace axis_qp_workspace;  // shared by the two
+  QpHessianFactor axis_qp_factor; // blkdiag(J0_a, I)
+  Eigen::VectorXi row_axis;       // per row of qp: 0 (x), 1 (y), -1 (zero row), 2 (both)
+  Eigen::VectorXi row_local;      // per row of qp: its row in axis_qp[row_axis]
+  Eigen::MatrixXi axis_rows;      // column a: the rows of qp in axis_qp[a], in order
+  int axis_row_count[2] = {0, 0};
+  Eigen::VectorXi axis_warm;      // the warm start of one axis QP
   // per axis, per sample: the known part of the ZMP target and the row offsets [m]
   Eigen::VectorXd e_zmp;      // N, Pzs x0 - known support centre, one axis at a time
   Eigen::VectorXd e_vel;      // N, Pvs x0 - v_ref, one axis at a time
   Eigen::VectorXd tmp;        // N
   Eigen::VectorXi warm_ids;   // capacity n: the warm start of the next solve
+  Eigen::VectorXi zmp_warm;   // 4 N flags: ZMP rows in the warm start, to hand over in order
   // the last solve's active inequality rows and the step ids they belonged to
   Eigen::VectorXi last_active_rows;  // capacity n
   int last_n_active = 0;
