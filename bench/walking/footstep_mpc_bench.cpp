@@ -11,11 +11,13 @@
 // - qp_only: the QP of each warm solve solved again cold with solveQp (factorizing the whole
 //   68-square H, as the MPC did before it factored one axis block), for the profile in
 //   docs/mpc.md;
-// - *_unpushed: the same walk without the pushes.
+// - *_unpushed: the same walk without the pushes;
+// - *_heading: the pushed walk along a heading of 0.3 rad, where the rotated rows mix the axes
+//   and the MPC solves one 68-variable QP instead of two 34-variable ones.
 // Counters: median, 99th percentile and worst solve [us] in wall-clock time, the same in the
 // thread's CPU time (cpu_*: without the time the thread waits for a core, which matters on a
 // shared machine), mean QP iterations and active rows, the share of solves with slack above
-// 1 mm.
+// 1 mm and the share solved as two axis QPs.
 // Run: build/bench/walking/footstep_mpc_bench --benchmark_repetitions=5
 //        --benchmark_report_aggregates_only=true   (one command line)
 #include <benchmark/benchmark.h>
@@ -44,20 +46,25 @@ double quantile(std::vector<double>& v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
 }
 
-void BM_FootstepMpcWalk(benchmark::State& state, Mode mode, double push) {
+void BM_FootstepMpcWalk(benchmark::State& state, Mode mode, double push, double heading) {
   const FootstepMpc mpc = makeFootstepMpc(defaultFootstepMpcDef());
   const int ticks = 330;  // 33 s, 30 steps, 5 pushes
   std::vector<double> us, cpu_us;
   us.reserve(ticks);
   cpu_us.reserve(ticks);
-  double iterations = 0.0, with_slack = 0.0, solves = 0.0, active = 0.0;
+  double iterations = 0.0, with_slack = 0.0, solves = 0.0, active = 0.0, separated = 0.0;
   QpWorkspace qp_ws = makeQpWorkspace({mpc.n_variables, 0, mpc.n_inequalities});
   QpResult qp_r = makeQpResult({mpc.n_variables, 0, mpc.n_inequalities});
   for (auto _ : state) {
-    testing::MpcWalker w(mpc, SolePose2{{0.0, 0.1}, 0.0}, SolePose2{{0.0, -0.1}, 0.0},
+    // the walk along the heading: along world x the QP separates into its axes, along any
+    // other heading every row mixes them
+    const Eigen::Rotation2Dd R(heading);
+    testing::MpcWalker w(mpc, SolePose2{R * Eigen::Vector2d(0.0, 0.1), heading},
+                         SolePose2{R * Eigen::Vector2d(0.0, -0.1), heading},
                          Eigen::Vector2d::Zero(), 0.5);
-    w.in.v_WComRef << 0.2, 0.0;
-    w.in.wall = WallLine{{0.0, 0.7}, {0.0, -1.0}};
+    w.heading = heading;
+    w.in.v_WComRef = R * Eigen::Vector2d(0.2, 0.0);
+    w.in.wall = WallLine{R * Eigen::Vector2d(0.0, 0.7), R * Eigen::Vector2d(0.0, -1.0)};
     w.freeze_before = 0.2;
     us.clear();
     cpu_us.clear();
@@ -70,7 +77,10 @@ void BM_FootstepMpcWalk(benchmark::State& state, Mode mode, double push) {
       w.in.fixed_slack_samples = n_d;
       w.in.warm_start = mode != Mode::Cold;
       // sideways pushes, alternately away from the wall and towards it
-      if (k % 66 == 20) w.in.x0_W(1, 1) += (k / 66) % 2 == 0 ? -push : push;
+      if (k % 66 == 20) {
+        const Eigen::Vector2d dv = R * Eigen::Vector2d(0.0, (k / 66) % 2 == 0 ? -push : push);
+        w.in.x0_W.row(1) += dv.transpose();
+      }
       const double c0 = threadCpuUs();
       const auto t0 = std::chrono::steady_clock::now();
       solveFootstepMpc(mpc, w.in, w.ws, w.res);
@@ -91,6 +101,7 @@ void BM_FootstepMpcWalk(benchmark::State& state, Mode mode, double push) {
         iterations += w.res.iterations;
       }
       with_slack += w.res.max_slack > 1e-3;
+      separated += w.res.separated;
       active += w.res.n_active;
       n_d = w.res.max_slack > 1e-3 ? std::max(0, n_d - 1) : 3;
       solves += 1.0;
@@ -110,13 +121,22 @@ void BM_FootstepMpcWalk(benchmark::State& state, Mode mode, double push) {
   state.counters["iterations"] = iterations / solves;
   state.counters["slack_share"] = with_slack / solves;
   state.counters["active_rows"] = active / solves;
+  state.counters["separated_share"] = separated / solves;
 }
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm, Mode::Warm, 0.4)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold, Mode::Cold, 0.4)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, qp_only, Mode::QpOnly, 0.4)->Unit(benchmark::kMillisecond);
-// the same walk without pushes: no slack is needed
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm_unpushed, Mode::Warm, 0.0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold_unpushed, Mode::Cold, 0.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm, Mode::Warm, 0.4, 0.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold, Mode::Cold, 0.4, 0.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, qp_only, Mode::QpOnly, 0.4, 0.0)
+    ->Unit(benchmark::kMillisecond);
+// the same walk without the pushes: no slack is needed
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm_unpushed, Mode::Warm, 0.0, 0.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold_unpushed, Mode::Cold, 0.0, 0.0)
+    ->Unit(benchmark::kMillisecond);
+// the pushed walk along a heading of 0.3 rad: the axes mix, one 68-variable QP
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm_heading, Mode::Warm, 0.4, 0.3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold_heading, Mode::Cold, 0.4, 0.3)
+    ->Unit(benchmark::kMillisecond);
 
 // the 1 kHz read of the first period
 void BM_FootstepMpcRead(benchmark::State& state) {

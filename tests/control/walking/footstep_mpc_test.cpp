@@ -276,15 +276,20 @@ TEST(FootstepMpc, RandomStatesSatisfyKktAndEveryConstraint) {
       in = walk_states[static_cast<std::size_t>(trial / 2) % walk_states.size()];
       in.x0_W(1, 0) += 0.02 * U(rng);
       in.x0_W(1, 1) += 0.02 * U(rng);
-      for (auto& st : in.steps) st.yaw += 0.2 * U(rng);
       in.fixed_slack_samples = static_cast<int>(3.0 * (1.0 + U(rng)));
-      in = rotated(in, M_PI * U(rng));
+      // every other one as walked, along x beside a wall along x: no row mixes the axes and
+      // the QP is solved as two axis QPs; the rest turned and with turning steps
+      if (trial % 4 == 2) {
+        for (auto& st : in.steps) st.yaw += 0.2 * U(rng);
+        in = rotated(in, M_PI * U(rng));
+      }
     } else {
       in = randomInput(mpc, rng);
     }
     in.warm_start = trial % 3 != 0;
     solveFootstepMpc(mpc, in, ws, r);
     ASSERT_EQ(r.status, FootstepMpcStatus::Optimal) << trial;
+    EXPECT_EQ(r.separated, trial % 4 == 0) << trial;
     // KKT of the QP that was solved, with its multipliers; complementarity relative to the
     // multipliers, which reach w_S |S| ~ 1e5 on rows whose slack is rounding
     const testing::KktResiduals k = testing::kktResiduals(ws.qp, ws.qp_result);
@@ -323,6 +328,43 @@ TEST(FootstepMpc, RandomStatesSatisfyKktAndEveryConstraint) {
   EXPECT_GT(without_slack, 50);
   RecordProperty("worst_relative_stationarity", std::to_string(worst_stationarity));
   RecordProperty("worst_relative_complementarity", std::to_string(worst_complementarity));
+}
+
+// the two axis QPs give the whole QP's optimum: the same point and cost as solving the whole
+// 68-variable QP in one, and multipliers that satisfy its KKT conditions
+TEST(FootstepMpc, AxisQpsSolveTheWholeQp) {
+  const FootstepMpc& mpc = defaultMpc();
+  MpcWalker w(mpc, pose(0, 0.1), pose(0, -0.1), {0.0, 0.0}, 0.5);
+  w.in.v_WComRef << 0.2, 0.0;
+  w.in.wall = WallLine{{0.0, 0.5}, {0.0, -1.0}};
+  QpWorkspace qws = makeQpWorkspace(dimsOf(w.ws.qp));
+  QpResult whole = makeQpResult(dimsOf(w.ws.qp));
+  int separated = 0;
+  for (int k = 0; k < 60; ++k) {
+    w.prepare();
+    if (k % 20 == 10) w.in.x0_W(1, 1) += 0.3;  // and some with slack
+    w.solve();
+    ASSERT_EQ(w.res.status, FootstepMpcStatus::Optimal) << k;
+    separated += w.res.separated;
+    solveQp(w.ws.qp, mpc.def.qp, qws, whole);
+    ASSERT_EQ(whole.status, QpStatus::Optimal) << k;
+    const QpResult& parts = w.ws.qp_result;
+    EXPECT_LT((parts.x - whole.x).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + whole.x.cwiseAbs().maxCoeff()))
+        << k;
+    EXPECT_NEAR(parts.objective, whole.objective, 1e-9 * (1.0 + std::abs(whole.objective))) << k;
+    // the multipliers need not be equal (degenerate active rows, e.g. a capture row and a
+    // ZMP row of the last sample, share the load in any proportion), but they must be
+    // multipliers of the whole QP
+    const testing::KktResiduals kkt = testing::kktResiduals(w.ws.qp, parts);
+    const double scale = 1.0 + w.ws.qp.g.lpNorm<Eigen::Infinity>() +
+                         w.ws.qp.H.lpNorm<Eigen::Infinity>();
+    EXPECT_LE(kkt.stationarity, 1e-9 * scale) << k;
+    EXPECT_LE(kkt.primal, 1e-9) << k;
+    EXPECT_LE(kkt.dual, 1e-12) << k;
+    EXPECT_LE(kkt.complementarity, 1e-12 * (1.0 + parts.y_in.lpNorm<Eigen::Infinity>())) << k;
+    w.advance();
+  }
+  EXPECT_EQ(separated, 60);
 }
 
 // the optimum is the minimum: no feasible perturbation of it lowers the cost

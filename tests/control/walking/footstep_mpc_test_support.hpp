@@ -20,6 +20,7 @@ struct MpcWalker {
   double single_support = 1.0;  // [s]
   double double_support = 0.1;  // [s]
   double freeze_before = 0.0;   // freeze step 0 this long before its touchdown [s]
+  double heading = 0.0;         // the yaw of every step [rad]
   double t = 0.0;               // [s]
   double t_transfer = 0.0;      // the next weight transfer, absolute [s]
   Side stance = Side::Right;    // the foot carrying the weight now
@@ -51,7 +52,7 @@ struct MpcWalker {
     for (std::size_t j = 0; j < tt.size(); ++j) tt[j] = t_transfer - t + cycle() * j;
     setWalkingSchedule(*mpc, stance, tt, in);
     for (int j = 0; j < in.num_steps; ++j) {
-      in.steps[static_cast<std::size_t>(j)].yaw = 0.0;
+      in.steps[static_cast<std::size_t>(j)].yaw = heading;
       in.steps[static_cast<std::size_t>(j)].id = next_id + j;
     }
     // the landing foot is on the ground from t_transfer - double_support on
@@ -80,7 +81,7 @@ struct MpcWalker {
     t += mpc->def.period;
     if (t >= t_transfer - 1e-9) {
       const Side landed = otherSide(stance);
-      in.sole[index(landed)] = SolePose2{res.p_WStep.col(0), 0.0};
+      in.sole[index(landed)] = SolePose2{res.p_WStep.col(0), heading};
       stance = landed;
       t_transfer += cycle();
       ++next_id;
