@@ -12,8 +12,10 @@
 //   68-square H, as the MPC did before it factored one axis block), for the profile in
 //   docs/mpc.md;
 // - *_unpushed: the same walk without the pushes;
-// - *_heading: the pushed walk along a heading of 0.3 rad, where the rotated rows mix the axes
-//   and the MPC solves one 68-variable QP instead of two 34-variable ones.
+// - *_heading: the pushed walk along a heading of 0.3 rad (the MPC turns it into the heading's
+//   frame, where it separates again);
+// - *_splayed: the pushed walk with the left feet turned by +0.1 rad and the right by -0.1 rad,
+//   where the rows mix the axes and the MPC solves one 68-variable QP instead of two of 34.
 // Counters: median, 99th percentile and worst solve [us] in wall-clock time, the same in the
 // thread's CPU time (cpu_*: without the time the thread waits for a core, which matters on a
 // shared machine), mean QP iterations and active rows, the share of solves with slack above
@@ -46,7 +48,8 @@ double quantile(std::vector<double>& v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
 }
 
-void BM_FootstepMpcWalk(benchmark::State& state, Mode mode, double push, double heading) {
+void BM_FootstepMpcWalk(benchmark::State& state, Mode mode, double push, double heading,
+                        double splay) {
   const FootstepMpc mpc = makeFootstepMpc(defaultFootstepMpcDef());
   const int ticks = 330;  // 33 s, 30 steps, 5 pushes
   std::vector<double> us, cpu_us;
@@ -56,13 +59,14 @@ void BM_FootstepMpcWalk(benchmark::State& state, Mode mode, double push, double 
   QpWorkspace qp_ws = makeQpWorkspace({mpc.n_variables, 0, mpc.n_inequalities});
   QpResult qp_r = makeQpResult({mpc.n_variables, 0, mpc.n_inequalities});
   for (auto _ : state) {
-    // the walk along the heading: along world x the QP separates into its axes, along any
-    // other heading every row mixes them
+    // the walk along the heading (solved in the heading's frame, as two axis QPs), its feet
+    // splayed by +-splay (the yaws differ: one QP)
     const Eigen::Rotation2Dd R(heading);
-    testing::MpcWalker w(mpc, SolePose2{R * Eigen::Vector2d(0.0, 0.1), heading},
-                         SolePose2{R * Eigen::Vector2d(0.0, -0.1), heading},
+    testing::MpcWalker w(mpc, SolePose2{R * Eigen::Vector2d(0.0, 0.1), heading + splay},
+                         SolePose2{R * Eigen::Vector2d(0.0, -0.1), heading - splay},
                          Eigen::Vector2d::Zero(), 0.5);
     w.heading = heading;
+    w.splay = splay;
     w.in.v_WComRef = R * Eigen::Vector2d(0.2, 0.0);
     w.in.wall = WallLine{R * Eigen::Vector2d(0.0, 0.7), R * Eigen::Vector2d(0.0, -1.0)};
     w.freeze_before = 0.2;
@@ -123,19 +127,24 @@ void BM_FootstepMpcWalk(benchmark::State& state, Mode mode, double push, double 
   state.counters["active_rows"] = active / solves;
   state.counters["separated_share"] = separated / solves;
 }
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm, Mode::Warm, 0.4, 0.0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold, Mode::Cold, 0.4, 0.0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, qp_only, Mode::QpOnly, 0.4, 0.0)
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm, Mode::Warm, 0.4, 0.0, 0.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold, Mode::Cold, 0.4, 0.0, 0.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, qp_only, Mode::QpOnly, 0.4, 0.0, 0.0)
     ->Unit(benchmark::kMillisecond);
 // the same walk without the pushes: no slack is needed
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm_unpushed, Mode::Warm, 0.0, 0.0)
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm_unpushed, Mode::Warm, 0.0, 0.0, 0.0)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold_unpushed, Mode::Cold, 0.0, 0.0)
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold_unpushed, Mode::Cold, 0.0, 0.0, 0.0)
     ->Unit(benchmark::kMillisecond);
-// the pushed walk along a heading of 0.3 rad: the axes mix, one 68-variable QP
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm_heading, Mode::Warm, 0.4, 0.3)
+// the pushed walk along a heading of 0.3 rad: solved in the heading's frame
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm_heading, Mode::Warm, 0.4, 0.3, 0.0)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold_heading, Mode::Cold, 0.4, 0.3)
+// the pushed walk with the feet splayed by +-0.1 rad: the rows mix the axes, one QP
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, warm_splayed, Mode::Warm, 0.4, 0.0, 0.1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FootstepMpcWalk, cold_splayed, Mode::Cold, 0.4, 0.0, 0.1)
     ->Unit(benchmark::kMillisecond);
 
 // the 1 kHz read of the first period

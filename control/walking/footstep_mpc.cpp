@@ -118,7 +118,9 @@ bool sizedFor(const FootstepMpc& mpc, const FootstepMpcWorkspace& ws) {
          ws.axis_factor.U.rows() == mpc.def.samples + mpc.def.max_steps &&
          ws.factor.J0.rows() == mpc.n_variables && ws.zmp_warm.size() == 4 * mpc.def.samples &&
          ws.axis_qp_factor.J0.rows() == axisVariables(mpc) &&
-         ws.row_axis.size() == mpc.n_inequalities;
+         ws.row_axis.size() == mpc.n_inequalities &&
+         ws.frame_input.support.size() == mpc.def.samples &&
+         static_cast<int>(ws.frame_input.steps.size()) == mpc.def.max_steps;
 }
 
 bool sizedFor(const FootstepMpc& mpc, const FootstepMpcResult& r) {
@@ -267,6 +269,68 @@ void solveSeparated(const FootstepMpc& mpc, int n_warm, FootstepMpcWorkspace& ws
     out.objective += r.objective;
   }
   for (int j = out.n_active; j < out.active.size(); ++j) out.active(j) = -1;
+}
+
+// the yaw every foot in the rows shares (the soles the schedule and the reach use, and every
+// previewed step), if they share one exactly
+bool commonYaw(const FootstepMpcInput& in, double& yaw) {
+  bool have = false;
+  const auto same = [&](double y) {
+    if (!have) {
+      yaw = y;
+      have = true;
+    }
+    return y == yaw;
+  };
+  const auto soleYaw = [&](int ref) {
+    return in.sole[ref == kMpcLeftSole ? index(Side::Left) : index(Side::Right)].yaw;
+  };
+  for (int k = 0; k < in.support.size(); ++k) {
+    if (in.support(k) < 0 && !same(soleYaw(in.support(k)))) return false;
+  }
+  for (int j = 0; j < in.num_steps; ++j) {
+    const FootstepMpcStep& st = in.steps[static_cast<std::size_t>(j)];
+    if (!same(st.yaw)) return false;
+    if (st.reach_from < 0 && !same(soleYaw(st.reach_from))) return false;
+  }
+  return have;
+}
+
+// `in` with every point and direction turned by `angle` and `angle` added to every yaw, into
+// `out` without allocating (out was made by makeFootstepMpcInput): the input seen from a frame
+// turned by -angle. A wall normal within 1e-12 of an axis is put on it, so that a wall along the
+// heading keeps its rows on one axis (moving the face by 1e-12 of its distance at most).
+void turnInput(const FootstepMpcInput& in, double angle, FootstepMpcInput& out) {
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(angle).toRotationMatrix();
+  out.t = in.t;
+  for (int r = 0; r < 3; ++r) {
+    const Eigen::Vector2d v = in.x0_W.row(r).transpose();
+    out.x0_W.row(r) = (R * v).transpose();
+  }
+  out.v_WComRef = R * in.v_WComRef;
+  for (int s = 0; s < 2; ++s) out.sole[s] = SolePose2{R * in.sole[s].p_W, in.sole[s].yaw + angle};
+  out.support = in.support;
+  out.num_steps = in.num_steps;
+  for (int j = 0; j < in.num_steps; ++j) {
+    const std::size_t jj = static_cast<std::size_t>(j);
+    out.steps[jj] = in.steps[jj];
+    out.steps[jj].yaw = in.steps[jj].yaw + angle;
+  }
+  out.wall.reset();
+  if (in.wall) {
+    Eigen::Vector2d n = R * in.wall->n_W;
+    for (int a = 0; a < 2; ++a) {
+      if (std::abs(n(a)) < 1e-12) {
+        n(a) = 0.0;
+        n(1 - a) = n(1 - a) > 0.0 ? 1.0 : -1.0;
+      }
+    }
+    out.wall = WallLine{R * in.wall->p_W, n};
+  }
+  out.fixed_slack_samples = in.fixed_slack_samples;
+  out.frozen_first_step_p_W.reset();
+  if (in.frozen_first_step_p_W) out.frozen_first_step_p_W = R * *in.frozen_first_step_p_W;
+  out.warm_start = in.warm_start;
 }
 
 }  // namespace
@@ -472,6 +536,7 @@ FootstepMpcWorkspace makeFootstepMpcWorkspace(const FootstepMpc& mpc) {
   ws.row_local = Eigen::VectorXi::Zero(mpc.n_inequalities);
   ws.axis_rows = Eigen::MatrixXi::Zero(axisRowCapacity(mpc), 2);
   ws.axis_warm = Eigen::VectorXi::Zero(axis_dims.n);
+  ws.frame_input = makeFootstepMpcInput(mpc);
   ws.qp_result = makeQpResult(dims);
   ws.e_zmp = Eigen::VectorXd::Zero(N);
   ws.e_vel = Eigen::VectorXd::Zero(N);
@@ -483,7 +548,7 @@ FootstepMpcWorkspace makeFootstepMpcWorkspace(const FootstepMpc& mpc) {
   return ws;
 }
 
-void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
+void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
                       FootstepMpcWorkspace& ws, FootstepMpcResult& out) {
   out.invalid_field = nullptr;
   if (!sizedFor(mpc, out)) {
@@ -497,19 +562,26 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
   out.n_active = 0;
   out.objective = 0.0;
   out.separated = false;
-  out.num_steps = in.num_steps;
+  out.num_steps = world_in.num_steps;
   if (!sizedFor(mpc, ws)) {
     out.status = FootstepMpcStatus::InvalidInput;
     out.invalid_field = "workspace";
     return;
   }
-  if (const char* field = inputProblem(mpc, in)) {
+  if (const char* field = inputProblem(mpc, world_in)) {
     out.status = FootstepMpcStatus::InvalidInput;
     out.qp_status = QpStatus::InvalidInput;
     out.invalid_field = field;
     ws.has_last = false;
     return;
   }
+  // every foot at one heading theta != 0: solve in the frame turned by theta, where every yaw
+  // is 0 and the rows need not mix the axes (the problem is rotation invariant: norms in the
+  // cost, geometry in the rows); the plan is turned back at the end
+  double theta = 0.0;
+  const bool turned = commonYaw(world_in, theta) && theta != 0.0;
+  if (turned) turnInput(world_in, -theta, ws.frame_input);
+  const FootstepMpcInput& in = turned ? ws.frame_input : world_in;
   const FootstepMpcDef& def = mpc.def;
   const int N = def.samples;
   const int M = def.max_steps;
@@ -777,8 +849,20 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& in,
     ws.tmp.noalias() += mpc.Pzu * U;
     out.p_WZmp.row(a) = ws.tmp.transpose();
   }
+  if (turned) {
+    // back to the world; a frozen step reports exactly the position it was given
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(theta).toRotationMatrix();
+    for (Eigen::Matrix2Xd* m : {&out.jerk_W, &out.p_WStep, &out.slack_W, &out.p_WCom,
+                                &out.v_WCom, &out.a_WCom, &out.p_WZmp}) {
+      for (int c = 0; c < m->cols(); ++c) {
+        const Eigen::Vector2d v = m->col(c);
+        m->col(c) = R * v;
+      }
+    }
+    if (world_in.frozen_first_step_p_W) out.p_WStep.col(0) = *world_in.frozen_first_step_p_W;
+  }
   for (int k = 0; k < N; ++k) out.max_slack = std::max(out.max_slack, out.slack_W.col(k).norm());
-  out.x0_W = in.x0_W;
+  out.x0_W = world_in.x0_W;
   out.jerk0_W = out.jerk_W.col(0);
 }
 

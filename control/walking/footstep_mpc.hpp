@@ -15,7 +15,9 @@
 // Decision vector (n = 2 (N + M) + 2 N, M = def.max_steps):
 //     [Ux (N), Fx (M), Uy (N), Fy (M), sigma_x,1, sigma_y,1, ..., sigma_x,N, sigma_y,N]
 // the jerks, the landing positions of the previewed steps (their yaws come from the plan) and
-// the slack S_i of every sample. Cost (the x and y parts are identical in form and decoupled):
+// the slack of every sample, scaled: sigma = sqrt(w_S) S, so that the slack's block of the
+// Hessian is the identity whatever w_S (a huge w_S, nearly hard bounds, keeps H well
+// conditioned). Cost (the x and y parts are identical in form and decoupled):
 //     alpha/2 |Cd - v_ref|^2 + beta/2 |Z - Zc|^2 + gamma/2 |U|^2 + w_S/2 |S|^2
 // where Zc(i) is the centre of the support rectangle of sample i's foot (linear in that foot's
 // position, since its yaw is known). Constraints, all linear:
@@ -25,12 +27,34 @@
 //  - S_i = 0 for the first N_D samples (the time the hand needs to reach the wall);
 //  - each previewed step inside the kinematic reach polygon of footstep_checks.hpp, in the
 //    frame of its previous foot, mirrored for its side (4 rows, linear in both positions);
-//  - each previewed step at least wall_clearance from the wall's face (1 row).
+//  - each previewed step at least wall_clearance from the wall's face (1 row);
+//  - added here, not in Herdt 2010 (def.capture_constraint): the DCM xi = c + cd / w at sample N
+//    inside the last support foot's sole or the reach of the next step from it, in a box in
+//    that foot's frame, and at least wall_clearance from the wall (5 rows). Pzu is invertible,
+//    so without a terminal condition every ZMP trajectory is feasible: the plan may let the CoM
+//    diverge inside the horizon, N_D = N could never be infeasible, and the slack would only
+//    trade cost against cost. With it, slack is what the steps cannot do: it must be non-zero
+//    when the steps cannot capture the CoM.
+// A quadratic penalty is not exact: where a bound binds, S = lambda / w_S is small but not zero
+// (at most 0.4 um in steady walking at w_S = 1e6, 5 um while starting from rest, against
+// centimetres when the steps cannot capture); judge "slack needed" with a threshold (the
+// tests and the benchmark use 1 mm).
 //
 // Fixed quantities stay in the decision vector so that every size is fixed at creation: a
 // step slot beyond num_steps, a frozen step and a slack with i <= N_D are substituted by their
-// value in the cost and the rows, which leaves the variable decoupled (its own unit or w_S
-// diagonal, zero gradient, zero columns) at exactly its value; the result reports the value.
+// value in the cost and the rows, which leaves the variable decoupled (its own unit
+// diagonal, zero gradient, zero columns) at zero; the result reports the value.
+//
+// Solving: H = blkdiag(H_a, H_a, I) with H_a the (N + M)-square block of one axis, so its
+// factor is assembled from H_a's (solveQpFactored) instead of factorizing the 68-square H.
+// When every foot in the rows has the same yaw theta, the problem is solved in the frame turned
+// by theta (it is rotation invariant: norms in the cost, geometry in the rows) and the plan
+// turned back. When then no row mixes the axes (every yaw 0 there, the wall facing along an
+// axis: a straight walk along any heading beside a wall along it) the QP is solved as its two
+// axis QPs of 2 N + M variables each, about a quarter of the work each; otherwise (turning or
+// splayed steps) as one QP. The warm start is the last active set, the ZMP rows moved
+// back by the periods elapsed since the last solve (from input.t) and the step rows following
+// their step's id.
 //
 // Schedule: input.support(i - 1) says which foot carries sample i (time iT after x0): one of the
 // two soles where they stand now (kMpcLeftSole, kMpcRightSole) or previewed step j >= 0. The
@@ -224,6 +248,8 @@ FootstepMpcResult makeFootstepMpcResult(const FootstepMpc& mpc);
 /// Scratch of the solver, sized once: the QP, its workspace and result, and the last active
 /// set for the warm start. One workspace per MPC instance; not shared by concurrent solves.
 struct FootstepMpcWorkspace {
+  // the input seen from its feet's common heading, when they share one (see solveFootstepMpc)
+  FootstepMpcInput frame_input;
   QpProblem qp;
   QpWorkspace qp_workspace;
   QpResult qp_result;

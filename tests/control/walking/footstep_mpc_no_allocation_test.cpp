@@ -3,6 +3,8 @@
 // counts heap allocations.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "control/walking/footstep_mpc.hpp"
 #include "tests/control/walking/footstep_mpc_test_support.hpp"
 #include "tests/support/counting_allocator.hpp"
@@ -13,13 +15,22 @@ namespace {
 using pushsim::testing::allocationsDuring;
 
 // a walk on the model beside a wall, with warm starts, a step frozen before each touchdown,
-// N_D changing and a push that needs slack: every branch of the solve, counted
-TEST(FootstepMpcNoAllocation, SolveAndReadDoNotAllocate) {
+// N_D changing and a push that needs slack: every branch of the solve, counted, along x (two
+// axis QPs), along a heading (the same in the heading's frame) and with splayed feet (the
+// whole QP)
+class FootstepMpcNoAllocationWalk : public ::testing::TestWithParam<std::pair<double, double>> {};
+
+TEST_P(FootstepMpcNoAllocationWalk, SolveAndReadDoNotAllocate) {
+  const auto [heading, splay] = GetParam();
   const FootstepMpc mpc = makeFootstepMpc(defaultFootstepMpcDef());
-  testing::MpcWalker w(mpc, SolePose2{{0.0, 0.1}, 0.0}, SolePose2{{0.0, -0.1}, 0.0},
+  const Eigen::Rotation2Dd R(heading);
+  testing::MpcWalker w(mpc, SolePose2{R * Eigen::Vector2d(0.0, 0.1), heading + splay},
+                       SolePose2{R * Eigen::Vector2d(0.0, -0.1), heading - splay},
                        Eigen::Vector2d::Zero(), 0.5);
-  w.in.v_WComRef << 0.2, 0.0;
-  w.in.wall = WallLine{{0.0, 0.6}, {0.0, -1.0}};
+  w.heading = heading;
+  w.splay = splay;
+  w.in.v_WComRef = R * Eigen::Vector2d(0.2, 0.0);
+  w.in.wall = WallLine{R * Eigen::Vector2d(0.0, 0.6), R * Eigen::Vector2d(0.0, -1.0)};
   w.freeze_before = 0.2;
   // the first solve outside the count (nothing is lazily sized, but keep the count to ticks)
   w.tick();
@@ -29,7 +40,7 @@ TEST(FootstepMpcNoAllocation, SolveAndReadDoNotAllocate) {
     for (int k = 0; k < 60; ++k) {
       w.prepare();
       w.in.fixed_slack_samples = k % 5;
-      if (k == 30) w.in.x0_W(1, 1) += 1.0;  // a push to the left
+      if (k == 30) w.in.x0_W.row(1) += (R * Eigen::Vector2d(0.0, 1.0)).transpose();  // a push
       w.solve();
       optimal += w.res.status == FootstepMpcStatus::Optimal;
       with_slack += w.res.max_slack > 1e-3;
@@ -44,6 +55,10 @@ TEST(FootstepMpcNoAllocation, SolveAndReadDoNotAllocate) {
   EXPECT_GT(with_slack, 0);
   EXPECT_TRUE(p_sum.allFinite());
 }
+
+INSTANTIATE_TEST_SUITE_P(AlongXAlongAHeadingSplayed, FootstepMpcNoAllocationWalk,
+                         ::testing::Values(std::pair{0.0, 0.0}, std::pair{0.4, 0.0},
+                                           std::pair{0.0, 0.1}));
 
 // failures are statuses without allocation too
 TEST(FootstepMpcNoAllocation, InfeasibleAndInvalidSolvesDoNotAllocate) {

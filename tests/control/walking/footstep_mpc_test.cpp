@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -24,6 +25,13 @@ const FootstepMpc& defaultMpc() {
 }
 
 SolePose2 pose(double x, double y, double yaw = 0.0) { return SolePose2{{x, y}, yaw}; }
+
+// a number for RecordProperty, in %g
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
 
 // --- the model ------------------------------------------------------------------------
 
@@ -292,11 +300,14 @@ TEST(FootstepMpc, RandomStatesSatisfyKktAndEveryConstraint) {
     EXPECT_EQ(r.separated, trial % 4 == 0) << trial;
     // KKT of the QP that was solved, with its multipliers; complementarity relative to the
     // multipliers, which reach w_S |S| ~ 1e5 on rows whose slack is rounding
+    // the stationarity residual relative to the size of its terms: H x + g = C' y
     const testing::KktResiduals k = testing::kktResiduals(ws.qp, ws.qp_result);
-    const double scale = 1.0 + ws.qp.g.lpNorm<Eigen::Infinity>() +
-                         ws.qp.H.lpNorm<Eigen::Infinity>();
     const double y_max = 1.0 + ws.qp_result.y_in.lpNorm<Eigen::Infinity>();
-    EXPECT_LE(k.stationarity, 1e-9 * scale) << trial;
+    const double scale = 1.0 + ws.qp.g.lpNorm<Eigen::Infinity>() +
+                         ws.qp.H.lpNorm<Eigen::Infinity>() *
+                             ws.qp_result.x.lpNorm<Eigen::Infinity>() +
+                         ws.qp.C_in.lpNorm<Eigen::Infinity>() * y_max;
+    EXPECT_LE(k.stationarity, 1e-12 * scale) << trial;
     EXPECT_LE(k.primal, 1e-9) << trial;
     EXPECT_LE(k.dual, 1e-12) << trial;
     EXPECT_LE(k.complementarity, 1e-12 * y_max) << trial;
@@ -326,8 +337,8 @@ TEST(FootstepMpc, RandomStatesSatisfyKktAndEveryConstraint) {
   // the random states span both regimes
   EXPECT_GT(with_slack, 50);
   EXPECT_GT(without_slack, 50);
-  RecordProperty("worst_relative_stationarity", std::to_string(worst_stationarity));
-  RecordProperty("worst_relative_complementarity", std::to_string(worst_complementarity));
+  RecordProperty("worst_relative_stationarity", num(worst_stationarity));
+  RecordProperty("worst_relative_complementarity", num(worst_complementarity));
 }
 
 // the two axis QPs give the whole QP's optimum: the same point and cost as solving the whole
@@ -365,6 +376,61 @@ TEST(FootstepMpc, AxisQpsSolveTheWholeQp) {
     w.advance();
   }
   EXPECT_EQ(separated, 60);
+}
+
+// The problem is rotation invariant: the walk along a heading of 0.7 rad beside a wall along
+// it, pushed once, is the walk along x turned (to rounding), and it is solved in the heading's
+// frame as two axis QPs. With splayed feet (left +0.1 rad, right -0.1 rad) the yaws differ and
+// the whole QP is solved, turned or not alike.
+TEST(FootstepMpc, AWalkAlongAHeadingIsTheWalkAlongXTurned) {
+  const FootstepMpc& mpc = defaultMpc();
+  for (double splay : {0.0, 0.1}) {
+    const double heading = 0.7;
+    const Eigen::Rotation2Dd R(heading);
+    MpcWalker a(mpc, pose(0, 0.1, splay), pose(0, -0.1, -splay), {0.0, 0.0}, 0.5);
+    MpcWalker b(mpc, SolePose2{R * Eigen::Vector2d(0, 0.1), heading + splay},
+                SolePose2{R * Eigen::Vector2d(0, -0.1), heading - splay}, {0.0, 0.0}, 0.5);
+    a.splay = b.splay = splay;
+    b.heading = heading;
+    a.freeze_before = b.freeze_before = 0.2;
+    a.in.v_WComRef << 0.2, 0.05;
+    b.in.v_WComRef = R * a.in.v_WComRef;
+    a.in.wall = WallLine{{0.0, 0.6}, {0.0, -1.0}};
+    b.in.wall = WallLine{R * a.in.wall->p_W, R * a.in.wall->n_W};
+    for (int k = 0; k < 60; ++k) {
+      a.prepare();
+      b.prepare();
+      if (k == 25) {
+        a.in.x0_W(1, 1) += 0.3;
+        b.in.x0_W.row(1) += (R * Eigen::Vector2d(0.0, 0.3)).transpose();
+      }
+      a.solve();
+      b.solve();
+      ASSERT_EQ(a.res.status, FootstepMpcStatus::Optimal) << k;
+      ASSERT_EQ(b.res.status, FootstepMpcStatus::Optimal) << k;
+      EXPECT_EQ(a.res.separated, splay == 0.0);
+      EXPECT_EQ(b.res.separated, splay == 0.0);
+      for (int j = 0; j < a.in.num_steps; ++j) {
+        EXPECT_LT((R * a.res.p_WStep.col(j) - b.res.p_WStep.col(j)).norm(), 1e-9) << k;
+      }
+      for (int i = 0; i < mpc.def.samples; ++i) {
+        EXPECT_LT((R * a.res.p_WCom.col(i) - b.res.p_WCom.col(i)).norm(), 1e-9) << k;
+        EXPECT_LT((R * a.res.p_WZmp.col(i) - b.res.p_WZmp.col(i)).norm(), 1e-9) << k;
+        EXPECT_LT((R * a.res.slack_W.col(i) - b.res.slack_W.col(i)).norm(), 1e-9) << k;
+      }
+      EXPECT_NEAR(a.res.max_slack, b.res.max_slack, 1e-9);
+      // and in its own terms, in the world
+      expectStepsAllowed(mpc, b.in, b.res, 1e-9);
+      for (int i = 0; i < mpc.def.samples; ++i) EXPECT_LE(zmpViolation(mpc, b.in, b.res, i), 1e-9);
+      EXPECT_LE(captureViolation(mpc, b.in, b.res), 1e-9);
+      if (b.in.frozen_first_step_p_W) {
+        EXPECT_EQ(b.res.p_WStep.col(0), *b.in.frozen_first_step_p_W);
+      }
+      a.advance();
+      b.advance();
+    }
+    EXPECT_GE(b.touchdowns, 4);
+  }
 }
 
 // the optimum is the minimum: no feasible perturbation of it lowers the cost
@@ -476,7 +542,8 @@ TEST(FootstepMpc, ConstantVelocityReferenceIsReachedWhileStepping) {
     EXPECT_LE(s.horizon_mean_y, 0.72 * s.width / 1.6) << v_ref;
     // steady walking needs no slack (what there is, is the penalty's S = lambda / w_S)
     EXPECT_LT(s.max_slack, 1e-5) << v_ref;
-    RecordProperty("v_exec_over_v_ref_" + std::to_string(v_ref), std::to_string(s.v_exec / v_ref));
+    RecordProperty("v_exec_over_v_ref_" + num(v_ref), num(s.v_exec / v_ref));
+    RecordProperty("steady_max_slack_" + num(v_ref), num(s.max_slack));
   }
 }
 
@@ -541,6 +608,7 @@ TEST(FootstepMpc, AnUncapturableVelocityNeedsSlack) {
   solveFootstepMpc(mpc, in, ws, r);
   ASSERT_EQ(r.status, FootstepMpcStatus::Optimal);
   EXPECT_GT(r.max_slack, 0.01);  // centimetres, not the penalty's rounding
+  RecordProperty("pushed_max_slack", num(r.max_slack));
   // the steps are at their reach: the right foot as far right as... it is a left push, so
   // the second (left) step is pushed to its widest from the first
   expectStepsAllowed(mpc, in, r, 1e-9);
@@ -584,6 +652,8 @@ TEST(FootstepMpc, AHugeSlackWeightStillSolvesWithTheLeastSlack) {
   EXPECT_NO_THROW(solveFootstepMpc(hard, in, ws_hard, r_hard));
   ASSERT_EQ(r_hard.status, FootstepMpcStatus::Optimal) << toString(r_hard.status);
   EXPECT_GT(r_hard.max_slack, 0.005);
+  RecordProperty("max_slack_w1e6", num(r_normal.max_slack));
+  RecordProperty("max_slack_w1e12", num(r_hard.max_slack));
   // sum |S|^2 is what the hard weight minimizes first
   EXPECT_LE(r_hard.slack_W.squaredNorm(), r_normal.slack_W.squaredNorm() * (1.0 + 1e-6));
   for (int k = 0; k < hard.def.samples; ++k) EXPECT_LE(zmpViolation(hard, in, r_hard, k), 1e-7);

@@ -21,6 +21,7 @@ struct MpcWalker {
   double double_support = 0.1;  // [s]
   double freeze_before = 0.0;   // freeze step 0 this long before its touchdown [s]
   double heading = 0.0;         // the yaw of every step [rad]
+  double splay = 0.0;           // left feet turned by +splay, right feet by -splay [rad]
   double t = 0.0;               // [s]
   double t_transfer = 0.0;      // the next weight transfer, absolute [s]
   Side stance = Side::Right;    // the foot carrying the weight now
@@ -43,6 +44,7 @@ struct MpcWalker {
   }
 
   double cycle() const { return single_support + double_support; }
+  double yawOf(Side side) const { return heading + (side == Side::Left ? splay : -splay); }
 
   // fills the input for time t (the caller may change it before solve())
   void prepare() {
@@ -52,7 +54,8 @@ struct MpcWalker {
     for (std::size_t j = 0; j < tt.size(); ++j) tt[j] = t_transfer - t + cycle() * j;
     setWalkingSchedule(*mpc, stance, tt, in);
     for (int j = 0; j < in.num_steps; ++j) {
-      in.steps[static_cast<std::size_t>(j)].yaw = heading;
+      FootstepMpcStep& st = in.steps[static_cast<std::size_t>(j)];
+      st.yaw = yawOf(st.side);
       in.steps[static_cast<std::size_t>(j)].id = next_id + j;
     }
     // the landing foot is on the ground from t_transfer - double_support on
@@ -81,7 +84,7 @@ struct MpcWalker {
     t += mpc->def.period;
     if (t >= t_transfer - 1e-9) {
       const Side landed = otherSide(stance);
-      in.sole[index(landed)] = SolePose2{res.p_WStep.col(0), heading};
+      in.sole[index(landed)] = SolePose2{res.p_WStep.col(0), yawOf(landed)};
       stance = landed;
       t_transfer += cycle();
       ++next_id;
