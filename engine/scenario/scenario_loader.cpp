@@ -129,6 +129,13 @@ class Loader {
             ? resolve(robot.child("postures"))
             : (fs::path(s.urdf_path).parent_path() / "postures.yaml").string();
     s.posture_name = robot.getString("posture", "stand");
+    // the default file is an assumption of ours: say so, and what it must hold
+    if (!robot.has("postures") && !fs::exists(postures)) {
+      robot.child("urdf").fail("the robot has no postures file: robot.postures is not set and its default, '" +
+                               postures + "' (postures.yaml beside the URDF), does not exist; give robot.postures, "
+                               "a YAML map 'postures:' of named postures, each with support, base_position, "
+                               "base_orientation [w, x, y, z] and joints (assets/humanoid/postures.yaml is one)");
+    }
     const Posture posture = loadPosture(postures, s.posture_name, *s.model);
     hash_.addFile(postures);
     s.q0 = posture.q;

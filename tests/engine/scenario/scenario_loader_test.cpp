@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "tests/support/temp_dir.hpp"
 
 namespace pushsim::engine {
@@ -236,6 +238,20 @@ TEST(ScenarioLoader, MalformedYamlNamesTheLine) {
   const std::string msg = loadError(dir, robotBlock() + "world: {dt: 0.001\n");
   EXPECT_NE(msg.find("malformed YAML"), std::string::npos) << msg;
   EXPECT_NE(msg.find("s.yaml:"), std::string::npos) << msg;
+}
+
+// a URDF without postures.yaml beside it: the message names the default the loader looked for
+// and what the file must hold
+TEST(ScenarioLoader, AMissingDefaultPosturesFileSaysWhatItMustHold) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "robot");
+  std::filesystem::create_symlink(sourcePath("assets/humanoid/humanoid.urdf"), dir.path() / "robot" / "humanoid.urdf");
+  std::filesystem::create_directory_symlink(sourcePath("assets/humanoid/meshes"), dir.path() / "robot" / "meshes");
+  const std::string msg = loadError(dir, "robot:\n  urdf: robot/humanoid.urdf\n");
+  EXPECT_NE(msg.find("s.yaml:2:9: robot.urdf"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("robot.postures is not set"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("postures.yaml beside the URDF"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("base_orientation"), std::string::npos) << msg;
 }
 
 }  // namespace
