@@ -199,9 +199,16 @@ void capturePointBound(const engine::Scenario& scenario, const Eigen::Vector3d& 
 }
 
 MaxPushResult findMaxPush(const engine::Scenario& scenario, const MaxPushDef& def) {
-  if (!(def.max_impulse > 0.0) || !(def.tolerance > 0.0)) {
-    throw std::invalid_argument("maxpush: max impulse and tolerance must be > 0");
-  }
+  // an infinite time never ends a trial; NaN compares false everywhere
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("maxpush: ") + what);
+  };
+  require(std::isfinite(def.duration) && def.duration > 0.0, "--duration must be finite and > 0 [s]");
+  require(std::isfinite(def.start) && def.start >= 0.0, "--start must be finite and >= 0 [s]");
+  require(std::isfinite(def.settle) && def.settle > 0.0, "--settle must be finite and > 0 [s]");
+  require(std::isfinite(def.com_tolerance) && def.com_tolerance > 0.0, "--com-tolerance must be finite and > 0 [m]");
+  require(std::isfinite(def.max_impulse) && def.max_impulse > 0.0, "--max-impulse must be finite and > 0 [N s]");
+  require(std::isfinite(def.tolerance) && def.tolerance > 0.0, "--tolerance must be finite and > 0 [N s]");
   // check the set-up once before starting threads
   pushTrialScenario(scenario, def, 0.0);
   const int threads = def.threads > 0 ? def.threads

@@ -1,5 +1,7 @@
 #include "app/cli/run_command.hpp"
 
+#include <stdexcept>
+
 #include <unistd.h>
 
 #include <iostream>
@@ -21,6 +23,7 @@ struct RunArgs {
 };
 
 int runCommand(const RunArgs& args) {
+  if (args.out.empty()) throw std::invalid_argument("--out: an output folder is required, got an empty path");
   const engine::Scenario scenario = engine::loadScenario(args.scenario);
   SimLoop loop(scenario);
   RunOptions options;

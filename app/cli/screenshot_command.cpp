@@ -1,5 +1,7 @@
 #include "app/cli/screenshot_command.hpp"
 
+#include <cmath>
+
 #include <iostream>
 #include <memory>
 
@@ -19,6 +21,8 @@ struct ScreenshotArgs {
 };
 
 void screenshot(const ScreenshotArgs& args) {
+  // NaN passes CLI11's NonNegativeNumber and would render t = 0
+  if (!std::isfinite(args.at)) throw std::invalid_argument("--at: must be a finite time [s]");
   const engine::Scenario scenario = engine::loadScenario(args.scenario);
   if (args.at > scenario.duration) {
     throw engine::ScenarioError("--at " + std::to_string(args.at) + " s is after the end of " +

@@ -215,7 +215,8 @@ class Loader {
     w.expectMap({"dt", "substeps", "solver_iterations", "gravity", "collision_margin", "ground",
                  "wall", "contact_points"});
     def.dt = w.getDouble("dt", def.dt);
-    if (!(def.dt > 0.0 && def.dt <= 0.05)) w.child("dt").fail("must be a period in (0, 0.05] s");
+    // below 10 us (100 kHz) a run is millions of ticks per simulated second
+    if (!(def.dt >= 1e-5 && def.dt <= 0.05)) w.child("dt").fail("must be a period in [1e-5, 0.05] s");
     def.substeps = w.getInt("substeps", def.substeps);
     if (def.substeps < 1 || def.substeps > 100) w.child("substeps").fail("must be in 1..100");
     def.solver_iterations = w.getInt("solver_iterations", def.solver_iterations);

@@ -265,5 +265,31 @@ TEST(Cli, WalkingRunFootstepsPlotAndGainLibrary) {
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "gains" / "gain_distances.png"));
 }
 
+// numbers that would run forever or mean nothing are refused before anything runs (issue 18)
+TEST(Cli, NonFiniteTimesAndEmptyOutputsAreBadInput) {
+  TempDir dir;
+  const std::string stand = sourcePath("scenarios/stand.yaml");
+  for (const std::string args : {"--duration inf", "--start inf", "--settle nan", "--com-tolerance -1",
+                                  "--com-tolerance nan", "--max-impulse inf", "--tolerance 0"}) {
+    const Outcome o = runPushsim("maxpush " + stand + " --dir x " + args);
+    EXPECT_EQ(o.exit_code, 2) << args << "\n" << o.output;
+    const std::string option = args.substr(0, args.find(' '));
+    EXPECT_NE(o.output.find(option + " must be finite"), std::string::npos) << args << "\n" << o.output;
+  }
+  Outcome o = runPushsim("screenshot " + stand + " --at nan --out " + (dir.path() / "a.png").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("--at: must be a finite time"), std::string::npos) << o.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "a.png"));
+  o = runPushsim("run " + stand + " --out \"\"");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("--out: an output folder is required"), std::string::npos) << o.output;
+  const std::string tiny = dir.write(
+      "tiny.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") + "\nworld:\n  dt: 1e-7\n");
+  o = runPushsim("run " + tiny + " --out " + (dir.path() / "out").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("tiny.yaml:4:7: world.dt: must be a period in [1e-5, 0.05] s"), std::string::npos)
+      << o.output;
+}
+
 }  // namespace
 }  // namespace pushsim
