@@ -28,13 +28,15 @@ std::vector<ParamSpec> actuationParamSpecs(LoopChoice loop, SensingChoice sensin
   const bool eq21 = loop == LoopChoice::Eq21;
   const bool robot = sensing == SensingChoice::Robot;
   const JointSensingDef sense = robot ? JointSensingDef{} : idealJointSensingDef();
+  ParamSpec delay = scalar("delay_steps", eq21 ? 2.0 : 1.0, 0.0, 50.0, "inner steps",
+                           "transport delay from the PID output to the valve");
+  delay.integer = true;
   return {
       choice("loop", static_cast<int>(loop), {"ideal", "eq2_1", "eq2_2"},
              "torque source: ideal, old 1 kHz offboard loop (eq. 2.1), new 5 kHz onboard loop (eq. 2.2)"),
       scalar("inner_rate", eq21 ? 1000.0 : 5000.0, 100.0, 50000.0, "Hz",
              "rate of the inner torque PID and the actuator model"),
-      scalar("delay_steps", eq21 ? 2.0 : 1.0, 0.0, 50.0, "inner steps",
-             "transport delay from the PID output to the valve"),
+      delay,
       scalar("crossover", eq21 ? kEq21Crossover : kEq22Crossover, 1.0, 1e4, "rad/s",
              "crossover of the PI design rule: kp = crossover T_a, ki = crossover"),
       scalar("k_vc", eq21 ? plant.piston_gain : 0.0, 0.0, 1e3, "N m s/rad",

@@ -23,6 +23,10 @@ void validateParams(const std::vector<ParamSpec>& specs, const ParamValues& valu
                                   std::to_string(value.size()));
     }
     for (Eigen::Index i = 0; i < value.size(); ++i) {
+      if (spec->integer && value[i] != std::round(value[i])) {
+        throw std::invalid_argument("parameter '" + key + "' = " + std::to_string(value[i]) +
+                                    " must be a whole number");
+      }
       if (!std::isfinite(value[i]) || value[i] < spec->min || value[i] > spec->max) {
         throw std::invalid_argument("parameter '" + key + "'" +
                                     (value.size() > 1 ? "[" + std::to_string(i) + "]" : "") +

@@ -25,6 +25,7 @@ struct ParamSpec {
   bool live = true;           // may change while the simulation runs
   // when not empty, the value is an index into `choices`, and YAML names the choice
   std::vector<std::string> choices = {};
+  bool integer = false;       // every entry a whole number (a count, not a measure)
 };
 
 /// Parameter values by key; scalars have size 1.

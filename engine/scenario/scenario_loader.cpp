@@ -431,6 +431,8 @@ class Loader {
     } else if (node.isMap() && spec.shape == control::ParamSpec::Shape::PerJoint) {
       for (const auto& [pattern, value] : node.entries()) {
         const double x = value.asDouble();
+        // each entry on its own: a later glob must not hide an earlier entry's bad value
+        checkParamValue(spec, x, value);
         bool matched = false;
         for (int j = 0; j < model.nj; ++j) {
           if (fnmatch(pattern.c_str(), model.joint_names[j].c_str(), 0) == 0) {
@@ -443,12 +445,15 @@ class Loader {
     } else {
       node.fail("expected a number or a list of numbers");
     }
-    for (Eigen::Index i = 0; i < out.size(); ++i) {
-      if (out[i] < spec.min || out[i] > spec.max) {
-        node.fail("value " + std::to_string(out[i]) + " is outside [" + std::to_string(spec.min) +
-                  ", " + std::to_string(spec.max) + "] " + spec.unit);
-      }
+    for (Eigen::Index i = 0; i < out.size(); ++i) checkParamValue(spec, out[i], node);
+  }
+
+  static void checkParamValue(const control::ParamSpec& spec, double x, const YamlNode& node) {
+    if (x < spec.min || x > spec.max) {
+      node.fail("value " + std::to_string(x) + " is outside [" + std::to_string(spec.min) + ", " +
+                std::to_string(spec.max) + "] " + spec.unit);
     }
+    if (spec.integer && x != std::round(x)) node.fail("must be a whole number, got " + std::to_string(x));
   }
 
   // an event lists only the parameters it changes; the rest keep the values in force before it

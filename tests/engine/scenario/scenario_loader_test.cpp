@@ -254,5 +254,20 @@ TEST(ScenarioLoader, AMissingDefaultPosturesFileSaysWhatItMustHold) {
   EXPECT_NE(msg.find("base_orientation"), std::string::npos) << msg;
 }
 
+// issue 18's findings: a glob entry is checked on its own, even when a later one overrides it;
+// a count must be a whole number
+TEST(ScenarioLoader, EveryGlobEntryAndEveryCountIsChecked) {
+  TempDir dir;
+  std::string msg = loadError(dir, robotBlock() + "controller:\n  type: pd_posture\n  kp: {\"*\": -1, \"*_knee\": 800}\n");
+  EXPECT_NE(msg.find("s.yaml:5:13: controller.kp.*: value -1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("is outside"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "actuation:\n  loop: eq2_2\n  delay_steps: 2.5\n");
+  EXPECT_NE(msg.find("s.yaml:5:16: actuation.delay_steps"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("must be a whole number"), std::string::npos) << msg;
+  // a whole number still loads
+  const Scenario ok = loadScenario(dir.write("ok.yaml", robotBlock() + "actuation:\n  loop: eq2_2\n  delay_steps: 3\n"));
+  EXPECT_DOUBLE_EQ(ok.actuation.params.at("delay_steps")[0], 3.0);
+}
+
 }  // namespace
 }  // namespace pushsim::engine
