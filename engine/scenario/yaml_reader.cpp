@@ -96,9 +96,14 @@ std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
   return out;
 }
 
+// yaml-cpp tags a quoted scalar "!": "0.3" is text, not a number, and accepting it would make
+// the file mean something other than it says
+static bool isQuoted(const YAML::Node& node) { return node.Tag() == "!"; }
+
 double YamlNode::asDouble() const {
   if (!node_.IsScalar()) fail("expected a number, got " + typeName(node_));
   const std::string& s = node_.Scalar();
+  if (isQuoted(node_)) fail("expected a number, got the quoted text \"" + s + "\" (remove the quotes)");
   double value = 0.0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size()) fail("expected a number, got '" + s + "'");
@@ -109,6 +114,7 @@ double YamlNode::asDouble() const {
 int YamlNode::asInt() const {
   if (!node_.IsScalar()) fail("expected an integer, got " + typeName(node_));
   const std::string& s = node_.Scalar();
+  if (isQuoted(node_)) fail("expected an integer, got the quoted text \"" + s + "\" (remove the quotes)");
   int value = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size()) fail("expected an integer, got '" + s + "'");
@@ -129,6 +135,7 @@ std::uint64_t YamlNode::asUint64() const {
 bool YamlNode::asBool() const {
   if (!node_.IsScalar()) fail("expected true or false, got " + typeName(node_));
   const std::string& s = node_.Scalar();
+  if (isQuoted(node_)) fail("expected true or false, got the quoted text \"" + s + "\" (remove the quotes)");
   if (s == "true") return true;
   if (s == "false") return false;
   fail("expected true or false, got '" + s + "'");

@@ -269,5 +269,16 @@ TEST(ScenarioLoader, EveryGlobEntryAndEveryCountIsChecked) {
   EXPECT_DOUBLE_EQ(ok.actuation.params.at("delay_steps")[0], 3.0);
 }
 
+// a quoted number or boolean is text: refused, not read as what it looks like (issue 18)
+TEST(ScenarioLoader, QuotedNumbersAndBooleansAreErrors) {
+  TempDir dir;
+  std::string msg = loadError(dir, robotBlock() + "duration: \"0.3\"\n");
+  EXPECT_NE(msg.find("s.yaml:3:11: duration: expected a number, got the quoted text \"0.3\""), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "world:\n  wall: {enabled: 'false'}\n");
+  EXPECT_NE(msg.find("world.wall.enabled: expected true or false, got the quoted text"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "world:\n  substeps: \"2\"\n");
+  EXPECT_NE(msg.find("world.substeps: expected an integer, got the quoted text"), std::string::npos) << msg;
+}
+
 }  // namespace
 }  // namespace pushsim::engine
