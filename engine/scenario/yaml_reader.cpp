@@ -55,10 +55,29 @@ void YamlNode::expectMap(std::initializer_list<const char*> allowed) const {
   expectMap(std::vector<std::string>(allowed.begin(), allowed.end()));
 }
 
+// the keys of a map, in file order; a key that is not plain text, or that comes twice (yaml-cpp
+// keeps both and a lookup finds the first), is an error at the key
+std::vector<std::string> YamlNode::keys() const {
+  if (!node_.IsMap()) fail("expected a map, got " + typeName(node_));
+  std::vector<std::string> out;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      YamlNode(kv.first, file_, path_).fail("a map key must be plain text, got " + typeName(kv.first));
+    }
+    const std::string key = kv.first.Scalar();
+    if (std::find(out.begin(), out.end(), key) != out.end()) {
+      YamlNode(kv.first, file_, joinPath(path_, key)).fail("duplicate key (each key may appear once in a map)");
+    }
+    out.push_back(key);
+  }
+  return out;
+}
+
 void YamlNode::expectMap(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) fail("expected a map, got " + typeName(node_));
+  keys();
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -88,9 +107,10 @@ std::vector<YamlNode> YamlNode::items() const {
 
 std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
   if (!node_.IsMap()) fail("expected a map, got " + typeName(node_));
+  keys();
   std::vector<std::pair<std::string, YamlNode>> out;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = kv.first.Scalar();
     out.emplace_back(key, YamlNode(kv.second, file_, joinPath(path_, key)));
   }
   return out;

@@ -35,6 +35,8 @@ class YamlNode {
   YamlNode child(const std::string& key) const;  // @throws when missing
   std::vector<YamlNode> items() const;           // a sequence's elements
   std::vector<std::pair<std::string, YamlNode>> entries() const;  // a map's entries, in order
+  /// A map's keys, in order. @throws ScenarioError at a key that is not plain text or repeats.
+  std::vector<std::string> keys() const;
 
   double asDouble() const;  // finite numbers only
   int asInt() const;

@@ -280,5 +280,17 @@ TEST(ScenarioLoader, QuotedNumbersAndBooleansAreErrors) {
   EXPECT_NE(msg.find("world.substeps: expected an integer, got the quoted text"), std::string::npos) << msg;
 }
 
+// yaml-cpp keeps a repeated key and a lookup finds the first: refused instead (issue 18); and a
+// key that is a list is not plain text
+TEST(ScenarioLoader, DuplicateAndNonScalarKeysAreErrors) {
+  TempDir dir;
+  std::string msg = loadError(dir, robotBlock() + "duration: 3\nduration: 5\n");
+  EXPECT_NE(msg.find("s.yaml:4:1: duration: duplicate key"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "controller:\n  type: pd_posture\n  kp: {l_knee: 100, l_knee: 200}\n");
+  EXPECT_NE(msg.find("controller.kp.l_knee: duplicate key"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "world:\n  ? [a, b]\n  : 1\n");
+  EXPECT_NE(msg.find("s.yaml:4:5: world: a map key must be plain text"), std::string::npos) << msg;
+}
+
 }  // namespace
 }  // namespace pushsim::engine
