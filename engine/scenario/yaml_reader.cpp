@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace pushsim::engine {
 namespace {
@@ -31,7 +32,17 @@ YamlNode YamlNode::loadFile(const std::string& file) {
   std::stringstream text;
   text << in.rdbuf();
   try {
-    return YamlNode(YAML::Load(text.str()), file, "");
+    // every document is parsed, so that a malformed one after the first is found, and more
+    // than one is an error: YAML::Load would read the first and ignore the rest
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text.str());
+    if (documents.size() > 1) {
+      const YAML::Mark mark = documents[1].Mark();
+      throw ScenarioError(file + (mark.is_null() ? "" : ":" + std::to_string(mark.line + 1) + ":" +
+                                                          std::to_string(mark.column + 1)) +
+                          ": the file holds " + std::to_string(documents.size()) +
+                          " YAML documents; it must be one (remove the second '---' and what follows)");
+    }
+    return YamlNode(documents.empty() ? YAML::Node() : documents[0], file, "");
   } catch (const YAML::Exception& e) {
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
                         std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);

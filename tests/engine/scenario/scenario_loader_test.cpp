@@ -292,5 +292,15 @@ TEST(ScenarioLoader, DuplicateAndNonScalarKeysAreErrors) {
   EXPECT_NE(msg.find("s.yaml:4:5: world: a map key must be plain text"), std::string::npos) << msg;
 }
 
+// one scenario is one YAML document: a second one is an error even when well-formed, and a
+// malformed one after the first is reported (issue 18)
+TEST(ScenarioLoader, TrailingDocumentsAndOpenQuotesAreErrors) {
+  TempDir dir;
+  std::string msg = loadError(dir, robotBlock() + "---\nduration: 3\n");
+  EXPECT_NE(msg.find("s.yaml:4:1: the file holds 2 YAML documents"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "---\n[unclosed\n");
+  EXPECT_NE(msg.find("malformed YAML"), std::string::npos) << msg;
+}
+
 }  // namespace
 }  // namespace pushsim::engine
