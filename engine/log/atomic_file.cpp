@@ -24,8 +24,18 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
 
 }  // namespace
 
+void requireReplaceableOutput(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    const char* what = std::filesystem::is_directory(st) ? "a folder" : "not a regular file (a device, FIFO or socket)";
+    throw std::invalid_argument("output '" + path.string() + "' exists and is " + what + ": refusing to replace it");
+  }
+}
+
 AtomicFile::AtomicFile(std::filesystem::path path)
     : path_(std::move(path)), tmp_path_(temporaryPathFor(path_)) {
+  requireReplaceableOutput(path_);
   file_ = std::fopen(tmp_path_.c_str(), "wb");
   if (file_ == nullptr) fail("cannot create output file", path_);
 }

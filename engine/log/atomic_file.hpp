@@ -7,6 +7,11 @@
 
 namespace pushsim::engine {
 
+/// Refuses an output path that exists and is not a regular file (a folder, a device such as
+/// /dev/full, a FIFO): renaming over it would replace the node, not write into it.
+/// @throws std::invalid_argument naming the path.
+void requireReplaceableOutput(const std::filesystem::path& path);
+
 /// Writes `contents` to `path` through a temporary file in the same folder, then renames it
 /// over `path` (rename is atomic on POSIX file systems).
 /// @throws std::runtime_error naming the path when the folder is not writable.
@@ -14,6 +19,7 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view content
 
 /// A file written in pieces that appears under its final name only on commit().
 /// If the object is destroyed before commit(), the temporary file is removed.
+/// @throws std::invalid_argument (requireReplaceableOutput) before creating anything.
 class AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path path);

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+
+#include "engine/log/atomic_file.hpp"
 #include <system_error>
 #include <vector>
 
@@ -40,6 +42,7 @@ FfmpegVideoSink::FfmpegVideoSink(std::filesystem::path output, const FfmpegVideo
   if (def_.crf < 0 || def_.crf > 51) {
     throw std::invalid_argument("FfmpegVideoDef: crf must be in [0, 51]");
   }
+  requireReplaceableOutput(output_);
   const std::filesystem::path folder =
       output_.parent_path().empty() ? std::filesystem::path(".") : output_.parent_path();
   if (!std::filesystem::is_directory(folder)) {

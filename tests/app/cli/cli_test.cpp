@@ -1,5 +1,6 @@
 // The pushsim executable as a user meets it: exit codes, messages and output files.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -289,6 +290,31 @@ TEST(Cli, NonFiniteTimesAndEmptyOutputsAreBadInput) {
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("tiny.yaml:4:7: world.dt: must be a period in [1e-5, 0.05] s"), std::string::npos)
       << o.output;
+}
+
+// an output path that exists and is not a regular file is refused before the run, never
+// replaced (issue 18: a FIFO or device node was renamed over; a folder as log.csv was found
+// only after the whole run)
+TEST(Cli, OutputsOverSpecialFilesAreRefusedBeforeTheRun) {
+  TempDir dir;
+  const std::string stand = sourcePath("scenarios/stand.yaml");
+  const std::filesystem::path fifo = dir.path() / "pipe.mp4";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  Outcome o = runPushsim("run " + stand + " --out " + (dir.path() / "a").string() + " --video " + fifo.string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("pipe.mp4' exists and is not a regular file"), std::string::npos) << o.output;
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  std::filesystem::create_directories(dir.path() / "b" / "log.csv");
+  o = runPushsim("run " + stand + " --out " + (dir.path() / "b").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("log.csv' exists and is a folder"), std::string::npos) << o.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "b" / "summary.json"));
+  o = runPushsim("run " + stand + " --out " + fifo.string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("exists and is not a folder"), std::string::npos) << o.output;
+  o = runPushsim("screenshot " + stand + " --at 0 --out " + fifo.string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
 }
 
 }  // namespace
