@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "engine/scenario/input_file.hpp"
 #include "engine/scenario/scenario_error.hpp"
 
 namespace pushsim::engine {
@@ -28,8 +29,7 @@ std::vector<std::string> splitCells(const std::string& line) {
 }  // namespace
 
 RecordedProfile loadPushCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot read push profile CSV");
+  std::istringstream in(readInputFile(path, "push profile CSV"));
   RecordedProfile profile;
   profile.source = path;
 

@@ -95,7 +95,10 @@ class Loader {
     const fs::path p(node.asString());
     const fs::path full = p.is_absolute() ? p : dir_ / p;
     std::error_code ec;
-    if (!fs::is_regular_file(full, ec)) node.fail("file '" + full.string() + "' does not exist");
+    const fs::file_status st = fs::status(full, ec);
+    if (!fs::exists(st)) node.fail("file '" + full.string() + "' does not exist");
+    if (fs::is_directory(st)) node.fail("'" + full.string() + "' is a folder, not a file");
+    if (!fs::is_regular_file(st)) node.fail("'" + full.string() + "' is not a regular file (a device, FIFO or socket)");
     return full.lexically_normal().string();
   }
 

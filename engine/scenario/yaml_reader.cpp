@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include "engine/scenario/input_file.hpp"
+
 namespace pushsim::engine {
 namespace {
 
@@ -27,14 +29,11 @@ std::string typeName(const YAML::Node& n) {
 }  // namespace
 
 YamlNode YamlNode::loadFile(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file + ": cannot read file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = readInputFile(file, "YAML file", 16u << 20);
   try {
     // every document is parsed, so that a malformed one after the first is found, and more
     // than one is an error: YAML::Load would read the first and ignore the rest
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text.str());
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
     if (documents.size() > 1) {
       const YAML::Mark mark = documents[1].Mark();
       throw ScenarioError(file + (mark.is_null() ? "" : ":" + std::to_string(mark.line + 1) + ":" +

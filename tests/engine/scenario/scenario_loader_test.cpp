@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include <sys/stat.h>
+
 #include "tests/support/temp_dir.hpp"
 
 namespace pushsim::engine {
@@ -300,6 +302,31 @@ TEST(ScenarioLoader, TrailingDocumentsAndOpenQuotesAreErrors) {
   EXPECT_NE(msg.find("s.yaml:4:1: the file holds 2 YAML documents"), std::string::npos) << msg;
   msg = loadError(dir, robotBlock() + "---\n[unclosed\n");
   EXPECT_NE(msg.find("malformed YAML"), std::string::npos) << msg;
+}
+
+// an input path that is a folder or a FIFO is refused at once (a FIFO blocked for ever; issue 18)
+TEST(ScenarioLoader, InputsMustBeRegularFiles) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "folder.yaml");
+  try {
+    loadScenario((dir.path() / "folder.yaml").string());
+    FAIL() << "a folder loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("folder.yaml: is a folder, not a YAML file"), std::string::npos) << e.what();
+  }
+  const std::filesystem::path fifo = dir.path() / "pipe.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    loadScenario(fifo.string());
+    FAIL() << "a FIFO loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a regular file"), std::string::npos) << e.what();
+  }
+  std::filesystem::create_directories(dir.path() / "push.csv");
+  const std::string msg = loadError(dir, robotBlock() + "pushes:\n  - {link: chest, start: 1.0, profile: recorded, file: " +
+                                             (dir.path() / "push.csv").string() + "}\n");
+  EXPECT_NE(msg.find("pushes[0].file: '" + (dir.path() / "push.csv").string() + "' is a folder, not a file"),
+            std::string::npos) << msg;
 }
 
 }  // namespace
