@@ -30,11 +30,13 @@ void requireNonNegative(double value, const char* field) {
 bool finitePose(const SolePose2& X) { return X.p_W.allFinite() && std::isfinite(X.yaw); }
 
 // what carries one sample: a pose that is known, or a previewed step whose position is a
-// decision variable
+// decision variable, and the ZMP box in its frame (centre and half-sizes)
 struct Carrier {
   double yaw = 0.0;                                    // [rad]
   Eigen::Vector2d p_known_W = Eigen::Vector2d::Zero(); // valid when variable < 0 [m]
   int variable = -1;                                   // the step j whose position is free
+  Eigen::Vector2d ctr = Eigen::Vector2d::Zero();       // box centre in the carrier's frame [m]
+  Eigen::Vector2d half = Eigen::Vector2d::Zero();      // box half-sizes [m]
 };
 
 // step j's position is a decision variable: in use and not frozen
@@ -42,11 +44,56 @@ bool stepIsFree(const FootstepMpcInput& in, int j) {
   return j < in.num_steps && !(j == 0 && in.frozen_first_step_p_W.has_value());
 }
 
-// the pose of `ref`: a current sole (kMpcLeftSole, kMpcRightSole) or previewed step j
-Carrier carrierOf(const FootstepMpcInput& in, int ref) {
+const SolePose2& soleOf(const FootstepMpcInput& in, int ref) {
+  return in.sole[ref == kMpcLeftSole ? index(Side::Left) : index(Side::Right)];
+}
+
+// the frame B midway between the two standing soles (mean position and heading), and the
+// box in B that holds the two soles' rectangles scaled by `scale` about their centres: x the
+// intersection of their ranges, y the union. For soles side by side at one heading it is their
+// convex hull; for staggered or turned soles a box inside the hull's extent in B
+Carrier bothSoles(const FootstepMpc& mpc, const FootstepMpcInput& in, double scale) {
   Carrier c;
+  const SolePose2& L = in.sole[index(Side::Left)];
+  const SolePose2& R = in.sole[index(Side::Right)];
+  c.yaw = L.yaw + 0.5 * wrapAngle(R.yaw - L.yaw);
+  c.p_known_W = 0.5 * (L.p_W + R.p_W);
+  const SoleRectangle& r = mpc.def.support;
+  const Eigen::Vector2d ctr_S = r.center();
+  const Eigen::Vector2d half_S(0.5 * scale * (r.x_max - r.x_min), 0.5 * scale * (r.y_max - r.y_min));
+  const Eigen::Matrix2d R_WB = Eigen::Rotation2Dd(c.yaw).toRotationMatrix();
+  double x_lo = -1e300, x_hi = 1e300, y_lo = 1e300, y_hi = -1e300;
+  for (const SolePose2* X : {&L, &R}) {
+    const Eigen::Matrix2d R_BS = R_WB.transpose() * Eigen::Rotation2Dd(X->yaw).toRotationMatrix();
+    const Eigen::Vector2d o_B = R_WB.transpose() * (X->p_W - c.p_known_W);
+    double sx_lo = 1e300, sx_hi = -1e300;
+    for (const double sx : {-1.0, 1.0}) {
+      for (const double sy : {-1.0, 1.0}) {
+        const Eigen::Vector2d p = o_B + R_BS * (ctr_S + Eigen::Vector2d(sx * half_S.x(), sy * half_S.y()));
+        sx_lo = std::min(sx_lo, p.x());
+        sx_hi = std::max(sx_hi, p.x());
+        y_lo = std::min(y_lo, p.y());
+        y_hi = std::max(y_hi, p.y());
+      }
+    }
+    x_lo = std::max(x_lo, sx_lo);
+    x_hi = std::min(x_hi, sx_hi);
+  }
+  if (x_hi < x_lo) x_lo = x_hi = 0.5 * (x_lo + x_hi);  // soles staggered by more than a sole
+  c.ctr << 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi);
+  c.half << 0.5 * (x_hi - x_lo), 0.5 * (y_hi - y_lo);
+  return c;
+}
+
+// the pose of `ref`: a current sole (kMpcLeftSole, kMpcRightSole), both of them
+// (kMpcBothSoles) or previewed step j
+Carrier carrierOf(const FootstepMpc& mpc, const FootstepMpcInput& in, int ref) {
+  if (ref == kMpcBothSoles) return bothSoles(mpc, in, mpc.def.double_support_scale);
+  Carrier c;
+  c.ctr = mpc.support_center_S;
+  c.half = mpc.support_half_S;
   if (ref < 0) {
-    const SolePose2& X = in.sole[ref == kMpcLeftSole ? index(Side::Left) : index(Side::Right)];
+    const SolePose2& X = soleOf(in, ref);
     c.yaw = X.yaw;
     c.p_known_W = X.p_W;
     return c;
@@ -74,13 +121,15 @@ const char* inputProblem(const FootstepMpc& mpc, const FootstepMpcInput& in) {
   if (in.fixed_slack_samples < 0 || in.fixed_slack_samples > N) return "fixed_slack_samples";
   for (int k = 0; k < N; ++k) {
     const int s = in.support(k);
-    if (!(s == kMpcLeftSole || s == kMpcRightSole || (s >= 0 && s < in.num_steps))) {
+    if (!(s == kMpcLeftSole || s == kMpcRightSole || s == kMpcBothSoles ||
+          (s >= 0 && s < in.num_steps))) {
       return "support (entry)";
     }
   }
   for (int j = 0; j < in.num_steps; ++j) {
     const FootstepMpcStep& st = in.steps[static_cast<std::size_t>(j)];
     if (!std::isfinite(st.yaw)) return "steps.yaw";
+    if (mpc.def.step_weight > 0.0 && !st.p_WRef.allFinite()) return "steps.p_WRef";
     if (!(st.reach_from == kMpcLeftSole || st.reach_from == kMpcRightSole ||
           (st.reach_from >= 0 && st.reach_from < j))) {
       return "steps.reach_from";
@@ -153,7 +202,7 @@ void writeHessian(const FootstepMpc& mpc, const FootstepMpcInput& in, int axis, 
       ++count;
       for (int c = 0; c <= k; ++c) qp.H(u0 + c, f) -= beta * mpc.Pzu(k, c);
     }
-    qp.H(f, f) = beta * count;
+    qp.H(f, f) = beta * count + mpc.def.step_weight;
     qp.H.block(f, u0, 1, N) = qp.H.block(u0, f, N, 1).transpose();
   }
 }
@@ -286,7 +335,12 @@ bool commonYaw(const FootstepMpcInput& in, double& yaw) {
     return in.sole[ref == kMpcLeftSole ? index(Side::Left) : index(Side::Right)].yaw;
   };
   for (int k = 0; k < in.support.size(); ++k) {
-    if (in.support(k) < 0 && !same(soleYaw(in.support(k)))) return false;
+    const int ref = in.support(k);
+    if (ref == kMpcBothSoles) {
+      if (!same(in.sole[0].yaw) || !same(in.sole[1].yaw)) return false;
+    } else if (ref < 0 && !same(soleYaw(ref))) {
+      return false;
+    }
   }
   for (int j = 0; j < in.num_steps; ++j) {
     const FootstepMpcStep& st = in.steps[static_cast<std::size_t>(j)];
@@ -315,6 +369,7 @@ void turnInput(const FootstepMpcInput& in, double angle, FootstepMpcInput& out) 
     const std::size_t jj = static_cast<std::size_t>(j);
     out.steps[jj] = in.steps[jj];
     out.steps[jj].yaw = in.steps[jj].yaw + angle;
+    out.steps[jj].p_WRef = R * in.steps[jj].p_WRef;
   }
   out.wall.reset();
   if (in.wall) {
@@ -350,6 +405,7 @@ void validateFootstepMpcDef(const FootstepMpcDef& def) {
                               std::to_string(def.max_steps));
   }
   requireNonNegative(def.velocity_weight, "velocity_weight");
+  requireNonNegative(def.step_weight, "step_weight");
   requirePositive(def.zmp_weight, "zmp_weight");
   requirePositive(def.jerk_weight, "jerk_weight");
   requirePositive(def.slack_weight, "slack_weight");
@@ -374,6 +430,10 @@ void validateFootstepMpcDef(const FootstepMpcDef& def) {
   }
   if (!(std::isfinite(def.support_scale) && def.support_scale > 0.0 && def.support_scale <= 1.0)) {
     defError("support_scale", "must be in (0, 1], got " + formatNumber(def.support_scale));
+  }
+  if (!(std::isfinite(def.double_support_scale) && def.double_support_scale > 0.0 &&
+        def.double_support_scale <= 1.0)) {
+    defError("double_support_scale", "must be in (0, 1], got " + formatNumber(def.double_support_scale));
   }
   const std::vector<DefProblem> reach = stepReachDefProblems(def.reach);
   if (!reach.empty()) defError(reach.front().field, reach.front().message);
@@ -601,8 +661,8 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
     ws.e_zmp.noalias() = mpc.Pzs * x0;
     for (int k = 0; k < N; ++k) {
       // the support centre, known except for the free step's position
-      const Carrier c = carrierOf(in, in.support(k));
-      const Eigen::Vector2d center_W = Eigen::Rotation2Dd(c.yaw) * mpc.support_center_S;
+      const Carrier c = carrierOf(mpc, in, in.support(k));
+      const Eigen::Vector2d center_W = Eigen::Rotation2Dd(c.yaw) * c.ctr;
       ws.e_zmp(k) -= center_W(a) + (c.variable < 0 ? c.p_known_W(a) : 0.0);
     }
     auto g_u = qp.g.segment(mpcJerkIndex(mpc, a, 0), N);
@@ -611,6 +671,13 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
     for (int k = 0; k < N; ++k) {
       const int j = in.support(k);
       if (j >= 0 && stepIsFree(in, j)) qp.g(mpcStepIndex(mpc, a, j)) -= def.zmp_weight * ws.e_zmp(k);
+    }
+    // the steps' pull towards their reference positions: w_F/2 |F_j - F_ref,j|^2
+    if (def.step_weight > 0.0) {
+      for (int j = 0; j < in.num_steps; ++j) {
+        if (!stepIsFree(in, j)) continue;
+        qp.g(mpcStepIndex(mpc, a, j)) -= def.step_weight * in.steps[static_cast<std::size_t>(j)].p_WRef(a);
+      }
     }
   }
 
@@ -621,11 +688,11 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
   // whatever w_S, so a huge slack weight (nearly hard bounds) does not ruin the Hessian's
   // conditioning, and S enters the rows as sigma / sqrt(w_S)
   const double inv_sqrt_ws = 1.0 / std::sqrt(def.slack_weight);
-  const Eigen::Vector2d& ctr = mpc.support_center_S;
-  const Eigen::Vector2d& half = mpc.support_half_S;
   for (int k = 0; k < N; ++k) {
     // eq. 5.10 in the foot's frame: lo <= R' (Z + S - p_foot) <= hi, as four >= rows
-    const Carrier c = carrierOf(in, in.support(k));
+    const Carrier c = carrierOf(mpc, in, in.support(k));
+    const Eigen::Vector2d& ctr = c.ctr;
+    const Eigen::Vector2d& half = c.half;
     const double cs = std::cos(c.yaw), sn = std::sin(c.yaw);
     const Eigen::Vector2d w[4] = {{cs, sn}, {-cs, -sn}, {-sn, cs}, {sn, -cs}};
     const double bound[4] = {ctr.x() - half.x(), -(ctr.x() + half.x()), ctr.y() - half.y(),
@@ -653,7 +720,7 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
     // reach: A R_P' (F_j - F_P) <= b in the previous foot's frame P, as -A R_P' F_j
     // + A R_P' F_P >= -b
     const StepReachPolygon poly = stepReachPolygon(def.reach, st.side);
-    const Carrier P = carrierOf(in, st.reach_from);
+    const Carrier P = carrierOf(mpc, in, st.reach_from);
     const Eigen::Matrix2d R_WP = Eigen::Rotation2Dd(P.yaw).toRotationMatrix();
     const Eigen::Matrix<double, 4, 2> A_W = poly.A * R_WP.transpose();
     for (int r = 0; r < 4; ++r) {
@@ -683,15 +750,25 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
     // the sole's inner edge to width_max on the swing side (the box of the union: a little
     // more than the hull near its corners, which the capture approximation does not resolve)
     const int last = in.support(N - 1);
-    const Carrier L = carrierOf(in, last);
-    const Side last_side = last < 0 ? (last == kMpcLeftSole ? Side::Left : Side::Right)
-                                    : in.steps[static_cast<std::size_t>(last)].side;
-    const bool next_left = otherSide(last_side) == Side::Left;
-    const SoleRectangle& sole = def.support;
-    const double x_lo = std::min(-def.reach.backward, sole.x_min);
-    const double x_hi = std::max(def.reach.forward, sole.x_max);
-    const double y_lo = next_left ? sole.y_min : -def.reach.width_max;
-    const double y_hi = next_left ? def.reach.width_max : sole.y_max;
+    const Carrier L = last == kMpcBothSoles ? bothSoles(mpc, in, 1.0) : carrierOf(mpc, in, last);
+    double x_lo, x_hi, y_lo, y_hi;
+    if (last == kMpcBothSoles) {
+      // standing at the end of the horizon: the DCM inside the two whole soles' box, where
+      // the ankles can hold it without a step
+      x_lo = L.ctr.x() - L.half.x();
+      x_hi = L.ctr.x() + L.half.x();
+      y_lo = L.ctr.y() - L.half.y();
+      y_hi = L.ctr.y() + L.half.y();
+    } else {
+      const Side last_side = last < 0 ? (last == kMpcLeftSole ? Side::Left : Side::Right)
+                                      : in.steps[static_cast<std::size_t>(last)].side;
+      const bool next_left = otherSide(last_side) == Side::Left;
+      const SoleRectangle& sole = def.support;
+      x_lo = std::min(-def.reach.backward, sole.x_min);
+      x_hi = std::max(def.reach.forward, sole.x_max);
+      y_lo = next_left ? sole.y_min : -def.reach.width_max;
+      y_hi = next_left ? def.reach.width_max : sole.y_max;
+    }
     const double cs = std::cos(L.yaw), sn = std::sin(L.yaw);
     const Eigen::Vector2d w[4] = {{cs, sn}, {-cs, -sn}, {-sn, cs}, {sn, -cs}};
     const double bound[4] = {x_lo, -x_hi, y_lo, -y_hi};
@@ -878,6 +955,19 @@ ComZmp2 footstepMpcStateAt(const FootstepMpc& mpc, const Eigen::Matrix<double, 3
     out.p_WZmp(a) = cartTableZmp(mpc.model, x);
   }
   return out;
+}
+
+ComZmp2 footstepMpcPlanAt(const FootstepMpc& mpc, const FootstepMpcResult& result, double tau) {
+  const double T = mpc.def.period;
+  const int N = mpc.def.samples;
+  const double t = std::clamp(tau, 0.0, N * T);
+  const int k = std::min(static_cast<int>(t / T), N - 1);
+  if (k == 0) return footstepMpcStateAt(mpc, result.x0_W, result.jerk_W.col(0), t);
+  Eigen::Matrix<double, 3, 2> x;
+  x.row(0) = result.p_WCom.col(k - 1).transpose();
+  x.row(1) = result.v_WCom.col(k - 1).transpose();
+  x.row(2) = result.a_WCom.col(k - 1).transpose();
+  return footstepMpcStateAt(mpc, x, result.jerk_W.col(k), t - k * T);
 }
 
 ComZmp2 footstepMpcReferenceAt(const FootstepMpc& mpc, const FootstepMpcResult& result,

@@ -84,6 +84,12 @@ namespace pushsim::control {
 /// input.support entries other than a previewed step index j >= 0: the soles as they stand.
 inline constexpr int kMpcLeftSole = -1;
 inline constexpr int kMpcRightSole = -2;
+/// Both soles where they stand (standing, or the double supports before the first step and
+/// after the last): the ZMP box midway between them that holds both soles' rectangles scaled
+/// by double_support_scale (x the intersection of their ranges, y the union: the hull for
+/// soles side by side); as the last sample's support, the terminal capture box is the same
+/// box of the whole soles, where the ankles hold the DCM without a step.
+inline constexpr int kMpcBothSoles = -3;
 /// kMpcLeftSole or kMpcRightSole.
 inline int mpcSole(Side side) { return side == Side::Left ? kMpcLeftSole : kMpcRightSole; }
 
@@ -103,6 +109,11 @@ struct FootstepMpcDef {
   SoleRectangle support;         // the sole's CoP rectangle, sole frame [m]
   double support_scale = 0.1;    // in (0, 1]: the rectangle's half-sizes are scaled by it about
                                  // its centre (the conservative bounds of eq. 5.10) [-]
+  double double_support_scale = 0.8;  // in (0, 1]: the same for the kMpcBothSoles box [-]
+  // w_F on |F_j - F_ref,j|^2 per previewed step [1/m^2], >= 0: a pull of each step towards a
+  // reference position (a nominal footstep plan); 0 is Herdt 2010, where the steps follow from
+  // the velocity reference alone
+  double step_weight = 0.0;
   StepReachDef reach;            // where a step may land from its previous foot
   double wall_clearance = 0.35;  // least distance of a step's sole origin from the wall [m]
   // terminal capturability (not in Herdt 2010; see the header): the DCM at sample N lies
@@ -117,8 +128,9 @@ FootstepMpcDef defaultFootstepMpcDef();
 
 /// @throws std::invalid_argument "FootstepMpcDef.<field>: ..." unless 1 <= samples <= 1000,
 ///   0 <= max_steps <= 100, period, com_height and gravity are finite and > 0, zmp_weight,
-///   jerk_weight and slack_weight are finite and > 0, velocity_weight is finite and >= 0, the
-///   support rectangle is finite with x_min < x_max and y_min < y_max, 0 < support_scale <= 1,
+///   jerk_weight and slack_weight are finite and > 0, velocity_weight and step_weight are
+///   finite and >= 0, the support rectangle is finite with x_min < x_max and y_min < y_max,
+///   0 < support_scale <= 1, 0 < double_support_scale <= 1,
 ///   the reach is valid (stepReachDefProblems), wall_clearance is finite and >= 0 and the QP
 ///   settings are valid.
 void validateFootstepMpcDef(const FootstepMpcDef& def);
@@ -169,6 +181,8 @@ struct FootstepMpcStep {
   // with the same id in the next solve inherits this one's active reach and wall rows as its
   // warm start
   int id = -1;
+  // where the step would land undisturbed (read when def.step_weight > 0) [m]
+  Eigen::Vector2d p_WRef = Eigen::Vector2d::Zero();
 };
 
 /// Everything one solve needs. Make it with makeFootstepMpcInput() (which sizes `support` and
@@ -297,6 +311,12 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& input,
 /// tau is clamped to [0, T]. Does not allocate.
 ComZmp2 footstepMpcStateAt(const FootstepMpc& mpc, const Eigen::Matrix<double, 3, 2>& x0_W,
                            const Eigen::Vector2d& jerk_W, double tau);
+
+/// The plan's CoM and ZMP at tau [s] after its x0_W, anywhere in the horizon: the cubic of the
+/// period containing tau from the predicted sample before it. tau is clamped to [0, N T]. For
+/// following an older plan when a solve fails. Does not allocate.
+/// @pre result holds an Optimal solve of `mpc`.
+ComZmp2 footstepMpcPlanAt(const FootstepMpc& mpc, const FootstepMpcResult& result, double tau);
 
 /// The same for the first period of a solved plan (its x0_W and jerk0_W).
 ComZmp2 footstepMpcReferenceAt(const FootstepMpc& mpc, const FootstepMpcResult& result,
