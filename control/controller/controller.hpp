@@ -16,6 +16,7 @@
 #include "control/controller/param_spec.hpp"
 #include "control/controller/reference_motion.hpp"
 #include "control/model/model.hpp"
+#include "control/walking/footstep_checks.hpp"
 
 namespace pushsim::control {
 
@@ -82,6 +83,12 @@ struct ControllerContext {
   std::optional<TorqueLoopDef> torque_loop;
   // the footsteps of a walking controller (the scenario's gait section); nullptr: stand
   std::shared_ptr<const FootstepPlan> walking_plan;
+  // where a step may land, for a controller that places its own steps (the MPC): the wall's
+  // face on the robot's side, if there is a wall, the least distance of a sole origin from it
+  // [m] and the reach from the stance foot (the gait section's, else the defaults)
+  std::optional<WallLine> wall;
+  double wall_clearance = 0.35;
+  StepReachDef reach;
 };
 
 class Controller {

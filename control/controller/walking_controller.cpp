@@ -97,6 +97,44 @@ std::shared_ptr<const WalkingDesign> makeWalkingDesign(const ControllerContext& 
   d->targets.swing.touchdown_velocity = d->def.touchdown_velocity;
   validateSwingDef(d->targets.swing);
   d->targets.quat_BaseLevel = withoutHeading(baseQuaternion(ctx.q_ref));
+
+  if (d->def.planner == WalkingPlanner::Mpc) {
+    const WalkingControlDef& w = d->def;
+    WalkingMpcPlannerDef m;
+    m.mpc.samples = w.mpc_samples;
+    m.mpc.period = w.mpc_period;
+    m.mpc.com_height = com_height;
+    m.mpc.gravity = model.gravity_W.norm();
+    m.mpc.max_steps = w.mpc_max_steps;
+    m.mpc.velocity_weight = w.mpc_velocity_weight;
+    m.mpc.zmp_weight = w.mpc_zmp_weight;
+    m.mpc.jerk_weight = w.mpc_jerk_weight;
+    m.mpc.slack_weight = w.mpc_slack_weight;
+    m.mpc.step_weight = w.mpc_step_weight;
+    m.mpc.support = rectangleOf(left);
+    m.mpc.support_scale = w.mpc_support_scale;
+    m.mpc.double_support_scale = w.mpc_double_support_scale;
+    // the robot's own reach inside the gait's
+    m.mpc.reach.forward = std::min(w.mpc_reach.forward, ctx.reach.forward);
+    m.mpc.reach.backward = std::min(w.mpc_reach.backward, ctx.reach.backward);
+    m.mpc.reach.width_min = std::max(w.mpc_reach.width_min, ctx.reach.width_min);
+    m.mpc.reach.width_max = std::min(w.mpc_reach.width_max, ctx.reach.width_max);
+    m.mpc.reach.yaw_max = std::min(w.mpc_reach.yaw_max, ctx.reach.yaw_max);
+    m.mpc.wall_clearance = ctx.wall_clearance;
+    m.freeze_before = w.mpc_freeze_before;
+    m.state_feedback = w.mpc_state_feedback;
+    try {
+      validateWalkingMpcPlannerDef(m);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("walking_lqr: the MPC: ") + e.what());
+    }
+    d->mpc = m;
+    d->mpc_ticks = static_cast<int>(std::lround(w.mpc_period / ctx.dt));
+    if (d->mpc_ticks < 1 || std::abs(d->mpc_ticks * ctx.dt - w.mpc_period) > 1e-9) {
+      throw std::invalid_argument("walking_lqr: mpc_period " + formatNumber(w.mpc_period) +
+                                  " s must be a multiple of the control period " + formatNumber(ctx.dt) + " s");
+    }
+  }
   return d;
 }
 
@@ -105,6 +143,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
       model_(*ctx.model),
       plan_(ctx.walking_plan ? ctx.walking_plan
                              : std::make_shared<const FootstepPlan>(standingPlan(*ctx.model, ctx))),
+      live_(*plan_),
       timeline_(makeGaitTimeline(*plan_)),
       data_(*ctx.model),
       ik_(makeWholeBodyIkModel(*ctx.model, ctx.left_sole_frame, ctx.right_sole_frame)),
@@ -126,6 +165,8 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
   install(makeWalkingDesign(ctx, params));
   Data d(model_);
   preview_ = initialZmpPreviewState(design_->preview, centerOfMass(model_, d, ctx.q_ref).head<2>());
+  com_.p_WCom = centerOfMass(model_, d, ctx.q_ref).head<2>();
+  com_.p_WZmp = com_.p_WCom;
 
   planFootstepsView();
   view_.sole = ff_.sole[0];
@@ -163,6 +204,16 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
   g.clamps = telemetry_.add("cop_guard_clamps");
   g.feedback = telemetry_.add("lqr_feedback_torque");
   g.updates = telemetry_.add("gain_updates");
+  if (planner_) {
+    g.mpc_status = telemetry_.add("mpc_status");  // FootstepMpcStatus: 0 optimal, 1 infeasible, ...
+    g.mpc_slack = telemetry_.add("mpc_slack");    // max |S_i| of the last solve [m]
+    g.mpc_iterations = telemetry_.add("mpc_iterations");
+    g.mpc_failures = telemetry_.add("mpc_failures");
+    g.mpc_steps = telemetry_.add("mpc_steps");    // previewed steps in the last solve
+    g.mpc_step_x = telemetry_.add("mpc_step_x");  // where it puts the next landing [m]
+    g.mpc_step_y = telemetry_.add("mpc_step_y");
+    g.recoveries = telemetry_.add("recovery_walks");
+  }
   telemetry_.state.reserve(32);
   telemetry_.state = supportName(phase_.support);
 }
@@ -282,7 +333,8 @@ Controller::ParamUpdate WalkingController::prepareWalkingPlan(std::shared_ptr<co
   }
   // the preview's jerk answers a change of the reference inside its window at once: refuse a
   // plan that would throw the CoM planned on the old one off (footstep_replan.hpp)
-  const ReferenceChange change = referenceChange(timeline, t_plan);
+  // (the MPC replans from the measured state anyway)
+  const ReferenceChange change = planner_ ? ReferenceChange{} : referenceChange(timeline, t_plan);
   if (change.zmp_jump > kMaxReplanZmpJump) {
     throw std::invalid_argument(
         "walking_lqr: the new plan changes the ZMP reference from " + formatNumber(change.t_first) + " s on, " +
@@ -325,8 +377,20 @@ WalkingController::ReferenceChange WalkingController::referenceChange(const Gait
 }
 
 void WalkingController::usePlan(std::shared_ptr<const FootstepPlan> plan, GaitTimeline timeline, bool restart) {
+  // the steps that have lifted off keep where the MPC put them
+  const int started = restart ? 0 : stepsStarted();
+  FootstepPlan live = *plan;
+  for (int i = 0; i < started && i < static_cast<int>(live.steps.size()); ++i) {
+    live.steps[static_cast<size_t>(i)].target = live_.steps[static_cast<size_t>(i)].target;
+  }
+  live_ = std::move(live);
   plan_ = std::move(plan);
   timeline_ = std::move(timeline);
+  solve_now_ = true;
+  if (restart) {
+    retarget_.active = false;
+    if (planner_) planner_->frozen_step = -1;
+  }
   // the phase state indexes the plan's steps: a new walk's count from 0; the hint is only a
   // search start (phaseIndexFrom gives the same answer from any)
   if (restart) phase_.next_step = 0;
@@ -352,6 +416,27 @@ void WalkingController::install(std::shared_ptr<const WalkingDesign> design) {
   view_.zmp_ref_W.resize(static_cast<size_t>(zmp_window_.cols() / 8 + 1));
   set_ = -1;
   blend_from_ = -1;
+  if (design_->mpc) {
+    // a new MPC solves at the next tick; the walk's counters carry on
+    auto planner = std::make_unique<WalkingMpcPlanner>(makeWalkingMpcPlanner(*design_->mpc));
+    if (planner_) {
+      planner->solves = planner_->solves;
+      planner->failures = planner_->failures;
+      planner->frozen_step = planner_->frozen_step;
+      planner->frozen_p_W = planner_->frozen_p_W;
+      planner->plan = planner_->plan.jerk_W.cols() == planner->plan.jerk_W.cols() ? planner_->plan : planner->plan;
+      planner->has_plan = planner_->has_plan && planner_->plan.jerk_W.cols() == planner->plan.jerk_W.cols();
+      planner->t_plan_solved = planner_->t_plan_solved;
+    }
+    planner_ = std::move(planner);
+    solve_now_ = true;
+    const int N = design_->mpc->mpc.samples;
+    view_.mpc = true;
+    view_.mpc_com_W.assign(static_cast<size_t>(N), Eigen::Vector2d::Zero());
+    view_.mpc_zmp_W.assign(static_cast<size_t>(N), Eigen::Vector2d::Zero());
+    view_.mpc_slack_W.assign(static_cast<size_t>(N), Eigen::Vector2d::Zero());
+    view_.mpc_steps.reserve(static_cast<size_t>(design_->mpc->mpc.max_steps));
+  }
   // the guards' soles stand where the feet really are
   for (const Side side : {Side::Left, Side::Right}) {
     if (!supports(phase_.support, side)) continue;
@@ -361,6 +446,9 @@ void WalkingController::install(std::shared_ptr<const WalkingDesign> design) {
 
 Controller::ParamUpdate WalkingController::prepareParams(const ParamValues& params) const {
   std::shared_ptr<const WalkingDesign> design = makeWalkingDesign(ctx_, params);
+  if (design->def.planner != design_->def.planner) {
+    throw std::invalid_argument("walking_lqr: planner is fixed once the run starts");
+  }
   return [design = std::move(design)](Controller& c) {
     auto& w = static_cast<WalkingController&>(c);
     w.install(design);
@@ -448,19 +536,25 @@ void WalkingController::step(const Sensors& s, Command& cmd) {
   measureSoles(s);
   const double f[2] = {s.left_foot_normal_force, s.right_foot_normal_force};
   const SupportState before = phase_.support;
-  const WalkingPhaseEvents ev = advanceWalkingPhase(d.contacts, *plan_, timeline_, phase_, s.t, ctx_.dt, f, measured_);
+  const WalkingPhaseEvents ev = advanceWalkingPhase(d.contacts, live_, timeline_, phase_, s.t, ctx_.dt, f, measured_);
   if (ev.touchdown) landed(swingFoot(before));
+  if (ev.liftoff) retarget_.active = false;
 
-  // plan: the preview steps at its own period, on tick multiples
-  if (tick_ % d.preview_ticks == 0) {
-    zmpReferenceWindow(timeline_, d.zmp, s.t - phase_.plan_delay, d.preview.def.period, zmp_window_);
-    stepZmpPreview(d.preview, preview_, zmp_window_);
-    preview_tick_ = tick_;
+  // plan: the preview steps at its own period, on tick multiples; the MPC every MPC period
+  if (planner_) {
+    if (solve_now_ || tick_ - mpc_tick_ >= d.mpc_ticks) planMpc(s, s.t - phase_.plan_delay);
+    if (planner_->has_plan) com_ = walkingMpcReferenceAt(*planner_, s.t);
+  } else {
+    if (tick_ % d.preview_ticks == 0) {
+      zmpReferenceWindow(timeline_, d.zmp, s.t - phase_.plan_delay, d.preview.def.period, zmp_window_);
+      stepZmpPreview(d.preview, preview_, zmp_window_);
+      preview_tick_ = tick_;
+    }
+    com_ = zmpPreviewReferenceAt(d.preview, preview_, static_cast<double>(tick_ - preview_tick_) * ctx_.dt);
   }
-  com_ = zmpPreviewReferenceAt(d.preview, preview_, static_cast<double>(tick_ - preview_tick_) * ctx_.dt);
 
   // reference
-  walkingTargets(d.targets, *plan_, phase_, com_, s.t, targets_, swing_);
+  walkingTargets(d.targets, live_, phase_, com_, s.t, targets_, swing_, retarget_.active ? &retarget_ : nullptr);
   ik_result_ = solveWholeBodyIk(model_, ik_, ik_def_, ik_ws_, targets_, ctx_.q_ref, q_ref_, v_ref_, a_ref_);
   const bool support[2] = {supports(phase_.support, Side::Left), supports(phase_.support, Side::Right)};
   ff_status_ = computeFeedforwardTorque(model_, ff_, d.def.distribution, ff_ws_, support, q_ref_, v_ref_,
@@ -472,11 +566,83 @@ void WalkingController::step(const Sensors& s, Command& cmd) {
   t_next_ = s.t + ctx_.dt;
 }
 
+bool WalkingController::standingStill() const {
+  return phase_.support == SupportState::Double && phase_.next_step >= static_cast<int>(live_.steps.size());
+}
+
+void WalkingController::planMpc(const Sensors& s, double t_plan) {
+  const WalkingDesign& d = *design_;
+  WalkingMpcPlanner& planner = *planner_;
+  const Eigen::Matrix3Xd& J = jacobianCenterOfMass(model_, data_, s.q);
+  WalkingMpcState st;
+  st.t = s.t;
+  st.t_plan = t_plan;
+  st.p_WCom = data_.p_WCom.head<2>();
+  st.v_WCom.noalias() = J.topRows<2>() * s.v;
+  st.reference = com_;
+  st.v_WComRef = nominalPlanVelocity(timeline_, t_plan, planner.mpc->def.samples * planner.mpc->def.period);
+
+  const bool swinging = phase_.support != SupportState::Double;
+  const int swing = phase_.swing_step;
+  const SolePose2 was = swinging ? live_.steps[static_cast<size_t>(swing)].target : SolePose2{};
+  mpc_status_ = planWalkingMpc(planner, *plan_, live_, timeline_, phase_, st, ctx_.wall);
+  mpc_tick_ = tick_;
+  solve_now_ = false;
+
+  // the swing in flight follows its moved target smoothly (swing_retarget.hpp)
+  if (swinging) {
+    Footstep& step = live_.steps[static_cast<size_t>(swing)];
+    if ((step.target.p_W - was.p_W).norm() > 1e-9) {
+      const SwingTiming timing = swingTiming(d.targets.swing, step.single_support);
+      const double t_swing = s.t - phase_.t_liftoff;
+      if (t_swing >= timing.t_horizontal_end - 0.02) {
+        // too late to move it without a jump: it stays, and stays frozen
+        step.target = was;
+        planner.frozen_step = swing;
+        planner.frozen_p_W = was.p_W;
+      } else if (t_swing >= timing.t_horizontal_begin) {
+        const int side = index(swingFoot(phase_.support));
+        SwingReference now = swingReference(d.targets.swing, phase_.stance[side], was, step.single_support, t_swing);
+        applySwingRetarget(retarget_, t_swing, now);
+        retarget_ = retargetSwing(now, t_swing, step.target, timing.t_horizontal_end);
+        retarget_step_ = swing;
+      }
+    }
+  }
+
+  // standing, a push the ankles cannot hold starts a recovery walk
+  const FootstepMpcResult& r = planner.result;
+  const bool beyond = r.status == FootstepMpcStatus::Infeasible ||
+                      (r.status == FootstepMpcStatus::Optimal && r.max_slack > d.def.recovery_slack);
+  if (d.def.recovery_steps > 0 && beyond && standingStill()) startRecovery(t_plan);
+}
+
+void WalkingController::startRecovery(double t_plan) {
+  const WalkingDesign& d = *design_;
+  const WalkingMpcPlanner& planner = *planner_;
+  // the first foot to step is the one on the side the DCM runs to
+  const SolePose2 M = startFrame(phase_.stance);
+  const Eigen::Vector2d c = planner.input.x0_W.row(0).transpose();
+  const Eigen::Vector2d cd = planner.input.x0_W.row(1).transpose();
+  const Eigen::Vector2d dcm_M = Eigen::Rotation2Dd(-M.yaw) * (c + cd / planner.mpc->omega - M.p_W);
+  const Side first = dcm_M.y() >= 0.0 ? Side::Left : Side::Right;
+  GaitTiming timing;
+  timing.single_support = d.def.recovery_single_support;
+  timing.double_support = d.def.recovery_double_support;
+  timing.t_start = t_plan;
+  timing.initial_double_support = d.def.recovery_shift;
+  timing.final_double_support = 1.0;
+  // an event, like a replan: the new plan and its timeline are the allocations of this tick
+  auto plan = std::make_shared<const FootstepPlan>(walkInPlace(phase_.stance, d.def.recovery_steps, first, timing));
+  usePlan(plan, makeGaitTimeline(*plan), true);
+  ++recoveries_;
+}
+
 void WalkingController::publish(const Sensors& s) {
   const Signals& g = sig_;
   Eigen::VectorXd& v = telemetry_.values;
   const double t_plan = s.t - phase_.plan_delay;
-  const Eigen::Vector2d zmp_ref = zmp_window_.col(0);
+  const Eigen::Vector2d zmp_ref = planner_ ? com_.p_WZmp : Eigen::Vector2d(zmp_window_.col(0));
   v[g.support] = static_cast<double>(phase_.support);
   v[g.gain_set] = set_;
   v[g.blend] = blend_weight_;
@@ -508,6 +674,17 @@ void WalkingController::publish(const Sensors& s) {
   v[g.wrench] = static_cast<double>(guarded_.wrench);
   v[g.clamps] = guarded_.ankle_clamps;
   v[g.updates] = updates_;
+  if (planner_) {
+    const FootstepMpcResult& r = planner_->result;
+    v[g.mpc_status] = static_cast<double>(mpc_status_);
+    v[g.mpc_slack] = r.max_slack;
+    v[g.mpc_iterations] = r.iterations;
+    v[g.mpc_failures] = planner_->failures;
+    v[g.mpc_steps] = r.num_steps;
+    v[g.mpc_step_x] = r.num_steps > 0 ? r.p_WStep(0, 0) : nan;
+    v[g.mpc_step_y] = r.num_steps > 0 ? r.p_WStep(1, 0) : nan;
+    v[g.recoveries] = recoveries_;
+  }
   telemetry_.state = supportName(phase_.support);
 
   // the plan, for the renderer and the GUI
@@ -520,11 +697,34 @@ void WalkingController::publish(const Sensors& s) {
       status = FootstepStatus::Done;
     }
     view_.footsteps[2 + k].status = status;
+    view_.footsteps[2 + k].pose = live_.steps[k].target;
   }
   view_.current_step = swinging ? phase_.swing_step : phase_.next_step;
   const Eigen::Index stride = 8;
   for (size_t i = 0; i < view_.zmp_ref_W.size(); ++i) {
-    view_.zmp_ref_W[i] = zmp_window_.col(std::min<Eigen::Index>(static_cast<Eigen::Index>(i) * stride, zmp_window_.cols() - 1));
+    if (planner_ && planner_->has_plan) {
+      // the MPC's plan at the same spacing
+      const double tau = s.t - planner_->t_plan_solved + static_cast<double>(i * stride) * view_.preview_dt;
+      view_.zmp_ref_W[i] = footstepMpcPlanAt(*planner_->mpc, planner_->plan, tau).p_WZmp;
+    } else {
+      view_.zmp_ref_W[i] = zmp_window_.col(std::min<Eigen::Index>(static_cast<Eigen::Index>(i) * stride, zmp_window_.cols() - 1));
+    }
+  }
+  if (planner_ && planner_->has_plan) {
+    const FootstepMpcResult& r = planner_->plan;
+    for (size_t i = 0; i < view_.mpc_com_W.size(); ++i) {
+      const Eigen::Index k = static_cast<Eigen::Index>(i);
+      view_.mpc_com_W[i] = r.p_WCom.col(k);
+      view_.mpc_zmp_W[i] = r.p_WZmp.col(k);
+      view_.mpc_slack_W[i] = r.slack_W.col(k);
+    }
+    view_.mpc_steps.clear();
+    for (int j = 0; j < r.num_steps; ++j) {
+      const FootstepMpcStep& st = planner_->input.steps[static_cast<size_t>(j)];
+      view_.mpc_steps.push_back({st.side, SolePose2{r.p_WStep.col(j), st.yaw}, FootstepStatus::Planned, 0.0});
+    }
+    view_.mpc_max_slack = r.max_slack;
+    view_.mpc_failures = planner_->failures;
   }
   view_.p_WCom_ref = targets_.p_WCom;
   view_.p_WZmp_ref = zmp_ref;

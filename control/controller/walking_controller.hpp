@@ -34,6 +34,8 @@
 #include "control/walking/gait_timeline.hpp"
 #include "control/walking/walking_phase.hpp"
 #include "control/walking/walking_plan_view.hpp"
+#include "control/walking/swing_retarget.hpp"
+#include "control/walking/walking_mpc_planner.hpp"
 #include "control/walking/walking_targets.hpp"
 #include "control/walking/whole_body_ik.hpp"
 #include "control/walking/zmp_preview.hpp"
@@ -51,6 +53,9 @@ struct WalkingDesign {
   ZmpReferenceDef zmp;
   ContactEstimatorDef contacts;
   WalkingTargetsDef targets;
+  // planner mpc: the MPC's def and how many control ticks a period is
+  std::optional<WalkingMpcPlannerDef> mpc;
+  int mpc_ticks = 100;
 };
 
 /// Designs everything (the gain library takes most of it, spread over the cores).
@@ -90,7 +95,15 @@ class WalkingController final : public Controller {
 
   const WalkingDesign& design() const { return *design_; }
   const WalkingPhaseState& phase() const { return phase_; }
+  /// The plan as given (the scenario's, a replan's or a recovery walk's).
   const FootstepPlan& plan() const { return *plan_; }
+  /// The plan the walk follows: the given one with the steps the MPC moved (the given one
+  /// with the preview).
+  const FootstepPlan& livePlan() const { return live_; }
+  /// The MPC planner (planner mpc), else nullptr.
+  const WalkingMpcPlanner* mpcPlanner() const { return planner_.get(); }
+  /// Recovery walks started from standing.
+  int recoveries() const { return recoveries_; }
   const GaitTimeline& timeline() const { return timeline_; }
   /// The gain set in use (index into design().library->sets).
   int gainSet() const { return set_; }
@@ -113,11 +126,15 @@ class WalkingController final : public Controller {
   void measureSoles(const Sensors& s);
   void landed(Side side);
   void stabilize(const Sensors& s, Eigen::VectorXd& tau);
+  void planMpc(const Sensors& s, double t_plan);
+  bool standingStill() const;
+  void startRecovery(double t_plan);
   void publish(const Sensors& s);
 
   ControllerContext ctx_;
   const Model& model_;
   std::shared_ptr<const FootstepPlan> plan_;
+  FootstepPlan live_;  // *plan_ with the steps the MPC moved
   GaitTimeline timeline_;
   std::shared_ptr<const WalkingDesign> design_;
   long tick_ = 0;
@@ -131,6 +148,14 @@ class WalkingController final : public Controller {
   Eigen::Matrix2Xd zmp_window_;
   long preview_tick_ = 0;  // tick of the last preview step
   ComZmp2 com_;
+  // planner mpc
+  std::unique_ptr<WalkingMpcPlanner> planner_;
+  long mpc_tick_ = 0;       // tick of the last solve
+  bool solve_now_ = true;   // a new planner or plan: solve at the next tick
+  FootstepMpcStatus mpc_status_ = FootstepMpcStatus::Optimal;
+  SwingRetarget retarget_;
+  int retarget_step_ = -1;
+  int recoveries_ = 0;
   // reference
   WholeBodyTargets targets_;
   SwingReference swing_;
@@ -163,7 +188,8 @@ class WalkingController final : public Controller {
     int support, gain_set, blend, zmp_ref_x, zmp_ref_y, zmp_cart_x, zmp_cart_y, com_ref_x,
         com_ref_y, com_ref_z, swing_x, swing_y, swing_z, plan_delay, steps, landing_error,
         max_landing_error, early, late, missing, unexpected_liftoffs, ik_residual, ik_iterations,
-        ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates;
+        ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates, mpc_status, mpc_slack,
+        mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries;
   } sig_{};
   int updates_ = 0;
   int replans_ = 0;

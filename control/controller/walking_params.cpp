@@ -96,6 +96,60 @@ std::vector<ParamSpec> walkingParamSpecs() {
                   "independent-joint PD -> new LQR, half the blend time each (thesis sec. 4.4)"};
   blend.choices = {"direct", "via_pd"};
   specs.push_back(blend);
+  ParamSpec planner{"planner", PShape::Scalar, 1, 0.0, 0.0, 1.0, "",
+                    "preview: the ZMP preview walks the footsteps as planned (thesis ch. 4); mpc: "
+                    "the footstep MPC replans the CoM and moves the steps from the measured state "
+                    "every mpc_period (thesis sec. 5.3.1, docs/mpc.md)"};
+  planner.choices = {"preview", "mpc"};
+  planner.live = false;
+  specs.push_back(planner);
+  const std::vector<ParamSpec> mpc = {
+      {"mpc_period", PShape::Scalar, 1, 0.1, 0.01, 0.5, "s",
+       "MPC: sample period T, also how often it is solved (a multiple of the control period)"},
+      {"mpc_samples", PShape::Scalar, 1, 16.0, 2.0, 100.0, "-", "MPC: samples N in the horizon (1.6 s: 16 x 0.1 s)"},
+      {"mpc_max_steps", PShape::Scalar, 1, 4.0, 1.0, 10.0, "-",
+       "MPC: previewed steps at most (a horizon with more is planned as if the last stood on)"},
+      {"mpc_velocity_weight", PShape::Scalar, 1, 1.0, 0.0, 1e6, "s^2/m^2",
+       "MPC: alpha, the CoM velocity's tracking of the plan's mean velocity"},
+      {"mpc_zmp_weight", PShape::Scalar, 1, 1.0, 1e-6, 1e6, "1/m^2",
+       "MPC: beta, the ZMP's centring on its support"},
+      {"mpc_jerk_weight", PShape::Scalar, 1, 1e-5, 1e-12, 1e3, "s^6/m^2", "MPC: gamma, the CoM jerk"},
+      {"mpc_slack_weight", PShape::Scalar, 1, 1e6, 1.0, 1e12, "1/m^2",
+       "MPC: the slack of the ZMP bounds (eq. 5.10); what is not zero, the steps cannot do"},
+      {"mpc_step_weight", PShape::Scalar, 1, 1000.0, 0.0, 1e8, "1/m^2",
+       "MPC: the pull of each step towards its place in the plan as given (0: Herdt 2010, "
+       "steps from the velocity alone)"},
+      {"mpc_reach_forward", PShape::Scalar, 1, 0.14, 0.01, 1.0, "m",
+       "MPC: the furthest a step lands ahead of the stance sole (our humanoid's longest step "
+       "that walks is 0.14 m, docs/walking.md; the gait's reach applies too)"},
+      {"mpc_reach_backward", PShape::Scalar, 1, 0.10, 0.0, 1.0, "m", "MPC: the furthest a step lands behind the stance sole"},
+      {"mpc_width_min", PShape::Scalar, 1, 0.16, 0.0, 1.0, "m", "MPC: the least width from the stance sole to the landing sole"},
+      {"mpc_width_max", PShape::Scalar, 1, 0.32, 0.01, 1.0, "m", "MPC: the largest such width"},
+      {"mpc_support_scale", PShape::Scalar, 1, 0.1, 0.01, 1.0, "-",
+       "MPC: the one-foot ZMP bounds are the sole scaled by this about its centre (the thesis' "
+       "conservative 0.1)"},
+      {"mpc_double_support_scale", PShape::Scalar, 1, 0.8, 0.01, 1.0, "-",
+       "MPC: the same for the box of both soles while standing"},
+      {"mpc_freeze_before", PShape::Scalar, 1, 0.2, 0.0, 5.0, "s",
+       "MPC: the step in swing keeps its target from this long before its planned touchdown"},
+      {"mpc_state_feedback", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
+       "MPC: the initial CoM state is reference + this x (measured - reference); 1 solves from "
+       "the measured state (thesis)"},
+      {"recovery_steps", PShape::Scalar, 1, 2.0, 0.0, 10.0, "-",
+       "MPC, standing: steps of a recovery walk started when the ankles cannot hold the push "
+       "(the standing MPC's slack above recovery_slack); 0: never step"},
+      {"recovery_slack", PShape::Scalar, 1, 0.002, 1e-5, 1.0, "m",
+       "MPC, standing: the slack that starts a recovery walk"},
+      {"recovery_shift", PShape::Scalar, 1, 0.15, 0.02, 2.0, "s",
+       "recovery walk: the weight's shift onto the stance foot before the first lift-off"},
+      {"recovery_single_support", PShape::Scalar, 1, 0.6, 0.2, 3.0, "s", "recovery walk: each swing"},
+      {"recovery_double_support", PShape::Scalar, 1, 0.1, 0.0, 1.0, "s",
+       "recovery walk: the double support after each step"},
+  };
+  for (ParamSpec s : mpc) {
+    if (s.key == "mpc_samples" || s.key == "mpc_max_steps" || s.key == "recovery_steps") s.integer = true;
+    specs.push_back(s);
+  }
   return specs;
 }
 
@@ -130,6 +184,31 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.distribution.margin = get(p, "ff_margin");
   d.distribution.friction = get(p, "ff_friction");
   validateContactForceDistributionDef(d.distribution);
+  d.planner = get(p, "planner") >= 0.5 ? WalkingPlanner::Mpc : WalkingPlanner::Preview;
+  d.mpc_period = get(p, "mpc_period");
+  d.mpc_samples = static_cast<int>(get(p, "mpc_samples"));
+  d.mpc_max_steps = static_cast<int>(get(p, "mpc_max_steps"));
+  d.mpc_velocity_weight = get(p, "mpc_velocity_weight");
+  d.mpc_zmp_weight = get(p, "mpc_zmp_weight");
+  d.mpc_jerk_weight = get(p, "mpc_jerk_weight");
+  d.mpc_slack_weight = get(p, "mpc_slack_weight");
+  d.mpc_step_weight = get(p, "mpc_step_weight");
+  d.mpc_support_scale = get(p, "mpc_support_scale");
+  d.mpc_reach.forward = get(p, "mpc_reach_forward");
+  d.mpc_reach.backward = get(p, "mpc_reach_backward");
+  d.mpc_reach.width_min = get(p, "mpc_width_min");
+  d.mpc_reach.width_max = get(p, "mpc_width_max");
+  if (!(d.mpc_reach.width_max > d.mpc_reach.width_min)) {
+    throw std::invalid_argument("mpc_width_max must be greater than mpc_width_min");
+  }
+  d.mpc_double_support_scale = get(p, "mpc_double_support_scale");
+  d.mpc_freeze_before = get(p, "mpc_freeze_before");
+  d.mpc_state_feedback = get(p, "mpc_state_feedback");
+  d.recovery_steps = static_cast<int>(get(p, "recovery_steps"));
+  d.recovery_slack = get(p, "recovery_slack");
+  d.recovery_shift = get(p, "recovery_shift");
+  d.recovery_single_support = get(p, "recovery_single_support");
+  d.recovery_double_support = get(p, "recovery_double_support");
   return d;
 }
 

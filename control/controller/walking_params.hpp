@@ -7,6 +7,7 @@
 
 #include "control/controller/param_spec.hpp"
 #include "control/walking/feedforward_torque.hpp"
+#include "control/walking/footstep_checks.hpp"
 
 namespace pushsim::control {
 
@@ -14,6 +15,12 @@ namespace pushsim::control {
 enum class GainBlend {
   Direct = 0,  // linearly from the old law to the new over the blend time
   ViaPd = 1,   // old LQR -> independent-joint PD -> new LQR (thesis sec. 4.4), each half the time
+};
+
+/// What plans the CoM and the footsteps.
+enum class WalkingPlanner {
+  Preview = 0,  // ZMP preview control on the footsteps as given (thesis ch. 4)
+  Mpc = 1,      // the footstep MPC from the measured state (thesis sec. 5.3.1)
 };
 
 /// Everything `walking_lqr` reads from its parameters, besides the LQR design itself.
@@ -41,6 +48,27 @@ struct WalkingControlDef {
   double blend_time = 0.005;        // [s]
   // feed-forward contact force distribution in double support
   ContactForceDistributionDef distribution;
+  // the planner (the mpc_* keys: walking_params.cpp, docs/mpc.md)
+  WalkingPlanner planner = WalkingPlanner::Preview;
+  double mpc_period = 0.1;           // [s]
+  int mpc_samples = 16;
+  int mpc_max_steps = 4;
+  double mpc_velocity_weight = 1.0;
+  double mpc_zmp_weight = 1.0;
+  double mpc_jerk_weight = 1e-5;
+  double mpc_slack_weight = 1e6;
+  double mpc_step_weight = 1000.0;
+  StepReachDef mpc_reach{0.14, 0.10, 0.16, 0.32, 0.6};  // the robot's own; the gait's applies too
+  double mpc_support_scale = 0.1;
+  double mpc_double_support_scale = 0.8;
+  double mpc_freeze_before = 0.2;    // [s]
+  double mpc_state_feedback = 1.0;
+  // recovery steps from standing (planner mpc)
+  int recovery_steps = 2;
+  double recovery_slack = 0.002;     // [m]
+  double recovery_shift = 0.15;      // [s]
+  double recovery_single_support = 0.6;  // [s]
+  double recovery_double_support = 0.1;  // [s]
 };
 
 /// The parameters of `walking_lqr`.

@@ -53,6 +53,15 @@ struct WalkingPlanView {
   int steps_landed = 0;     // touchdowns since the start, over every plan
   bool walking = false;     // the plan's clock is between its first shift and its standing end
   int replans = 0;          // plans swapped in since the start
+  // the MPC's horizon (planner mpc), from its last optimal solve: the predicted CoM and ZMP at
+  // its samples, the previewed steps where it puts them, and the slack of eq. 5.10
+  bool mpc = false;
+  std::vector<Eigen::Vector2d> mpc_com_W;   // N samples [m]
+  std::vector<Eigen::Vector2d> mpc_zmp_W;   // N samples [m]
+  std::vector<Eigen::Vector2d> mpc_slack_W; // N samples [m]
+  std::vector<PlannedFootstep> mpc_steps;   // the previewed steps (size = how many) [m]
+  double mpc_max_slack = 0.0;               // [m]
+  int mpc_failures = 0;                     // solves that did not end optimal
 };
 
 }  // namespace pushsim::control

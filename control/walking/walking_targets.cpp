@@ -12,7 +12,7 @@ Eigen::Quaterniond withoutHeading(const Eigen::Quaterniond& q) {
 
 void walkingTargets(const WalkingTargetsDef& def, const FootstepPlan& plan,
                     const WalkingPhaseState& phase, const ComZmp2& com, double t,
-                    WholeBodyTargets& out, SwingReference& swing) {
+                    WholeBodyTargets& out, SwingReference& swing, const SwingRetarget* retarget) {
   double yaw[2], yaw_rate[2] = {0.0, 0.0}, yaw_acc[2] = {0.0, 0.0};
   for (int s = 0; s < 2; ++s) {
     out.X_WSole[s] = phase.stance[s].isometry();
@@ -26,6 +26,7 @@ void walkingTargets(const WalkingTargetsDef& def, const FootstepPlan& plan,
     const Footstep& step = plan.steps[static_cast<size_t>(phase.swing_step)];
     swing = swingReference(def.swing, phase.stance[s], step.target, step.single_support,
                            t - phase.t_liftoff);
+    if (retarget != nullptr) applySwingRetarget(*retarget, t - phase.t_liftoff, swing);
     out.X_WSole[s] = swing.isometry();
     out.V_WSole[s] << swing.v_W, swing.w_W();
     out.A_WSole[s] << swing.a_W, swing.dw_W();

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "control/walking/footstep_plan.hpp"
+#include "control/walking/swing_retarget.hpp"
 #include "control/walking/swing_trajectory.hpp"
 #include "control/walking/walking_phase.hpp"
 #include "control/walking/whole_body_ik.hpp"
@@ -23,10 +24,12 @@ struct WalkingTargetsDef {
   Eigen::Quaterniond quat_BaseLevel = Eigen::Quaterniond::Identity();
 };
 
-/// Fills `out`; with one foot swinging also `swing` (else it is left alone). No allocation.
+/// Fills `out`; with one foot swinging also `swing` (else it is left alone). A re-planned swing
+/// (swing_retarget.hpp) replaces the swing's horizontal motion. No allocation.
 void walkingTargets(const WalkingTargetsDef& def, const FootstepPlan& plan,
                     const WalkingPhaseState& phase, const ComZmp2& com, double t,
-                    WholeBodyTargets& out, SwingReference& swing);
+                    WholeBodyTargets& out, SwingReference& swing,
+                    const SwingRetarget* retarget = nullptr);
 
 /// The orientation q with its rotation about world z removed (the yaw of its x axis).
 Eigen::Quaterniond withoutHeading(const Eigen::Quaterniond& q);

@@ -1,5 +1,7 @@
 #include "engine/scenario/controller_context.hpp"
 
+#include "engine/scenario/gait_section.hpp"
+
 namespace pushsim::engine {
 
 control::ControllerContext controllerContext(const Scenario& scenario) {
@@ -13,6 +15,12 @@ control::ControllerContext controllerContext(const Scenario& scenario) {
   ctx.right_sole_frame = scenario.world.right_sole_frame;
   ctx.motions = scenario.motions;
   ctx.walking_plan = scenario.walking_plan;
+  // the wall's face on the robot's side (the base stands on it)
+  ctx.wall = wallLineFacing(scenario.world.wall, scenario.q0.head<2>());
+  if (scenario.gait) {
+    ctx.wall_clearance = scenario.gait->wall_clearance;
+    ctx.reach = scenario.gait->reach;
+  }
   ctx.joint_sensing = scenario.actuation.joint_sensing;
   if (scenario.actuation.torque_loop.source == control::TorqueSource::Hydraulic) {
     ctx.torque_loop = scenario.actuation.torque_loop;
