@@ -71,6 +71,18 @@ std::string summaryJson(const SimLoop& loop, const RunResult& result) {
     j.key("contact_changes").value(static_cast<double>(w->contact_changes));
     j.key("max_torque_jump_at_switch").value(w->max_torque_jump_at_switch);
     j.key("max_torque_jump_elsewhere").value(w->max_torque_jump_elsewhere);
+    if (w->mpc) {
+      j.key("mpc").beginObject();
+      j.key("max_slack").value(w->max_mpc_slack);
+      j.key("failed_solves").value(static_cast<double>(w->mpc_failures));
+      j.key("recovery_walks").value(static_cast<double>(w->recovery_walks));
+      j.endObject();
+    }
+    if (w->id_qp) {
+      j.key("id_qp").beginObject();
+      j.key("fallbacks").value(static_cast<double>(w->idqp_fallbacks));
+      j.endObject();
+    }
     j.endObject();
   }
   j.key("wall_time").value(result.wall_time);

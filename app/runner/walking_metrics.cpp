@@ -19,6 +19,12 @@ int signalIndex(const control::Telemetry& tm, const char* name) {
   return static_cast<int>(it - tm.names.begin());
 }
 
+// -1 when the controller does not publish it (the MPC's and the ID-QP's signals)
+int optionalSignal(const control::Telemetry& tm, const char* name) {
+  const auto it = std::find(tm.names.begin(), tm.names.end(), name);
+  return it == tm.names.end() ? -1 : static_cast<int>(it - tm.names.begin());
+}
+
 }  // namespace
 
 WalkingMetrics::WalkingMetrics(const control::Controller& controller, int nj, double dt, double switch_window)
@@ -41,6 +47,13 @@ WalkingMetrics::WalkingMetrics(const control::Controller& controller, int nj, do
   sig_missing_ = signalIndex(tm, "missing_touchdowns");
   sig_unexpected_ = signalIndex(tm, "unexpected_liftoffs");
   sig_delay_ = signalIndex(tm, "plan_delay");
+  sig_mpc_status_ = optionalSignal(tm, "mpc_status");
+  sig_mpc_slack_ = optionalSignal(tm, "mpc_slack");
+  sig_mpc_failures_ = optionalSignal(tm, "mpc_failures");
+  sig_recoveries_ = optionalSignal(tm, "recovery_walks");
+  sig_idqp_fallbacks_ = optionalSignal(tm, "idqp_fallbacks");
+  f_.mpc = sig_mpc_status_ >= 0;
+  f_.id_qp = sig_idqp_fallbacks_ >= 0;
   tau_last_ = Eigen::VectorXd::Zero(nj);
   const std::size_t n = static_cast<std::size_t>(std::ceil(switch_window / dt)) + 2;
   pending_jump_.assign(n, 0.0);
@@ -88,7 +101,7 @@ void WalkingMetrics::add(double t, const Eigen::VectorXd& tau_desired, const Eig
   have_last_ = true;
 
   const control::WalkingPlanView& view = *controller_->walkingPlan();
-  f_.steps_planned = view.plan ? static_cast<int>(view.plan->steps.size()) : 0;
+  f_.steps_planned = view.steps_planned;
   if (view.walking) {
     const Eigen::Vector2d e_com = p_WCom.head<2>() - Eigen::Vector2d(v[sig_com_x_], v[sig_com_y_]);
     com_sq_ += e_com.cwiseAbs2();
@@ -103,6 +116,12 @@ void WalkingMetrics::add(double t, const Eigen::VectorXd& tau_desired, const Eig
   }
   f_.max_plan_delay = std::max(f_.max_plan_delay, v[sig_delay_]);
   f_.steps_landed = static_cast<int>(v[sig_landed_]);
+  if (f_.mpc) {
+    f_.max_mpc_slack = std::max(f_.max_mpc_slack, v[sig_mpc_slack_]);
+    f_.mpc_failures = static_cast<int>(v[sig_mpc_failures_]);
+    f_.recovery_walks = static_cast<int>(v[sig_recoveries_]);
+  }
+  if (f_.id_qp) f_.idqp_fallbacks = static_cast<int>(v[sig_idqp_fallbacks_]);
   f_.max_landing_error = v[sig_landing_];
   f_.early_touchdowns = static_cast<int>(v[sig_early_]);
   f_.late_touchdowns = static_cast<int>(v[sig_late_]);

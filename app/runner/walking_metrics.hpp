@@ -27,6 +27,15 @@ struct WalkingFigures {
   double max_torque_jump_at_switch = 0.0;
   double max_torque_jump_elsewhere = 0.0;
   int contact_changes = 0;
+  // planner mpc: its largest slack (eq. 5.10), the solves that did not end optimal, and the
+  // recovery walks it started from standing
+  bool mpc = false;
+  double max_mpc_slack = 0.0;  // [m]
+  int mpc_failures = 0;
+  int recovery_walks = 0;
+  // stabilizer id_qp: the ticks the LQR library stood in for a failed solve
+  bool id_qp = false;
+  int idqp_fallbacks = 0;
 };
 
 class WalkingMetrics {
@@ -50,6 +59,8 @@ class WalkingMetrics {
   const control::Telemetry* tm_;
   int sig_support_, sig_zmp_x_, sig_zmp_y_, sig_com_x_, sig_com_y_, sig_ik_, sig_ff_;
   int sig_landed_, sig_landing_, sig_early_, sig_late_, sig_missing_, sig_unexpected_, sig_delay_;
+  int sig_mpc_status_ = -1, sig_mpc_slack_ = -1, sig_mpc_failures_ = -1, sig_recoveries_ = -1,
+      sig_idqp_fallbacks_ = -1;
   WalkingFigures f_;
   Eigen::Vector2d zmp_sq_ = Eigen::Vector2d::Zero(), com_sq_ = Eigen::Vector2d::Zero();
   int zmp_samples_ = 0;  // ticks with a measured ZMP

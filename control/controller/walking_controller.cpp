@@ -23,6 +23,34 @@ SolePose2 flatPose(const Eigen::Isometry3d& X) {
 
 SoleRectangle rectangleOf(const FootGuard& g) { return {g.x_min, g.x_max, g.y_min, g.y_max}; }
 
+// whether p_W lies in the box of the two soles (in the frame midway between them: x the
+// intersection of their ranges, y the union) scaled about its centre by `scale`
+bool insideStance(const SolePose2 soles[2], const SoleRectangle& sole, const Eigen::Vector2d& p_W, double scale) {
+  const SolePose2 M = startFrame(soles);
+  const Eigen::Matrix2d R_MW = Eigen::Rotation2Dd(-M.yaw).toRotationMatrix();
+  double x_lo = -1e300, x_hi = 1e300, y_lo = 1e300, y_hi = -1e300;
+  for (int s = 0; s < 2; ++s) {
+    const Eigen::Matrix2d R = R_MW * Eigen::Rotation2Dd(soles[s].yaw).toRotationMatrix();
+    const Eigen::Vector2d o = R_MW * (soles[s].p_W - M.p_W);
+    double lo = 1e300, hi = -1e300;
+    for (const double x : {sole.x_min, sole.x_max}) {
+      for (const double y : {sole.y_min, sole.y_max}) {
+        const Eigen::Vector2d c = o + R * Eigen::Vector2d(x, y);
+        lo = std::min(lo, c.x());
+        hi = std::max(hi, c.x());
+        y_lo = std::min(y_lo, c.y());
+        y_hi = std::max(y_hi, c.y());
+      }
+    }
+    x_lo = std::max(x_lo, lo);
+    x_hi = std::min(x_hi, hi);
+  }
+  const Eigen::Vector2d p = R_MW * (p_W - M.p_W);
+  const Eigen::Vector2d c(0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi));
+  const Eigen::Vector2d h(0.5 * scale * (x_hi - x_lo), 0.5 * scale * (y_hi - y_lo));
+  return std::abs(p.x() - c.x()) <= h.x() && std::abs(p.y() - c.y()) <= h.y();
+}
+
 // the standing posture's soles as a plan without steps
 FootstepPlan standingPlan(const Model& model, const ControllerContext& ctx) {
   Data d(model);
@@ -97,6 +125,13 @@ std::shared_ptr<const WalkingDesign> makeWalkingDesign(const ControllerContext& 
   d->targets.swing.touchdown_velocity = d->def.touchdown_velocity;
   validateSwingDef(d->targets.swing);
   d->targets.quat_BaseLevel = withoutHeading(baseQuaternion(ctx.q_ref));
+  if (d->def.stabilizer == WalkingStabilizer::IdQp) {
+    try {
+      validateIdQpDef(d->def.idqp);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("walking_lqr: the ID-QP: ") + e.what());
+    }
+  }
 
   if (d->def.planner == WalkingPlanner::Mpc) {
     const WalkingControlDef& w = d->def;
@@ -155,6 +190,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
       tau_ff_(Eigen::VectorXd::Zero(ctx.model->nj)),
       law_ws_(*ctx.model),
       tau_old_(Eigen::VectorXd::Zero(ctx.model->nj)) {
+  idqp_result_ = makeIdQpResult(*ctx.model);
   phase_ = initialWalkingPhase(*plan_);
   const std::string soles[2] = {ctx.left_sole_frame, ctx.right_sole_frame};
   for (int s = 0; s < 2; ++s) {
@@ -163,6 +199,15 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     ff_.p_SCentre[s] = ff_.sole[s].center();
   }
   install(makeWalkingDesign(ctx, params));
+  if (design_->def.stabilizer == WalkingStabilizer::IdQp) {
+    IdQpFrames frames;
+    frames.left_sole = ctx.left_sole_frame;
+    frames.right_sole = ctx.right_sole_frame;
+    idqp_model_ = std::make_unique<IdQpModel>(makeIdQpModel(model_, frames, ff_.sole[0], ff_.sole[1]));
+    validateIdQpDef(design_->def.idqp, *idqp_model_);
+    idqp_ws_ = std::make_unique<IdQpWorkspace>(model_, *idqp_model_);
+    idqp_refs_ = holdReferences(model_, *idqp_model_, ctx.q_ref);
+  }
   Data d(model_);
   preview_ = initialZmpPreviewState(design_->preview, centerOfMass(model_, d, ctx.q_ref).head<2>());
   com_.p_WCom = centerOfMass(model_, d, ctx.q_ref).head<2>();
@@ -213,6 +258,11 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     g.mpc_step_x = telemetry_.add("mpc_step_x");  // where it puts the next landing [m]
     g.mpc_step_y = telemetry_.add("mpc_step_y");
     g.recoveries = telemetry_.add("recovery_walks");
+  }
+  if (idqp_model_) {
+    g.idqp_status = telemetry_.add("idqp_status");  // IdQpStatus: 0 ok, 1 infeasible, ...
+    g.idqp_iterations = telemetry_.add("idqp_iterations");
+    g.idqp_fallbacks = telemetry_.add("idqp_fallbacks");
   }
   telemetry_.state.reserve(32);
   telemetry_.state = supportName(phase_.support);
@@ -388,6 +438,7 @@ void WalkingController::usePlan(std::shared_ptr<const FootstepPlan> plan, GaitTi
   timeline_ = std::move(timeline);
   solve_now_ = true;
   if (restart) {
+    landed_before_plan_ = phase_.steps_landed;
     retarget_.active = false;
     if (planner_) planner_->frozen_step = -1;
   }
@@ -449,6 +500,10 @@ Controller::ParamUpdate WalkingController::prepareParams(const ParamValues& para
   if (design->def.planner != design_->def.planner) {
     throw std::invalid_argument("walking_lqr: planner is fixed once the run starts");
   }
+  if (design->def.stabilizer != design_->def.stabilizer) {
+    throw std::invalid_argument("walking_lqr: stabilizer is fixed once the run starts");
+  }
+  if (idqp_model_) validateIdQpDef(design->def.idqp, *idqp_model_);
   return [design = std::move(design)](Controller& c) {
     auto& w = static_cast<WalkingController&>(c);
     w.install(design);
@@ -485,6 +540,26 @@ void WalkingController::landed(Side side) {
 
 void WalkingController::stabilize(const Sensors& s, Eigen::VectorXd& tau) {
   const WalkingDesign& d = *design_;
+  if (idqp_model_) {
+    // the ID-QP tracks what the walking layers want: the targets and the IK's joints as the
+    // posture; a failed solve hands this tick to the LQR library below
+    const int nj = model_.nj;
+    idqp_refs_.targets = targets_;
+    idqp_refs_.q_posture = q_ref_.tail(nj);
+    idqp_refs_.v_posture = v_ref_.tail(nj);
+    idqp_refs_.a_posture = a_ref_.tail(nj);
+    idqp_status_ = solveIdQp(model_, *idqp_model_, d.def.idqp, *idqp_ws_, phase_.support, s.q, s.v,
+                             idqp_refs_, idqp_result_);
+    if (idqp_status_ == IdQpStatus::Ok) {
+      tau = idqp_result_.tau;
+      telemetry_.values[sig_.feedback] = (tau - tau_ff_).norm();
+      blend_weight_ = 1.0;
+      set_ = -1;
+      guarded_ = FootGuardsOutcome{};
+      return;
+    }
+    ++idqp_fallbacks_;
+  }
   const GainLibrary& lib = *d.library;
   const int support = static_cast<int>(phase_.support);
   const int set = nearestGainSet(lib, phase_.support, q_ref_);
@@ -566,8 +641,14 @@ void WalkingController::step(const Sensors& s, Command& cmd) {
   t_next_ = s.t + ctx_.dt;
 }
 
+// standing with nothing left to walk: every step landed and the plan's final double support
+// over (the final double support still recentres the weight, with the MPC's tighter box)
 bool WalkingController::standingStill() const {
-  return phase_.support == SupportState::Double && phase_.next_step >= static_cast<int>(live_.steps.size());
+  if (phase_.support != SupportState::Double || phase_.next_step < static_cast<int>(live_.steps.size())) {
+    return false;
+  }
+  const double t_plan = t_next_ - phase_.plan_delay;
+  return timeline_.phases[static_cast<size_t>(phaseIndexFrom(timeline_, phase_.phase_hint, t_plan))].standing;
 }
 
 void WalkingController::planMpc(const Sensors& s, double t_plan) {
@@ -610,11 +691,12 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
     }
   }
 
-  // standing, a push the ankles cannot hold starts a recovery walk
-  const FootstepMpcResult& r = planner.result;
-  const bool beyond = r.status == FootstepMpcStatus::Infeasible ||
-                      (r.status == FootstepMpcStatus::Optimal && r.max_slack > d.def.recovery_slack);
-  if (d.def.recovery_steps > 0 && beyond && standingStill()) startRecovery(t_plan);
+  // standing, a push the ankles cannot hold starts a recovery walk: the measured DCM outside
+  // the soles' box scaled about its centre (the capture point criterion)
+  if (d.def.recovery_steps > 0 && standingStill()) {
+    const Eigen::Vector2d dcm = st.p_WCom + st.v_WCom / planner.mpc->omega;
+    if (!insideStance(phase_.stance, ff_.sole[0], dcm, d.def.recovery_dcm_scale)) startRecovery(t_plan);
+  }
 }
 
 void WalkingController::startRecovery(double t_plan) {
@@ -685,6 +767,11 @@ void WalkingController::publish(const Sensors& s) {
     v[g.mpc_step_y] = r.num_steps > 0 ? r.p_WStep(1, 0) : nan;
     v[g.recoveries] = recoveries_;
   }
+  if (idqp_model_) {
+    v[g.idqp_status] = static_cast<double>(idqp_status_);
+    v[g.idqp_iterations] = idqp_result_.iterations;
+    v[g.idqp_fallbacks] = idqp_fallbacks_;
+  }
   telemetry_.state = supportName(phase_.support);
 
   // the plan, for the renderer and the GUI
@@ -736,9 +823,10 @@ void WalkingController::publish(const Sensors& s) {
   view_.plan_delay = phase_.plan_delay;
   const GaitPhase& now = timeline_.phases[static_cast<size_t>(phaseIndexFrom(timeline_, phase_.phase_hint, t_plan))];
   view_.phase = toString(now.type);
-  view_.gain_set = design_->library->sets[static_cast<size_t>(set_)].label;
+  view_.gain_set = set_ >= 0 ? design_->library->sets[static_cast<size_t>(set_)].label : "id_qp";
   view_.steps_started = stepsStarted();
   view_.steps_landed = phase_.steps_landed;
+  view_.steps_planned = landed_before_plan_ + static_cast<int>(live_.steps.size());
   view_.walking = !now.standing && now.step < static_cast<int>(plan_->steps.size());
 }
 

@@ -104,6 +104,8 @@ class WalkingController final : public Controller {
   const WalkingMpcPlanner* mpcPlanner() const { return planner_.get(); }
   /// Recovery walks started from standing.
   int recoveries() const { return recoveries_; }
+  /// Ticks on which the LQR library stood in for a failed ID-QP solve (stabilizer id_qp).
+  int idQpFallbacks() const { return idqp_fallbacks_; }
   const GaitTimeline& timeline() const { return timeline_; }
   /// The gain set in use (index into design().library->sets).
   int gainSet() const { return set_; }
@@ -156,6 +158,14 @@ class WalkingController final : public Controller {
   SwingRetarget retarget_;
   int retarget_step_ = -1;
   int recoveries_ = 0;
+  int landed_before_plan_ = 0;  // touchdowns before the plan in use began (a new walk)
+  // stabilizer id_qp
+  std::unique_ptr<IdQpModel> idqp_model_;
+  std::unique_ptr<IdQpWorkspace> idqp_ws_;
+  IdQpResult idqp_result_;
+  IdQpReferences idqp_refs_;
+  IdQpStatus idqp_status_ = IdQpStatus::Ok;
+  int idqp_fallbacks_ = 0;  // ticks the LQR library stood in for a failed solve
   // reference
   WholeBodyTargets targets_;
   SwingReference swing_;
@@ -189,7 +199,8 @@ class WalkingController final : public Controller {
         com_ref_y, com_ref_z, swing_x, swing_y, swing_z, plan_delay, steps, landing_error,
         max_landing_error, early, late, missing, unexpected_liftoffs, ik_residual, ik_iterations,
         ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates, mpc_status, mpc_slack,
-        mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries;
+        mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, idqp_status,
+        idqp_iterations, idqp_fallbacks;
   } sig_{};
   int updates_ = 0;
   int replans_ = 0;

@@ -103,6 +103,27 @@ std::vector<ParamSpec> walkingParamSpecs() {
   planner.choices = {"preview", "mpc"};
   planner.live = false;
   specs.push_back(planner);
+  ParamSpec stabilizer{"stabilizer", PShape::Scalar, 1, 0.0, 0.0, 1.0, "",
+                       "lqr: the LQR gain library tracks the reference (thesis ch. 4); id_qp: the "
+                       "whole-body inverse-dynamics QP at every tick (thesis sec. 5.4.2, "
+                       "docs/id_qp.md), with the LQR library as its fallback when a solve fails"};
+  stabilizer.choices = {"lqr", "id_qp"};
+  stabilizer.live = false;
+  specs.push_back(stabilizer);
+  const std::vector<ParamSpec> idqp = {
+      {"idqp_com_weight", PShape::Scalar, 1, 10.0, 0.0, 1e6, "-", "ID-QP: weight of the CoM task"},
+      {"idqp_com_kp", PShape::Scalar, 1, 50.0, 0.0, 1e5, "1/s^2", "ID-QP: CoM task stiffness (kd = 2 sqrt(kp))"},
+      {"idqp_swing_weight", PShape::Scalar, 1, 10.0, 0.0, 1e6, "-", "ID-QP: weight of the swing sole task"},
+      {"idqp_swing_kp", PShape::Scalar, 1, 400.0, 0.0, 1e5, "1/s^2", "ID-QP: swing sole stiffness (kd = 2 sqrt(kp))"},
+      {"idqp_base_weight", PShape::Scalar, 1, 1.0, 0.0, 1e6, "-", "ID-QP: weight of the pelvis orientation task"},
+      {"idqp_base_kp", PShape::Scalar, 1, 100.0, 0.0, 1e5, "1/s^2", "ID-QP: pelvis orientation stiffness"},
+      {"idqp_posture_weight", PShape::Scalar, 1, 1e-4, 0.0, 1e6, "-",
+       "ID-QP: weight of the posture task (the whole-body IK's joint reference)"},
+      {"idqp_posture_kp", PShape::Scalar, 1, 25.0, 0.0, 1e5, "1/s^2", "ID-QP: posture stiffness"},
+      {"idqp_min_force", PShape::Scalar, 1, 20.0, 0.0, 1e4, "N",
+       "ID-QP: least normal force of a standing sole (keeps the contact the QP assumes)"},
+  };
+  for (const ParamSpec& s : idqp) specs.push_back(s);
   const std::vector<ParamSpec> mpc = {
       {"mpc_period", PShape::Scalar, 1, 0.1, 0.01, 0.5, "s",
        "MPC: sample period T, also how often it is solved (a multiple of the control period)"},
@@ -128,7 +149,7 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"mpc_support_scale", PShape::Scalar, 1, 0.1, 0.01, 1.0, "-",
        "MPC: the one-foot ZMP bounds are the sole scaled by this about its centre (the thesis' "
        "conservative 0.1)"},
-      {"mpc_double_support_scale", PShape::Scalar, 1, 0.8, 0.01, 1.0, "-",
+      {"mpc_double_support_scale", PShape::Scalar, 1, 0.5, 0.01, 1.0, "-",
        "MPC: the same for the box of both soles while standing"},
       {"mpc_freeze_before", PShape::Scalar, 1, 0.2, 0.0, 5.0, "s",
        "MPC: the step in swing keeps its target from this long before its planned touchdown"},
@@ -137,9 +158,10 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "the measured state (thesis)"},
       {"recovery_steps", PShape::Scalar, 1, 2.0, 0.0, 10.0, "-",
        "MPC, standing: steps of a recovery walk started when the ankles cannot hold the push "
-       "(the standing MPC's slack above recovery_slack); 0: never step"},
-      {"recovery_slack", PShape::Scalar, 1, 0.002, 1e-5, 1.0, "m",
-       "MPC, standing: the slack that starts a recovery walk"},
+       "(the measured DCM leaves the soles' box scaled by recovery_dcm_scale); 0: never step"},
+      {"recovery_dcm_scale", PShape::Scalar, 1, 0.8, 0.05, 1.0, "-",
+       "MPC, standing: the share of the soles' box (about its centre) the DCM may leave before a "
+       "recovery walk starts (the ankle-only LQR holds 85-89 % of the capture-point bound)"},
       {"recovery_shift", PShape::Scalar, 1, 0.15, 0.02, 2.0, "s",
        "recovery walk: the weight's shift onto the stance foot before the first lift-off"},
       {"recovery_single_support", PShape::Scalar, 1, 0.6, 0.2, 3.0, "s", "recovery walk: each swing"},
@@ -185,6 +207,17 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.distribution.friction = get(p, "ff_friction");
   validateContactForceDistributionDef(d.distribution);
   d.planner = get(p, "planner") >= 0.5 ? WalkingPlanner::Mpc : WalkingPlanner::Preview;
+  d.stabilizer = get(p, "stabilizer") >= 0.5 ? WalkingStabilizer::IdQp : WalkingStabilizer::Lqr;
+  const auto task = [&](const char* w, const char* kp) {
+    const double k = get(p, kp);
+    return IdQpTask{get(p, w), k, 2.0 * std::sqrt(k)};
+  };
+  d.idqp = defaultIdQpDef();
+  d.idqp.com = task("idqp_com_weight", "idqp_com_kp");
+  d.idqp.swing = task("idqp_swing_weight", "idqp_swing_kp");
+  d.idqp.base = task("idqp_base_weight", "idqp_base_kp");
+  d.idqp.posture = task("idqp_posture_weight", "idqp_posture_kp");
+  d.idqp.contact.min_force = get(p, "idqp_min_force");
   d.mpc_period = get(p, "mpc_period");
   d.mpc_samples = static_cast<int>(get(p, "mpc_samples"));
   d.mpc_max_steps = static_cast<int>(get(p, "mpc_max_steps"));
@@ -205,7 +238,7 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.mpc_freeze_before = get(p, "mpc_freeze_before");
   d.mpc_state_feedback = get(p, "mpc_state_feedback");
   d.recovery_steps = static_cast<int>(get(p, "recovery_steps"));
-  d.recovery_slack = get(p, "recovery_slack");
+  d.recovery_dcm_scale = get(p, "recovery_dcm_scale");
   d.recovery_shift = get(p, "recovery_shift");
   d.recovery_single_support = get(p, "recovery_single_support");
   d.recovery_double_support = get(p, "recovery_double_support");

@@ -8,6 +8,7 @@
 #include "control/controller/param_spec.hpp"
 #include "control/walking/feedforward_torque.hpp"
 #include "control/walking/footstep_checks.hpp"
+#include "control/wbc/id_qp.hpp"
 
 namespace pushsim::control {
 
@@ -21,6 +22,12 @@ enum class GainBlend {
 enum class WalkingPlanner {
   Preview = 0,  // ZMP preview control on the footsteps as given (thesis ch. 4)
   Mpc = 1,      // the footstep MPC from the measured state (thesis sec. 5.3.1)
+};
+
+/// What tracks the reference.
+enum class WalkingStabilizer {
+  Lqr = 0,   // the LQR gain library (thesis ch. 4)
+  IdQp = 1,  // the whole-body inverse-dynamics QP (thesis sec. 5.4.2)
 };
 
 /// Everything `walking_lqr` reads from its parameters, besides the LQR design itself.
@@ -48,6 +55,9 @@ struct WalkingControlDef {
   double blend_time = 0.005;        // [s]
   // feed-forward contact force distribution in double support
   ContactForceDistributionDef distribution;
+  // the stabilizer and the ID-QP's def (the idqp_* keys)
+  WalkingStabilizer stabilizer = WalkingStabilizer::Lqr;
+  IdQpDef idqp;
   // the planner (the mpc_* keys: walking_params.cpp, docs/mpc.md)
   WalkingPlanner planner = WalkingPlanner::Preview;
   double mpc_period = 0.1;           // [s]
@@ -60,12 +70,12 @@ struct WalkingControlDef {
   double mpc_step_weight = 1000.0;
   StepReachDef mpc_reach{0.14, 0.10, 0.16, 0.32, 0.6};  // the robot's own; the gait's applies too
   double mpc_support_scale = 0.1;
-  double mpc_double_support_scale = 0.8;
+  double mpc_double_support_scale = 0.5;
   double mpc_freeze_before = 0.2;    // [s]
   double mpc_state_feedback = 1.0;
   // recovery steps from standing (planner mpc)
   int recovery_steps = 2;
-  double recovery_slack = 0.002;     // [m]
+  double recovery_dcm_scale = 0.8;   // [-]
   double recovery_shift = 0.15;      // [s]
   double recovery_single_support = 0.6;  // [s]
   double recovery_double_support = 0.1;  // [s]

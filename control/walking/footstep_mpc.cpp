@@ -48,11 +48,14 @@ const SolePose2& soleOf(const FootstepMpcInput& in, int ref) {
   return in.sole[ref == kMpcLeftSole ? index(Side::Left) : index(Side::Right)];
 }
 
-// the frame B midway between the two standing soles (mean position and heading), and the
-// box in B that holds the two soles' rectangles scaled by `scale` about their centres: x the
-// intersection of their ranges, y the union. For soles side by side at one heading it is their
-// convex hull; for staggered or turned soles a box inside the hull's extent in B
-Carrier bothSoles(const FootstepMpc& mpc, const FootstepMpcInput& in, double scale) {
+// the frame B midway between the two standing soles (mean position and heading), and a box in
+// B: x the intersection of the two soles' ranges scaled by `scale` about their centres; y with
+// `hull` the union of those ranges (for soles side by side at one heading their convex hull,
+// the terminal capture region), else the segment between the soles' centres scaled by `scale`
+// about its middle (the ZMP bounds of a double support: the ZMP stays between the feet, so
+// that each keeps a share (1 - scale) / 2 of the load and neither double-support law runs on a
+// foot that has let go)
+Carrier bothSoles(const FootstepMpc& mpc, const FootstepMpcInput& in, double scale, bool hull) {
   Carrier c;
   const SolePose2& L = in.sole[index(Side::Left)];
   const SolePose2& R = in.sole[index(Side::Right)];
@@ -63,6 +66,8 @@ Carrier bothSoles(const FootstepMpc& mpc, const FootstepMpcInput& in, double sca
   const Eigen::Vector2d half_S(0.5 * scale * (r.x_max - r.x_min), 0.5 * scale * (r.y_max - r.y_min));
   const Eigen::Matrix2d R_WB = Eigen::Rotation2Dd(c.yaw).toRotationMatrix();
   double x_lo = -1e300, x_hi = 1e300, y_lo = 1e300, y_hi = -1e300;
+  double y_centre[2] = {0.0, 0.0};
+  int n_centre = 0;
   for (const SolePose2* X : {&L, &R}) {
     const Eigen::Matrix2d R_BS = R_WB.transpose() * Eigen::Rotation2Dd(X->yaw).toRotationMatrix();
     const Eigen::Vector2d o_B = R_WB.transpose() * (X->p_W - c.p_known_W);
@@ -78,8 +83,15 @@ Carrier bothSoles(const FootstepMpc& mpc, const FootstepMpcInput& in, double sca
     }
     x_lo = std::max(x_lo, sx_lo);
     x_hi = std::min(x_hi, sx_hi);
+    y_centre[n_centre++] = (o_B + R_BS * ctr_S).y();
   }
   if (x_hi < x_lo) x_lo = x_hi = 0.5 * (x_lo + x_hi);  // soles staggered by more than a sole
+  if (!hull) {
+    const double mid = 0.5 * (y_centre[0] + y_centre[1]);
+    const double h = 0.5 * scale * std::abs(y_centre[0] - y_centre[1]);
+    y_lo = mid - h;
+    y_hi = mid + h;
+  }
   c.ctr << 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi);
   c.half << 0.5 * (x_hi - x_lo), 0.5 * (y_hi - y_lo);
   return c;
@@ -88,7 +100,7 @@ Carrier bothSoles(const FootstepMpc& mpc, const FootstepMpcInput& in, double sca
 // the pose of `ref`: a current sole (kMpcLeftSole, kMpcRightSole), both of them
 // (kMpcBothSoles) or previewed step j
 Carrier carrierOf(const FootstepMpc& mpc, const FootstepMpcInput& in, int ref) {
-  if (ref == kMpcBothSoles) return bothSoles(mpc, in, mpc.def.double_support_scale);
+  if (ref == kMpcBothSoles) return bothSoles(mpc, in, mpc.def.double_support_scale, false);
   Carrier c;
   c.ctr = mpc.support_center_S;
   c.half = mpc.support_half_S;
@@ -107,6 +119,122 @@ Carrier carrierOf(const FootstepMpc& mpc, const FootstepMpcInput& in, int ref) {
   return c;
 }
 
+// A foot in the rows: a decision variable (a free previewed step) or a known position.
+struct FootTerm {
+  int variable = -1;
+  Eigen::Vector2d p_known_W = Eigen::Vector2d::Zero();
+  double yaw = 0.0;
+  Side side = Side::Left;
+};
+
+FootTerm footTerm(const FootstepMpcInput& in, int ref) {
+  FootTerm f;
+  if (ref < 0) {
+    const SolePose2& X = soleOf(in, ref);
+    f.p_known_W = X.p_W;
+    f.yaw = X.yaw;
+    f.side = ref == kMpcLeftSole ? Side::Left : Side::Right;
+    return f;
+  }
+  const FootstepMpcStep& st = in.steps[static_cast<std::size_t>(ref)];
+  f.yaw = st.yaw;
+  f.side = st.side;
+  if (stepIsFree(in, ref)) {
+    f.variable = ref;
+  } else {
+    f.p_known_W = *in.frozen_first_step_p_W;
+  }
+  return f;
+}
+
+// The ZMP box of one sample, in the frame turned by yaw: row e (x_lo, x_hi, y_lo, y_hi) bounds
+// the ZMP relative to the row's reference point known[e] + sum_i coef[e][i] F_var[i], and the
+// centring target is known_c + sum_i coef_c[i] F_var[i] + R(yaw) ctr. For one foot every
+// point is that foot; for both feet after previewed step j (mpcBothAfterStep) the x rows and
+// the target take their midpoint and the y rows the right and left foot: linear in both.
+struct ZmpSupport {
+  double yaw = 0.0;
+  Eigen::Vector2d ctr = Eigen::Vector2d::Zero();
+  Eigen::Vector2d half = Eigen::Vector2d::Zero();
+  int var[2] = {-1, -1};
+  double coef[4][2] = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
+  Eigen::Vector2d known[4] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                              Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  double coef_c[2] = {0.0, 0.0};
+  Eigen::Vector2d known_c = Eigen::Vector2d::Zero();
+};
+
+bool isBothAfterStep(int ref) { return ref <= mpcBothAfterStep(0); }
+int stepOfBothAfter(int ref) { return mpcBothAfterStep(0) - ref; }
+
+// `scale` and `hull` shape a both-feet support (kMpcBothSoles, mpcBothAfterStep) as in
+// bothSoles()
+ZmpSupport zmpSupportOf(const FootstepMpc& mpc, const FootstepMpcInput& in, int ref, double scale,
+                        bool hull = false) {
+  ZmpSupport z;
+  if (ref == kMpcBothSoles) {
+    const Carrier c = bothSoles(mpc, in, scale, hull);
+    z.yaw = c.yaw;
+    z.ctr = c.ctr;
+    z.half = c.half;
+    for (auto& k : z.known) k = c.p_known_W;
+    z.known_c = c.p_known_W;
+    return z;
+  }
+  const SoleRectangle& r = mpc.def.support;
+  if (isBothAfterStep(ref)) {
+    const int j = stepOfBothAfter(ref);
+    const FootTerm a = footTerm(in, j);
+    const FootTerm b = footTerm(in, in.steps[static_cast<std::size_t>(j)].reach_from);
+    const FootTerm* feet[2] = {&a, &b};
+    z.yaw = a.yaw + 0.5 * wrapAngle(b.yaw - a.yaw);
+    z.ctr = r.center();
+    z.half << 0.5 * scale * (r.x_max - r.x_min), 0.5 * scale * (r.y_max - r.y_min);
+    // between the centres (not hull): y_lo at (1 + s)/2 of the way from the left foot to the
+    // right, y_hi the mirror image; the box has no y half-size of its own then
+    if (!hull) z.half.y() = 0.0;
+    const double near = hull ? 1.0 : 0.5 * (1.0 + scale), far = hull ? 0.0 : 0.5 * (1.0 - scale);
+    for (int i = 0; i < 2; ++i) {
+      const FootTerm& f = *feet[i];
+      z.var[i] = f.variable;
+      // x rows and the target: the midpoint; y_lo: the right foot; y_hi: the left foot
+      const bool right = f.side == Side::Right;
+      const double w_row[4] = {0.5, 0.5, right ? near : far, right ? far : near};
+      for (int e = 0; e < 4; ++e) {
+        if (f.variable >= 0) {
+          z.coef[e][i] = w_row[e];
+        } else {
+          z.known[e] += w_row[e] * f.p_known_W;
+        }
+      }
+      if (f.variable >= 0) {
+        z.coef_c[i] = 0.5;
+      } else {
+        z.known_c += 0.5 * f.p_known_W;
+      }
+    }
+    return z;
+  }
+  const FootTerm f = footTerm(in, ref);
+  z.yaw = f.yaw;
+  z.ctr = mpc.support_center_S;
+  z.half = mpc.support_half_S;
+  z.var[0] = f.variable;
+  for (int e = 0; e < 4; ++e) {
+    if (f.variable >= 0) {
+      z.coef[e][0] = 1.0;
+    } else {
+      z.known[e] = f.p_known_W;
+    }
+  }
+  if (f.variable >= 0) {
+    z.coef_c[0] = 1.0;
+  } else {
+    z.known_c = f.p_known_W;
+  }
+  return z;
+}
+
 // nullptr if the input is consistent with `mpc`, else the field at fault
 const char* inputProblem(const FootstepMpc& mpc, const FootstepMpcInput& in) {
   const int N = mpc.def.samples;
@@ -121,7 +249,8 @@ const char* inputProblem(const FootstepMpc& mpc, const FootstepMpcInput& in) {
   if (in.fixed_slack_samples < 0 || in.fixed_slack_samples > N) return "fixed_slack_samples";
   for (int k = 0; k < N; ++k) {
     const int s = in.support(k);
-    if (!(s == kMpcLeftSole || s == kMpcRightSole || s == kMpcBothSoles ||
+    const bool both_after = s <= mpcBothAfterStep(0) && mpcBothAfterStep(0) - s < in.num_steps;
+    if (!(s == kMpcLeftSole || s == kMpcRightSole || s == kMpcBothSoles || both_after ||
           (s >= 0 && s < in.num_steps))) {
       return "support (entry)";
     }
@@ -135,7 +264,14 @@ const char* inputProblem(const FootstepMpc& mpc, const FootstepMpcInput& in) {
       return "steps.reach_from";
     }
     bool carries = false;
-    for (int k = 0; k < N && !carries; ++k) carries = in.support(k) == j;
+    for (int k = 0; k < N && !carries; ++k) {
+      const int c = in.support(k);
+      carries = c == j;
+      if (c <= mpcBothAfterStep(0)) {
+        const int after = mpcBothAfterStep(0) - c;
+        carries = after == j || (after < in.num_steps && in.steps[static_cast<std::size_t>(after)].reach_from == j);
+      }
+    }
     // a step that carries no sample has no cost and would make the Hessian singular
     if (!carries) return "support (a previewed step carries no sample)";
   }
@@ -188,21 +324,30 @@ void writeHessian(const FootstepMpc& mpc, const FootstepMpcInput& in, int axis, 
   for (int j = 0; j < M; ++j) {
     const int f = mpcStepIndex(mpc, axis, j);
     qp.H.block(u0, f, N, 1).setZero();
-    qp.H.block(f, u0, 1, N).setZero();
     for (int jj = 0; jj < M; ++jj) qp.H(f, mpcStepIndex(mpc, axis, jj)) = 0.0;
+  }
+  // beta |Pzu U + e - sum_i coef_i F_i|^2 per sample: -beta coef_i Pzu(k, :)' in the jerk
+  // columns of F_i, beta coef_i coef_i' between the steps
+  for (int k = 0; k < N; ++k) {
+    const ZmpSupport z = zmpSupportOf(mpc, in, in.support(k), mpc.def.double_support_scale);
+    for (int i = 0; i < 2; ++i) {
+      if (z.var[i] < 0) continue;
+      const int fi = mpcStepIndex(mpc, axis, z.var[i]);
+      for (int c = 0; c <= k; ++c) qp.H(u0 + c, fi) -= beta * z.coef_c[i] * mpc.Pzu(k, c);
+      for (int i2 = 0; i2 < 2; ++i2) {
+        if (z.var[i2] < 0) continue;
+        qp.H(fi, mpcStepIndex(mpc, axis, z.var[i2])) += beta * z.coef_c[i] * z.coef_c[i2];
+      }
+    }
+  }
+  for (int j = 0; j < M; ++j) {
+    const int f = mpcStepIndex(mpc, axis, j);
+    // a fixed step keeps a unit diagonal and no coupling, so it rests at zero
     if (!stepIsFree(in, j)) {
       qp.H(f, f) = 1.0;
-      continue;
+    } else {
+      qp.H(f, f) += mpc.def.step_weight;
     }
-    // beta |Pzu U - F_j|^2 over the samples of step j: -beta Pzu(i, :)' per sample, and
-    // beta per sample on the diagonal
-    int count = 0;
-    for (int k = 0; k < N; ++k) {
-      if (in.support(k) != j) continue;
-      ++count;
-      for (int c = 0; c <= k; ++c) qp.H(u0 + c, f) -= beta * mpc.Pzu(k, c);
-    }
-    qp.H(f, f) = beta * count + mpc.def.step_weight;
     qp.H.block(f, u0, 1, N) = qp.H.block(u0, f, N, 1).transpose();
   }
 }
@@ -338,6 +483,10 @@ bool commonYaw(const FootstepMpcInput& in, double& yaw) {
     const int ref = in.support(k);
     if (ref == kMpcBothSoles) {
       if (!same(in.sole[0].yaw) || !same(in.sole[1].yaw)) return false;
+    } else if (ref <= mpcBothAfterStep(0)) {
+      // the step's yaw is checked below; the foot it was placed from too
+      const int from = in.steps[static_cast<std::size_t>(mpcBothAfterStep(0) - ref)].reach_from;
+      if (from < 0 && !same(soleYaw(from))) return false;
     } else if (ref < 0 && !same(soleYaw(ref))) {
       return false;
     }
@@ -660,17 +809,19 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
     ws.e_vel.array() -= in.v_WComRef(a);
     ws.e_zmp.noalias() = mpc.Pzs * x0;
     for (int k = 0; k < N; ++k) {
-      // the support centre, known except for the free step's position
-      const Carrier c = carrierOf(mpc, in, in.support(k));
-      const Eigen::Vector2d center_W = Eigen::Rotation2Dd(c.yaw) * c.ctr;
-      ws.e_zmp(k) -= center_W(a) + (c.variable < 0 ? c.p_known_W(a) : 0.0);
+      // the support centre, known except for the free steps' positions
+      const ZmpSupport z = zmpSupportOf(mpc, in, in.support(k), def.double_support_scale);
+      const Eigen::Vector2d center_W = Eigen::Rotation2Dd(z.yaw) * z.ctr + z.known_c;
+      ws.e_zmp(k) -= center_W(a);
     }
     auto g_u = qp.g.segment(mpcJerkIndex(mpc, a, 0), N);
     g_u.noalias() = def.velocity_weight * mpc.Pvu.transpose() * ws.e_vel;
     g_u.noalias() += def.zmp_weight * mpc.Pzu.transpose() * ws.e_zmp;
     for (int k = 0; k < N; ++k) {
-      const int j = in.support(k);
-      if (j >= 0 && stepIsFree(in, j)) qp.g(mpcStepIndex(mpc, a, j)) -= def.zmp_weight * ws.e_zmp(k);
+      const ZmpSupport z = zmpSupportOf(mpc, in, in.support(k), def.double_support_scale);
+      for (int i = 0; i < 2; ++i) {
+        if (z.var[i] >= 0) qp.g(mpcStepIndex(mpc, a, z.var[i])) -= def.zmp_weight * z.coef_c[i] * ws.e_zmp(k);
+      }
     }
     // the steps' pull towards their reference positions: w_F/2 |F_j - F_ref,j|^2
     if (def.step_weight > 0.0) {
@@ -689,11 +840,12 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
   // conditioning, and S enters the rows as sigma / sqrt(w_S)
   const double inv_sqrt_ws = 1.0 / std::sqrt(def.slack_weight);
   for (int k = 0; k < N; ++k) {
-    // eq. 5.10 in the foot's frame: lo <= R' (Z + S - p_foot) <= hi, as four >= rows
-    const Carrier c = carrierOf(mpc, in, in.support(k));
-    const Eigen::Vector2d& ctr = c.ctr;
-    const Eigen::Vector2d& half = c.half;
-    const double cs = std::cos(c.yaw), sn = std::sin(c.yaw);
+    // eq. 5.10 in the support's frame: lo <= R' (Z + S - p_e) <= hi, as four >= rows, each
+    // relative to its reference point p_e
+    const ZmpSupport z = zmpSupportOf(mpc, in, in.support(k), def.double_support_scale);
+    const Eigen::Vector2d& ctr = z.ctr;
+    const Eigen::Vector2d& half = z.half;
+    const double cs = std::cos(z.yaw), sn = std::sin(z.yaw);
     const Eigen::Vector2d w[4] = {{cs, sn}, {-cs, -sn}, {-sn, cs}, {sn, -cs}};
     const double bound[4] = {ctr.x() - half.x(), -(ctr.x() + half.x()), ctr.y() - half.y(),
                              -(ctr.y() + half.y())};
@@ -705,11 +857,10 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
         const int u0 = mpcJerkIndex(mpc, a, 0);
         for (int col = 0; col <= k; ++col) qp.C_in(row, u0 + col) = w[e](a) * mpc.Pzu(k, col);
         if (k >= n_fixed_slack) qp.C_in(row, mpcSlackIndex(mpc, a, k)) = w[e](a) * inv_sqrt_ws;
-        if (c.variable >= 0) {
-          qp.C_in(row, mpcStepIndex(mpc, a, c.variable)) = -w[e](a);
-        } else {
-          d += w[e](a) * c.p_known_W(a);
+        for (int i = 0; i < 2; ++i) {
+          if (z.var[i] >= 0) qp.C_in(row, mpcStepIndex(mpc, a, z.var[i])) += -w[e](a) * z.coef[e][i];
         }
+        d += w[e](a) * z.known[e](a);
       }
       qp.d_in(row) = d;
     }
@@ -750,11 +901,13 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
     // the sole's inner edge to width_max on the swing side (the box of the union: a little
     // more than the hull near its corners, which the capture approximation does not resolve)
     const int last = in.support(N - 1);
-    const Carrier L = last == kMpcBothSoles ? bothSoles(mpc, in, 1.0) : carrierOf(mpc, in, last);
+    const bool both = last == kMpcBothSoles || isBothAfterStep(last);
+    // standing at the end of the horizon: the DCM inside the ZMP's own box of that support,
+    // where the ZMP can hold it without a step (a DCM outside it, e.g. over the outer sole
+    // once the feet stand, runs away after the horizon)
+    const ZmpSupport L = zmpSupportOf(mpc, in, last, def.double_support_scale);
     double x_lo, x_hi, y_lo, y_hi;
-    if (last == kMpcBothSoles) {
-      // standing at the end of the horizon: the DCM inside the two whole soles' box, where
-      // the ankles can hold it without a step
+    if (both) {
       x_lo = L.ctr.x() - L.half.x();
       x_hi = L.ctr.x() + L.half.x();
       y_lo = L.ctr.y() - L.half.y();
@@ -779,11 +932,10 @@ void solveFootstepMpc(const FootstepMpc& mpc, const FootstepMpcInput& world_in,
       for (int a = 0; a < 2; ++a) {
         const int u0 = mpcJerkIndex(mpc, a, 0);
         for (int col = 0; col < N; ++col) qp.C_in(row, u0 + col) = w[e](a) * mpc.Pxu(col);
-        if (L.variable >= 0) {
-          qp.C_in(row, mpcStepIndex(mpc, a, L.variable)) = -w[e](a);
-        } else {
-          d += w[e](a) * L.p_known_W(a);
+        for (int i = 0; i < 2; ++i) {
+          if (L.var[i] >= 0) qp.C_in(row, mpcStepIndex(mpc, a, L.var[i])) += -w[e](a) * L.coef[e][i];
         }
+        d += w[e](a) * L.known[e](a);
       }
       qp.d_in(row) = d;
     }

@@ -85,11 +85,19 @@ namespace pushsim::control {
 inline constexpr int kMpcLeftSole = -1;
 inline constexpr int kMpcRightSole = -2;
 /// Both soles where they stand (standing, or the double supports before the first step and
-/// after the last): the ZMP box midway between them that holds both soles' rectangles scaled
-/// by double_support_scale (x the intersection of their ranges, y the union: the hull for
-/// soles side by side); as the last sample's support, the terminal capture box is the same
-/// box of the whole soles, where the ankles hold the DCM without a step.
+/// after the last): the ZMP box in the frame midway between them whose x range is the two
+/// soles' ranges scaled by double_support_scale (their intersection) and whose y range is the
+/// segment between the soles' centres scaled by double_support_scale about its middle, so that
+/// each foot keeps a share of the load. As the last sample's support, the terminal capture box
+/// is that same box: the DCM where the ZMP can hold it for good without a step.
 inline constexpr int kMpcBothSoles = -3;
+/// Both feet once previewed step j has landed, j standing beside the foot it was placed from
+/// (its reach_from: a sole or an earlier step), as in the double support after a walk's last
+/// step: the box in the frame of their mean heading whose x range is a sole's (scaled by
+/// double_support_scale) about their midpoint and whose y range runs from the right foot's
+/// scaled edge to the left one's, linear in both positions, so the MPC places the last step
+/// with the stance it closes in view.
+inline constexpr int mpcBothAfterStep(int j) { return -100 - j; }
 /// kMpcLeftSole or kMpcRightSole.
 inline int mpcSole(Side side) { return side == Side::Left ? kMpcLeftSole : kMpcRightSole; }
 

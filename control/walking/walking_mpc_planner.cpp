@@ -10,9 +10,15 @@ namespace {
 
 // the foot that carries the weight at a sample in phase p (header): kMpcBothSoles, a standing
 // sole, or the previewed step j = (the plan step that placed it) - first
-int carrierOf(const FootstepPlan& plan, const GaitPhase& p, int first, bool previews) {
+int carrierOf(const FootstepPlan& plan, const GaitPhase& p, int first, bool previews, int max_steps) {
   const int n = static_cast<int>(plan.steps.size());
-  if (p.standing || p.step < 0 || p.step >= n) return kMpcBothSoles;
+  if (p.step < 0) return kMpcBothSoles;
+  if (p.step >= n) {
+    // after the walk: both soles; while the last step has not landed, both feet with that
+    // step previewed, so that the MPC places it (header)
+    const int j = n - 1 - first;
+    return previews && j >= 0 && j < max_steps ? mpcBothAfterStep(j) : kMpcBothSoles;
+  }
   const Side stance = otherSide(plan.steps[static_cast<std::size_t>(p.step)].side);
   int placer = p.step - 1;
   while (placer >= 0 && plan.steps[static_cast<std::size_t>(placer)].side != stance) --placer;
@@ -82,10 +88,10 @@ FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan&
   for (int k = 0; k < N; ++k) {
     const double ts = state.t_plan + (k + 1) * T + lookahead;
     hint = phaseIndexFrom(timeline, hint, ts);
-    int c = carrierOf(live, timeline.phases[static_cast<std::size_t>(hint)], first, previews);
+    int c = carrierOf(live, timeline.phases[static_cast<std::size_t>(hint)], first, previews, M);
     if (c >= M) c = M - 1;
     in.support(k) = c;
-    m = std::max(m, c + 1);
+    m = std::max(m, c <= mpcBothAfterStep(0) ? mpcBothAfterStep(0) - c + 1 : c + 1);
   }
   in.num_steps = m;
   for (int j = 0; j < m; ++j) {

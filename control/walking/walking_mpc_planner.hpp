@@ -12,7 +12,9 @@
 // slack the walk does not need; with d, the samples within d before a transfer (all inside
 // the double support, where both feet stand) already belong to the landed foot. The foot is:
 //   - both soles (kMpcBothSoles) while standing, in the initial double support and in the final
-//     one: the weight is between the feet;
+//     one: the weight is between the feet; in the final double support and after it, while the
+//     last step has not landed, both feet with that step previewed (mpcBothAfterStep), so that
+//     the MPC places the last step with the stance it closes in view;
 //   - the stance foot of step s during its single support and the double support after it (the
 //     weight passes to the landed foot at the end of that double support, footstep_mpc.hpp):
 //     a sole where it stands if the step that placed it has landed, else that previewed step.

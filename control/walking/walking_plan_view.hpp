@@ -51,6 +51,9 @@ struct WalkingPlanView {
   std::shared_ptr<const FootstepPlan> plan;
   int steps_started = 0;    // steps that lifted off (landed, or the swing in progress)
   int steps_landed = 0;     // touchdowns since the start, over every plan
+  // the touchdowns the walk is to have had once the plan in use is done: those before it
+  // began (a new walk counts its steps from 0 again) and its steps
+  int steps_planned = 0;
   bool walking = false;     // the plan's clock is between its first shift and its standing end
   int replans = 0;          // plans swapped in since the start
   // the MPC's horizon (planner mpc), from its last optimal solve: the predicted CoM and ZMP at

@@ -25,7 +25,8 @@ FootstepMpcInput standingInput(const FootstepMpc& mpc, double dcm_x) {
 }
 
 // the box both soles give, written out for side-by-side soles at y = +-0.1: x is a sole's
-// range scaled about its centre, y runs from the right sole's scaled outer edge to the left's
+// range scaled about its centre, y the segment between the soles' centres scaled about its
+// middle (each foot keeps a share of the load)
 struct Box {
   double x_lo, x_hi, y_lo, y_hi;
 };
@@ -33,7 +34,8 @@ Box standingBox(const FootstepMpcDef& def, double scale) {
   const SoleRectangle& s = def.support;
   const double cx = 0.5 * (s.x_min + s.x_max), cy = 0.5 * (s.y_min + s.y_max);
   const double hx = 0.5 * scale * (s.x_max - s.x_min), hy = 0.5 * scale * (s.y_max - s.y_min);
-  return {cx - hx, cx + hx, -0.1 + cy - hy, 0.1 + cy + hy};
+  (void)hy;
+  return {cx - hx, cx + hx, cy - scale * 0.1, cy + scale * 0.1};
 }
 
 TEST(FootstepMpcStanding, AtRestTheZmpStaysInsideTheBoxOfBothSoles) {
