@@ -155,6 +155,8 @@ void buildScene(const SimLoop& loop, const engine::CameraPresetDef& camera,
   // a walking controller's plan: the footsteps, the ZMP reference ahead, the CoM reference
   scene.footsteps.clear();
   scene.zmp_preview_W.clear();
+  scene.com_preview_W.clear();
+  scene.slack_W.clear();
   scene.p_WComRef.reset();
   const control::WalkingPlanView* plan = loop.controller().walkingPlan();
   if (plan != nullptr && overlays.plan) {
@@ -173,6 +175,16 @@ void buildScene(const SimLoop& loop, const engine::CameraPresetDef& camera,
     }
     for (const Eigen::Vector2d& p : plan->zmp_ref_W) scene.zmp_preview_W.emplace_back(p.x(), p.y(), 0.0);
     scene.p_WComRef = plan->p_WCom_ref;
+    // the MPC's horizon: its CoM at the reference's height, the slack where it is needed
+    // (1 mm and more; below that it is the penalty's rounding, docs/mpc.md)
+    if (plan->mpc) {
+      for (const Eigen::Vector2d& p : plan->mpc_com_W) scene.com_preview_W.emplace_back(p.x(), p.y(), plan->p_WCom_ref.z());
+      for (size_t i = 0; i < plan->mpc_slack_W.size() && i < plan->mpc_zmp_W.size(); ++i) {
+        const Eigen::Vector2d& z = plan->mpc_zmp_W[i];
+        const Eigen::Vector2d b = z + plan->mpc_slack_W[i];
+        if (plan->mpc_slack_W[i].norm() >= 1e-3) scene.slack_W.emplace_back(Eigen::Vector3d(z.x(), z.y(), 0.0), Eigen::Vector3d(b.x(), b.y(), 0.0));
+      }
+    }
   }
   scene.zmp_trail_W.clear();
   if (overlays.zmp) {

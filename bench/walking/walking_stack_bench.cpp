@@ -1,4 +1,5 @@
-// Speed of the walking_lqr stack (issue 13 goals):
+// Speed of the walking_lqr stack (issue 13 goals; issue 14: the MPC planner and the ID-QP
+// stabilizer, Arg = variant: 0 preview + LQR, 1 MPC + LQR, 2 preview + ID-QP, 3 MPC + ID-QP):
 //   one controller tick (phase, preview, IK, feed-forward, gain selection, LQR, guards):
 //     median <= 30 us, worst case reported;
 //   the gain library for 3 contact states x 3 poses: <= 100 ms on 2 cores;
@@ -29,13 +30,29 @@ const engine::Scenario& walkInPlace() {
   return s;
 }
 
+// walk_in_place.yaml with the planner and stabilizer of a variant (header)
+engine::Scenario variant(int v) {
+  engine::Scenario s = walkInPlace();
+  s.controller.params["planner"] = Eigen::VectorXd::Constant(1, (v & 1) ? 1.0 : 0.0);
+  s.controller.params["stabilizer"] = Eigen::VectorXd::Constant(1, (v & 2) ? 1.0 : 0.0);
+  return s;
+}
+
+void setVariantLabel(benchmark::State& state, int v) {
+  static const char* names[] = {"preview+lqr", "mpc+lqr", "preview+id_qp", "mpc+id_qp"};
+  state.SetLabel(names[v & 3]);
+}
+
 // 5 s of walking in place (the start, four lift-offs and touchdowns); counters: the median,
 // 99th percentile and worst tick [us]
+// (and with the MPC: the median and worst of the ticks that solve it, every 100th)
 void BM_WalkingControllerTick(benchmark::State& state) {
-  engine::Scenario s = walkInPlace();
+  const int v = static_cast<int>(state.range(0));
+  setVariantLabel(state, v);
+  engine::Scenario s = variant(v);
   s.duration = 5.0;
   s.output.log = false;
-  std::vector<double> tick_us;
+  std::vector<double> tick_us, solve_us;
   for (auto _ : state) {
     state.PauseTiming();
     app::SimLoop loop(s);
@@ -44,7 +61,10 @@ void BM_WalkingControllerTick(benchmark::State& state) {
     control::Command cmd;
     cmd.tau.resize(s.model->nj);
     tick_us.clear();
+    solve_us.clear();
     tick_us.reserve(static_cast<std::size_t>(s.duration / s.world.dt) + 1);
+    solve_us.reserve(tick_us.capacity() / 100 + 1);
+    long tick = 0;
     while (!loop.finished()) {
       sensors.t = loop.time();
       sensors.q = loop.record().q;
@@ -58,6 +78,8 @@ void BM_WalkingControllerTick(benchmark::State& state) {
       state.PauseTiming();
       benchmark::DoNotOptimize(cmd.tau.data());
       tick_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      if ((v & 1) && tick % 100 == 0) solve_us.push_back(tick_us.back());
+      ++tick;
       loop.tick();
     }
     state.ResumeTiming();
@@ -68,8 +90,13 @@ void BM_WalkingControllerTick(benchmark::State& state) {
   state.counters["p99_us"] = at(0.99);
   state.counters["worst_us"] = tick_us.back();
   state.counters["ticks"] = static_cast<double>(tick_us.size());
+  if (!solve_us.empty()) {
+    std::sort(solve_us.begin(), solve_us.end());
+    state.counters["mpc_tick_median_us"] = solve_us[solve_us.size() / 2];
+    state.counters["mpc_tick_worst_us"] = solve_us.back();
+  }
 }
-BENCHMARK(BM_WalkingControllerTick)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_WalkingControllerTick)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // the whole design as the controller's constructor and live tuning run it, with
 // poses_per_contact 1, 3, 5 (3, 9, 15 LQR designs) on all the hardware's threads
@@ -90,7 +117,9 @@ BENCHMARK(BM_WalkingDesign)->Arg(1)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecon
 
 // walk_in_place.yaml whole (15 s: ten steps and the rest after them), no log
 void BM_HeadlessWalkInPlace(benchmark::State& state) {
-  engine::Scenario s = walkInPlace();
+  const int v = static_cast<int>(state.range(0));
+  setVariantLabel(state, v);
+  engine::Scenario s = variant(v);
   s.output.log = false;
   double rtf = 0.0;
   for (auto _ : state) {
@@ -101,7 +130,7 @@ void BM_HeadlessWalkInPlace(benchmark::State& state) {
   }
   state.counters["real_time_factor"] = rtf;
 }
-BENCHMARK(BM_HeadlessWalkInPlace)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_HeadlessWalkInPlace)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace pushsim

@@ -823,7 +823,12 @@ void WalkingController::publish(const Sensors& s) {
   view_.plan_delay = phase_.plan_delay;
   const GaitPhase& now = timeline_.phases[static_cast<size_t>(phaseIndexFrom(timeline_, phase_.phase_hint, t_plan))];
   view_.phase = toString(now.type);
-  view_.gain_set = set_ >= 0 ? design_->library->sets[static_cast<size_t>(set_)].label : "id_qp";
+  // (assigned, not built: a conditional expression would copy the label every tick)
+  if (set_ >= 0) {
+    view_.gain_set = design_->library->sets[static_cast<size_t>(set_)].label;
+  } else {
+    view_.gain_set = "id_qp";
+  }
   view_.steps_started = stepsStarted();
   view_.steps_landed = phase_.steps_landed;
   view_.steps_planned = landed_before_plan_ + static_cast<int>(live_.steps.size());

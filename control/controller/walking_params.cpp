@@ -153,9 +153,10 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "MPC: the same for the box of both soles while standing"},
       {"mpc_freeze_before", PShape::Scalar, 1, 0.2, 0.0, 5.0, "s",
        "MPC: the step in swing keeps its target from this long before its planned touchdown"},
-      {"mpc_state_feedback", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
+      {"mpc_state_feedback", PShape::Scalar, 1, 0.3, 0.0, 1.0, "-",
        "MPC: the initial CoM state is reference + this x (measured - reference); 1 solves from "
-       "the measured state (thesis)"},
+       "the measured state as the thesis does, which leaves the stabilizer no CoM error to act "
+       "on between solves (0.3 recovered 2.5x the impulse forward, docs/mpc.md)"},
       {"recovery_steps", PShape::Scalar, 1, 2.0, 0.0, 10.0, "-",
        "MPC, standing: steps of a recovery walk started when the ankles cannot hold the push "
        "(the measured DCM leaves the soles' box scaled by recovery_dcm_scale); 0: never step"},

@@ -72,7 +72,7 @@ struct WalkingControlDef {
   double mpc_support_scale = 0.1;
   double mpc_double_support_scale = 0.5;
   double mpc_freeze_before = 0.2;    // [s]
-  double mpc_state_feedback = 1.0;
+  double mpc_state_feedback = 0.3;
   // recovery steps from standing (planner mpc)
   int recovery_steps = 2;
   double recovery_dcm_scale = 0.8;   // [-]

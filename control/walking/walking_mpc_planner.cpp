@@ -101,13 +101,19 @@ FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan&
     st.side = step.side;
     st.yaw = step.target.yaw;
     st.id = i;
-    st.p_WRef = nominal.steps[static_cast<std::size_t>(i)].target.p_W;
     // from where the stance foot of its swing stands: placed by an earlier previewed step, or
     // a sole on the ground
     const Side stance = otherSide(step.side);
     int placer = i - 1;
     while (placer >= 0 && live.steps[static_cast<std::size_t>(placer)].side != stance) --placer;
     st.reach_from = placer >= first ? placer - first : mpcSole(stance);
+    // its nominal place, moved as far as the foot it is placed from was moved: after a step
+    // out of a push the next one closes the stance beside it, not where the plan had it
+    st.p_WRef = nominal.steps[static_cast<std::size_t>(i)].target.p_W;
+    if (placer >= 0) {
+      const std::size_t q = static_cast<std::size_t>(placer);
+      st.p_WRef += live.steps[q].target.p_W - nominal.steps[q].target.p_W;
+    }
   }
 
   // the step in swing keeps its target once it is about to come down

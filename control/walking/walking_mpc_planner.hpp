@@ -22,7 +22,9 @@
 // a sample, at most max_steps; a sample whose foot would be a step beyond them stays on the last
 // previewed one (a horizon that holds more steps than max_steps is planned as if the last
 // previewed foot stood on). Their yaws stay the plan's; with step_weight > 0 each is pulled
-// towards its place in the nominal plan (the plan as given, before the MPC moved anything).
+// towards its place in the nominal plan (the plan as given) shifted by as much as the MPC moved
+// the foot it is placed from, so that after a step out of a push the next one closes the
+// stance beside it instead of going back to where the plan had it.
 //
 // The step in swing is frozen `freeze_before` ahead of its planned touchdown (its sole then
 // comes down vertically), at the position it has then; a plan whose feet stay down

@@ -254,6 +254,11 @@ void buildDrawList(const Scene& scene, DrawList& out) {
   addPolyline(scene.com_preview_W, false, line_radius, opaque(style.com_preview), out.xray);
   on_ground(scene.zmp_trail_W, lifted);
   addPolyline(lifted, false, 0.7 * line_radius, opaque(style.zmp_trail), out.xray);
+  for (const auto& [a, b] : scene.slack_W) {
+    const double z = gz + kLineLift + line_radius;
+    addSegment(Eigen::Vector3d(a.x(), a.y(), z), Eigen::Vector3d(b.x(), b.y(), z), 1.5 * line_radius,
+               opaque(style.slack), 0.5f, false, out.xray);
+  }
   if (scene.p_WComRef) {
     // smaller than the CoM's own marker, in the preview's colour
     const Eigen::Vector3d& c = *scene.p_WComRef;

@@ -104,6 +104,7 @@ struct SceneStyle {
   Rgba right_footstep{1.00f, 0.35f, 0.20f, 0.45f};
   Rgba current_footstep{1.00f, 1.00f, 1.00f, 1.0f};  ///< outline of the step in progress
   Rgba zmp_trail{0.55f, 0.05f, 0.05f, 1.0f};
+  Rgba slack{0.95f, 0.10f, 0.95f, 1.0f};  ///< the MPC's ZMP slack (eq. 5.10), magenta
 
   Rgba text{1.0f, 1.0f, 1.0f, 1.0f};
   Rgba text_panel{0.0f, 0.0f, 0.0f, 0.45f};  ///< background behind the overlay lines
@@ -143,6 +144,9 @@ struct Scene {
   std::vector<Eigen::Vector3d> com_preview_W;      ///< CoM preview polyline [m]
   std::vector<Eigen::Vector3d> zmp_preview_W;      ///< ZMP preview polyline [m]
   std::vector<Eigen::Vector3d> zmp_trail_W;        ///< the measured ZMP of the last moments [m]
+  /// the MPC's slack: per sample that needs it, from the planned ZMP to where its bounds
+  /// would have to be (ZMP + S), on the ground [m]
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> slack_W;
   std::optional<Eigen::Vector3d> p_WComRef;        ///< a walking controller's CoM reference [m]
 
   std::vector<std::string> overlay_lines;  ///< text drawn at the top left, one per line

@@ -37,12 +37,14 @@ class ScriptedWalker final : public control::Controller {
   control::WalkingPlanView view;
 };
 
-// a plan of `steps` steps in place, its view walking
-void walkingView(ScriptedWalker& w, int steps, bool walking) {
+// a plan of `steps` steps in place, its view walking; `landed_before`: touchdowns before it
+// began (a new walk counts from 0 again)
+void walkingView(ScriptedWalker& w, int steps, bool walking, int landed_before = 0) {
   auto plan = std::make_shared<control::FootstepPlan>();
   plan->steps.resize(static_cast<std::size_t>(steps));
   w.view.plan = plan;
   w.view.walking = walking;
+  w.view.steps_planned = landed_before + steps;
 }
 
 TEST(WalkingMetrics, RmseOfConstantOffsetsAndNoContactTicksLeftOut) {
@@ -71,6 +73,10 @@ TEST(WalkingMetrics, RmseOfConstantOffsetsAndNoContactTicksLeftOut) {
   walkingView(w, 6, true);
   m.add(0.2, tau, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   EXPECT_EQ(m.figures().steps_planned, 6);
+  // a new walk (a recovery walk from standing) after 6 landed adds its own steps
+  walkingView(w, 2, true, 6);
+  m.add(0.3, tau, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  EXPECT_EQ(m.figures().steps_planned, 8);
 }
 
 TEST(WalkingMetrics, JumpsNearASwitchCountAtTheSwitchBeforeOrAfterIt) {

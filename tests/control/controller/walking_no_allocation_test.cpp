@@ -18,9 +18,12 @@ namespace {
 
 using pushsim::testing::allocationsDuring;
 
-TEST(WalkingNoAllocation, EveryTickOfAWalkIsAllocationFree) {
+// the walk with a planner and a stabilizer: 0 preview, 1 mpc; 0 lqr, 1 id_qp
+void expectAllocationFreeWalk(double planner, double stabilizer) {
   engine::Scenario s = engine::loadScenario(pushsim::testing::sourcePath("scenarios/walk_in_place.yaml"));
   s.duration = 4.0;  // the start, three lift-offs (1.5, 2.6, 3.7 s) and two touchdowns
+  s.controller.params["planner"] = Eigen::VectorXd::Constant(1, planner);
+  s.controller.params["stabilizer"] = Eigen::VectorXd::Constant(1, stabilizer);
   std::vector<Sensors> stream;
   {
     app::SimLoop loop(s);
@@ -56,6 +59,12 @@ TEST(WalkingNoAllocation, EveryTickOfAWalkIsAllocationFree) {
   EXPECT_EQ(c.phase().steps_landed, 2);
   EXPECT_TRUE(cmd.tau.allFinite());
 }
+
+TEST(WalkingNoAllocation, EveryTickOfAWalkIsAllocationFree) { expectAllocationFreeWalk(0.0, 0.0); }
+
+// the MPC solves every 100th tick, the ID-QP every tick (a recovery walk from standing, an
+// event like a replan, is the one tick that allocates its new plan; it does not happen here)
+TEST(WalkingNoAllocation, WithTheMpcAndTheIdQpEveryTickIsAllocationFree) { expectAllocationFreeWalk(1.0, 1.0); }
 
 }  // namespace
 }  // namespace pushsim::control

@@ -1,0 +1,142 @@
+// Walking with the footstep MPC (planner mpc) and the whole-body ID-QP (stabilizer id_qp)
+// against Bullet: every step lands, the planned steps keep their reach and the wall clearance
+// all the way, and a push that the walk on fixed footsteps cannot take is recovered by moving
+// the steps.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "app/runner/sim_loop.hpp"
+#include "app/runner/walking_metrics.hpp"
+#include "control/controller/walking_controller.hpp"
+#include "control/walking/footstep_checks.hpp"
+#include "engine/scenario/scenario_loader.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace pushsim::app {
+namespace {
+
+using pushsim::testing::sourcePath;
+using pushsim::testing::TempDir;
+
+int signal(const control::Telemetry& telemetry, const std::string& name) {
+  const auto it = std::find(telemetry.names.begin(), telemetry.names.end(), name);
+  EXPECT_NE(it, telemetry.names.end()) << name;
+  return static_cast<int>(it - telemetry.names.begin());
+}
+
+// walking in place beside the wall (its face at y = 0.6 m), the thesis ch. 5 timing
+std::string walkYaml(int steps, double duration, const std::string& planner, const std::string& pushes = "") {
+  return "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+         "\n  posture: stand_centered\n"
+         "world:\n  wall:\n    position: [0.0, 0.65, 1.0]\n"
+         "duration: " + std::to_string(duration) + "\n"
+         "gait:\n  pattern: in_place\n  steps: " + std::to_string(steps) +
+         "\n  single_support: 1.0\n  double_support: 0.1\n  start: 0.5\n" + pushes +
+         "controller:\n  type: walking_lqr\n  planner: " + planner + "\n  stabilizer: id_qp\n";
+}
+
+struct MpcWalk {
+  bool fell = false;
+  WalkingFigures figures;
+  control::FootstepPlan nominal, live;
+  double min_wall_distance = 1e9;  // of every step the MPC planned, over the run [m]
+};
+
+MpcWalk run(const engine::Scenario& s) {
+  SimLoop loop(s);
+  const control::Telemetry& tm = loop.controller().telemetry();
+  const bool mpc = std::find(tm.names.begin(), tm.names.end(), "mpc_step_x") != tm.names.end();
+  const int sx = mpc ? signal(tm, "mpc_step_x") : -1, sy = mpc ? signal(tm, "mpc_step_y") : -1;
+  const control::WallLine wall{{0.0, 0.6}, {0.0, -1.0}};
+  MpcWalk w;
+  while (!loop.finished()) {
+    loop.tick();
+    if (mpc && std::isfinite(tm.values[sx])) {
+      w.min_wall_distance = std::min(w.min_wall_distance, control::wallDistance(wall, {tm.values[sx], tm.values[sy]}));
+    }
+  }
+  w.fell = loop.fall().fell;
+  w.figures = loop.walkingFigures().value_or(WalkingFigures{});
+  const auto* c = dynamic_cast<const control::WalkingController*>(&loop.controller());
+  EXPECT_NE(c, nullptr);
+  if (c != nullptr) {
+    w.nominal = c->plan();
+    w.live = c->livePlan();
+  }
+  return w;
+}
+
+TEST(WalkingMpcRun, WalksInPlaceLandingEveryStepInsideItsReach) {
+  TempDir dir;
+  const engine::Scenario s = engine::loadScenario(dir.write("walk.yaml", walkYaml(6, 9.5, "mpc")));
+  const MpcWalk w = run(s);
+  const WalkingFigures& f = w.figures;
+  EXPECT_FALSE(w.fell);
+  EXPECT_EQ(f.steps_planned, 6);
+  EXPECT_EQ(f.steps_landed, 6);
+  EXPECT_EQ(f.missing_touchdowns, 0);
+  EXPECT_EQ(f.unexpected_liftoffs, 0);
+  ASSERT_TRUE(f.mpc);
+  EXPECT_EQ(f.mpc_failures, 0);
+  EXPECT_EQ(f.recovery_walks, 0);
+  // undisturbed the steps are feasible: the slack is the penalty's rounding, not a shortfall
+  EXPECT_LT(f.max_mpc_slack, 1e-3);
+  ASSERT_TRUE(f.id_qp);
+  EXPECT_EQ(f.idqp_fallbacks, 0);
+  EXPECT_LT(f.zmp_rmse_norm, 0.02);
+  EXPECT_LT(f.max_landing_error, 0.02);
+  // what the MPC planned kept the wall clearance, and the walk it left keeps every reach
+  EXPECT_GE(w.min_wall_distance, s.gait->wall_clearance - 1e-9);
+  control::FootstepCheckDef check;
+  check.wall_clearance = s.gait->wall_clearance;
+  check.reach = s.gait->reach;
+  EXPECT_TRUE(control::checkFootstepPlan(w.live, check, control::WallLine{{0.0, 0.6}, {0.0, -1.0}}).empty());
+  // undisturbed in place, it steps where the plan said, within a centimetre
+  for (size_t k = 0; k < w.live.steps.size(); ++k) {
+    EXPECT_LT((w.live.steps[k].target.p_W - w.nominal.steps[k].target.p_W).norm(), 0.01) << k;
+  }
+}
+
+// pushed backward 28 N s in the third left single support (the experiment of thesis Fig. 5.6,
+// docs/mpc.md): on its fixed footsteps the walk falls, with the MPC it steps back and goes on
+std::string backwardPush(double impulse) {
+  return "pushes:\n  - link: chest\n    point: [0.0, 0.0, 0.2]\n    direction: [-1.0, 0.0, 0.0]\n"
+         "    start: {phase: left_single_support, fraction: 0.4, step: 3}\n    profile: constant\n"
+         "    force: " + std::to_string(impulse / 0.1) + "\n    duration: 0.1\n";
+}
+
+TEST(WalkingMpcRun, APushTheFixedFootstepsCannotTakeIsRecoveredByMovingTheSteps) {
+  TempDir dir;
+  const MpcWalk fixed = run(engine::loadScenario(dir.write("preview.yaml", walkYaml(8, 12.0, "preview", backwardPush(28.0)))));
+  EXPECT_TRUE(fixed.fell || fixed.figures.steps_landed < fixed.figures.steps_planned);
+  const MpcWalk moved = run(engine::loadScenario(dir.write("mpc.yaml", walkYaml(8, 12.0, "mpc", backwardPush(28.0)))));
+  EXPECT_FALSE(moved.fell);
+  EXPECT_EQ(moved.figures.steps_landed, moved.figures.steps_planned);
+  // it stepped back: some step landed more than 2 cm behind its place in the plan
+  double back = 0.0;
+  for (size_t k = 0; k < moved.live.steps.size(); ++k) {
+    back = std::max(back, moved.nominal.steps[k].target.p_W.x() - moved.live.steps[k].target.p_W.x());
+  }
+  EXPECT_GT(back, 0.02);
+  // and never broke its reach
+  control::FootstepCheckDef check;
+  EXPECT_TRUE(control::checkFootstepPlan(moved.live, check, control::WallLine{{0.0, 0.6}, {0.0, -1.0}}).empty());
+}
+
+TEST(WalkingMpcRun, BadMpcParametersAreScenarioErrorsNamingTheKey) {
+  TempDir dir;
+  const std::string yaml = walkYaml(2, 3.0, "mpc") + "  mpc_width_min: 0.3\n  mpc_width_max: 0.2\n";
+  try {
+    const engine::Scenario s = engine::loadScenario(dir.write("bad.yaml", yaml));
+    SimLoop loop(s);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mpc_width_max"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pushsim::app

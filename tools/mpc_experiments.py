@@ -1,0 +1,154 @@
+#!/usr/bin/env python3
+"""The experiments of docs/mpc.md, run with the built pushsim: the walking controller's two
+planners (the ZMP preview on fixed footsteps, the footstep MPC) under its two stabilizers (the
+LQR gain library, the whole-body ID-QP), side by side on the same walks and pushes.
+
+    tools/mpc_experiments.py --out /tmp/mpc [--only walk,directions,phases,standing]
+
+Experiments:
+  walk        ten steps in place, undisturbed: tracking and speed of the four variants
+  directions  the largest chest impulse (0.1 s) 40 % into the third left single support, in
+              +x, -x, +y, -y, for the four variants (no wall, so that nothing but the feet
+              holds the robot)
+  phases      the same impulse at nine times around the double support after the fourth step
+              (thesis Fig. 5.6's layout), forward and sideways, preview against MPC (both on
+              the ID-QP) and the LQR preview walk for reference
+  standing    from standing: the ankle-only LQR (lqr_momentum) against the walking controller
+              with the MPC, which may step
+Standard library only; each maxpush bisection runs its trials on all cores.
+"""
+import argparse
+import csv
+import pathlib
+import subprocess
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from walking_experiments import PUSHSIM, URDF, mm, parallel, run, scenario_yaml, walk_duration  # noqa: E402
+
+VARIANTS = {
+    "preview+lqr": {"planner": "preview", "stabilizer": "lqr"},
+    "mpc+lqr": {"planner": "mpc", "stabilizer": "lqr"},
+    "preview+id_qp": {"planner": "preview", "stabilizer": "id_qp"},
+    "mpc+id_qp": {"planner": "mpc", "stabilizer": "id_qp"},
+}
+GAIT = {"pattern": "in_place", "steps": 8, "single_support": 1.0, "double_support": 0.1, "start": 0.5}
+# 40 % into the third left single support (the right foot's third swing, [7.0, 8.0] s)
+T_PUSH = 0.5 + 1.0 + 5 * 1.1 + 0.4
+# the double support after the fourth step (step 3, the right foot): [5.8, 5.9) s
+T_DS = 0.5 + 1.0 + 3 * 1.1 + 1.0
+
+
+def maxpush(path, direction, start, out_csv, settle=3.0):
+    out_csv.parent.mkdir(parents=True, exist_ok=True)
+    subprocess.run([str(PUSHSIM), "maxpush", str(path), "--dir", direction, "--start", str(start),
+                    "--settle", str(settle), "--max-impulse", "50", "--tolerance", "0.5", "--out", str(out_csv), "-q"],
+                   check=True)
+    with open(out_csv) as f:
+        return float(next(csv.DictReader(f))["impulse_recovered"])
+
+
+def write(out, name, text):
+    path = out / "scenarios" / f"{name}.yaml"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+    return path
+
+
+def walk(out):
+    g = dict(GAIT, steps=10)
+    names = list(VARIANTS)
+    jobs = [lambda v=v: run(out, f"walk_{v}", scenario_yaml(g, walk_duration(g, 10), VARIANTS[v])) for v in names]
+    print("### Ten steps in place, undisturbed (1.0 / 0.1 s)\n")
+    print("| variant | steps landed | fell | ZMP RMSE [mm] | max landing error [mm] | max MPC slack [mm] | "
+          "real time |\n|---|---|---|---|---|---|---|")
+    for v, s in zip(names, parallel(jobs)):
+        w = s["walking"]
+        slack = mm(w["mpc"]["max_slack"]) if "mpc" in w else "-"
+        print(f"| {v} | {w['steps_landed']}/{w['steps_planned']} | {'yes' if s['fell'] else 'no'} | "
+              f"{mm(w['zmp_rmse'])} | {mm(w['max_landing_error'])} | {slack} | {s['real_time_factor']:.1f}x |")
+    print()
+
+
+def directions(out):
+    dirs = ["x", "-x", "y", "-y"]
+    print("### Largest chest impulse 40 % into the third left single support [N s]\n")
+    print("| variant | " + " | ".join(dirs) + " |\n|---|" + "---|" * len(dirs))
+    for v, params in VARIANTS.items():
+        path = write(out, f"directions_{v}", scenario_yaml(GAIT, walk_duration(GAIT, 8), params, wall=False))
+        row = [maxpush(path, d, T_PUSH, out / "runs" / f"directions_{v}_{d}.csv") for d in dirs]
+        print(f"| {v} | " + " | ".join(f"{x:.1f}" for x in row) + " |")
+        sys.stdout.flush()
+    print()
+
+
+def phases(out):
+    offsets = [-0.4, -0.3, -0.2, -0.1, 0.0, 0.05, 0.1, 0.2, 0.3, 0.4]
+    variants = ["preview+lqr", "preview+id_qp", "mpc+id_qp"]
+    rows = []
+    for o in offsets:
+        row = {"offset": o}
+        for v in variants:
+            path = write(out, f"phases_{v}", scenario_yaml(GAIT, walk_duration(GAIT, 8), VARIANTS[v], wall=False))
+            for d, key in [("x", "forward"), ("-y", "sideways")]:
+                row[f"{v}_{key}"] = maxpush(path, d, T_DS + o, out / "runs" / f"phases_{v}_{o}_{d}.csv", settle=2.0)
+        rows.append(row)
+        print("  offset %+.2f s: " % o + ", ".join(f"{k} {x:.1f}" for k, x in row.items() if k != "offset"),
+              file=sys.stderr)
+    keys = [k for k in rows[0] if k != "offset"]
+    results = out / "mpc_pushes_by_phase.csv"
+    with open(results, "w") as f:
+        f.write("offset," + ",".join(keys) + "\n")
+        for r in rows:
+            f.write(f"{r['offset']}," + ",".join(str(r[k]) for k in keys) + "\n")
+    print("### Largest chest impulse around the double support after the fourth step [N s]\n")
+    print("| time from the double support's start [s] | " + " | ".join(keys) + " |\n|---|" + "---|" * len(keys))
+    for r in rows:
+        print(f"| {r['offset']:+.2f} | " + " | ".join(f"{r[k]:.1f}" for k in keys) + " |")
+    print()
+    for key in ["forward", "sideways"]:
+        cols = ",".join(f"{v}_{key}" for v in variants)
+        subprocess.run([str(PUSHSIM), "plot", str(results), "--x", "offset", "--y", cols,
+                        "--out", str(out / f"mpc_pushes_by_phase_{key}.png"), "--height", "420",
+                        "--title", f"Largest impulse ({key}) vs time from the double support [N s]"], check=True)
+
+
+def standing(out):
+    yaml = lambda controller: "\n".join([
+        "robot:", f"  urdf: {URDF}", "  posture: stand_centered", "world:", "  wall: {enabled: false}",
+        "duration: 6.0", "controller:"] + [f"  {k}: {v}" for k, v in controller.items()]) + "\n"
+    cases = {"lqr_momentum (ankles)": {"type": "lqr_momentum"},
+             "walking_lqr mpc+id_qp (may step)": {"type": "walking_lqr", "planner": "mpc", "stabilizer": "id_qp"},
+             "walking_lqr mpc+id_qp, recovery_steps 0": {"type": "walking_lqr", "planner": "mpc",
+                                                         "stabilizer": "id_qp", "recovery_steps": 0}}
+    dirs = ["x", "-x", "y", "-y"]
+    print("### From standing: largest chest impulse [N s]\n")
+    print("| controller | " + " | ".join(dirs) + " |\n|---|" + "---|" * len(dirs))
+    for i, (label, c) in enumerate(cases.items()):
+        path = write(out, f"standing_{i}", yaml(c))
+        row = [maxpush(path, d, 1.0, out / "runs" / f"standing_{i}_{d}.csv", settle=4.0) for d in dirs]
+        print(f"| {label} | " + " | ".join(f"{x:.1f}" for x in row) + " |")
+        sys.stdout.flush()
+    print()
+
+
+EXPERIMENTS = {"walk": walk, "directions": directions, "phases": phases, "standing": standing}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--out", required=True, type=pathlib.Path)
+    parser.add_argument("--only", default=",".join(EXPERIMENTS), help="comma-separated experiments")
+    args = parser.parse_args()
+    if not PUSHSIM.exists():
+        sys.exit(f"{PUSHSIM} not found: build first (scripts/setup-build.sh)")
+    args.out.mkdir(parents=True, exist_ok=True)
+    for name in args.only.split(","):
+        if name not in EXPERIMENTS:
+            sys.exit(f"unknown experiment '{name}' (known: {', '.join(EXPERIMENTS)})")
+        EXPERIMENTS[name](args.out)
+        sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
