@@ -22,3 +22,7 @@ shot stand 2.0 stand_front.png --camera front
 shot lqr_push_sideways 1.45 sideways_one_foot.png --camera front
 shot walk_in_place 4.1 walk_in_place.png
 shot walk_forward 8.3 walk_forward.png --camera follow
+shot walk_push_step 8.3 walk_push_step.png --camera side
+# the MPC walk's video for the README (12 s, side camera)
+"$pushsim" run "$root/scenarios/walk_push_step.yaml" --out "$(mktemp -d)" -q \
+  --video "$out/walk_push_step.mp4" --camera side --width 960 --height 540

@@ -82,8 +82,11 @@ def directions(out):
     print()
 
 
+OFFSETS = [-0.4, -0.3, -0.2, -0.1, 0.0, 0.05, 0.1, 0.2, 0.3, 0.4]
+
+
 def phases(out):
-    offsets = [-0.4, -0.3, -0.2, -0.1, 0.0, 0.05, 0.1, 0.2, 0.3, 0.4]
+    offsets = OFFSETS
     variants = ["preview+lqr", "preview+id_qp", "mpc+id_qp"]
     rows = []
     for o in offsets:
@@ -139,7 +142,11 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", required=True, type=pathlib.Path)
     parser.add_argument("--only", default=",".join(EXPERIMENTS), help="comma-separated experiments")
+    parser.add_argument("--offsets", help="phases: comma-separated times from the double support's start [s] "
+                        "(default: ten from -0.4 to +0.4; each costs about 6 min on 2 cores)")
     args = parser.parse_args()
+    if args.offsets:
+        OFFSETS[:] = [float(x) for x in args.offsets.split(",")]
     if not PUSHSIM.exists():
         sys.exit(f"{PUSHSIM} not found: build first (scripts/setup-build.sh)")
     args.out.mkdir(parents=True, exist_ok=True)

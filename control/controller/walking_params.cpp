@@ -157,7 +157,7 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "MPC: the initial CoM state is reference + this x (measured - reference); 1 solves from "
        "the measured state as the thesis does, which leaves the stabilizer no CoM error to act "
        "on between solves (0.3 recovered 2.5x the impulse forward, docs/mpc.md)"},
-      {"recovery_steps", PShape::Scalar, 1, 2.0, 0.0, 10.0, "-",
+      {"recovery_steps", PShape::Scalar, 1, 0.0, 0.0, 10.0, "-",
        "MPC, standing: steps of a recovery walk started when the ankles cannot hold the push "
        "(the measured DCM leaves the soles' box scaled by recovery_dcm_scale); 0: never step"},
       {"recovery_dcm_scale", PShape::Scalar, 1, 0.8, 0.05, 1.0, "-",

@@ -74,7 +74,7 @@ struct WalkingControlDef {
   double mpc_freeze_before = 0.2;    // [s]
   double mpc_state_feedback = 0.3;
   // recovery steps from standing (planner mpc)
-  int recovery_steps = 2;
+  int recovery_steps = 0;
   double recovery_dcm_scale = 0.8;   // [-]
   double recovery_shift = 0.15;      // [s]
   double recovery_single_support = 0.6;  // [s]
