@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds Release into build/, and runs a scenario headless.
+# Installs what is missing, builds the two programs pushsim and pushsim-gui (Release, into
+# build/) and runs a scenario headless; scripts/test.sh builds the tests and benchmarks too.
 #   scripts/run.sh [SCENARIO] [-- extra pushsim run arguments]
 # SCENARIO defaults to scenarios/wall_push.yaml; outputs go to out/<scenario name>/.
 set -euo pipefail
@@ -14,7 +15,7 @@ fi
 [ $# -gt 0 ] && [ "$1" = "--" ] && shift
 [ -f "$scenario" ] || { echo "run.sh: no scenario file '$scenario'" >&2; exit 2; }
 
-"$root/scripts/setup-build.sh"
+"$root/scripts/setup-build.sh" pushsim pushsim-gui
 
 name=$(basename "$scenario" .yaml)
 out=$root/out/$name

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Shared by run.sh and test.sh: install missing packages, configure Release into build/,
-# and build. Environment: PUSHSIM_WERROR=ON turns warnings into errors (CI sets it),
-# PUSHSIM_BUILD_DIR overrides build/.
+# and build.
+#   scripts/setup-build.sh [TARGET...]    (no target: everything, the tests and benchmarks too)
+# Environment: PUSHSIM_WERROR=ON turns warnings into errors (CI sets it), PUSHSIM_BUILD_DIR
+# overrides build/.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${PUSHSIM_BUILD_DIR:-$root/build}
@@ -15,9 +17,30 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
   echo "setup-build: cmake configure failed (log above)" >&2
   exit 1
 }
-# quiet progress lines; warnings and errors still show
-if ! cmake --build "$build" -j "$(nproc)" 2>&1 |
-    { grep -vE '^\[ *[0-9]+%\] (Building|Linking|Built)|^(Consolidate|Scanning)' || true; }; then
+
+args=(--build "$build" -j "$(nproc)")
+what="everything (the tests and benchmarks too)"
+if [ $# -gt 0 ]; then
+  args+=(--target "$@")
+  what="$*"
+fi
+echo "setup-build: building $what in $build; a first build takes minutes on a small machine" \
+  "(pushsim alone about 9 min on 2 cores, everything about 17), later ones only what changed"
+# the progress lines become one line that updates on a terminal, or a line per 10 % in a log;
+# warnings and errors show whole
+tty=0
+[ -t 1 ] && tty=1
+if ! cmake "${args[@]}" 2>&1 | awk -v tty="$tty" '
+    /^\[ *[0-9]+%\] (Building|Linking|Built)/ {
+      pct = substr($0, 2, index($0, "%") - 2) + 0
+      if (tty) { printf "\r%-100.100s", $0; fflush(); dirty = 1 }
+      else if (pct >= next_pct) { print "setup-build: " pct " %"; fflush(); next_pct = pct - pct % 10 + 10 }
+      next
+    }
+    /^(Consolidate|Scanning)/ { next }
+    { if (dirty) { printf "\n"; dirty = 0 } print; fflush() }
+    END { if (dirty) printf "\n" }'; then
   echo "setup-build: build failed" >&2
   exit 1
 fi
+echo "setup-build: built $what"

@@ -25,7 +25,8 @@ constexpr float kMargin = 6.0f;
 // the order of plotChannelSelection(): the references come last, when there are any
 enum Series { ComX, ZmpX, ComY, ZmpY, FnLeftFoot, FnRightFoot, FnLeftHand, FnRightHand, Push,
               TauDesired, TauApplied, SeriesCount,
-              ComRefX = SeriesCount, ComRefY, ZmpRefX, ZmpRefY, SeriesWithReferences };
+              ComRefX = SeriesCount, ComRefY, ZmpRefX, ZmpRefY, SeriesWithReferences,
+              MpcSlack = SeriesWithReferences, SeriesWithMpc };
 
 // the left column: the simulation window, the gait window of a walking controller, the
 // controller window; as shares of the height (the view in the middle stays clear)
@@ -257,17 +258,21 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
   ImGui::SetNextItemWidth(120.0f);
   if (ImGui::SliderFloat("window [s]", &st.plot_window, 1.0f, 10.0f, "%.0f")) act.viewChanged();
   const PlotSeries& p = s.plots;
-  if (p.values.size() != SeriesCount && p.values.size() != SeriesWithReferences) {
+  if (p.values.size() != SeriesCount && p.values.size() != SeriesWithReferences &&
+      p.values.size() != SeriesWithMpc) {
     ImGui::TextUnformatted("waiting for data...");
     ImGui::End();
     return;
   }
   // a controller with CoM and ZMP references (walking) has them drawn beside the measured
-  const bool refs = p.values.size() == SeriesWithReferences;
-  // five plots share the height left, each under a title line and its legend (two rows at
-  // most in this width)
+  const bool refs = p.values.size() >= SeriesWithReferences;
+  // the footstep MPC's ZMP slack (eq. 5.10), when the controller plans with it
+  const bool mpc = p.values.size() == SeriesWithMpc;
+  // five plots (six with the MPC) share the height left, each under a title line and its
+  // legend (two rows at most in this width)
+  const int plots = mpc ? 6 : 5;
   const float per_plot = 3.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
-  const float h = std::max(70.0f, (ImGui::GetContentRegionAvail().y - 5 * per_plot - 30.0f) / 5.0f);
+  const float h = std::max(60.0f, (ImGui::GetContentRegionAvail().y - plots * per_plot - 30.0f) / plots);
   PlotStyle style;
   style.height = h;
   style.window = st.plot_window;
@@ -302,6 +307,11 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
             style);
   ImGui::TextUnformatted("push force");
   plotLines("push", p.t, {{"|f|", &p.values[Push], red}}, style);
+  if (mpc) {
+    style.unit = "m";
+    ImGui::TextUnformatted("MPC: ZMP slack, what the steps cannot do (eq. 5.10)");
+    plotLines("slack", p.t, {{"max |S|", &p.values[MpcSlack], magenta}}, style);
+  }
   style.unit = "N m";
   style.include_zero = false;
   if (s.model) {
@@ -519,7 +529,12 @@ std::vector<int> plotChannelSelection(const std::vector<std::string>& channels,
     if (it != channels.end()) refs.push_back(static_cast<int>(it - channels.begin()));
   }
   // all four or none: the plots show a reference beside each measured signal
-  if (refs.size() == referenceSignals().size()) out.insert(out.end(), refs.begin(), refs.end());
+  if (refs.size() == referenceSignals().size()) {
+    out.insert(out.end(), refs.begin(), refs.end());
+    // then the MPC's slack, if the controller plans with the MPC
+    const auto it = std::find(channels.begin(), channels.end(), mpcSlackSignal());
+    if (it != channels.end()) out.push_back(static_cast<int>(it - channels.begin()));
+  }
   return out;
 }
 

@@ -19,6 +19,11 @@ const std::vector<std::string>& referenceSignals() {
   return names;
 }
 
+const std::string& mpcSlackSignal() {
+  static const std::string name = "mpc_slack";
+  return name;
+}
+
 std::vector<std::string> plotChannels(const control::Model& model, const control::Telemetry& telemetry) {
   std::vector<std::string> c = {"com_x",     "com_y",     "zmp_x",     "zmp_y", "fn_l_foot",
                                 "fn_r_foot", "fn_l_hand", "fn_r_hand", "push"};
@@ -27,6 +32,7 @@ std::vector<std::string> plotChannels(const control::Model& model, const control
   for (const std::string& name : referenceSignals()) {
     if (telemetryIndex(telemetry, name) >= 0) c.push_back(name);
   }
+  if (telemetryIndex(telemetry, mpcSlackSignal()) >= 0) c.push_back(mpcSlackSignal());
   return c;
 }
 

@@ -13,12 +13,17 @@ namespace pushsim::app {
 
 /// Channel names: com_x com_y zmp_x zmp_y fn_l_foot fn_r_foot fn_l_hand fn_r_hand push,
 /// then tau_des_<joint> and tau_<joint> for every joint, in joint order, then the
-/// referenceSignals() the controller's telemetry publishes, by their telemetry names.
+/// referenceSignals() the controller's telemetry publishes, by their telemetry names, then
+/// mpcSlackSignal() if it publishes that.
 std::vector<std::string> plotChannels(const control::Model& model, const control::Telemetry& telemetry);
 
 /// The telemetry signals plotted against the measured CoM and ZMP when a controller publishes
 /// them (the walking controller's references): com_ref_x com_ref_y zmp_ref_x zmp_ref_y.
 const std::vector<std::string>& referenceSignals();
+
+/// The footstep MPC's largest ZMP slack of its last solve (the walking controller with
+/// planner mpc), plotted on its own: "mpc_slack".
+const std::string& mpcSlackSignal();
 
 /// Index of the desired (applied) torque channel of joint j in plotChannels().
 int desiredTorqueChannel(int j);

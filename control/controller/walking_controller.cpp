@@ -10,6 +10,7 @@
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
 #include "control/walking/footstep_checks.hpp"
+#include "control/walking/stance_box.hpp"
 
 namespace pushsim::control {
 namespace {
@@ -22,34 +23,6 @@ SolePose2 flatPose(const Eigen::Isometry3d& X) {
 }
 
 SoleRectangle rectangleOf(const FootGuard& g) { return {g.x_min, g.x_max, g.y_min, g.y_max}; }
-
-// whether p_W lies in the box of the two soles (in the frame midway between them: x the
-// intersection of their ranges, y the union) scaled about its centre by `scale`
-bool insideStance(const SolePose2 soles[2], const SoleRectangle& sole, const Eigen::Vector2d& p_W, double scale) {
-  const SolePose2 M = startFrame(soles);
-  const Eigen::Matrix2d R_MW = Eigen::Rotation2Dd(-M.yaw).toRotationMatrix();
-  double x_lo = -1e300, x_hi = 1e300, y_lo = 1e300, y_hi = -1e300;
-  for (int s = 0; s < 2; ++s) {
-    const Eigen::Matrix2d R = R_MW * Eigen::Rotation2Dd(soles[s].yaw).toRotationMatrix();
-    const Eigen::Vector2d o = R_MW * (soles[s].p_W - M.p_W);
-    double lo = 1e300, hi = -1e300;
-    for (const double x : {sole.x_min, sole.x_max}) {
-      for (const double y : {sole.y_min, sole.y_max}) {
-        const Eigen::Vector2d c = o + R * Eigen::Vector2d(x, y);
-        lo = std::min(lo, c.x());
-        hi = std::max(hi, c.x());
-        y_lo = std::min(y_lo, c.y());
-        y_hi = std::max(y_hi, c.y());
-      }
-    }
-    x_lo = std::max(x_lo, lo);
-    x_hi = std::min(x_hi, hi);
-  }
-  const Eigen::Vector2d p = R_MW * (p_W - M.p_W);
-  const Eigen::Vector2d c(0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi));
-  const Eigen::Vector2d h(0.5 * scale * (x_hi - x_lo), 0.5 * scale * (y_hi - y_lo));
-  return std::abs(p.x() - c.x()) <= h.x() && std::abs(p.y() - c.y()) <= h.y();
-}
 
 // the standing posture's soles as a plan without steps
 FootstepPlan standingPlan(const Model& model, const ControllerContext& ctx) {
@@ -695,7 +668,9 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
   // the soles' box scaled about its centre (the capture point criterion)
   if (d.def.recovery_steps > 0 && standingStill()) {
     const Eigen::Vector2d dcm = st.p_WCom + st.v_WCom / planner.mpc->omega;
-    if (!insideStance(phase_.stance, ff_.sole[0], dcm, d.def.recovery_dcm_scale)) startRecovery(t_plan);
+    if (!insideStanceBox(stanceBox(phase_.stance, ff_.sole[0], 1.0), dcm, d.def.recovery_dcm_scale)) {
+      startRecovery(t_plan);
+    }
   }
 }
 

@@ -1,5 +1,7 @@
 #include "control/walking/footstep_mpc.hpp"
 
+#include "control/walking/stance_box.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -56,44 +58,19 @@ const SolePose2& soleOf(const FootstepMpcInput& in, int ref) {
 // that each keeps a share (1 - scale) / 2 of the load and neither double-support law runs on a
 // foot that has let go)
 Carrier bothSoles(const FootstepMpc& mpc, const FootstepMpcInput& in, double scale, bool hull) {
+  const StanceBox box = stanceBox(in.sole, mpc.def.support, scale);
   Carrier c;
-  const SolePose2& L = in.sole[index(Side::Left)];
-  const SolePose2& R = in.sole[index(Side::Right)];
-  c.yaw = L.yaw + 0.5 * wrapAngle(R.yaw - L.yaw);
-  c.p_known_W = 0.5 * (L.p_W + R.p_W);
-  const SoleRectangle& r = mpc.def.support;
-  const Eigen::Vector2d ctr_S = r.center();
-  const Eigen::Vector2d half_S(0.5 * scale * (r.x_max - r.x_min), 0.5 * scale * (r.y_max - r.y_min));
-  const Eigen::Matrix2d R_WB = Eigen::Rotation2Dd(c.yaw).toRotationMatrix();
-  double x_lo = -1e300, x_hi = 1e300, y_lo = 1e300, y_hi = -1e300;
-  double y_centre[2] = {0.0, 0.0};
-  int n_centre = 0;
-  for (const SolePose2* X : {&L, &R}) {
-    const Eigen::Matrix2d R_BS = R_WB.transpose() * Eigen::Rotation2Dd(X->yaw).toRotationMatrix();
-    const Eigen::Vector2d o_B = R_WB.transpose() * (X->p_W - c.p_known_W);
-    double sx_lo = 1e300, sx_hi = -1e300;
-    for (const double sx : {-1.0, 1.0}) {
-      for (const double sy : {-1.0, 1.0}) {
-        const Eigen::Vector2d p = o_B + R_BS * (ctr_S + Eigen::Vector2d(sx * half_S.x(), sy * half_S.y()));
-        sx_lo = std::min(sx_lo, p.x());
-        sx_hi = std::max(sx_hi, p.x());
-        y_lo = std::min(y_lo, p.y());
-        y_hi = std::max(y_hi, p.y());
-      }
-    }
-    x_lo = std::max(x_lo, sx_lo);
-    x_hi = std::min(x_hi, sx_hi);
-    y_centre[n_centre++] = (o_B + R_BS * ctr_S).y();
-  }
-  if (x_hi < x_lo) x_lo = x_hi = 0.5 * (x_lo + x_hi);  // soles staggered by more than a sole
+  c.yaw = box.frame.yaw;
+  c.p_known_W = box.frame.p_W;
+  double y_lo = box.y_lo, y_hi = box.y_hi;
   if (!hull) {
-    const double mid = 0.5 * (y_centre[0] + y_centre[1]);
-    const double h = 0.5 * scale * std::abs(y_centre[0] - y_centre[1]);
+    const double mid = 0.5 * (box.y_centre[0] + box.y_centre[1]);
+    const double h = 0.5 * scale * std::abs(box.y_centre[0] - box.y_centre[1]);
     y_lo = mid - h;
     y_hi = mid + h;
   }
-  c.ctr << 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi);
-  c.half << 0.5 * (x_hi - x_lo), 0.5 * (y_hi - y_lo);
+  c.ctr << 0.5 * (box.x_lo + box.x_hi), 0.5 * (y_lo + y_hi);
+  c.half << 0.5 * (box.x_hi - box.x_lo), 0.5 * (y_hi - y_lo);
   return c;
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <thread>
 
@@ -170,6 +172,23 @@ TEST(GuiPanels, AWalkingControllerAddsReferencesAndTheGaitPanel) {
   expectEverythingFits("walk_in_place, odd sideways steps", 5);
   EXPECT_EQ(act.gait_changes, 0);
   EXPECT_EQ(act.stops, 0);
+}
+
+// planner mpc: the plots add the MPC's ZMP slack after the references; all still fits
+TEST(GuiPanels, TheMpcWalkAddsItsSlackPlot) {
+  HeadlessImGui gui(1280.0f, 720.0f);
+  NoActions act;
+  // 7.6 s: 0.2 s after the 24 N s push of walk_push_step.yaml
+  GuiState st = stateFor(snapshotOf("scenarios/walk_push_step.yaml", 7600));
+  const SimSnapshot& s = *st.snapshot;
+  ASSERT_EQ(s.plots.values.size(), 16u);
+  const std::vector<float>& slack = s.plots.values[15];
+  ASSERT_FALSE(slack.empty());
+  EXPECT_GE(*std::min_element(slack.begin(), slack.end()), 0.0f);
+  EXPECT_LT(*std::max_element(slack.begin(), slack.end()), 0.05f);
+  st.edit_gait = *s.gait;
+  drawFrames(gui, st, act, 4);
+  expectEverythingFits("walk_push_step", 5);
 }
 
 TEST(GuiPanels, EscClosesAnOpenComboBeforeItCancelsAnAimedPush) {

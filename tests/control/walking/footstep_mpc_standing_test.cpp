@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "control/walking/footstep_mpc.hpp"
+#include "control/walking/stance_box.hpp"
 
 namespace pushsim::control {
 namespace {
@@ -150,6 +151,34 @@ TEST(FootstepMpcStanding, ThePlanReadAnywhereMeetsItsSamples) {
   // past the horizon it holds its end
   const ComZmp2 end = footstepMpcPlanAt(mpc, r, 99.0);
   EXPECT_LT((end.p_WCom - r.p_WCom.col(mpc.def.samples - 1)).norm(), 1e-9);
+}
+
+TEST(StanceBox, SideBySideSolesGiveTheirHullInTheMidFrame) {
+  const SolePose2 soles[2] = {pose(1.0, 0.1 + 2.0), pose(1.0, -0.1 + 2.0)};
+  const SoleRectangle sole;  // x in [-0.07, 0.15], y in [-0.05, 0.05]
+  const StanceBox b = stanceBox(soles, sole, 1.0);
+  EXPECT_NEAR(b.x_lo, -0.07, 1e-12);
+  EXPECT_NEAR(b.x_hi, 0.15, 1e-12);
+  EXPECT_NEAR(b.y_lo, -0.15, 1e-12);
+  EXPECT_NEAR(b.y_hi, 0.15, 1e-12);
+  EXPECT_NEAR(b.y_centre[0], 0.1, 1e-12);
+  EXPECT_NEAR(b.y_centre[1], -0.1, 1e-12);
+  // scaled about its centre (x 0.04, y 0): 0.8 keeps 0.088 of the 0.11 half-length
+  EXPECT_TRUE(insideStanceBox(b, {1.0 + 0.04 + 0.087, 2.0}, 0.8));
+  EXPECT_FALSE(insideStanceBox(b, {1.0 + 0.04 + 0.089, 2.0}, 0.8));
+  EXPECT_TRUE(insideStanceBox(b, {1.04, 2.0 - 0.119}, 0.8));
+  EXPECT_FALSE(insideStanceBox(b, {1.04, 2.0 - 0.121}, 0.8));
+  // turned by 90 degrees, the same box in the turned frame
+  const SolePose2 turned[2] = {pose(-0.1, 0.0, M_PI / 2), pose(0.1, 0.0, M_PI / 2)};
+  const StanceBox t = stanceBox(turned, sole, 1.0);
+  EXPECT_NEAR(t.x_lo, -0.07, 1e-12);
+  EXPECT_NEAR(t.y_hi, 0.15, 1e-12);
+  EXPECT_TRUE(insideStanceBox(t, {0.0, 0.14}, 1.0));   // 0.14 ahead along the heading (+y)
+  EXPECT_FALSE(insideStanceBox(t, {0.0, -0.08}, 1.0)); // 0.08 behind
+  // staggered by more than a sole: the x range collapses to a point
+  const SolePose2 staggered[2] = {pose(0.5, 0.1), pose(0.0, -0.1)};
+  const StanceBox g = stanceBox(staggered, sole, 1.0);
+  EXPECT_EQ(g.x_lo, g.x_hi);
 }
 
 TEST(FootstepMpcStanding, BadNewDefValuesThrowNamingTheField) {
