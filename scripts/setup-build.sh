@@ -25,21 +25,36 @@ if [ $# -gt 0 ]; then
   what="$*"
 fi
 echo "setup-build: building $what in $build; a first build takes minutes on a small machine" \
-  "(pushsim alone about 9 min on 2 cores, everything about 17), later ones only what changed"
+  "(the two programs about 6 min on 2 cores, everything about 17), later ones only what changed"
 # the progress lines become one line that updates on a terminal, or a line per 10 % in a log;
-# warnings and errors show whole
+# warnings and errors show whole. (A shell loop, not awk: Debian's mawk reads a pipe in
+# blocks, so nothing would show until the build had written 4 KiB.)
+progress() {
+  local tty=$1 line pct next=0 dirty=0
+  local re='^\[ *([0-9]+)%\] (Building|Linking|Built)'
+  while IFS= read -r line; do
+    if [[ $line =~ $re ]]; then
+      pct=${BASH_REMATCH[1]}
+      if [ "$tty" = 1 ]; then
+        printf '\r%-100.100s' "$line"
+        dirty=1
+      elif [ "$pct" -ge "$next" ]; then
+        echo "setup-build: $pct %"
+        next=$((pct - pct % 10 + 10))
+      fi
+    elif [[ $line =~ ^(Consolidate|Scanning) ]]; then
+      :
+    else
+      [ "$dirty" = 1 ] && { printf '\n'; dirty=0; }
+      printf '%s\n' "$line"
+    fi
+  done
+  [ "$dirty" = 1 ] && printf '\n'
+  return 0
+}
 tty=0
 [ -t 1 ] && tty=1
-if ! cmake "${args[@]}" 2>&1 | awk -v tty="$tty" '
-    /^\[ *[0-9]+%\] (Building|Linking|Built)/ {
-      pct = substr($0, 2, index($0, "%") - 2) + 0
-      if (tty) { printf "\r%-100.100s", $0; fflush(); dirty = 1 }
-      else if (pct >= next_pct) { print "setup-build: " pct " %"; fflush(); next_pct = pct - pct % 10 + 10 }
-      next
-    }
-    /^(Consolidate|Scanning)/ { next }
-    { if (dirty) { printf "\n"; dirty = 0 } print; fflush() }
-    END { if (dirty) printf "\n" }'; then
+if ! cmake "${args[@]}" 2>&1 | progress "$tty"; then
   echo "setup-build: build failed" >&2
   exit 1
 fi

@@ -659,7 +659,6 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
         SwingReference now = swingReference(d.targets.swing, phase_.stance[side], was, step.single_support, t_swing);
         applySwingRetarget(retarget_, t_swing, now);
         retarget_ = retargetSwing(now, t_swing, step.target, timing.t_horizontal_end);
-        retarget_step_ = swing;
       }
     }
   }

@@ -156,7 +156,6 @@ class WalkingController final : public Controller {
   bool solve_now_ = true;   // a new planner or plan: solve at the next tick
   FootstepMpcStatus mpc_status_ = FootstepMpcStatus::Optimal;
   SwingRetarget retarget_;
-  int retarget_step_ = -1;
   int recoveries_ = 0;
   int landed_before_plan_ = 0;  // touchdowns before the plan in use began (a new walk)
   // stabilizer id_qp
