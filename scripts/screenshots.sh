@@ -26,3 +26,9 @@ shot walk_push_step 8.3 walk_push_step.png --camera side
 # the MPC walk's video for the README (12 s, side camera)
 "$pushsim" run "$root/scenarios/walk_push_step.yaml" --out "$(mktemp -d)" -q \
   --video "$out/walk_push_step.mp4" --camera side --width 960 --height 540
+# the GUI on the MPC walk, 0.45 s after the push: the MPC's slack among the plots (Xvfb)
+gui_script=$(mktemp)
+printf '0.0 move 700 700\n7.6 speed 0.1\n7.85 screenshot %s\n7.9 quit\n' "$out/gui_mpc.png" >"$gui_script"
+xvfb-run -a -s "-screen 0 1280x720x24" "$(dirname "$pushsim")/pushsim-gui" \
+  "$root/scenarios/walk_push_step.yaml" --script "$gui_script" --width 1280 --height 720
+rm -f "$gui_script"
