@@ -25,7 +25,7 @@ if [ $# -gt 0 ]; then
   what="$*"
 fi
 echo "setup-build: building $what in $build; a first build takes minutes on a small machine" \
-  "(the two programs about 6 min on 2 cores, everything about 17), later ones only what changed"
+  "(the two programs about 6 min on 2 cores, everything about 13), later ones only what changed"
 # the progress lines become one line that updates on a terminal, or a line per 10 % in a log;
 # warnings and errors show whole. (A shell loop, not awk: Debian's mawk reads a pipe in
 # blocks, so nothing would show until the build had written 4 KiB.)
