@@ -448,9 +448,15 @@ void WalkingController::install(std::shared_ptr<const WalkingDesign> design) {
       planner->failures = planner_->failures;
       planner->frozen_step = planner_->frozen_step;
       planner->frozen_p_W = planner_->frozen_p_W;
-      planner->plan = planner_->plan.jerk_W.cols() == planner->plan.jerk_W.cols() ? planner_->plan : planner->plan;
-      planner->has_plan = planner_->has_plan && planner_->plan.jerk_W.cols() == planner->plan.jerk_W.cols();
-      planner->t_plan_solved = planner_->t_plan_solved;
+      // the last plan carries over to the next solve if it has the new MPC's sizes (then the
+      // tick that copies results into it does not allocate)
+      const FootstepMpcResult& was = planner_->plan;
+      if (planner_->has_plan && was.jerk_W.cols() == planner->plan.jerk_W.cols() &&
+          was.p_WStep.cols() == planner->plan.p_WStep.cols()) {
+        planner->plan = was;
+        planner->has_plan = true;
+        planner->t_plan_solved = planner_->t_plan_solved;
+      }
     }
     planner_ = std::move(planner);
     solve_now_ = true;
