@@ -15,6 +15,7 @@ Experiments:
               the ID-QP) and the LQR preview walk for reference
   standing    from standing: the ankle-only LQR (lqr_momentum) against the walking controller
               with the MPC, which may step
+  bounds      the capture-point bounds for 0, 1 and 2 steps beside what `directions` measured
 Standard library only; each maxpush bisection runs its trials on all cores.
 """
 import argparse
@@ -135,7 +136,51 @@ def standing(out):
     print()
 
 
-EXPERIMENTS = {"walk": walk, "directions": directions, "phases": phases, "standing": standing}
+def bounds(out):
+    """The capture-point bounds for 0, 1 and 2 steps (Koolen et al. 2012's N-step capturability
+    on the LIPM), forward and backward, for the push of `directions`: the DCM may start up to
+    d_N from the stance sole's centre, d_0 = r (the sole's edge), and with the CoP on the edge
+    until the next step lands dt later, at most l_max ahead,
+        d_N(dt) = r + (l_max + d_{N-1}(dt') - r) exp(-w dt)
+    where d_{N-1}(dt') is the bound from the landed foot with its own next step dt' later (the
+    recursion runs from the last step back to the first). The impulse bound
+    is m w d_N. m w comes from maxpush's own 0-step bound (capture_point_bound / support
+    distance); r and l_max are the sole's and the MPC's reach (mpc_reach_forward 0.14 m,
+    mpc_reach_backward 0.10 m), dt_1 = 0.6 s (the swing left 40 % into it), dt_2 = 1.1 s."""
+    import math
+    path = write(out, "bounds_probe", scenario_yaml(GAIT, walk_duration(GAIT, 8), VARIANTS["mpc+id_qp"], wall=False))
+    probe = out / "runs" / "bounds_probe.csv"
+    probe.parent.mkdir(parents=True, exist_ok=True)
+    subprocess.run([str(PUSHSIM), "maxpush", str(path), "--dir", "x", "--start", "0.2", "--max-impulse", "0.5",
+                    "--tolerance", "0.5", "--out", str(probe), "-q"], check=True)
+    with open(probe) as f:
+        row = next(csv.DictReader(f))
+    m_w = float(row["capture_point_bound"]) / float(row["support_distance"])
+    w = math.sqrt(9.81 / 0.78)
+    r = 0.11  # the sole's front and back edges from its centre: x in [-0.07, 0.15] about 0.04
+    measured = {}
+    for v in ["preview+id_qp", "mpc+id_qp"]:
+        for d in ["x", "-x"]:
+            f = out / "runs" / f"directions_{v}_{d}.csv"
+            if f.exists():
+                with open(f) as fh:
+                    measured[(v, d)] = float(next(csv.DictReader(fh))["impulse_recovered"])
+    print("### Capture-point bounds and what was recovered, 40 % into the single support [N s]\n")
+    print(f"m w = {m_w:.1f} kg/s from maxpush's 0-step bound, w = {w:.3f} 1/s, r = {r} m\n")
+    print("| direction | l_max [m] | 0 steps | 1 step | 2 steps | preview + ID-QP | MPC + ID-QP |\n|---|---|---|---|---|---|---|")
+    for d, l_max in [("x", 0.14), ("-x", 0.10)]:
+        d0 = r
+        d1 = r + (l_max + d0 - r) * math.exp(-w * 0.6)
+        # two steps: the second lands 1.1 s after the first, which lands 0.6 s after the push
+        d1_after_first = r + (l_max + d0 - r) * math.exp(-w * 1.1)
+        d2 = r + (l_max + d1_after_first - r) * math.exp(-w * 0.6)
+        meas = [measured.get((v, d)) for v in ["preview+id_qp", "mpc+id_qp"]]
+        cells = " | ".join("-" if x is None else f"{x:.1f}" for x in meas)
+        print(f"| {d} | {l_max} | {m_w * d0:.1f} | {m_w * d1:.1f} | {m_w * d2:.1f} | {cells} |")
+    print()
+
+
+EXPERIMENTS = {"walk": walk, "directions": directions, "phases": phases, "standing": standing, "bounds": bounds}
 
 
 def main():
