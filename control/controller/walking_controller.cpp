@@ -131,6 +131,7 @@ std::shared_ptr<const WalkingDesign> makeWalkingDesign(const ControllerContext& 
     m.mpc.wall_clearance = ctx.wall_clearance;
     m.freeze_before = w.mpc_freeze_before;
     m.state_feedback = w.mpc_state_feedback;
+    m.feedback_horizon = w.mpc_feedback_horizon;
     try {
       validateWalkingMpcPlannerDef(m);
     } catch (const std::invalid_argument& e) {

@@ -157,6 +157,9 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "MPC: the initial CoM state is reference + this x (measured - reference); 1 solves from "
        "the measured state as the thesis does, which leaves the stabilizer no CoM error to act "
        "on between solves (0.3 recovered 2.5x the impulse forward, docs/mpc.md)"},
+      {"mpc_feedback_horizon", PShape::Scalar, 1, 0.6, 0.0, 5.0, "s",
+       "MPC: > 0: the measured CoM weighs in (mpc_state_feedback) only while the next step it may "
+       "still move lands within this time; 0: always"},
       {"recovery_steps", PShape::Scalar, 1, 0.0, 0.0, 10.0, "-",
        "MPC, standing: steps of a recovery walk started when the ankles cannot hold the push "
        "(the measured DCM leaves the soles' box scaled by recovery_dcm_scale); 0: never step"},
@@ -238,6 +241,7 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.mpc_double_support_scale = get(p, "mpc_double_support_scale");
   d.mpc_freeze_before = get(p, "mpc_freeze_before");
   d.mpc_state_feedback = get(p, "mpc_state_feedback");
+  d.mpc_feedback_horizon = get(p, "mpc_feedback_horizon");
   d.recovery_steps = static_cast<int>(get(p, "recovery_steps"));
   d.recovery_dcm_scale = get(p, "recovery_dcm_scale");
   d.recovery_shift = get(p, "recovery_shift");

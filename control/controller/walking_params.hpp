@@ -73,6 +73,7 @@ struct WalkingControlDef {
   double mpc_double_support_scale = 0.5;
   double mpc_freeze_before = 0.2;    // [s]
   double mpc_state_feedback = 0.3;
+  double mpc_feedback_horizon = 0.6;  // [s]
   // recovery steps from standing (planner mpc)
   int recovery_steps = 0;
   double recovery_dcm_scale = 0.8;   // [-]

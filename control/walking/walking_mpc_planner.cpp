@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -66,13 +67,6 @@ FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan&
   const int first = phase.support != SupportState::Double ? phase.swing_step : phase.next_step;
 
   in.t = state.t;
-  const double f = planner.def.state_feedback;
-  for (int a = 0; a < 2; ++a) {
-    const ComZmp2& r = state.reference;
-    in.x0_W(0, a) = r.p_WCom(a) + f * (state.p_WCom(a) - r.p_WCom(a));
-    in.x0_W(1, a) = r.v_WCom(a) + f * (state.v_WCom(a) - r.v_WCom(a));
-    in.x0_W(2, a) = r.a_WCom(a);
-  }
   in.v_WComRef = state.v_WComRef;
   in.sole[0] = phase.stance[0];
   in.sole[1] = phase.stance[1];
@@ -125,6 +119,29 @@ FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan&
       planner.frozen_p_W = live.steps[static_cast<std::size_t>(first)].target.p_W;
     }
     in.frozen_first_step_p_W = planner.frozen_p_W;
+  }
+
+  // the state: the measured CoM weighs in only while a step that can still move lands soon
+  double f = planner.def.state_feedback;
+  if (planner.def.feedback_horizon > 0.0) {
+    const int free_step = first + (in.frozen_first_step_p_W ? 1 : 0);
+    double t_touchdown = std::numeric_limits<double>::infinity();
+    if (m > (in.frozen_first_step_p_W ? 1 : 0)) {
+      for (int k = phase.phase_hint; k < static_cast<int>(timeline.phases.size()); ++k) {
+        const GaitPhase& p = timeline.phases[static_cast<std::size_t>(k)];
+        if (p.step == free_step && p.type != GaitPhaseType::DoubleSupport) {
+          t_touchdown = p.t_end;
+          break;
+        }
+      }
+    }
+    if (t_touchdown - state.t_plan > planner.def.feedback_horizon) f = 0.0;
+  }
+  for (int a = 0; a < 2; ++a) {
+    const ComZmp2& r = state.reference;
+    in.x0_W(0, a) = r.p_WCom(a) + f * (state.p_WCom(a) - r.p_WCom(a));
+    in.x0_W(1, a) = r.v_WCom(a) + f * (state.v_WCom(a) - r.v_WCom(a));
+    in.x0_W(2, a) = r.a_WCom(a);
   }
 
   solveFootstepMpc(mpc, in, planner.workspace, planner.result);

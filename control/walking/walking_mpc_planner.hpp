@@ -54,6 +54,10 @@ struct WalkingMpcPlannerDef {
   // x0 = x_ref + state_feedback (x_measured - x_ref) for the CoM's position and velocity; 1 is
   // the thesis' MPC from the measured state. The acceleration is the reference's [-], in [0, 1]
   double state_feedback = 1.0;
+  // > 0: the measured state weighs in only while the next step the MPC may still move lands
+  // within this time [s]; later, the MPC starts from its own reference and the stabilizer
+  // alone answers the error (a step 1 s away cannot help, docs/mpc.md). 0: always
+  double feedback_horizon = 0.0;
 };
 
 /// @throws std::invalid_argument naming the field ("WalkingMpcPlannerDef.freeze_before", or the

@@ -204,6 +204,44 @@ TEST(WalkingMpcPlanner, AFailedSolveIsCountedAndMovesNothing) {
   EXPECT_EQ(p.solves, 3);
 }
 
+// the measured state weighs in only while the next movable step lands within the horizon
+TEST(WalkingMpcPlanner, TheMeasuredStateCountsWhileAMovableStepLandsSoon) {
+  WalkingMpcPlannerDef def;
+  def.state_feedback = 0.5;
+  def.feedback_horizon = 0.6;
+  WalkingMpcState s = restingAt(0.0, {0.04, 0.0});
+  s.p_WCom = Eigen::Vector2d(0.06, 0.01);  // measured 2 cm ahead, 1 cm left of the reference
+  s.v_WCom = Eigen::Vector2d(0.2, 0.0);
+  {
+    // the initial double support at 1.0 s: step 0 lands at 2.5 s, 1.5 s away
+    Walk w;
+    w.standing(0);
+    WalkingMpcPlanner p = makeWalkingMpcPlanner(def);
+    FootstepPlan live = w.plan;
+    s.t = s.t_plan = 1.0;
+    planWalkingMpc(p, w.plan, live, w.timeline, w.phase, s, std::nullopt);
+    EXPECT_EQ(p.input.x0_W(0, 0), 0.04);
+    EXPECT_EQ(p.input.x0_W(1, 0), 0.0);
+  }
+  {
+    // step 1 swings and lands at 3.6 s, 0.35 s away and not frozen yet (0.2 s before)
+    Walk w;
+    w.swinging(1);
+    WalkingMpcPlanner p = makeWalkingMpcPlanner(def);
+    FootstepPlan live = w.plan;
+    s.t = s.t_plan = 3.25;
+    planWalkingMpc(p, w.plan, live, w.timeline, w.phase, s, std::nullopt);
+    EXPECT_NEAR(p.input.x0_W(0, 0), 0.05, 1e-12);
+    EXPECT_NEAR(p.input.x0_W(1, 0), 0.1, 1e-12);
+    EXPECT_NEAR(p.input.x0_W(0, 1), 0.005, 1e-12);
+    // frozen (0.1 s before touchdown), the next movable step is step 2, landing at 4.7 s
+    s.t = s.t_plan = 3.5;
+    planWalkingMpc(p, w.plan, live, w.timeline, w.phase, s, std::nullopt);
+    EXPECT_EQ(p.frozen_step, 1);
+    EXPECT_EQ(p.input.x0_W(0, 0), 0.04);
+  }
+}
+
 TEST(WalkingMpcPlanner, TheNominalVelocityIsTheWalksAdvance) {
   const SolePose2 start[2] = {{{0.0, 0.1}, 0.0}, {{0.0, -0.1}, 0.0}};
   GaitTiming timing;
