@@ -18,13 +18,13 @@ Experiments:
   bounds      the capture-point bounds for 0, 1 and 2 steps beside what `directions` measured
 Standard library only; each maxpush bisection runs its trials on all cores.
 """
-import argparse
 import csv
 import pathlib
 import subprocess
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import walking_experiments  # noqa: E402
 from walking_experiments import PUSHSIM, URDF, mm, parallel, run, scenario_yaml, walk_duration  # noqa: E402
 
 VARIANTS = {
@@ -183,24 +183,15 @@ def bounds(out):
 EXPERIMENTS = {"walk": walk, "directions": directions, "phases": phases, "standing": standing, "bounds": bounds}
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--out", required=True, type=pathlib.Path)
-    parser.add_argument("--only", default=",".join(EXPERIMENTS), help="comma-separated experiments")
+def add_arguments(parser):
     parser.add_argument("--offsets", help="phases: comma-separated times from the double support's start [s] "
                         "(default: ten from -0.4 to +0.4; each costs about 6 min on 2 cores)")
-    args = parser.parse_args()
+
+
+def use_arguments(args):
     if args.offsets:
         OFFSETS[:] = [float(x) for x in args.offsets.split(",")]
-    if not PUSHSIM.exists():
-        sys.exit(f"{PUSHSIM} not found: build first (scripts/setup-build.sh)")
-    args.out.mkdir(parents=True, exist_ok=True)
-    for name in args.only.split(","):
-        if name not in EXPERIMENTS:
-            sys.exit(f"unknown experiment '{name}' (known: {', '.join(EXPERIMENTS)})")
-        EXPERIMENTS[name](args.out)
-        sys.stdout.flush()
 
 
 if __name__ == "__main__":
-    main()
+    walking_experiments.main(__doc__, EXPERIMENTS, add_arguments, use_arguments)

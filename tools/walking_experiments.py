@@ -230,18 +230,25 @@ EXPERIMENTS = {"timing": timing, "step": step, "table41": table41, "fig45": fig4
                "blend": blend}
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(doc=__doc__, experiments=None, add_arguments=None, use_arguments=None):
+    """Runs the experiments named by --only into --out; the other experiment tools call it
+    with their own experiments (and extra arguments)."""
+    experiments = experiments or EXPERIMENTS
+    parser = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", required=True, type=pathlib.Path)
-    parser.add_argument("--only", default=",".join(EXPERIMENTS), help="comma-separated experiments")
+    parser.add_argument("--only", default=",".join(experiments), help="comma-separated experiments")
+    if add_arguments:
+        add_arguments(parser)
     args = parser.parse_args()
+    if use_arguments:
+        use_arguments(args)
     if not PUSHSIM.exists():
         sys.exit(f"{PUSHSIM} not found: build first (scripts/setup-build.sh)")
     args.out.mkdir(parents=True, exist_ok=True)
     for name in args.only.split(","):
-        if name not in EXPERIMENTS:
-            sys.exit(f"unknown experiment '{name}' (known: {', '.join(EXPERIMENTS)})")
-        EXPERIMENTS[name](args.out)
+        if name not in experiments:
+            sys.exit(f"unknown experiment '{name}' (known: {', '.join(experiments)})")
+        experiments[name](args.out)
         sys.stdout.flush()
 
 

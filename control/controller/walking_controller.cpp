@@ -623,11 +623,10 @@ void WalkingController::step(const Sensors& s, Command& cmd) {
 
 // standing with nothing left to walk: every step landed and the plan's final double support
 // over (the final double support still recentres the weight, with the MPC's tighter box)
-bool WalkingController::standingStill() const {
+bool WalkingController::standingStill(double t_plan) const {
   if (phase_.support != SupportState::Double || phase_.next_step < static_cast<int>(live_.steps.size())) {
     return false;
   }
-  const double t_plan = t_next_ - phase_.plan_delay;
   return timeline_.phases[static_cast<size_t>(phaseIndexFrom(timeline_, phase_.phase_hint, t_plan))].standing;
 }
 
@@ -646,9 +645,10 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
   const bool swinging = phase_.support != SupportState::Double;
   const int swing = phase_.swing_step;
   const SolePose2 was = swinging ? live_.steps[static_cast<size_t>(swing)].target : SolePose2{};
-  mpc_status_ = planWalkingMpc(planner, *plan_, live_, timeline_, phase_, st, ctx_.wall);
+  planWalkingMpc(planner, *plan_, live_, timeline_, phase_, st, ctx_.wall);
   mpc_tick_ = tick_;
   solve_now_ = false;
+  publishMpcPlan();
 
   // the swing in flight follows its moved target smoothly (swing_retarget.hpp)
   if (swinging) {
@@ -672,12 +672,33 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
 
   // standing, a push the ankles cannot hold starts a recovery walk: the measured DCM outside
   // the soles' box scaled about its centre (the capture point criterion)
-  if (d.def.recovery_steps > 0 && standingStill()) {
+  if (d.def.recovery_steps > 0 && standingStill(t_plan)) {
     const Eigen::Vector2d dcm = st.p_WCom + st.v_WCom / planner.mpc->omega;
     if (!insideStanceBox(stanceBox(phase_.stance, ff_.sole[0], 1.0), dcm, d.def.recovery_dcm_scale)) {
       startRecovery(t_plan);
     }
   }
+}
+
+// the MPC's horizon in the view: it changes with a solve only (the input is the one that gave
+// the plan, so the previewed steps and their sides agree)
+void WalkingController::publishMpcPlan() {
+  const WalkingMpcPlanner& planner = *planner_;
+  view_.mpc_failures = planner.failures;
+  if (planner.result.status != FootstepMpcStatus::Optimal) return;
+  const FootstepMpcResult& r = planner.plan;
+  for (size_t i = 0; i < view_.mpc_com_W.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    view_.mpc_com_W[i] = r.p_WCom.col(k);
+    view_.mpc_zmp_W[i] = r.p_WZmp.col(k);
+    view_.mpc_slack_W[i] = r.slack_W.col(k);
+  }
+  view_.mpc_steps.clear();
+  for (int j = 0; j < r.num_steps; ++j) {
+    const FootstepMpcStep& st = planner.input.steps[static_cast<size_t>(j)];
+    view_.mpc_steps.push_back({st.side, SolePose2{r.p_WStep.col(j), st.yaw}, FootstepStatus::Planned, 0.0});
+  }
+  view_.mpc_max_slack = r.max_slack;
 }
 
 void WalkingController::startRecovery(double t_plan) {
@@ -739,7 +760,7 @@ void WalkingController::publish(const Sensors& s) {
   v[g.updates] = updates_;
   if (planner_) {
     const FootstepMpcResult& r = planner_->result;
-    v[g.mpc_status] = static_cast<double>(mpc_status_);
+    v[g.mpc_status] = static_cast<double>(r.status);
     v[g.mpc_slack] = r.max_slack;
     v[g.mpc_iterations] = r.iterations;
     v[g.mpc_failures] = planner_->failures;
@@ -777,22 +798,6 @@ void WalkingController::publish(const Sensors& s) {
     } else {
       view_.zmp_ref_W[i] = zmp_window_.col(std::min<Eigen::Index>(static_cast<Eigen::Index>(i) * stride, zmp_window_.cols() - 1));
     }
-  }
-  if (planner_ && planner_->has_plan) {
-    const FootstepMpcResult& r = planner_->plan;
-    for (size_t i = 0; i < view_.mpc_com_W.size(); ++i) {
-      const Eigen::Index k = static_cast<Eigen::Index>(i);
-      view_.mpc_com_W[i] = r.p_WCom.col(k);
-      view_.mpc_zmp_W[i] = r.p_WZmp.col(k);
-      view_.mpc_slack_W[i] = r.slack_W.col(k);
-    }
-    view_.mpc_steps.clear();
-    for (int j = 0; j < r.num_steps; ++j) {
-      const FootstepMpcStep& st = planner_->input.steps[static_cast<size_t>(j)];
-      view_.mpc_steps.push_back({st.side, SolePose2{r.p_WStep.col(j), st.yaw}, FootstepStatus::Planned, 0.0});
-    }
-    view_.mpc_max_slack = r.max_slack;
-    view_.mpc_failures = planner_->failures;
   }
   view_.p_WCom_ref = targets_.p_WCom;
   view_.p_WZmp_ref = zmp_ref;

@@ -102,10 +102,6 @@ class WalkingController final : public Controller {
   const FootstepPlan& livePlan() const { return live_; }
   /// The MPC planner (planner mpc), else nullptr.
   const WalkingMpcPlanner* mpcPlanner() const { return planner_.get(); }
-  /// Recovery walks started from standing.
-  int recoveries() const { return recoveries_; }
-  /// Ticks on which the LQR library stood in for a failed ID-QP solve (stabilizer id_qp).
-  int idQpFallbacks() const { return idqp_fallbacks_; }
   const GaitTimeline& timeline() const { return timeline_; }
   /// The gain set in use (index into design().library->sets).
   int gainSet() const { return set_; }
@@ -129,7 +125,8 @@ class WalkingController final : public Controller {
   void landed(Side side);
   void stabilize(const Sensors& s, Eigen::VectorXd& tau);
   void planMpc(const Sensors& s, double t_plan);
-  bool standingStill() const;
+  bool standingStill(double t_plan) const;
+  void publishMpcPlan();
   void startRecovery(double t_plan);
   void publish(const Sensors& s);
 
@@ -154,7 +151,6 @@ class WalkingController final : public Controller {
   std::unique_ptr<WalkingMpcPlanner> planner_;
   long mpc_tick_ = 0;       // tick of the last solve
   bool solve_now_ = true;   // a new planner or plan: solve at the next tick
-  FootstepMpcStatus mpc_status_ = FootstepMpcStatus::Optimal;
   SwingRetarget retarget_;
   int recoveries_ = 0;
   int landed_before_plan_ = 0;  // touchdowns before the plan in use began (a new walk)
