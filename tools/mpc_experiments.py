@@ -3,7 +3,7 @@
 planners (the ZMP preview on fixed footsteps, the footstep MPC) under its two stabilizers (the
 LQR gain library, the whole-body ID-QP), side by side on the same walks and pushes.
 
-    tools/mpc_experiments.py --out /tmp/mpc [--only walk,directions,phases,standing]
+    tools/mpc_experiments.py --out /tmp/mpc [--only walk,directions,phases,sweep,standing,bounds]
 
 Experiments:
   walk        ten steps in place, undisturbed: tracking and speed of the four variants
@@ -15,6 +15,9 @@ Experiments:
               the ID-QP) and the LQR preview walk for reference
   standing    from standing: the ankle-only LQR (lqr_momentum) against the walking controller
               with the MPC, which may step
+  sweep       nine times around the double support in the eight ground-plane directions,
+              fixed footsteps against the MPC (both on the ID-QP): 144 maxpush runs, about
+              40 min on 2 cores (not part of the default set)
   bounds      the capture-point bounds for 0, 1 and 2 steps beside what `directions` measured
 Standard library only; each maxpush bisection runs its trials on all cores.
 """
@@ -40,10 +43,11 @@ T_PUSH = 0.5 + 1.0 + 5 * 1.1 + 0.4
 T_DS = 0.5 + 1.0 + 3 * 1.1 + 1.0
 
 
-def maxpush(path, direction, start, out_csv, settle=3.0):
+def maxpush(path, direction, start, out_csv, settle=3.0, scan=0, tolerance=0.5):
     out_csv.parent.mkdir(parents=True, exist_ok=True)
     subprocess.run([str(PUSHSIM), "maxpush", str(path), "--dir", direction, "--start", str(start),
-                    "--settle", str(settle), "--max-impulse", "50", "--tolerance", "0.5", "--out", str(out_csv), "-q"],
+                    "--settle", str(settle), "--max-impulse", "50", "--tolerance", str(tolerance),
+                    "--scan", str(scan), "--out", str(out_csv), "-q"],
                    check=True)
     with open(out_csv) as f:
         return float(next(csv.DictReader(f))["impulse_recovered"])
@@ -117,20 +121,73 @@ def phases(out):
                         "--title", f"Largest impulse ({key}) vs time from the double support [N s]"], check=True)
 
 
+def sweep(out):
+    """The largest impulse at nine times around the double support after the fourth step in
+    the eight directions of the ground plane, fixed footsteps against the footstep MPC (both on
+    the ID-QP), beside the capture-point bound of the standing soles; one CSV row per time and
+    direction (mpc_sweep.csv) and a PNG per direction."""
+    offsets = [-0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4]
+    dirs = ["x", "x+y", "y", "-x+y", "-x", "-x-y", "-y", "x-y"]
+    variants = ["preview+id_qp", "mpc+id_qp"]
+    paths = {v: write(out, f"sweep_{v}", scenario_yaml(GAIT, walk_duration(GAIT, 8), VARIANTS[v], wall=False))
+             for v in variants}
+    results = out / "mpc_sweep.csv"
+    rows = []
+    for o in offsets:
+        for d in dirs:
+            row = {"offset": o, "direction": d}
+            for v in variants:
+                csv_path = out / "runs" / f"sweep_{v}_{o}_{d}.csv"
+                row[v] = maxpush(paths[v], d, T_DS + o, csv_path, settle=2.0, scan=4, tolerance=1.0)
+            rows.append(row)
+            print(f"  offset {o:+.1f} s, {d}: " + ", ".join(f"{v} {row[v]:.1f}" for v in variants), file=sys.stderr)
+            with open(results, "w") as f:
+                f.write("offset,direction," + ",".join(variants) + "\n")
+                for r in rows:
+                    f.write(f"{r['offset']},{r['direction']}," + ",".join(str(r[v]) for v in variants) + "\n")
+    print("### Largest impulse around the double support after the fourth step, 8 directions [N s]\n")
+    print("| time [s] | " + " | ".join(f"{d} fixed / MPC" for d in dirs) + " |\n|---|" + "---|" * len(dirs))
+    for o in offsets:
+        cells = []
+        for d in dirs:
+            r = next(r for r in rows if r["offset"] == o and r["direction"] == d)
+            cells.append(f"{r['preview+id_qp']:.1f} / {r['mpc+id_qp']:.1f}")
+        print(f"| {o:+.1f} | " + " | ".join(cells) + " |")
+    print()
+    for d in dirs:
+        per_dir = out / f"mpc_sweep_{d}.csv"
+        with open(per_dir, "w") as f:
+            f.write("offset," + ",".join(variants) + "\n")
+            for r in rows:
+                if r["direction"] == d:
+                    f.write(f"{r['offset']}," + ",".join(str(r[v]) for v in variants) + "\n")
+        subprocess.run([str(PUSHSIM), "plot", str(per_dir), "--x", "offset", "--y", ",".join(variants),
+                        "--out", str(out / f"mpc_sweep_{d}.png"), "--height", "420",
+                        "--title", f"Largest impulse ({d}) vs time from the double support [N s]"], check=True)
+    mean = {v: sum(r[v] for r in rows) / len(rows) for v in variants}
+    print("mean over the sweep: " + ", ".join(f"{v} {mean[v]:.1f} N s" for v in variants) + "\n")
+
+
 def standing(out):
     yaml = lambda controller: "\n".join([
         "robot:", f"  urdf: {URDF}", "  posture: stand_centered", "world:", "  wall: {enabled: false}",
         "duration: 6.0", "controller:"] + [f"  {k}: {v}" for k, v in controller.items()]) + "\n"
     cases = {"lqr_momentum (ankles)": {"type": "lqr_momentum"},
-             "walking_lqr mpc+id_qp (may step)": {"type": "walking_lqr", "planner": "mpc", "stabilizer": "id_qp"},
-             "walking_lqr mpc+id_qp, recovery_steps 0": {"type": "walking_lqr", "planner": "mpc",
-                                                         "stabilizer": "id_qp", "recovery_steps": 0}}
+             "MPC + ID-QP, idqp_stance_damping 0 (rigid)": {"type": "walking_lqr", "planner": "mpc",
+                                                            "stabilizer": "id_qp", "idqp_stance_damping": 0},
+             "MPC + ID-QP": {"type": "walking_lqr", "planner": "mpc", "stabilizer": "id_qp"},
+             "MPC + ID-QP, recovery_steps 2": {"type": "walking_lqr", "planner": "mpc", "stabilizer": "id_qp",
+                                               "recovery_steps": 2},
+             "MPC + ID-QP, recovery_steps 2, recovery_dcm_scale 0.5": {
+                 "type": "walking_lqr", "planner": "mpc", "stabilizer": "id_qp", "recovery_steps": 2,
+                 "recovery_dcm_scale": 0.5}}
     dirs = ["x", "-x", "y", "-y"]
     print("### From standing: largest chest impulse [N s]\n")
     print("| controller | " + " | ".join(dirs) + " |\n|---|" + "---|" * len(dirs))
     for i, (label, c) in enumerate(cases.items()):
         path = write(out, f"standing_{i}", yaml(c))
-        row = [maxpush(path, d, 1.0, out / "runs" / f"standing_{i}_{d}.csv", settle=4.0) for d in dirs]
+        # scan 10: standing pushes are not monotonic near the limit (docs/mpc.md)
+        row = [maxpush(path, d, 1.0, out / "runs" / f"standing_{i}_{d}.csv", settle=4.0, scan=10) for d in dirs]
         print(f"| {label} | " + " | ".join(f"{x:.1f}" for x in row) + " |")
         sys.stdout.flush()
     print()
@@ -180,7 +237,8 @@ def bounds(out):
     print()
 
 
-EXPERIMENTS = {"walk": walk, "directions": directions, "phases": phases, "standing": standing, "bounds": bounds}
+EXPERIMENTS = {"walk": walk, "directions": directions, "phases": phases, "sweep": sweep, "standing": standing,
+               "bounds": bounds}
 
 
 def add_arguments(parser):
@@ -194,4 +252,5 @@ def use_arguments(args):
 
 
 if __name__ == "__main__":
-    walking_experiments.main(__doc__, EXPERIMENTS, add_arguments, use_arguments)
+    walking_experiments.main(__doc__, EXPERIMENTS, add_arguments, use_arguments,
+                             default=[e for e in EXPERIMENTS if e != "sweep"])

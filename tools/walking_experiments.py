@@ -24,7 +24,8 @@ import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-PUSHSIM = ROOT / "build" / "bin" / "pushsim"
+# PUSHSIM_BIN: a copy of the binary, so that a long sweep survives a rebuild of build/
+PUSHSIM = pathlib.Path(os.environ.get("PUSHSIM_BIN", ROOT / "build" / "bin" / "pushsim"))
 URDF = ROOT / "assets" / "humanoid" / "humanoid.urdf"
 
 
@@ -230,13 +231,13 @@ EXPERIMENTS = {"timing": timing, "step": step, "table41": table41, "fig45": fig4
                "blend": blend}
 
 
-def main(doc=__doc__, experiments=None, add_arguments=None, use_arguments=None):
-    """Runs the experiments named by --only into --out; the other experiment tools call it
-    with their own experiments (and extra arguments)."""
+def main(doc=__doc__, experiments=None, add_arguments=None, use_arguments=None, default=None):
+    """Runs the experiments named by --only (default: `default`, else all) into --out; the other
+    experiment tools call it with their own experiments (and extra arguments)."""
     experiments = experiments or EXPERIMENTS
     parser = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", required=True, type=pathlib.Path)
-    parser.add_argument("--only", default=",".join(experiments), help="comma-separated experiments")
+    parser.add_argument("--only", default=",".join(default or experiments), help="comma-separated experiments")
     if add_arguments:
         add_arguments(parser)
     args = parser.parse_args()

@@ -71,18 +71,29 @@ void soleCorners(const control::Model& model, const control::Data& data, const s
   }
 }
 
+// the eight push directions in the ground plane, by name (the diagonals are unit vectors)
+struct NamedDirection {
+  const char* name;
+  double x, y;
+};
+constexpr double kDiag = 0.70710678118654752;
+constexpr NamedDirection kDirections[] = {
+    {"+x", 1.0, 0.0},     {"-x", -1.0, 0.0},     {"+y", 0.0, 1.0},      {"-y", 0.0, -1.0},
+    {"+x+y", kDiag, kDiag}, {"+x-y", kDiag, -kDiag}, {"-x+y", -kDiag, kDiag}, {"-x-y", -kDiag, -kDiag},
+};
+
 const char* directionName(const Eigen::Vector3d& d) {
-  if (d.isApprox(Eigen::Vector3d::UnitX())) return "+x";
-  if (d.isApprox(-Eigen::Vector3d::UnitX())) return "-x";
-  if (d.isApprox(Eigen::Vector3d::UnitY())) return "+y";
-  if (d.isApprox(-Eigen::Vector3d::UnitY())) return "-y";
+  for (const NamedDirection& n : kDirections) {
+    if (d.isApprox(Eigen::Vector3d(n.x, n.y, 0.0))) return n.name;
+  }
   return "custom";
 }
 
 // what the thesis reports for this push direction
 const char* thesisNote(const Eigen::Vector3d& d) {
   if (std::abs(d.x()) > 0.9) return "sim: 15 Ns recovered by LQR, PD-diag fell (Fig. 3.4)";
-  return "robot: 8.1-8.6 Ns lateral (lower body)";
+  if (std::abs(d.y()) > 0.9) return "robot: 8.1-8.6 Ns lateral (lower body)";
+  return "-";
 }
 
 std::vector<PushTrial> runTrials(const engine::Scenario& base, const MaxPushDef& def,
@@ -216,9 +227,11 @@ MaxPushResult findMaxPush(const engine::Scenario& scenario, const MaxPushDef& de
   MaxPushResult out;
   capturePointBound(scenario, def.direction_W, out.capture_point_bound, out.support_distance);
 
-  // round 0: standing still (J = 0) and `threads` impulses up to the maximum
+  // round 0: standing still (J = 0) and `scan` (default: `threads`) impulses up to the maximum
+  require(def.scan >= 0, "--scan must be >= 0");
+  const int first = def.scan > 0 ? def.scan : threads;
   std::vector<double> impulses = {0.0};
-  for (int k = 1; k <= threads; ++k) impulses.push_back(def.max_impulse * k / threads);
+  for (int k = 1; k <= first; ++k) impulses.push_back(def.max_impulse * k / first);
   double lo = 0.0, hi = def.max_impulse;
   bool zero_failed = false;
   while (true) {
@@ -264,19 +277,21 @@ struct MaxPushArgs {
 };
 
 Eigen::Vector3d parseDirection(const std::string& s) {
-  if (s == "x" || s == "+x") return Eigen::Vector3d::UnitX();
-  if (s == "-x") return -Eigen::Vector3d::UnitX();
-  if (s == "y" || s == "+y") return Eigen::Vector3d::UnitY();
-  if (s == "-y") return -Eigen::Vector3d::UnitY();
-  throw std::invalid_argument("--dir: expected x, -x, y, -y or all, got '" + s + "'");
+  const std::string name = !s.empty() && s[0] != '+' && s[0] != '-' ? "+" + s : s;
+  for (const NamedDirection& n : kDirections) {
+    if (name == n.name) return Eigen::Vector3d(n.x, n.y, 0.0);
+  }
+  throw std::invalid_argument("--dir: expected x, -x, y, -y, x+y, x-y, -x+y, -x-y, all or all8, got '" + s + "'");
 }
 
 void runMaxPushCommand(const MaxPushArgs& args) {
   const engine::Scenario scenario = engine::loadScenario(args.scenario);
   std::vector<Eigen::Vector3d> dirs;
   for (const std::string& d : args.dirs) {
-    if (d == "all") {
-      for (const char* a : {"x", "-x", "y", "-y"}) dirs.push_back(parseDirection(a));
+    if (d == "all" || d == "all8") {
+      for (const NamedDirection& n : kDirections) {
+        if (d == "all8" || n.x == 0.0 || n.y == 0.0) dirs.push_back(Eigen::Vector3d(n.x, n.y, 0.0));
+      }
     } else {
       dirs.push_back(parseDirection(d));
     }
@@ -302,7 +317,7 @@ void runMaxPushCommand(const MaxPushArgs& args) {
       std::printf("recovered = no fall and CoM within %.3g m of its start %.3g s after the push\n\n",
                   def.com_tolerance, def.settle);
     }
-    std::printf("%-4s %15s %12s %15s %12s %7s  %s\n", "dir", "recovered [Ns]", "failed [Ns]",
+    std::printf("%-5s %14s %12s %15s %12s %7s  %s\n", "dir", "recovered [Ns]", "failed [Ns]",
                 "peak force [N]", "LIPM CP [Ns]", "ratio", "thesis");
     std::fflush(stdout);
   }
@@ -317,7 +332,7 @@ void runMaxPushCommand(const MaxPushArgs& args) {
     const double ratio = r.capture_point_bound > 0.0 ? r.recovered / r.capture_point_bound : 0.0;
     const char* name = directionName(dir);
     if (!args.quiet) {
-      std::printf("%-4s %15.2f %11.2f%s %15.0f %12.1f %7.2f  %s\n", name, r.recovered, r.failed,
+      std::printf("%-5s %14.2f %11.2f%s %15.0f %12.1f %7.2f  %s\n", name, r.recovered, r.failed,
                   r.bracketed ? " " : "+", r.recovered / def.duration, r.capture_point_bound,
                   ratio, thesisNote(dir));
       std::fflush(stdout);
@@ -357,7 +372,7 @@ void registerMaxPushCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "maxpush", "Largest recoverable torso impulse by parallel bisection of full simulations");
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--dir", args->dirs, "push direction(s): x, -x, y, -y or all")->capture_default_str();
+  cmd->add_option("--dir", args->dirs, "push direction(s): x, -x, y, -y, the diagonals x+y, x-y, -x+y, -x-y, all (the four axes) or all8")->capture_default_str();
   cmd->add_option("--duration", args->def.duration, "push duration [s]")->capture_default_str();
   cmd->add_option("--controller", args->def.controller,
                   "controller type instead of the scenario's (its parameters carry over by key)");
@@ -375,6 +390,10 @@ void registerMaxPushCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--tolerance", args->def.tolerance, "bracket width to stop at [N s]")
       ->capture_default_str();
+  cmd->add_option("--scan", args->def.scan,
+                  "impulses tried in the first round, evenly up to --max-impulse (0: one per thread); "
+                  "finer finds a failure below a success where the outcome is not monotonic")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", args->def.threads, "parallel trials (0: all cores)")
       ->capture_default_str();
   cmd->add_flag("--quiet,-q", args->quiet, "no table");

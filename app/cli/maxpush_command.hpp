@@ -34,6 +34,11 @@ struct MaxPushDef {
   double max_impulse = 60.0;    // upper end of the search [N s]
   double tolerance = 0.25;      // stop when the bracket is this narrow [N s]
   int threads = 0;              // 0: all cores
+  int scan = 0;                 // impulses of the first round, evenly up to max_impulse (0: one
+                                // per thread). The bracket is the smallest failure and the
+                                // largest success below it; near a controller's limit the outcome
+                                // need not be monotonic, and a coarse first round can step over
+                                // a failure below a lucky success: scan finer to rule that out
   std::string controller;       // empty: the scenario's; else this type (params carried over by key)
 };
 

@@ -411,6 +411,7 @@ void WalkingController::usePlan(std::shared_ptr<const FootstepPlan> plan, GaitTi
   plan_ = std::move(plan);
   timeline_ = std::move(timeline);
   solve_now_ = true;
+  recovering_ = false;  // startRecovery sets it again for its own plan
   if (restart) {
     landed_before_plan_ = phase_.steps_landed;
     retarget_.active = false;
@@ -597,6 +598,7 @@ void WalkingController::step(const Sensors& s, Command& cmd) {
 
   // plan: the preview steps at its own period, on tick multiples; the MPC every MPC period
   if (planner_) {
+    checkRecovery(s, s.t - phase_.plan_delay);  // a recovery walk is planned this tick
     if (solve_now_ || tick_ - mpc_tick_ >= d.mpc_ticks) planMpc(s, s.t - phase_.plan_delay);
     if (planner_->has_plan) com_ = walkingMpcReferenceAt(*planner_, s.t);
   } else {
@@ -641,6 +643,7 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
   st.v_WCom.noalias() = J.topRows<2>() * s.v;
   st.reference = com_;
   st.v_WComRef = nominalPlanVelocity(timeline_, t_plan, planner.mpc->def.samples * planner.mpc->def.period);
+  if (recovering_) st.state_feedback = d.def.recovery_state_feedback;
 
   const bool swinging = phase_.support != SupportState::Double;
   const int swing = phase_.swing_step;
@@ -670,13 +673,22 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
     }
   }
 
-  // standing, a push the ankles cannot hold starts a recovery walk: the measured DCM outside
-  // the soles' box scaled about its centre (the capture point criterion)
-  if (d.def.recovery_steps > 0 && standingStill(t_plan)) {
-    const Eigen::Vector2d dcm = st.p_WCom + st.v_WCom / planner.mpc->omega;
-    if (!insideStanceBox(stanceBox(phase_.stance, ff_.sole[0], 1.0), dcm, d.def.recovery_dcm_scale)) {
-      startRecovery(t_plan);
-    }
+}
+
+// standing, a push the ankles cannot hold starts a recovery walk: the measured DCM outside the
+// soles' box scaled about its centre (the capture point criterion). Checked every tick, not
+// with the MPC: a push of 0.1 s takes the DCM out within the period, and the 0.1 s the check
+// used to wait was a sixth of the time a forward fall leaves
+void WalkingController::checkRecovery(const Sensors& s, double t_plan) {
+  const WalkingDesign& d = *design_;
+  if (d.def.recovery_steps <= 0 || !standingStill(t_plan)) return;
+  recovering_ = false;
+  const Eigen::Matrix3Xd& J = jacobianCenterOfMass(model_, data_, s.q);
+  Eigen::Vector2d v_WCom;
+  v_WCom.noalias() = J.topRows<2>() * s.v;
+  const Eigen::Vector2d dcm_W = data_.p_WCom.head<2>() + v_WCom / planner_->mpc->omega;
+  if (!insideStanceBox(stanceBox(phase_.stance, ff_.sole[0], 1.0), dcm_W, d.def.recovery_dcm_scale)) {
+    startRecovery(t_plan, dcm_W);
   }
 }
 
@@ -701,14 +713,11 @@ void WalkingController::publishMpcPlan() {
   view_.mpc_max_slack = r.max_slack;
 }
 
-void WalkingController::startRecovery(double t_plan) {
+void WalkingController::startRecovery(double t_plan, const Eigen::Vector2d& dcm_W) {
   const WalkingDesign& d = *design_;
-  const WalkingMpcPlanner& planner = *planner_;
   // the first foot to step is the one on the side the DCM runs to
   const SolePose2 M = startFrame(phase_.stance);
-  const Eigen::Vector2d c = planner.input.x0_W.row(0).transpose();
-  const Eigen::Vector2d cd = planner.input.x0_W.row(1).transpose();
-  const Eigen::Vector2d dcm_M = Eigen::Rotation2Dd(-M.yaw) * (c + cd / planner.mpc->omega - M.p_W);
+  const Eigen::Vector2d dcm_M = Eigen::Rotation2Dd(-M.yaw) * (dcm_W - M.p_W);
   const Side first = dcm_M.y() >= 0.0 ? Side::Left : Side::Right;
   GaitTiming timing;
   timing.single_support = d.def.recovery_single_support;
@@ -719,6 +728,7 @@ void WalkingController::startRecovery(double t_plan) {
   // an event, like a replan: the new plan and its timeline are the allocations of this tick
   auto plan = std::make_shared<const FootstepPlan>(walkInPlace(phase_.stance, d.def.recovery_steps, first, timing));
   usePlan(plan, makeGaitTimeline(*plan), true);
+  recovering_ = true;
   ++recoveries_;
 }
 

@@ -127,7 +127,8 @@ class WalkingController final : public Controller {
   void planMpc(const Sensors& s, double t_plan);
   bool standingStill(double t_plan) const;
   void publishMpcPlan();
-  void startRecovery(double t_plan);
+  void checkRecovery(const Sensors& s, double t_plan);
+  void startRecovery(double t_plan, const Eigen::Vector2d& dcm_W);
   void publish(const Sensors& s);
 
   ControllerContext ctx_;
@@ -153,6 +154,7 @@ class WalkingController final : public Controller {
   bool solve_now_ = true;   // a new planner or plan: solve at the next tick
   SwingRetarget retarget_;
   int recoveries_ = 0;
+  bool recovering_ = false;  // a recovery walk is under way (its MPC plans from the measured state)
   int landed_before_plan_ = 0;  // touchdowns before the plan in use began (a new walk)
   // stabilizer id_qp
   std::unique_ptr<IdQpModel> idqp_model_;

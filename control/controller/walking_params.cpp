@@ -120,6 +120,10 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"idqp_posture_weight", PShape::Scalar, 1, 1e-4, 0.0, 1e6, "-",
        "ID-QP: weight of the posture task (the whole-body IK's joint reference)"},
       {"idqp_posture_kp", PShape::Scalar, 1, 25.0, 0.0, 1e5, "1/s^2", "ID-QP: posture stiffness"},
+      {"idqp_cop_margin", PShape::Scalar, 1, 0.01, 0.0, 0.05, "m",
+       "ID-QP: each standing sole's CoP is kept this far inside its edges"},
+      {"idqp_stance_damping", PShape::Scalar, 1, 100.0, 0.0, 1e3, "1/s",
+       "ID-QP: a standing sole that moves is decelerated at this rate (0: held rigid, eq. 3.4)"},
       {"idqp_min_force", PShape::Scalar, 1, 20.0, 0.0, 1e4, "N",
        "ID-QP: least normal force of a standing sole (keeps the contact the QP assumes)"},
   };
@@ -166,6 +170,9 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"recovery_dcm_scale", PShape::Scalar, 1, 0.8, 0.05, 1.0, "-",
        "MPC, standing: the share of the soles' box (about its centre) the DCM may leave before a "
        "recovery walk starts (the ankle-only LQR holds 85-89 % of the capture-point bound)"},
+      {"recovery_state_feedback", PShape::Scalar, 1, 1.0, 0.0, 1.0, "-",
+       "recovery walk: the MPC's state feedback while it lasts (1: from the measured CoM, as the "
+       "thesis; the walk's mpc_state_feedback holds the CoM back with the trunk instead)"},
       {"recovery_shift", PShape::Scalar, 1, 0.15, 0.02, 2.0, "s",
        "recovery walk: the weight's shift onto the stance foot before the first lift-off"},
       {"recovery_single_support", PShape::Scalar, 1, 0.6, 0.2, 3.0, "s", "recovery walk: each swing"},
@@ -222,6 +229,8 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.idqp.base = task("idqp_base_weight", "idqp_base_kp");
   d.idqp.posture = task("idqp_posture_weight", "idqp_posture_kp");
   d.idqp.contact.min_force = get(p, "idqp_min_force");
+  d.idqp.contact.margin = get(p, "idqp_cop_margin");
+  d.idqp.stance_damping = get(p, "idqp_stance_damping");
   d.mpc_period = get(p, "mpc_period");
   d.mpc_samples = static_cast<int>(get(p, "mpc_samples"));
   d.mpc_max_steps = static_cast<int>(get(p, "mpc_max_steps"));
@@ -245,6 +254,7 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.recovery_steps = static_cast<int>(get(p, "recovery_steps"));
   d.recovery_dcm_scale = get(p, "recovery_dcm_scale");
   d.recovery_shift = get(p, "recovery_shift");
+  d.recovery_state_feedback = get(p, "recovery_state_feedback");
   d.recovery_single_support = get(p, "recovery_single_support");
   d.recovery_double_support = get(p, "recovery_double_support");
   return d;

@@ -78,6 +78,7 @@ struct WalkingControlDef {
   int recovery_steps = 0;
   double recovery_dcm_scale = 0.8;   // [-]
   double recovery_shift = 0.15;      // [s]
+  double recovery_state_feedback = 1.0;  // [-]
   double recovery_single_support = 0.6;  // [s]
   double recovery_double_support = 0.1;  // [s]
 };

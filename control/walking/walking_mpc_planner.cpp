@@ -123,7 +123,9 @@ FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan&
 
   // the state: the measured CoM weighs in only while a step that can still move lands soon
   double f = planner.def.state_feedback;
-  if (planner.def.feedback_horizon > 0.0) {
+  if (state.state_feedback >= 0.0 && state.state_feedback <= 1.0) {
+    f = state.state_feedback;
+  } else if (planner.def.feedback_horizon > 0.0) {
     const int free_step = first + (in.frozen_first_step_p_W ? 1 : 0);
     double t_touchdown = std::numeric_limits<double>::infinity();
     if (m > (in.frozen_first_step_p_W ? 1 : 0)) {

@@ -37,6 +37,7 @@
 // as always.
 //
 // State and scratch are sized by makeWalkingMpcPlanner(); planWalkingMpc() never allocates.
+#include <limits>
 #include <memory>
 
 #include "control/walking/footstep_mpc.hpp"
@@ -93,6 +94,9 @@ struct WalkingMpcState {
   Eigen::Vector2d v_WCom = Eigen::Vector2d::Zero();  // measured [m/s]
   ComZmp2 reference;    // the CoM reference now (the last plan's), for the acceleration
   Eigen::Vector2d v_WComRef = Eigen::Vector2d::Zero();  // the MPC's velocity reference [m/s]
+  // in [0, 1]: this solve's state feedback, overriding the def's and its feedback_horizon (a
+  // recovery walk plans from the measured state); NaN: the def's
+  double state_feedback = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One MPC period: builds the schedule for the walk's state, solves, and on success moves the

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "app/runner/headless_run.hpp"
 #include "app/runner/sim_loop.hpp"
 #include "app/runner/walking_metrics.hpp"
 #include "control/controller/walking_controller.hpp"
@@ -124,6 +125,28 @@ TEST(WalkingMpcRun, APushTheFixedFootstepsCannotTakeIsRecoveredByMovingTheSteps)
   // and never broke its reach
   control::FootstepCheckDef check;
   EXPECT_TRUE(control::checkFootstepPlan(moved.live, check, control::WallLine{{0.0, 0.6}, {0.0, -1.0}}).empty());
+}
+
+// standing, a 15 N s chest push forward: with rigidly held soles (idqp_stance_damping 0) the
+// feet rock onto their toes, the QP keeps asking them to stay flat and the robot falls; the
+// default damping brakes the rocking sole and the ID-QP holds the push (docs/id_qp.md)
+TEST(WalkingMpcRun, TheStanceDampingHoldsAStandingPushTheRigidContactFallsFrom) {
+  TempDir dir;
+  const auto standing = [&](const std::string& name, const std::string& extra) {
+    return engine::loadScenario(dir.write(
+        name, "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                  "\n  posture: stand_centered\nworld:\n  wall: {enabled: false}\nduration: 4.0\n"
+                  "pushes:\n  - link: chest\n    point: [0.0, 0.0, 0.2]\n    direction: [1.0, 0.0, 0.0]\n"
+                  "    start: 1.0\n    profile: constant\n    force: 150\n    duration: 0.1\n"
+                  "controller:\n  type: walking_lqr\n  planner: mpc\n  stabilizer: id_qp\n" + extra));
+  };
+  const MpcWalk rigid = run(standing("rigid.yaml", "  idqp_stance_damping: 0\n"));
+  EXPECT_TRUE(rigid.fell);
+  SimLoop loop(standing("damped.yaml", ""));
+  const RunResult r = runHeadless(loop, RunOptions{});
+  EXPECT_FALSE(r.fell);
+  EXPECT_EQ(r.status, RunStatus::Completed);
+  EXPECT_LT(r.final_com_deviation, 0.02);
 }
 
 TEST(WalkingMpcRun, BadMpcParametersAreScenarioErrorsNamingTheKey) {

@@ -198,6 +198,36 @@ TEST(Cli, MaxPushBracketsTheLimitAndWritesCsv) {
                        " --dir z").exit_code, 2);
 }
 
+// `maxpush --scan N`: the first round tries 0 and N impulses evenly up to the maximum, so a
+// failure below a lucky success is found (a tolerance as wide as the range stops after it)
+TEST(Cli, MaxPushScanSetsTheFirstRound) {
+  const TempDir dir;
+  const std::string trials = (dir.path() / "trials.csv").string();
+  const Outcome o = runPushsim("maxpush " + sourcePath("scenarios/stand.yaml") +
+                               " --dir x --max-impulse 30 --tolerance 30 --settle 0.5 --scan 5 --threads 2 -q --trials " +
+                               trials);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const std::string csv = readFile(trials);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7) << csv;  // header + 6 trials
+  for (const char* impulse : {",+x,0,", ",+x,6,", ",+x,12,", ",+x,18,", ",+x,24,", ",+x,30,"}) {
+    EXPECT_NE(csv.find(impulse), std::string::npos) << impulse << "\n" << csv;
+  }
+  EXPECT_EQ(runPushsim("maxpush " + sourcePath("scenarios/stand.yaml") + " --scan -1").exit_code, 2);
+}
+
+// the diagonals are directions of their own, named in the CSV; an unknown one is bad input
+TEST(Cli, MaxPushDiagonalDirectionsUseTheHull) {
+  const TempDir dir;
+  const std::string out = (dir.path() / "mp.csv").string();
+  const Outcome o = runPushsim("maxpush " + sourcePath("scenarios/stand.yaml") +
+                               " --dir x+y --dir -x-y --max-impulse 2 --tolerance 2 --settle 0.5 --threads 2 -q --out " + out);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const std::string csv = readFile(out);
+  EXPECT_NE(csv.find(",+x+y,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",-x-y,"), std::string::npos) << csv;
+  EXPECT_EQ(runPushsim("maxpush " + sourcePath("scenarios/stand.yaml") + " --dir x+z").exit_code, 2);
+}
+
 // a gait that breaks its rules is bad input: exit 2 with the file, line, column and key
 TEST(Cli, BadGaitExitsWithTwoAndNamesTheKey) {
   TempDir dir;

@@ -242,6 +242,29 @@ TEST(WalkingMpcPlanner, TheMeasuredStateCountsWhileAMovableStepLandsSoon) {
   }
 }
 
+// a solve's own state feedback (a recovery walk's) overrides the def's and its horizon
+TEST(WalkingMpcPlanner, AStateFeedbackOfTheSolveOverridesTheDefs) {
+  WalkingMpcPlannerDef def;
+  def.state_feedback = 0.5;
+  def.feedback_horizon = 0.6;
+  WalkingMpcState s = restingAt(1.0, {0.04, 0.0});
+  s.p_WCom = Eigen::Vector2d(0.06, 0.01);
+  s.v_WCom = Eigen::Vector2d(0.2, 0.0);
+  s.state_feedback = 1.0;
+  Walk w;
+  w.standing(0);  // the first step 1.5 s away: the def alone would ignore the measurement
+  WalkingMpcPlanner p = makeWalkingMpcPlanner(def);
+  FootstepPlan live = w.plan;
+  planWalkingMpc(p, w.plan, live, w.timeline, w.phase, s, std::nullopt);
+  EXPECT_EQ(p.input.x0_W(0, 0), 0.06);
+  EXPECT_EQ(p.input.x0_W(1, 0), 0.2);
+  EXPECT_EQ(p.input.x0_W(0, 1), 0.01);
+  s.state_feedback = 0.25;
+  planWalkingMpc(p, w.plan, live, w.timeline, w.phase, s, std::nullopt);
+  EXPECT_NEAR(p.input.x0_W(0, 0), 0.045, 1e-12);
+  EXPECT_NEAR(p.input.x0_W(1, 0), 0.05, 1e-12);
+}
+
 TEST(WalkingMpcPlanner, TheNominalVelocityIsTheWalksAdvance) {
   const SolePose2 start[2] = {{{0.0, 0.1}, 0.0}, {{0.0, -0.1}, 0.0}};
   GaitTiming timing;
