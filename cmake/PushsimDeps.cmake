@@ -10,6 +10,8 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
+# FCL (libfcl-dev): the hand's reachability checks only (engine/hand), never in control/
+find_package(fcl 0.7 REQUIRED CONFIG)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)

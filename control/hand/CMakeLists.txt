@@ -1,5 +1,6 @@
 target_sources(pushsim_control PRIVATE
   hand_types.cpp
+  arm_reach.cpp
   zmp_shift.cpp
   friction_pyramid.cpp
   force_qp1.cpp

@@ -8,8 +8,9 @@ pushsim_add_test(hand_test
     force_qp2_test.cpp
     force_qp2_exact_test.cpp
     contact_selection_test.cpp
+    arm_reach_test.cpp
     hand_benchmark_test.cpp
-  LIBS pushsim_control)
+  LIBS pushsim_control yaml-cpp)
 
 # separate executable: it replaces malloc to count heap allocations
 pushsim_add_test(hand_alloc_test

@@ -1,0 +1,125 @@
+#include "control/hand/arm_reach.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "control/model/kinematics.hpp"
+
+namespace pushsim::control {
+
+ArmChain makeArmChain(const Model& model, const std::string& hand_frame, const std::string& trunk_frame) {
+  ArmChain arm;
+  arm.hand_frame = model.findFrame(hand_frame);
+  arm.trunk_frame = model.findFrame(trunk_frame);
+  if (arm.hand_frame < 0) throw std::invalid_argument("arm: the robot has no hand frame '" + hand_frame + "'");
+  if (arm.trunk_frame < 0) throw std::invalid_argument("arm: the robot has no trunk frame '" + trunk_frame + "'");
+  // the joints from the hand inwards until the trunk's body
+  const int trunk_body = model.frames[static_cast<std::size_t>(arm.trunk_frame)].body;
+  bool met_trunk = false;
+  for (int b = model.frames[static_cast<std::size_t>(arm.hand_frame)].body; b > 0;
+       b = model.bodies[static_cast<std::size_t>(b)].parent) {
+    if (b == trunk_body) {
+      met_trunk = true;
+      break;
+    }
+    arm.joints.push_back(model.bodies[static_cast<std::size_t>(b)].idx_v - 6);
+    arm.bodies.push_back(b);
+  }
+  if (!met_trunk) {
+    throw std::invalid_argument("arm: the hand frame '" + hand_frame + "' is not outwards of the trunk frame '" +
+                                trunk_frame + "'");
+  }
+  if (arm.joints.empty()) {
+    throw std::invalid_argument("arm: no joint between '" + trunk_frame + "' and '" + hand_frame + "'");
+  }
+  std::reverse(arm.joints.begin(), arm.joints.end());
+  std::reverse(arm.bodies.begin(), arm.bodies.end());
+  return arm;
+}
+
+void validateArmReachDef(const ArmReachDef& def) {
+  auto positive = [](double x, const char* name) {
+    if (!(std::isfinite(x) && x > 0.0)) {
+      throw std::invalid_argument(std::string("ArmReachDef.") + name + " must be finite and > 0");
+    }
+  };
+  if (def.max_iterations < 1) throw std::invalid_argument("ArmReachDef.max_iterations must be >= 1");
+  positive(def.tolerance, "tolerance");
+  positive(def.damping, "damping");
+  positive(def.max_step, "max_step");
+}
+
+namespace {
+
+// damped least squares from one start; joints at a limit that the step would push further
+// out leave the Jacobian for that step (else the clamp wastes it and the solve stalls)
+ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
+                         const Eigen::VectorXd& q_start, const Eigen::Vector3d& p_WTarget) {
+  const int n = static_cast<int>(arm.joints.size());
+  const int q0 = model.nq - model.nj;  // joint j is q[q0 + j]
+  ArmReachResult out;
+  out.q = q_start;
+  Eigen::MatrixXd J_full = Eigen::MatrixXd::Zero(6, model.nv);
+  Eigen::MatrixXd J(3, n);
+  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
+  for (int it = 0;; ++it) {
+    forwardKinematics(model, data, out.q);
+    const Eigen::Vector3d e = p_WTarget - framePlacement(model, data, arm.hand_frame).translation();
+    out.residual = e.norm();
+    out.iterations = it;
+    if (out.residual <= def.tolerance) {
+      out.reached = true;
+      return out;
+    }
+    if (it == def.max_iterations) return out;
+    frameJacobian(model, data, arm.hand_frame, ReferenceFrame::LocalWorldAligned, J_full);
+    for (int k = 0; k < n; ++k) J.col(k) = J_full.block<3, 1>(0, 6 + arm.joints[static_cast<std::size_t>(k)]);
+    Eigen::VectorXd dq;
+    for (int pass = 0; pass < 2; ++pass) {
+      const Eigen::Matrix3d A = J * J.transpose() + def.damping * def.damping * Eigen::Matrix3d::Identity();
+      dq = J.transpose() * A.ldlt().solve(e);
+      bool blocked = false;
+      for (int k = 0; k < n; ++k) {
+        const int j = arm.joints[static_cast<std::size_t>(k)];
+        const double qj = out.q[q0 + j];
+        if (lo[j] < hi[j] && ((qj <= lo[j] && dq[k] < 0.0) || (qj >= hi[j] && dq[k] > 0.0))) {
+          J.col(k).setZero();
+          blocked = true;
+        }
+      }
+      if (!blocked) break;
+    }
+    const double biggest = dq.cwiseAbs().maxCoeff();
+    if (biggest > def.max_step) dq *= def.max_step / biggest;
+    for (int k = 0; k < n; ++k) {
+      const int j = arm.joints[static_cast<std::size_t>(k)];
+      double& qj = out.q[q0 + j];
+      qj += dq[k];
+      if (lo[j] < hi[j]) qj = std::clamp(qj, lo[j], hi[j]);
+    }
+  }
+}
+
+}  // namespace
+
+ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
+                             const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
+  ArmReachResult best = reachFrom(model, data, arm, def, q, p_WTarget);
+  if (best.reached || !def.restart_mid_range) return best;
+  // a local method stalls where the arm must swing through: once more from the middle of
+  // every arm joint's range, and the better of the two
+  Eigen::VectorXd q_mid = q;
+  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
+  for (int j : arm.joints) {
+    if (lo[j] < hi[j]) q_mid[model.nq - model.nj + j] = 0.5 * (lo[j] + hi[j]);
+  }
+  ArmReachResult second = reachFrom(model, data, arm, def, q_mid, p_WTarget);
+  second.iterations += best.iterations;
+  if (second.reached || second.residual < best.residual) return second;
+  best.iterations = second.iterations;
+  return best;
+}
+
+}  // namespace pushsim::control

@@ -1,0 +1,1 @@
+target_sources(pushsim_engine PRIVATE hand_reachability.cpp)

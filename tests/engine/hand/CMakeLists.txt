@@ -1,0 +1,1 @@
+pushsim_add_test(engine_hand_tests SOURCES hand_reachability_test.cpp LIBS pushsim_engine yaml-cpp)
