@@ -102,11 +102,15 @@ void buildScene(const SimLoop& loop, const engine::CameraPresetDef& camera,
 
   scene.candidates.clear();
   if (overlays.candidates) {
-    for (const engine::ContactPointDef& c : wdef.contact_points) {
+    const ContactReachState* reach = loop.contactReach();
+    for (std::size_t i = 0; i < wdef.contact_points.size(); ++i) {
+      const engine::ContactPointDef& c = wdef.contact_points[i];
       engine::SceneCandidate s;
       s.p_W = c.p_W;
       s.n_W = c.normal_W;
-      s.state = engine::CandidateState::Available;
+      // grey out of reach, green within a hand's reach now (engine/hand/hand_reachability)
+      s.state = reach != nullptr && reach->arm[i] != ReachingArm::None ? engine::CandidateState::Reachable
+                                                                        : engine::CandidateState::Available;
       // a candidate the robot is pressing on right now
       for (const engine::ContactPoint& p : contacts.points) {
         if (p.surface == engine::ContactSurface::Wall && (p.p_W - c.p_W).norm() < 0.05) {

@@ -90,6 +90,7 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   if (controller_->walkingPlan() != nullptr) {
     walking_metrics_.emplace(*controller_, model.nj, scenario_.world.dt);
   }
+  reach_ = ContactReach::make(scenario_);
 }
 
 std::optional<WalkingFigures> SimLoop::walkingFigures() const {
@@ -301,6 +302,7 @@ void SimLoop::measure() {
     numerical_failure_ = "the physics state became non-finite at t = " + number(record_.t) + " s";
     return;
   }
+  if (reach_) reach_->update(record_.q, record_.t);
   const Eigen::Matrix3Xd& J_Com = control::jacobianCenterOfMass(*scenario_.model, data_, record_.q);
   record_.p_WCom = data_.p_WCom;
   record_.v_WCom = J_Com * record_.v;

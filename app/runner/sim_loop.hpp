@@ -11,6 +11,7 @@
 #include "control/actuator/torque_loop.hpp"
 #include "control/controller/controller.hpp"
 #include "control/model/data.hpp"
+#include "app/runner/contact_reach.hpp"
 #include "app/runner/walking_metrics.hpp"
 #include "engine/scenario/scenario_def.hpp"
 #include "engine/world/physics_world.hpp"
@@ -124,6 +125,9 @@ class SimLoop {
   /// The measured ZMP of the last 1.5 s, oldest first, every 20 ms while it exists [m].
   std::vector<Eigen::Vector2d> zmpTrail() const;
   std::string numericalFailure() const { return numerical_failure_; }
+  /// Which candidate contacts each hand reaches (refreshed every ContactReach::kPeriod);
+  /// null without a wall, contact points or hands.
+  const ContactReachState* contactReach() const { return reach_ ? &reach_->state() : nullptr; }
   /// The walk's figures so far (a scenario with a gait section); none otherwise.
   std::optional<WalkingFigures> walkingFigures() const;
 
@@ -145,6 +149,7 @@ class SimLoop {
   control::JointSensingState joint_sensing_;
   control::TorqueLoopState torque_loop_;
   control::Data data_;  // the model's scratch, for CoM and momentum of the true state
+  std::unique_ptr<ContactReach> reach_;
   TickRecord record_;
   FallInfo fall_;
   long ticks_ = 0;

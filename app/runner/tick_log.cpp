@@ -1,5 +1,7 @@
 #include "app/runner/tick_log.hpp"
 
+#include <cmath>
+
 namespace pushsim::app {
 
 std::vector<std::string> logColumns(const SimLoop& loop) {
@@ -14,7 +16,7 @@ std::vector<std::string> logColumns(const SimLoop& loop) {
                                 "cop_r_x", "cop_r_y", "fz_r",
                                 "sole_l_x", "sole_l_y", "sole_l_z", "sole_l_tilt",
                                 "sole_r_x", "sole_r_y", "sole_r_z", "sole_r_tilt",
-                                "wall_fn",
+                                "wall_fn", "reachable_contacts",
                                 "push_fx", "push_fy", "push_fz",
                                 "push_ix", "push_iy", "push_iz"};
   for (const char* prefix : {"q_", "qd_", "tau_des_", "tau_"}) {
@@ -47,6 +49,8 @@ void fillLogRow(const SimLoop& loop, Eigen::VectorXd& row) {
   for (int k = 0; k < 3; ++k) put(r.p_WRightSole[k]);
   put(r.right_sole_tilt);
   put(c.wall_normal_force);
+  const ContactReachState* reach = loop.contactReach();
+  put(reach != nullptr ? static_cast<double>(reach->reachable) : std::nan(""));
   for (int k = 0; k < 3; ++k) put(r.push_force_W[k]);
   for (int k = 0; k < 3; ++k) put(r.push_impulse_W[k]);
   row.segment(i, nj) = r.q.tail(nj);

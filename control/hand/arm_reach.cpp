@@ -36,6 +36,10 @@ ArmChain makeArmChain(const Model& model, const std::string& hand_frame, const s
   }
   std::reverse(arm.joints.begin(), arm.joints.end());
   std::reverse(arm.bodies.begin(), arm.bodies.end());
+  for (std::size_t k = 1; k < arm.bodies.size(); ++k) {
+    arm.length += model.bodies[static_cast<std::size_t>(arm.bodies[k])].X_PB.translation().norm();
+  }
+  arm.length += model.frames[static_cast<std::size_t>(arm.hand_frame)].X_BF.translation().norm();
   return arm;
 }
 
@@ -106,6 +110,14 @@ ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, co
 
 ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
                              const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
+  forwardKinematics(model, data, q);
+  const Eigen::Vector3d shoulder = data.X_WB[static_cast<std::size_t>(arm.bodies.front())].translation();
+  if ((p_WTarget - shoulder).norm() > arm.length + def.tolerance) {
+    ArmReachResult far;
+    far.q = q;
+    far.residual = (p_WTarget - framePlacement(model, data, arm.hand_frame).translation()).norm();
+    return far;
+  }
   ArmReachResult best = reachFrom(model, data, arm, def, q, p_WTarget);
   if (best.reached || !def.restart_mid_range) return best;
   // a local method stalls where the arm must swing through: once more from the middle of

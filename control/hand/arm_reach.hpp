@@ -26,6 +26,9 @@ struct ArmChain {
   int trunk_frame = -1;
   std::vector<int> joints;
   std::vector<int> bodies;  // the bodies those joints move (the arm's links), same order
+  // no configuration puts the hand farther than this from the first joint's origin: the
+  // sum of the link offsets outwards of it (the triangle inequality) [m]
+  double length = 0.0;
 };
 
 /// @throws std::invalid_argument naming the frame if either is missing, if the hand is not
@@ -51,7 +54,8 @@ struct ArmReachResult {
 };
 
 /// The hand of `arm` towards p_WTarget from configuration q (only the arm's joints change).
-/// Scratch in `data`. Allocates the result's q (an MPC-period query, not a control tick).
+/// A target beyond arm.length from the shoulder returns at once, unreached. Scratch in `data`.
+/// Allocates the result's q (an MPC-period query, not a control tick).
 ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
                              const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget);
 

@@ -45,6 +45,10 @@ struct WorldDef {
   // frames whose bodies are the feet: per-foot CoP, and the only bodies allowed on the ground
   std::string left_sole_frame = "l_sole";
   std::string right_sole_frame = "r_sole";
+  // the hands that may reach for the contact points, and the trunk their arms start from
+  std::string left_hand_frame = "l_palm";
+  std::string right_hand_frame = "r_palm";
+  std::string trunk_frame = "chest";
 };
 
 inline WorldDef defaultWorldDef() { return WorldDef{}; }

@@ -92,7 +92,15 @@ TEST(ArmReach, APointBeyondTheArmsLengthIsNotReached) {
   const ArmReachResult r = solveArmReach(model, data, arm, ArmReachDef{}, q0, shoulder + Eigen::Vector3d(0.0, 1.5, 0.0));
   EXPECT_FALSE(r.reached);
   EXPECT_GT(r.residual, 0.8);  // the arm is about 0.6 m long
-  EXPECT_EQ(r.iterations, 2 * ArmReachDef{}.max_iterations);  // from the arm, then from mid-range
+  EXPECT_EQ(r.iterations, 0);  // beyond the arm's length: no iteration at all
+  EXPECT_GT(arm.length, 0.4);
+  EXPECT_LT(arm.length, 1.0);
+  // just inside the length but behind the back: the IK tries from both starts
+  const ArmReachResult behind =
+      solveArmReach(model, data, arm, ArmReachDef{}, q0, shoulder + Eigen::Vector3d(-0.3 * arm.length, 0.0, -0.95 * arm.length));
+  if (!behind.reached) {
+    EXPECT_EQ(behind.iterations, 2 * ArmReachDef{}.max_iterations);
+  }
 }
 
 TEST(ArmReach, BadDefsNameTheirField) {
