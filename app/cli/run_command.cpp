@@ -46,6 +46,7 @@ int runCommand(const RunArgs& args) {
     video.width = args.video.width;
     video.height = args.video.height;
     video.camera = chooseCamera(args.video, scenario.camera);
+    loop.enableContactReach();  // the spheres show it
     recorder = std::make_unique<FrameRecorder>(loop, video);
     options.on_tick = [&recorder](const SimLoop& l) { recorder->onTick(l); };
   }

@@ -29,6 +29,7 @@ void screenshot(const ScreenshotArgs& args) {
                                 args.scenario + " (" + std::to_string(scenario.duration) + " s)");
   }
   SimLoop loop(scenario);
+  loop.enableContactReach();
   const long ticks = std::lround(args.at / scenario.world.dt);
   while (loop.ticks() < ticks && !loop.finished()) loop.tick();
   const engine::ImageRgb8 image = renderSnapshot(

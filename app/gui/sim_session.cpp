@@ -28,6 +28,7 @@ void SimSession::start() {
   engine::Scenario live = base_;
   if (options_.run_past_duration) live.duration = std::numeric_limits<double>::max();
   loop_ = std::make_shared<SimLoop>(live);
+  loop_->enableContactReach();
   ++generation_;
   pushes_made_ = 0;
   const control::Model& model = loop_->model();

@@ -90,7 +90,14 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   if (controller_->walkingPlan() != nullptr) {
     walking_metrics_.emplace(*controller_, model.nj, scenario_.world.dt);
   }
-  reach_ = ContactReach::make(scenario_);
+  // reachability costs about 1.5 ms a period: only for what shows or logs it (a maxpush trial
+  // writes no log and draws nothing)
+  if (scenario_.output.log) enableContactReach();
+}
+
+void SimLoop::enableContactReach() {
+  if (!reach_) reach_ = ContactReach::make(scenario_);
+  if (reach_) reach_->update(record_.q, world_->time());
 }
 
 std::optional<WalkingFigures> SimLoop::walkingFigures() const {

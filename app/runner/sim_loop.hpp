@@ -126,8 +126,10 @@ class SimLoop {
   std::vector<Eigen::Vector2d> zmpTrail() const;
   std::string numericalFailure() const { return numerical_failure_; }
   /// Which candidate contacts each hand reaches (refreshed every ContactReach::kPeriod);
-  /// null without a wall, contact points or hands.
+  /// null without a wall, contact points or hands, or until enabled. A scenario that writes
+  /// its log enables it from the start; a renderer calls enableContactReach().
   const ContactReachState* contactReach() const { return reach_ ? &reach_->state() : nullptr; }
+  void enableContactReach();
   /// The walk's figures so far (a scenario with a gait section); none otherwise.
   std::optional<WalkingFigures> walkingFigures() const;
 
