@@ -73,6 +73,10 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
 
   for (const engine::PushDef& push : scenario_.pushes) resolvePush(push);
 
+  for (int h = 0; h < 2; ++h) {
+    const int f = model.findFrame(h == 0 ? scenario_.world.left_hand_frame : scenario_.world.right_hand_frame);
+    hand_body_[h] = f >= 0 ? model.frames[static_cast<std::size_t>(f)].body : -2;
+  }
   left_sole_frame_ = model.frameIndex(scenario_.world.left_sole_frame);
   right_sole_frame_ = model.frameIndex(scenario_.world.right_sole_frame);
   auto solePosition = [&](int f) {
@@ -370,6 +374,14 @@ void SimLoop::detectFall() {
       if (p.surface == engine::ContactSurface::Ground && p.body != c.left_foot.body &&
           p.body != c.right_foot.body) {
         fall_ = {true, record_.t, model().bodies[p.body].name + " touched the ground"};
+        break;
+      }
+    }
+  }
+  if (!fall_.fell && scenario_.fall.wall_contact) {
+    for (const engine::ContactPoint& p : c.points) {
+      if (p.surface == engine::ContactSurface::Wall && p.body != hand_body_[0] && p.body != hand_body_[1]) {
+        fall_ = {true, record_.t, model().bodies[p.body].name + " touched the wall"};
         break;
       }
     }

@@ -160,6 +160,7 @@ class SimLoop {
   std::vector<Eigen::Vector3d> push_impulse_;
   Eigen::Vector3d p_WCom0_ = Eigen::Vector3d::Zero();
   double max_com_deviation_ = 0.0;
+  int hand_body_[2] = {-2, -2};  // the bodies allowed on the wall (-2: no such hand)
   int left_sole_frame_ = -1;
   int right_sole_frame_ = -1;
   // each sole's position when it last touched down, and whether it touched last tick

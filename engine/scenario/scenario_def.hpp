@@ -49,6 +49,9 @@ struct ControllerEvent {
 struct FallDef {
   double min_base_height = 0.45;  // the base below this height is a fall [m]
   double continue_after = 1.0;    // simulated time kept after a fall, then stop [s]
+  // a robot body other than the hands (world.left_hand_frame's and right_hand_frame's)
+  // pressing on the wall is a fall: the robot caught by its shoulder has not recovered
+  bool wall_contact = true;
 };
 
 struct OutputDef {

@@ -584,7 +584,8 @@ class Loader {
   }
 
   static void loadFall(const YamlNode& f, FallDef& def) {
-    f.expectMap({"min_base_height", "continue_after"});
+    f.expectMap({"min_base_height", "continue_after", "wall_contact"});
+    def.wall_contact = f.getBool("wall_contact", def.wall_contact);
     def.min_base_height = f.getDouble("min_base_height", def.min_base_height);
     if (def.min_base_height < 0.0) f.child("min_base_height").fail("must be >= 0 [m]");
     def.continue_after = f.getDouble("continue_after", def.continue_after);

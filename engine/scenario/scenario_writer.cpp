@@ -507,7 +507,8 @@ std::string scenarioYaml(const Scenario& s, const fs::path& yaml_dir, const std:
   out += eventsSection(s);
   out += actuationSection(s);
   out += "fall: {min_base_height: " + number(s.fall.min_base_height, "fall.min_base_height") +
-         ", continue_after: " + number(s.fall.continue_after, "fall.continue_after") + "}\n";
+         ", continue_after: " + number(s.fall.continue_after, "fall.continue_after") +
+         ", wall_contact: " + (s.fall.wall_contact ? "true" : "false") + "}\n";
   out += std::string("output: {log: ") + (s.output.log ? "true" : "false") +
          ", log_every: " + std::to_string(s.output.log_every) + "}\n";
   const CameraPresetDef& c = s.camera;

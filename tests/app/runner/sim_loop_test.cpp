@@ -141,5 +141,26 @@ TEST(SimLoop, AFallsReasonPrintsTheThresholdAsGiven) {
   EXPECT_EQ(loop.fall().reason, "base below 0.95 m");
 }
 
+// pushed hard into the wall, the robot is caught by its arm: that is a fall (the hands alone
+// may touch the wall), unless the scenario says otherwise
+TEST(SimLoop, AnArmCaughtOnTheWallIsAFall) {
+  engine::Scenario s = engine::loadScenario(sourcePath("scenarios/wall_push.yaml"));
+  s.duration = 2.0;
+  s.fall.continue_after = 0.0;
+  s.output.log = false;
+  s.pushes[0].force = 600.0;  // peak of the half sine [N]
+  {
+    SimLoop loop(s);
+    while (!loop.finished()) loop.tick();
+    ASSERT_TRUE(loop.fall().fell);
+    EXPECT_NE(loop.fall().reason.find("touched the wall"), std::string::npos) << loop.fall().reason;
+    EXPECT_EQ(loop.fall().reason.find("hand"), std::string::npos) << loop.fall().reason;
+  }
+  s.fall.wall_contact = false;
+  SimLoop loop(s);
+  while (!loop.finished()) loop.tick();
+  EXPECT_EQ(loop.fall().reason.find("touched the wall"), std::string::npos) << loop.fall().reason;
+}
+
 }  // namespace
 }  // namespace pushsim::app
