@@ -1,6 +1,7 @@
 target_sources(pushsim_control PRIVATE
   hand_types.cpp
   arm_reach.cpp
+  hand_phase.cpp
   zmp_shift.cpp
   friction_pyramid.cpp
   force_qp1.cpp

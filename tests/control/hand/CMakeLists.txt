@@ -9,6 +9,7 @@ pushsim_add_test(hand_test
     force_qp2_exact_test.cpp
     contact_selection_test.cpp
     arm_reach_test.cpp
+    hand_phase_test.cpp
     hand_benchmark_test.cpp
   LIBS pushsim_control yaml-cpp)
 

@@ -1,0 +1,116 @@
+#include "control/hand/hand_phase.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace pushsim::control {
+
+const char* toString(HandPhase phase) {
+  switch (phase) {
+    case HandPhase::Idle: return "idle";
+    case HandPhase::Reaching: return "reaching";
+    case HandPhase::Contact: return "contact";
+    case HandPhase::Releasing: return "releasing";
+  }
+  return "?";
+}
+
+void validateHandPhaseDef(const HandPhaseDef& def) {
+  auto check = [](double x, bool strictly, const char* name) {
+    if (!std::isfinite(x) || (strictly ? !(x > 0.0) : !(x >= 0.0))) {
+      throw std::invalid_argument(std::string("HandPhaseDef.") + name + " must be finite and " +
+                                  (strictly ? "> 0" : ">= 0"));
+    }
+  };
+  check(def.slack_threshold, true, "slack_threshold");
+  check(def.reach_speed, true, "reach_speed");
+  check(def.reach_time_min, false, "reach_time_min");
+  check(def.reach_timeout, false, "reach_timeout");
+  check(def.contact_force, true, "contact_force");
+  check(def.release_after, false, "release_after");
+  check(def.return_time, false, "return_time");
+}
+
+double handReachTime(const HandPhaseDef& def, double distance) {
+  return std::max(def.reach_time_min, distance / def.reach_speed);
+}
+
+int handSlackFreeSamples(const HandPhaseDef& def, const HandPhaseState& state, double distance, double period,
+                         int samples) {
+  if (state.phase == HandPhase::Contact) return 0;
+  const double t_reach = handReachTime(def, distance);
+  return std::clamp(static_cast<int>(std::ceil(t_reach / period - 1e-9)), 0, samples);
+}
+
+namespace {
+
+void enter(HandPhaseState& s, HandPhase phase, double t) {
+  s.phase = phase;
+  s.t_enter = t;
+}
+
+}  // namespace
+
+HandPhaseEvents stepHandPhase(const HandPhaseDef& def, HandPhaseState& s, const HandPhaseInput& in) {
+  HandPhaseEvents ev;
+  const bool needs_hand = in.max_slack > def.slack_threshold;
+  switch (s.phase) {
+    case HandPhase::Idle: {
+      if (!needs_hand) break;
+      int pick = -1;
+      if (in.preferred >= 0 && in.candidates[static_cast<std::size_t>(in.preferred)].arm >= 0) {
+        pick = in.preferred;
+      } else {
+        for (std::size_t i = 0; i < in.candidates.size(); ++i) {
+          const HandCandidate& c = in.candidates[i];
+          if (c.arm < 0) continue;
+          if (pick < 0 || c.distance < in.candidates[static_cast<std::size_t>(pick)].distance) {
+            pick = static_cast<int>(i);
+          }
+        }
+      }
+      if (pick < 0) break;  // nothing within reach: the steps and the ankles are all there is
+      const HandCandidate& c = in.candidates[static_cast<std::size_t>(pick)];
+      s.contact = pick;
+      s.arm = c.arm;
+      s.t_reach = handReachTime(def, c.distance);
+      s.t_calm = -1.0;
+      enter(s, HandPhase::Reaching, in.t);
+      ev.reach = true;
+      break;
+    }
+    case HandPhase::Reaching:
+      if (in.hand_force >= def.contact_force) {
+        enter(s, HandPhase::Contact, in.t);
+        ev.contact = true;
+      } else if (in.t - s.t_enter > s.t_reach + def.reach_timeout) {
+        enter(s, HandPhase::Releasing, in.t);
+        ev.gave_up = true;
+      }
+      break;
+    case HandPhase::Contact:
+      if (needs_hand) {
+        s.t_calm = -1.0;
+      } else {
+        if (s.t_calm < 0.0) s.t_calm = in.t;
+        if (in.t - s.t_calm >= def.release_after) {
+          enter(s, HandPhase::Releasing, in.t);
+          ev.release = true;
+        }
+      }
+      break;
+    case HandPhase::Releasing:
+      if (in.t - s.t_enter >= def.return_time) {
+        enter(s, HandPhase::Idle, in.t);
+        s.contact = -1;
+        s.arm = -1;
+        ev.idle = true;
+      }
+      break;
+  }
+  return ev;
+}
+
+}  // namespace pushsim::control

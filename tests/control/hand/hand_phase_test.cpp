@@ -1,0 +1,126 @@
+// The hand's phases around the MPC (control/hand/hand_phase): reach when the slack asks for
+// it and a candidate is within reach, contact on the wall's force, give up after the reach
+// time, let go after a calm spell, and the reach-time model's N_D.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "control/hand/hand_phase.hpp"
+
+namespace pushsim::control {
+namespace {
+
+std::vector<HandCandidate> wall() {
+  // three points: the left arm reaches the first two (0.30 and 0.25 m away), none the third
+  return {{Eigen::Vector3d(0.0, 0.6, 1.0), 0, 0.30}, {Eigen::Vector3d(0.2, 0.6, 1.0), 0, 0.25},
+          {Eigen::Vector3d(0.4, 0.6, 0.7), -1, 0.50}};
+}
+
+HandPhaseInput at(double t, double slack, const std::vector<HandCandidate>& c, double force = 0.0) {
+  HandPhaseInput in;
+  in.t = t;
+  in.max_slack = slack;
+  in.candidates = c;
+  in.hand_force = force;
+  return in;
+}
+
+TEST(HandPhase, ReachesForTheNearestCandidateWhenTheSlackAsks) {
+  const HandPhaseDef def;
+  HandPhaseState s;
+  const std::vector<HandCandidate> c = wall();
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.0, 0.004, c)).reach);  // below the 5 mm threshold
+  EXPECT_EQ(s.phase, HandPhase::Idle);
+  const HandPhaseEvents ev = stepHandPhase(def, s, at(0.1, 0.02, c));
+  EXPECT_TRUE(ev.reach);
+  EXPECT_EQ(s.phase, HandPhase::Reaching);
+  EXPECT_EQ(s.contact, 1);
+  EXPECT_EQ(s.arm, 0);
+  EXPECT_DOUBLE_EQ(s.t_reach, 0.25);  // 0.25 m at 1 m/s
+}
+
+TEST(HandPhase, APreferredCandidateOutOfReachIsNotTaken) {
+  const HandPhaseDef def;
+  HandPhaseState s;
+  const std::vector<HandCandidate> c = wall();
+  HandPhaseInput in = at(0.0, 0.02, c);
+  in.preferred = 2;  // unreachable: the nearest reachable instead
+  stepHandPhase(def, s, in);
+  EXPECT_EQ(s.contact, 1);
+  s = HandPhaseState{};
+  in.preferred = 0;
+  stepHandPhase(def, s, in);
+  EXPECT_EQ(s.contact, 0);
+}
+
+TEST(HandPhase, WithNothingWithinReachItStaysIdle) {
+  const HandPhaseDef def;
+  HandPhaseState s;
+  std::vector<HandCandidate> c = wall();
+  for (HandCandidate& k : c) k.arm = -1;
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.0, 0.05, c)).reach);
+  EXPECT_EQ(s.phase, HandPhase::Idle);
+  EXPECT_EQ(s.contact, -1);
+}
+
+TEST(HandPhase, ContactThenReleaseAfterACalmSpellThenBackToIdle) {
+  const HandPhaseDef def;
+  HandPhaseState s;
+  const std::vector<HandCandidate> c = wall();
+  stepHandPhase(def, s, at(0.0, 0.02, c));
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.1, 0.02, c, 4.9)).contact);  // below 5 N
+  EXPECT_TRUE(stepHandPhase(def, s, at(0.2, 0.02, c, 30.0)).contact);
+  EXPECT_EQ(s.phase, HandPhase::Contact);
+  // calm from 0.3 s; slack again at 0.6 s restarts the spell; calm from 0.7 s, release at 1.2 s
+  stepHandPhase(def, s, at(0.3, 0.001, c, 30.0));
+  stepHandPhase(def, s, at(0.6, 0.01, c, 30.0));
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.7, 0.0, c, 30.0)).release);
+  EXPECT_FALSE(stepHandPhase(def, s, at(1.1, 0.0, c, 30.0)).release);
+  EXPECT_TRUE(stepHandPhase(def, s, at(1.2, 0.0, c, 30.0)).release);
+  EXPECT_EQ(s.phase, HandPhase::Releasing);
+  EXPECT_FALSE(stepHandPhase(def, s, at(1.7, 0.05, c)).idle);  // the arm still on its way back
+  EXPECT_TRUE(stepHandPhase(def, s, at(1.8, 0.05, c)).idle);
+  EXPECT_EQ(s.phase, HandPhase::Idle);
+  EXPECT_EQ(s.contact, -1);
+}
+
+TEST(HandPhase, AReachThatFindsNoWallGivesUp) {
+  const HandPhaseDef def;
+  HandPhaseState s;
+  const std::vector<HandCandidate> c = wall();
+  stepHandPhase(def, s, at(1.0, 0.02, c));  // reach time 0.25 s, timeout 0.3 s after it
+  EXPECT_FALSE(stepHandPhase(def, s, at(1.5, 0.02, c)).gave_up);
+  EXPECT_TRUE(stepHandPhase(def, s, at(1.6, 0.02, c)).gave_up);
+  EXPECT_EQ(s.phase, HandPhase::Releasing);
+}
+
+TEST(HandPhase, TheSlackFreeSamplesAreTheReachTimeInPeriods) {
+  const HandPhaseDef def;  // 1 m/s, at least 0.2 s
+  const HandPhaseState idle;
+  EXPECT_EQ(handSlackFreeSamples(def, idle, 0.05, 0.1, 16), 2);   // 0.2 s minimum
+  EXPECT_EQ(handSlackFreeSamples(def, idle, 0.30, 0.1, 16), 3);   // exactly 3 periods
+  EXPECT_EQ(handSlackFreeSamples(def, idle, 0.31, 0.1, 16), 4);
+  EXPECT_EQ(handSlackFreeSamples(def, idle, 5.0, 0.1, 16), 16);   // clamped to the horizon
+  HandPhaseState contact;
+  contact.phase = HandPhase::Contact;
+  EXPECT_EQ(handSlackFreeSamples(def, contact, 0.3, 0.1, 16), 0);
+}
+
+TEST(HandPhase, BadDefsNameTheirField) {
+  HandPhaseDef def;
+  def.reach_speed = 0.0;
+  try {
+    validateHandPhaseDef(def);
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("reach_speed"), std::string::npos);
+  }
+  def = HandPhaseDef{};
+  def.release_after = -1.0;
+  EXPECT_THROW(validateHandPhaseDef(def), std::invalid_argument);
+  EXPECT_STREQ(toString(HandPhase::Contact), "contact");
+}
+
+}  // namespace
+}  // namespace pushsim::control
