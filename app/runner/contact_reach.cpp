@@ -26,6 +26,7 @@ ContactReach::ContactReach(const engine::Scenario& scenario, engine::HandReachab
   state_.arm.assign(n, ReachingArm::None);
   state_.left.assign(n, engine::ReachVerdict::OutOfReach);
   state_.right.assign(n, engine::ReachVerdict::OutOfReach);
+  state_.distance.assign(n, 0.0);
 }
 
 void ContactReach::update(const Eigen::VectorXd& q, double t) {
@@ -33,11 +34,16 @@ void ContactReach::update(const Eigen::VectorXd& q, double t) {
   state_.t_checked = t;
   state_.reachable = 0;
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
-    state_.left[i] = arms_[0].check(q, candidates_[i]).verdict;
-    state_.right[i] = arms_[1].check(q, candidates_[i]).verdict;
+    const engine::CandidateReach l = arms_[0].check(q, candidates_[i]);
+    const engine::CandidateReach r = arms_[1].check(q, candidates_[i]);
+    state_.left[i] = l.verdict;
+    state_.right[i] = r.verdict;
     state_.arm[i] = state_.left[i] == engine::ReachVerdict::Reachable    ? ReachingArm::Left
                     : state_.right[i] == engine::ReachVerdict::Reachable ? ReachingArm::Right
                                                                          : ReachingArm::None;
+    state_.distance[i] = state_.arm[i] == ReachingArm::Left    ? l.distance
+                         : state_.arm[i] == ReachingArm::Right ? r.distance
+                                                               : 0.0;
     if (state_.arm[i] != ReachingArm::None) ++state_.reachable;
   }
 }

@@ -103,6 +103,11 @@ void buildScene(const SimLoop& loop, const engine::CameraPresetDef& camera,
   scene.candidates.clear();
   if (overlays.candidates) {
     const ContactReachState* reach = loop.contactReach();
+    // the point the hand goes for or holds (walking_lqr's hand_contact telemetry)
+    int chosen = -1;
+    const control::Telemetry& tm = loop.controller().telemetry();
+    const auto it = std::find(tm.names.begin(), tm.names.end(), "hand_contact");
+    if (it != tm.names.end()) chosen = static_cast<int>(tm.values[it - tm.names.begin()]);
     for (std::size_t i = 0; i < wdef.contact_points.size(); ++i) {
       const engine::ContactPointDef& c = wdef.contact_points[i];
       engine::SceneCandidate s;
@@ -111,6 +116,7 @@ void buildScene(const SimLoop& loop, const engine::CameraPresetDef& camera,
       // grey out of reach, green within a hand's reach now (engine/hand/hand_reachability)
       s.state = reach != nullptr && reach->arm[i] != ReachingArm::None ? engine::CandidateState::Reachable
                                                                         : engine::CandidateState::Available;
+      if (static_cast<int>(i) == chosen) s.state = engine::CandidateState::Chosen;
       // a candidate the robot is pressing on right now
       for (const engine::ContactPoint& p : contacts.points) {
         if (p.surface == engine::ContactSurface::Wall && (p.p_W - c.p_W).norm() < 0.05) {

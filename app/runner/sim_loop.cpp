@@ -96,7 +96,10 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   }
   // reachability costs about 1.5 ms a period: only for what shows or logs it (a maxpush trial
   // writes no log and draws nothing)
-  if (scenario_.output.log) enableContactReach();
+  // and for a controller that reaches for the wall
+  const auto hand = scenario_.controller.params.find("hand_contact");
+  const bool hands = hand != scenario_.controller.params.end() && hand->second.size() > 0 && hand->second[0] >= 0.5;
+  if (scenario_.output.log || hands) enableContactReach();
 }
 
 void SimLoop::enableContactReach() {
@@ -252,6 +255,19 @@ void SimLoop::sense() {
   sensors_.right_foot_normal_force = c.right_foot.normal_force;
   sensors_.left_foot_cop_W = c.left_foot.cop_W;
   sensors_.right_foot_cop_W = c.right_foot.cop_W;
+  if (reach_) {
+    const ContactReachState& r = reach_->state();
+    sensors_.contact_reach_arm.resize(r.arm.size());
+    for (std::size_t i = 0; i < r.arm.size(); ++i) sensors_.contact_reach_arm[i] = static_cast<int>(r.arm[i]);
+    sensors_.contact_reach_distance = r.distance;
+  }
+  sensors_.left_hand_wall_force = 0.0;
+  sensors_.right_hand_wall_force = 0.0;
+  for (const engine::ContactPoint& p : c.points) {
+    if (p.surface != engine::ContactSurface::Wall) continue;
+    if (p.body == hand_body_[0]) sensors_.left_hand_wall_force += p.f_W.norm();
+    if (p.body == hand_body_[1]) sensors_.right_hand_wall_force += p.f_W.norm();
+  }
 }
 
 void SimLoop::applyPushes(double t0, double t1) {

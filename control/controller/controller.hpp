@@ -30,6 +30,13 @@ struct Sensors {
   Eigen::VectorXd v;    // generalized velocity estimate, size nv
   double left_foot_normal_force = 0.0;   // vertical ground force under the left sole [N]
   double right_foot_normal_force = 0.0;  // [N]
+  // per ControllerContext::contacts: the arm that reaches it now (0 left, 1 right, -1 none)
+  // and that palm's straight travel to it [m]; empty when nobody checks (app/runner's
+  // contact reach, every 0.1 s)
+  std::vector<int> contact_reach_arm;
+  std::vector<double> contact_reach_distance;
+  double left_hand_wall_force = 0.0;   // the wall's normal force on each hand [N]
+  double right_hand_wall_force = 0.0;
   // centre of pressure under each sole (foot force/torque sensing), world frame; NaN when the
   // foot does not touch the ground [m]
   Eigen::Vector3d left_foot_cop_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
@@ -89,6 +96,15 @@ struct ControllerContext {
   std::optional<WallLine> wall;
   double wall_clearance = 0.35;
   StepReachDef reach;
+  // the wall's candidate hand contacts (thesis Fig. 5.1's spheres) and the hands
+  struct HandContactPoint {
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();        // on the wall's face [m]
+    Eigen::Vector3d normal_W = Eigen::Vector3d::UnitY();  // out of the wall, unit
+    double friction = 1.0;
+  };
+  std::vector<HandContactPoint> contacts;
+  std::string left_hand_frame = "l_palm";
+  std::string right_hand_frame = "r_palm";
 };
 
 class Controller {

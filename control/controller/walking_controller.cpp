@@ -177,6 +177,18 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     IdQpFrames frames;
     frames.left_sole = ctx.left_sole_frame;
     frames.right_sole = ctx.right_sole_frame;
+    if (design_->def.hand_contact && !ctx.contacts.empty()) {
+      // the hand on the side of the contacts: their mean point in the start frame's y
+      const SolePose2 M = startFrame(plan_->start);
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      for (const ControllerContext::HandContactPoint& c : ctx.contacts) mean += c.p_W.head<2>();
+      mean /= static_cast<double>(ctx.contacts.size());
+      hand_side_ = (Eigen::Rotation2Dd(-M.yaw) * (mean - M.p_W)).y() >= 0.0 ? 0 : 1;
+      frames.hand = hand_side_ == 0 ? ctx.left_hand_frame : ctx.right_hand_frame;
+      hand_frame_ = model_.frameIndex(frames.hand);
+      hand_candidates_.resize(ctx.contacts.size());
+      for (size_t i = 0; i < ctx.contacts.size(); ++i) hand_candidates_[i].p_W = ctx.contacts[i].p_W;
+    }
     idqp_model_ = std::make_unique<IdQpModel>(makeIdQpModel(model_, frames, ff_.sole[0], ff_.sole[1]));
     validateIdQpDef(design_->def.idqp, *idqp_model_);
     idqp_ws_ = std::make_unique<IdQpWorkspace>(model_, *idqp_model_);
@@ -232,6 +244,12 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     g.mpc_step_x = telemetry_.add("mpc_step_x");  // where it puts the next landing [m]
     g.mpc_step_y = telemetry_.add("mpc_step_y");
     g.recoveries = telemetry_.add("recovery_walks");
+  }
+  if (hand_side_ >= 0) {
+    g.hand_phase = telemetry_.add("hand_phase");      // HandPhase: 0 idle, 1 reaching, 2 contact, 3 releasing
+    g.hand_contact = telemetry_.add("hand_contact");  // the candidate reached for, -1 none
+    g.hand_force = telemetry_.add("hand_force");      // the wall's force on the hand [N]
+    g.hand_contacts = telemetry_.add("hand_contacts");
   }
   if (idqp_model_) {
     g.idqp_status = telemetry_.add("idqp_status");  // IdQpStatus: 0 ok, 1 infeasible, ...
@@ -481,6 +499,9 @@ Controller::ParamUpdate WalkingController::prepareParams(const ParamValues& para
   if (design->def.planner != design_->def.planner) {
     throw std::invalid_argument("walking_lqr: planner is fixed once the run starts");
   }
+  if (design->def.hand_contact != design_->def.hand_contact) {
+    throw std::invalid_argument("walking_lqr: hand_contact is fixed once the run starts");
+  }
   if (design->def.stabilizer != design_->def.stabilizer) {
     throw std::invalid_argument("walking_lqr: stabilizer is fixed once the run starts");
   }
@@ -526,6 +547,7 @@ void WalkingController::stabilize(const Sensors& s, Eigen::VectorXd& tau) {
     // posture; a failed solve hands this tick to the LQR library below
     const int nj = model_.nj;
     idqp_refs_.targets = targets_;
+    if (hand_side_ >= 0) handReference(s.t);
     idqp_refs_.q_posture = q_ref_.tail(nj);
     idqp_refs_.v_posture = v_ref_.tail(nj);
     idqp_refs_.a_posture = a_ref_.tail(nj);
@@ -652,6 +674,7 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
   mpc_tick_ = tick_;
   solve_now_ = false;
   publishMpcPlan();
+  if (hand_side_ >= 0) stepHand(s);
 
   // the swing in flight follows its moved target smoothly (swing_retarget.hpp)
   if (swinging) {
@@ -732,6 +755,51 @@ void WalkingController::startRecovery(double t_plan, const Eigen::Vector2d& dcm_
   ++recoveries_;
 }
 
+// thesis Alg. 1 after the MPC: its slack decides, the reach comes from the app's check
+void WalkingController::stepHand(const Sensors& s) {
+  const WalkingDesign& d = *design_;
+  const bool known = s.contact_reach_arm.size() == hand_candidates_.size() &&
+                     s.contact_reach_distance.size() == hand_candidates_.size();
+  for (size_t i = 0; i < hand_candidates_.size(); ++i) {
+    const bool ours = known && s.contact_reach_arm[i] == hand_side_;
+    hand_candidates_[i].arm = ours ? hand_side_ : -1;
+    hand_candidates_[i].distance = ours ? s.contact_reach_distance[i] : 0.0;
+  }
+  HandPhaseInput in;
+  in.t = s.t;
+  in.max_slack = planner_->result.status == FootstepMpcStatus::Optimal ? planner_->result.max_slack : 0.0;
+  in.candidates = hand_candidates_;
+  in.hand_force = hand_side_ == 0 ? s.left_hand_wall_force : s.right_hand_wall_force;
+  const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
+  if (ev.reach) {
+    forwardKinematics(model_, data_, s.q);
+    hand_p0_ = framePlacement(model_, data_, hand_frame_).translation();
+    const ControllerContext::HandContactPoint& c = ctx_.contacts[static_cast<size_t>(hand_.contact)];
+    hand_goal_ = c.p_W - d.def.hand_press * c.normal_W;
+    hand_t0_ = s.t;
+    hand_T_ = hand_.t_reach;
+  }
+  if (ev.contact) ++hand_contacts_;
+}
+
+// the hand task: a quintic from where the reach began to the point in the wall, held there in
+// contact; off otherwise (the posture brings the arm back)
+void WalkingController::handReference(double t) {
+  const bool active = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact;
+  idqp_refs_.hand_active = active;
+  if (!active) return;
+  const double T = std::max(hand_T_, 1e-3);
+  const double u = std::clamp((t - hand_t0_) / T, 0.0, 1.0);
+  const double u2 = u * u, u3 = u2 * u;
+  const double s = u3 * (10.0 - 15.0 * u + 6.0 * u2);
+  const double ds = 30.0 * u2 * (1.0 - u) * (1.0 - u) / T;
+  const double dds = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (T * T);
+  const Eigen::Vector3d e = hand_goal_ - hand_p0_;
+  idqp_refs_.p_WHand = hand_p0_ + s * e;
+  idqp_refs_.v_WHand = ds * e;
+  idqp_refs_.a_WHand = dds * e;
+}
+
 void WalkingController::publish(const Sensors& s) {
   const Signals& g = sig_;
   Eigen::VectorXd& v = telemetry_.values;
@@ -778,6 +846,12 @@ void WalkingController::publish(const Sensors& s) {
     v[g.mpc_step_x] = r.num_steps > 0 ? r.p_WStep(0, 0) : nan;
     v[g.mpc_step_y] = r.num_steps > 0 ? r.p_WStep(1, 0) : nan;
     v[g.recoveries] = recoveries_;
+  }
+  if (hand_side_ >= 0) {
+    v[g.hand_phase] = static_cast<double>(hand_.phase);
+    v[g.hand_contact] = hand_.contact;
+    v[g.hand_force] = hand_side_ == 0 ? s.left_hand_wall_force : s.right_hand_wall_force;
+    v[g.hand_contacts] = hand_contacts_;
   }
   if (idqp_model_) {
     v[g.idqp_status] = static_cast<double>(idqp_status_);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "control/controller/controller.hpp"
+#include "control/hand/hand_phase.hpp"
 #include "control/controller/foot_guards.hpp"
 #include "control/controller/gain_library.hpp"
 #include "control/controller/pd_diag_controller.hpp"
@@ -128,6 +129,8 @@ class WalkingController final : public Controller {
   bool standingStill(double t_plan) const;
   void publishMpcPlan();
   void checkRecovery(const Sensors& s, double t_plan);
+  void stepHand(const Sensors& s);
+  void handReference(double t);
   void startRecovery(double t_plan, const Eigen::Vector2d& dcm_W);
   void publish(const Sensors& s);
 
@@ -163,6 +166,15 @@ class WalkingController final : public Controller {
   IdQpReferences idqp_refs_;
   IdQpStatus idqp_status_ = IdQpStatus::Ok;
   int idqp_fallbacks_ = 0;  // ticks the LQR library stood in for a failed solve
+  // hand_contact: the hand on the wall's side, its phases and its reach (a quintic to the
+  // point hand_press into the wall)
+  int hand_side_ = -1;       // 0 left, 1 right; -1: no hand
+  int hand_frame_ = -1;
+  HandPhaseState hand_;
+  std::vector<HandCandidate> hand_candidates_;
+  Eigen::Vector3d hand_p0_ = Eigen::Vector3d::Zero(), hand_goal_ = Eigen::Vector3d::Zero();
+  double hand_t0_ = 0.0, hand_T_ = 0.2;
+  int hand_contacts_ = 0;    // contacts made
   // reference
   WholeBodyTargets targets_;
   SwingReference swing_;
@@ -196,7 +208,7 @@ class WalkingController final : public Controller {
         com_ref_y, com_ref_z, swing_x, swing_y, swing_z, plan_delay, steps, landing_error,
         max_landing_error, early, late, missing, unexpected_liftoffs, ik_residual, ik_iterations,
         ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates, mpc_status, mpc_slack,
-        mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, idqp_status,
+        mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, hand_phase, hand_contact, hand_force, hand_contacts, idqp_status,
         idqp_iterations, idqp_fallbacks;
   } sig_{};
   int updates_ = 0;

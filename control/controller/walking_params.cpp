@@ -110,6 +110,13 @@ std::vector<ParamSpec> walkingParamSpecs() {
   stabilizer.choices = {"lqr", "id_qp"};
   stabilizer.live = false;
   specs.push_back(stabilizer);
+  ParamSpec hand{"hand_contact", PShape::Scalar, 1, 0.0, 0.0, 1.0, "",
+                 "off: no hand; on: with the MPC and the ID-QP, a slack above hand_slack_threshold "
+                 "sends the hand on the wall's side to the nearest contact point it reaches "
+                 "(thesis Alg. 1; docs/hand.md, sec. 9)"};
+  hand.choices = {"off", "on"};
+  hand.live = false;
+  specs.push_back(hand);
   const std::vector<ParamSpec> idqp = {
       {"idqp_com_weight", PShape::Scalar, 1, 10.0, 0.0, 1e6, "-", "ID-QP: weight of the CoM task"},
       {"idqp_com_kp", PShape::Scalar, 1, 50.0, 0.0, 1e5, "1/s^2", "ID-QP: CoM task stiffness (kd = 2 sqrt(kp))"},
@@ -124,6 +131,15 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "ID-QP: each standing sole's CoP is kept this far inside its edges"},
       {"idqp_stance_damping", PShape::Scalar, 1, 100.0, 0.0, 1e3, "1/s",
        "ID-QP: a standing sole that moves is decelerated at this rate (0: held rigid, eq. 3.4)"},
+      {"idqp_hand_weight", PShape::Scalar, 1, 1.0, 0.0, 1e6, "-", "ID-QP: weight of the hand position task"},
+      {"idqp_hand_kp", PShape::Scalar, 1, 100.0, 0.0, 1e5, "1/s^2", "ID-QP: hand position stiffness"},
+      {"hand_slack_threshold", PShape::Scalar, 1, 0.005, 1e-6, 1.0, "m",
+       "hand: the MPC's largest ZMP slack that sends the hand to the wall"},
+      {"hand_reach_speed", PShape::Scalar, 1, 1.0, 0.05, 10.0, "m/s", "hand: the palm's mean speed to the wall"},
+      {"hand_release_after", PShape::Scalar, 1, 0.5, 0.0, 10.0, "s",
+       "hand: the slack below the threshold this long lets the wall go"},
+      {"hand_press", PShape::Scalar, 1, 0.02, 0.0, 0.1, "m",
+       "hand: the palm's target lies this far into the wall, so that it presses on it"},
       {"idqp_min_force", PShape::Scalar, 1, 20.0, 0.0, 1e4, "N",
        "ID-QP: least normal force of a standing sole (keeps the contact the QP assumes)"},
   };
@@ -228,6 +244,15 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.idqp.swing = task("idqp_swing_weight", "idqp_swing_kp");
   d.idqp.base = task("idqp_base_weight", "idqp_base_kp");
   d.idqp.posture = task("idqp_posture_weight", "idqp_posture_kp");
+  d.idqp.hand = task("idqp_hand_weight", "idqp_hand_kp");
+  d.hand_contact = get(p, "hand_contact") >= 0.5;
+  d.hand.slack_threshold = get(p, "hand_slack_threshold");
+  d.hand.reach_speed = get(p, "hand_reach_speed");
+  d.hand.release_after = get(p, "hand_release_after");
+  d.hand_press = get(p, "hand_press");
+  if (d.hand_contact && (d.planner != WalkingPlanner::Mpc || d.stabilizer != WalkingStabilizer::IdQp)) {
+    throw std::invalid_argument("hand_contact: on needs planner: mpc (its slack) and stabilizer: id_qp (its hand task)");
+  }
   d.idqp.contact.min_force = get(p, "idqp_min_force");
   d.idqp.contact.margin = get(p, "idqp_cop_margin");
   d.idqp.stance_damping = get(p, "idqp_stance_damping");

@@ -8,6 +8,7 @@
 #include "control/controller/param_spec.hpp"
 #include "control/walking/feedforward_torque.hpp"
 #include "control/walking/footstep_checks.hpp"
+#include "control/hand/hand_phase.hpp"
 #include "control/wbc/id_qp.hpp"
 
 namespace pushsim::control {
@@ -74,6 +75,10 @@ struct WalkingControlDef {
   double mpc_freeze_before = 0.2;    // [s]
   double mpc_state_feedback = 0.3;
   double mpc_feedback_horizon = 0.6;  // [s]
+  // the hand on the wall (planner mpc, stabilizer id_qp)
+  bool hand_contact = false;
+  HandPhaseDef hand;
+  double hand_press = 0.02;  // [m]
   // recovery steps from standing (planner mpc)
   int recovery_steps = 0;
   double recovery_dcm_scale = 0.8;   // [-]

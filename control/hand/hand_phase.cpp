@@ -82,10 +82,18 @@ HandPhaseEvents stepHandPhase(const HandPhaseDef& def, HandPhaseState& s, const 
       break;
     }
     case HandPhase::Reaching:
+      if (needs_hand) {
+        s.t_calm = -1.0;
+      } else if (s.t_calm < 0.0) {
+        s.t_calm = in.t;
+      }
       if (in.hand_force >= def.contact_force) {
         enter(s, HandPhase::Contact, in.t);
+        s.t_calm = needs_hand ? -1.0 : in.t;
         ev.contact = true;
-      } else if (in.t - s.t_enter > s.t_reach + def.reach_timeout) {
+      } else if (in.t - s.t_enter > s.t_reach + def.reach_timeout ||
+                 (s.t_calm >= 0.0 && in.t - s.t_calm >= def.release_after)) {
+        // no wall where it was expected, or the steps caught the push on the way
         enter(s, HandPhase::Releasing, in.t);
         ev.gave_up = true;
       }

@@ -5,7 +5,8 @@
 //
 //   Idle --(the MPC's slack above slack_threshold and a candidate within reach)--> Reaching
 //   Reaching --(the wall pushes on the hand with contact_force)--> Contact
-//   Reaching --(no contact by reach time + reach_timeout)--> Releasing (gave up)
+//   Reaching --(no contact by reach time + reach_timeout, or the slack below the threshold
+//              for release_after: the steps caught the push on the way)--> Releasing (gave up)
 //   Contact --(slack below the threshold for release_after)--> Releasing
 //   Releasing --(return_time)--> Idle
 //

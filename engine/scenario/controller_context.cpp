@@ -21,6 +21,11 @@ control::ControllerContext controllerContext(const Scenario& scenario) {
     ctx.wall_clearance = scenario.gait->wall_clearance;
     ctx.reach = scenario.gait->reach;
   }
+  for (const ContactPointDef& c : scenario.world.contact_points) {
+    ctx.contacts.push_back({c.p_W, c.normal_W.normalized(), c.friction});
+  }
+  ctx.left_hand_frame = scenario.world.left_hand_frame;
+  ctx.right_hand_frame = scenario.world.right_hand_frame;
   ctx.joint_sensing = scenario.actuation.joint_sensing;
   if (scenario.actuation.torque_loop.source == control::TorqueSource::Hydraulic) {
     ctx.torque_loop = scenario.actuation.torque_loop;

@@ -149,6 +149,46 @@ TEST(WalkingMpcRun, TheStanceDampingHoldsAStandingPushTheRigidContactFallsFrom) 
   EXPECT_LT(r.final_com_deviation, 0.02);
 }
 
+// thesis Alg. 1, its first half: walking beside the wall, a 25 N s push towards it makes the
+// MPC ask for slack, and the hand on the wall's side goes to the nearest point it reaches and
+// touches the wall there (holding the robot with a force is the next stage, docs/hand.md)
+TEST(WalkingMpcRun, APushTowardsTheWallSendsTheHandToAReachablePoint) {
+  TempDir dir;
+  const std::string push =
+      "pushes:\n  - link: chest\n    point: [0.0, 0.0, 0.2]\n    direction: [0.0, 1.0, 0.0]\n"
+      "    start: {phase: left_single_support, fraction: 0.4, step: 3}\n    profile: constant\n"
+      "    force: 250\n    duration: 0.1\n";
+  std::string yaml = walkYaml(8, 8.0, "mpc", push) + "  hand_contact: on\n";
+  yaml.replace(yaml.find("world:\n"), 7,
+               "world:\n  contact_points:\n    grid: {along: [-0.4, 0.4, 5], height: [0.7, 1.3, 4], friction: 0.8}\n");
+  engine::Scenario s = engine::loadScenario(dir.write("hand.yaml", yaml));
+  s.output.log = false;  // the controller's hand turns the reach check on by itself
+  SimLoop loop(s);
+  const control::Telemetry& tm = loop.controller().telemetry();
+  const int phase = signal(tm, "hand_phase"), contact = signal(tm, "hand_contact"), force = signal(tm, "hand_force"),
+            slack = signal(tm, "mpc_slack");
+  double slack_at_reach = -1.0, max_force = 0.0;
+  int chosen = -1;
+  bool reachable_when_chosen = false, touched = false;
+  while (!loop.finished()) {
+    const double before = tm.values[phase];
+    loop.tick();
+    if (before == 0.0 && tm.values[phase] == 1.0) {
+      slack_at_reach = tm.values[slack];
+      chosen = static_cast<int>(tm.values[contact]);
+      const ContactReachState* reach = loop.contactReach();
+      reachable_when_chosen = reach != nullptr && reach->arm[static_cast<size_t>(chosen)] == ReachingArm::Left;
+    }
+    touched |= tm.values[phase] == 2.0;
+    max_force = std::max(max_force, tm.values[force]);
+  }
+  EXPECT_GT(slack_at_reach, 0.005);
+  ASSERT_GE(chosen, 0);
+  EXPECT_TRUE(reachable_when_chosen);
+  EXPECT_TRUE(touched);
+  EXPECT_GE(max_force, 5.0);
+}
+
 TEST(WalkingMpcRun, BadMpcParametersAreScenarioErrorsNamingTheKey) {
   TempDir dir;
   const std::string yaml = walkYaml(2, 3.0, "mpc") + "  mpc_width_min: 0.3\n  mpc_width_max: 0.2\n";
@@ -158,6 +198,15 @@ TEST(WalkingMpcRun, BadMpcParametersAreScenarioErrorsNamingTheKey) {
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("mpc_width_max"), std::string::npos) << e.what();
+  }
+  // the hand needs the MPC's slack and the ID-QP's hand task
+  const std::string preview = walkYaml(2, 3.0, "preview") + "  hand_contact: on\n";
+  try {
+    const engine::Scenario s = engine::loadScenario(dir.write("hand.yaml", preview));
+    SimLoop loop(s);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("hand_contact"), std::string::npos) << e.what();
   }
 }
 

@@ -95,6 +95,19 @@ TEST(HandPhase, AReachThatFindsNoWallGivesUp) {
   EXPECT_EQ(s.phase, HandPhase::Releasing);
 }
 
+// the steps caught the push while the hand was on its way: it turns back
+TEST(HandPhase, AReachNoLongerNeededTurnsBack) {
+  HandPhaseDef def;
+  def.reach_speed = 0.2;  // a slow reach: 1.5 s to the first point
+  HandPhaseState s;
+  const std::vector<HandCandidate> c = wall();
+  stepHandPhase(def, s, at(0.0, 0.02, c));
+  stepHandPhase(def, s, at(0.1, 0.0, c));  // calm from 0.1 s
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.5, 0.0, c)).gave_up);
+  EXPECT_TRUE(stepHandPhase(def, s, at(0.6, 0.0, c)).gave_up);
+  EXPECT_EQ(s.phase, HandPhase::Releasing);
+}
+
 TEST(HandPhase, TheSlackFreeSamplesAreTheReachTimeInPeriods) {
   const HandPhaseDef def;  // 1 m/s, at least 0.2 s
   const HandPhaseState idle;
