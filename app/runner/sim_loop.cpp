@@ -261,12 +261,12 @@ void SimLoop::sense() {
     for (std::size_t i = 0; i < r.arm.size(); ++i) sensors_.contact_reach_arm[i] = static_cast<int>(r.arm[i]);
     sensors_.contact_reach_distance = r.distance;
   }
-  sensors_.left_hand_wall_force = 0.0;
-  sensors_.right_hand_wall_force = 0.0;
+  sensors_.left_hand_wall_force_W.setZero();
+  sensors_.right_hand_wall_force_W.setZero();
   for (const engine::ContactPoint& p : c.points) {
     if (p.surface != engine::ContactSurface::Wall) continue;
-    if (p.body == hand_body_[0]) sensors_.left_hand_wall_force += p.f_W.norm();
-    if (p.body == hand_body_[1]) sensors_.right_hand_wall_force += p.f_W.norm();
+    if (p.body == hand_body_[0]) sensors_.left_hand_wall_force_W += p.f_W;
+    if (p.body == hand_body_[1]) sensors_.right_hand_wall_force_W += p.f_W;
   }
 }
 

@@ -35,8 +35,9 @@ struct Sensors {
   // contact reach, every 0.1 s)
   std::vector<int> contact_reach_arm;
   std::vector<double> contact_reach_distance;
-  double left_hand_wall_force = 0.0;   // the wall's normal force on each hand [N]
-  double right_hand_wall_force = 0.0;
+  // the wall's force on each hand, world axes [N]
+  Eigen::Vector3d left_hand_wall_force_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d right_hand_wall_force_W = Eigen::Vector3d::Zero();
   // centre of pressure under each sole (foot force/torque sensing), world frame; NaN when the
   // foot does not touch the ground [m]
   Eigen::Vector3d left_foot_cop_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());

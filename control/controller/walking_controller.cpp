@@ -7,6 +7,7 @@
 #include "control/controller/cop_guard.hpp"
 #include "control/controller/walking_gain_poses.hpp"
 #include "control/model/configuration.hpp"
+#include "control/hand/force_qp1.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
 #include "control/walking/footstep_checks.hpp"
@@ -249,6 +250,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     g.hand_phase = telemetry_.add("hand_phase");      // HandPhase: 0 idle, 1 reaching, 2 contact, 3 releasing
     g.hand_contact = telemetry_.add("hand_contact");  // the candidate reached for, -1 none
     g.hand_force = telemetry_.add("hand_force");      // the wall's force on the hand [N]
+    g.hand_force_ref = telemetry_.add("hand_force_ref");  // the force asked of the wall [N]
     g.hand_contacts = telemetry_.add("hand_contacts");
   }
   if (idqp_model_) {
@@ -547,7 +549,11 @@ void WalkingController::stabilize(const Sensors& s, Eigen::VectorXd& tau) {
     // posture; a failed solve hands this tick to the LQR library below
     const int nj = model_.nj;
     idqp_refs_.targets = targets_;
-    if (hand_side_ >= 0) handReference(s.t);
+    if (hand_side_ >= 0) {
+      sensed_hand_f_W_[0] = s.left_hand_wall_force_W;
+      sensed_hand_f_W_[1] = s.right_hand_wall_force_W;
+      handReference(s.t);
+    }
     idqp_refs_.q_posture = q_ref_.tail(nj);
     idqp_refs_.v_posture = v_ref_.tail(nj);
     idqp_refs_.a_posture = a_ref_.tail(nj);
@@ -769,7 +775,10 @@ void WalkingController::stepHand(const Sensors& s) {
   in.t = s.t;
   in.max_slack = planner_->result.status == FootstepMpcStatus::Optimal ? planner_->result.max_slack : 0.0;
   in.candidates = hand_candidates_;
-  in.hand_force = hand_side_ == 0 ? s.left_hand_wall_force : s.right_hand_wall_force;
+  const ControllerContext::HandContactPoint* held =
+      hand_.contact >= 0 ? &ctx_.contacts[static_cast<size_t>(hand_.contact)] : nullptr;
+  const Eigen::Vector3d& f_meas = hand_side_ == 0 ? s.left_hand_wall_force_W : s.right_hand_wall_force_W;
+  in.hand_force = held != nullptr ? f_meas.dot(held->normal_W) : f_meas.norm();
   const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
   if (ev.reach) {
     forwardKinematics(model_, data_, s.q);
@@ -780,6 +789,32 @@ void WalkingController::stepHand(const Sensors& s) {
     hand_T_ = hand_.t_reach;
   }
   if (ev.contact) ++hand_contacts_;
+  // in contact: the force that shifts the ZMP by the first sample's slack (QP1, eqs. 5.12-5.15)
+  hand_f_W_.setZero();
+  if (hand_.phase == HandPhase::Contact && d.def.hand_force && planner_->result.status == FootstepMpcStatus::Optimal) {
+    const ControllerContext::HandContactPoint& c = ctx_.contacts[static_cast<size_t>(hand_.contact)];
+    const FootstepMpcResult& r = planner_->result;
+    HandDef hd;
+    hd.mass = model_.total_mass;
+    hd.gravity = model_.gravity_W.norm();
+    ComState com;
+    com.p_WCom = data_.p_WCom;
+    const double z = planner_->mpc->def.com_height;
+    com.p_WCom.z() = z;
+    com.a_WCom_xy = hd.gravity / z * (r.p_WCom.col(0) - r.p_WZmp.col(0));
+    ContactCandidate cand;
+    cand.p_WC = c.p_W;
+    const Eigen::Vector3d n = c.normal_W;
+    Eigen::Vector3d b = n.cross(Eigen::Vector3d::UnitZ());
+    b = b.norm() > 1e-9 ? b.normalized() : Eigen::Vector3d::UnitX();
+    cand.R_CW.row(0) = b.transpose();
+    cand.R_CW.row(1) = n.cross(b).transpose();
+    cand.R_CW.row(2) = n.transpose();
+    cand.mu = c.friction;
+    cand.fn_max = d.def.hand_max_force;
+    const HandForce f = solveQp1(hd, com, r.slack_W.col(0), cand);
+    if (f.status == HandStatus::Optimal) hand_f_W_ = f.f_W;
+  }
 }
 
 // the hand task: a quintic from where the reach began to the point in the wall, held there in
@@ -798,6 +833,13 @@ void WalkingController::handReference(double t) {
   idqp_refs_.p_WHand = hand_p0_ + s * e;
   idqp_refs_.v_WHand = ds * e;
   idqp_refs_.a_WHand = dds * e;
+  idqp_refs_.f_WHand.setZero();
+  if (hand_.phase == HandPhase::Contact) {
+    // eq. 5.21's force, with its measured-force feedback, as a known force in the dynamics
+    const WalkingDesign& d = *design_;
+    const Eigen::Vector3d& f_meas = hand_side_ == 0 ? sensed_hand_f_W_[0] : sensed_hand_f_W_[1];
+    idqp_refs_.f_WHand = hand_f_W_ + d.def.hand_force_gain * (hand_f_W_ - f_meas);
+  }
 }
 
 void WalkingController::publish(const Sensors& s) {
@@ -850,7 +892,8 @@ void WalkingController::publish(const Sensors& s) {
   if (hand_side_ >= 0) {
     v[g.hand_phase] = static_cast<double>(hand_.phase);
     v[g.hand_contact] = hand_.contact;
-    v[g.hand_force] = hand_side_ == 0 ? s.left_hand_wall_force : s.right_hand_wall_force;
+    v[g.hand_force] = (hand_side_ == 0 ? s.left_hand_wall_force_W : s.right_hand_wall_force_W).norm();
+    v[g.hand_force_ref] = idqp_refs_.f_WHand.norm();
     v[g.hand_contacts] = hand_contacts_;
   }
   if (idqp_model_) {

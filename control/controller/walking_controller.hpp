@@ -175,6 +175,8 @@ class WalkingController final : public Controller {
   Eigen::Vector3d hand_p0_ = Eigen::Vector3d::Zero(), hand_goal_ = Eigen::Vector3d::Zero();
   double hand_t0_ = 0.0, hand_T_ = 0.2;
   int hand_contacts_ = 0;    // contacts made
+  Eigen::Vector3d hand_f_W_ = Eigen::Vector3d::Zero();  // QP1's force for the slack [N]
+  Eigen::Vector3d sensed_hand_f_W_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   // reference
   WholeBodyTargets targets_;
   SwingReference swing_;
@@ -208,7 +210,7 @@ class WalkingController final : public Controller {
         com_ref_y, com_ref_z, swing_x, swing_y, swing_z, plan_delay, steps, landing_error,
         max_landing_error, early, late, missing, unexpected_liftoffs, ik_residual, ik_iterations,
         ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates, mpc_status, mpc_slack,
-        mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, hand_phase, hand_contact, hand_force, hand_contacts, idqp_status,
+        mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, hand_phase, hand_contact, hand_force, hand_force_ref, hand_contacts, idqp_status,
         idqp_iterations, idqp_fallbacks;
   } sig_{};
   int updates_ = 0;

@@ -139,7 +139,13 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"hand_release_after", PShape::Scalar, 1, 0.5, 0.0, 10.0, "s",
        "hand: the slack below the threshold this long lets the wall go"},
       {"hand_press", PShape::Scalar, 1, 0.02, 0.0, 0.1, "m",
-       "hand: the palm's target lies this far into the wall, so that it presses on it"},
+       "hand: the reach aims this far into the wall, so that the palm arrives pressing"},
+      {"hand_force", PShape::Scalar, 1, 1.0, 0.0, 1.0, "",
+       "hand: off: the palm only touches; on: in contact, QP1's force for the MPC's slack (eqs. "
+       "5.12-5.15) enters the ID-QP's dynamics"},
+      {"hand_force_gain", PShape::Scalar, 1, 0.0, 0.0, 10.0, "-",
+       "hand: P of eq. 5.21, f = f_c + P (f_c - f_measured)"},
+      {"hand_max_force", PShape::Scalar, 1, 150.0, 1.0, 1000.0, "N", "hand: the largest normal force it asks of the wall"},
       {"idqp_min_force", PShape::Scalar, 1, 20.0, 0.0, 1e4, "N",
        "ID-QP: least normal force of a standing sole (keeps the contact the QP assumes)"},
   };
@@ -250,6 +256,9 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand.reach_speed = get(p, "hand_reach_speed");
   d.hand.release_after = get(p, "hand_release_after");
   d.hand_press = get(p, "hand_press");
+  d.hand_force = get(p, "hand_force") >= 0.5;
+  d.hand_force_gain = get(p, "hand_force_gain");
+  d.hand_max_force = get(p, "hand_max_force");
   if (d.hand_contact && (d.planner != WalkingPlanner::Mpc || d.stabilizer != WalkingStabilizer::IdQp)) {
     throw std::invalid_argument("hand_contact: on needs planner: mpc (its slack) and stabilizer: id_qp (its hand task)");
   }

@@ -79,6 +79,9 @@ struct WalkingControlDef {
   bool hand_contact = false;
   HandPhaseDef hand;
   double hand_press = 0.02;  // [m]
+  bool hand_force = true;
+  double hand_force_gain = 0.0;   // [-]
+  double hand_max_force = 150.0;  // [N]
   // recovery steps from standing (planner mpc)
   int recovery_steps = 0;
   double recovery_dcm_scale = 0.8;   // [-]

@@ -185,6 +185,7 @@ IdQpWorkspace::IdQpWorkspace(const Model& model, const IdQpModel& idm)
       task_weight(Eigen::VectorXd::Zero(kIdQpTaskRows)),
       task_residual(Eigen::VectorXd::Zero(kIdQpTaskRows)),
       a_posture(Eigen::VectorXd::Zero(model.nj)),
+      h(Eigen::VectorXd::Zero(model.nv)),
       qp{makeQpProblem(idQpDims(idm, 1)), makeQpProblem(idQpDims(idm, 2))},
       qp_ws(makeQpWorkspace(idQpDims(idm, 2))),
       qp_result{makeQpResult(idQpDims(idm, 2)), makeQpResult(idQpDims(idm, 1)),
@@ -226,7 +227,7 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
   const bool sizes_ok = q.size() == model.nq && v.size() == nv && refs.q_posture.size() == nj &&
                         refs.v_posture.size() == nj && refs.a_posture.size() == nj &&
                         result.tau.size() == nj && result.qdd.size() == nv && idm.nv == nv;
-  if (!sizes_ok || !q.allFinite() || !v.allFinite()) {
+  if (!sizes_ok || !q.allFinite() || !v.allFinite() || !refs.f_WHand.allFinite()) {
     zeroOutputs(result);
     result.status = IdQpStatus::InvalidInput;
     result.qp_status = QpStatus::InvalidInput;
@@ -304,6 +305,12 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
     ws.task_rhs.segment<3>(kHandRow) = pd3(def.hand, refs.a_WHand, refs.v_WHand, vh, refs.p_WHand - p) - drift;
     ws.task_weight.segment<3>(kHandRow).setConstant(def.hand.weight);
   }
+  // the known hand force moves into the bias: M qdd + (h - J_h^T f) = S' tau + J_c^T f_c
+  ws.h = d.h;
+  if (idm.hand_frame >= 0 && !refs.f_WHand.isZero(0.0)) {
+    frameJacobian(model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned, ws.J_frame);
+    ws.h.noalias() -= ws.J_frame.topRows(3).transpose() * refs.f_WHand;
+  }
   // posture: the joint rows of qdd themselves
   ws.a_posture = refs.a_posture + def.posture.kd * (refs.v_posture - v.tail(nj)) +
                  def.posture.kp * (refs.q_posture - q.tail(nj));
@@ -328,7 +335,7 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
   p.C_in.setZero();
   // floating-base rows of eq. 3.1: M_b qdd - W sum J_b^T f~ = -h_b
   p.A_eq.topLeftCorner(6, nv) = d.M.topRows(6);
-  p.b_eq.head<6>() = -d.h.head<6>();
+  p.b_eq.head<6>() = -ws.h.head<6>();
   // joint rows give tau = M_j qdd + h_j - W sum J_j^T f~; effort rows on it, both signs
   const int r_eff = kRowsPerSole * c;
   p.C_in.block(r_eff, 0, nj, nv) = d.M.bottomRows(nj);
@@ -357,9 +364,9 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
     p.H.block<6, 6>(col, col) = def.wrench_regularization * soleWrenchCost(def.contact, R_WS, d_W);
   }
   // C x >= -e - h_j  and  -C x >= -e + h_j
-  p.d_in.segment(r_eff, nj) = -def.effort_fraction * idm.effort - d.h.tail(nj);
+  p.d_in.segment(r_eff, nj) = -def.effort_fraction * idm.effort - ws.h.tail(nj);
   p.C_in.block(r_eff + nj, 0, nj, n) = -p.C_in.block(r_eff, 0, nj, n);
-  p.d_in.segment(r_eff + nj, nj) = -def.effort_fraction * idm.effort + d.h.tail(nj);
+  p.d_in.segment(r_eff + nj, nj) = -def.effort_fraction * idm.effort + ws.h.tail(nj);
 
   // warm start from the last solve in the same support state (its rows mean the same)
   QpResult& qr = ws.qp_result[static_cast<int>(support)];
@@ -389,7 +396,7 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
   // --- outputs: qdd, wrenches in newtons, the torques of the joint rows ----------------------
   result.qdd = qr.x.head(nv);
   result.tau.noalias() = d.M.bottomRows(nj) * result.qdd;
-  result.tau += d.h.tail(nj);
+  result.tau += ws.h.tail(nj);
   for (int s = 0; s < 2; ++s) {
     result.wrench[s].setZero();
     result.p_SCop[s].setConstant(std::nan(""));

@@ -137,6 +137,10 @@ struct IdQpReferences {
   Eigen::Vector3d p_WHand = Eigen::Vector3d::Zero();    // [m]
   Eigen::Vector3d v_WHand = Eigen::Vector3d::Zero();    // [m/s]
   Eigen::Vector3d a_WHand = Eigen::Vector3d::Zero();    // [m/s^2]
+  // a force the wall exerts on the hand (IdQpFrames::hand), known and in the dynamics: every
+  // h below is h - J_hand^T f, so the torques are those that make the wall push with f while
+  // the tasks are met (the thesis' stated future work; eq. 5.21 adds J^T f outside) [N]
+  Eigen::Vector3d f_WHand = Eigen::Vector3d::Zero();
   Eigen::VectorXd q_posture;  // nj joint angles [rad]
   Eigen::VectorXd v_posture;  // nj [rad/s]
   Eigen::VectorXd a_posture;  // nj [rad/s^2]
@@ -163,6 +167,7 @@ struct IdQpWorkspace {
   Eigen::VectorXd task_weight; // per task row (0: task off)
   Eigen::VectorXd task_residual;  // T qdd - task_rhs at the solution
   Eigen::VectorXd a_posture;   // nj commanded joint accelerations of the posture task
+  Eigen::VectorXd h;           // nv: the bias forces less the known hand force's J^T f
   QpProblem qp[2];             // one standing sole, two
   QpWorkspace qp_ws;           // sized for two
   QpResult qp_result[3];       // per SupportState (Double, Left, Right): its warm start

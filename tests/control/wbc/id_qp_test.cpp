@@ -107,6 +107,35 @@ TEST(IdQp, ASmallComAccelerationIsReproducedInDoubleSupport) {
   EXPECT_LT(f.out.residual.torso, 1e-6);
 }
 
+// a known force of the wall on the hand enters the dynamics: the solution satisfies
+// M qdd + h = S' tau + sum J_c' f_c + J_hand' f (checked by the RNEA, not the QP's rows), and
+// the feet carry the rest of the weight
+TEST(IdQp, AKnownHandForceEntersTheDynamics) {
+  IdQpFixture f;
+  const Eigen::VectorXd q = f.posture("stand_centered");
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(f.model.nv);
+  IdQpReferences refs = holdReferences(f.model, f.idm, q);
+  refs.f_WHand = Eigen::Vector3d(0.0, -40.0, 30.0);  // the wall on the left pushes back and up
+  ASSERT_EQ(solveIdQp(f.model, f.idm, f.def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  Data d(f.model);
+  Eigen::VectorXd r = rnea(f.model, d, q, v, f.out.qdd);
+  r.tail(f.model.nj) -= f.out.tau;
+  Eigen::MatrixXd J(6, f.model.nv);
+  for (int s = 0; s < 2; ++s) {
+    frameJacobian(f.model, d, f.idm.feet.sole_frame[s], ReferenceFrame::LocalWorldAligned, J);
+    r -= J.transpose() * f.out.wrench[s];
+  }
+  frameJacobian(f.model, d, f.idm.hand_frame, ReferenceFrame::LocalWorldAligned, J);
+  r -= J.topRows(3).transpose() * refs.f_WHand;
+  EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-8);
+  // the feet's vertical force is the weight less the hand's 30 N (the robot holds still)
+  const double fz = f.out.wrench[0].z() + f.out.wrench[1].z();
+  EXPECT_NEAR(fz + 30.0, f.model.total_mass * 9.81, 1.0);
+  // a non-finite force is bad input
+  refs.f_WHand.x() = std::nan("");
+  EXPECT_EQ(solveIdQp(f.model, f.idm, f.def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::InvalidInput);
+}
+
 // the PD of the CoM task: a* = a_ref + Kd (v_ref - v) + Kp (p_ref - p)
 TEST(IdQp, TheComTaskIsAPdOnTheReference) {
   IdQpFixture f;
