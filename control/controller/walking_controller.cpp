@@ -552,6 +552,9 @@ void WalkingController::stabilize(const Sensors& s, Eigen::VectorXd& tau) {
     if (hand_side_ >= 0) {
       sensed_hand_f_W_[0] = s.left_hand_wall_force_W;
       sensed_hand_f_W_[1] = s.right_hand_wall_force_W;
+      const Eigen::Vector3d& f = sensed_hand_f_W_[hand_side_];
+      const double along = hand_.contact >= 0 ? f.dot(ctx_.contacts[static_cast<size_t>(hand_.contact)].normal_W) : f.norm();
+      hand_force_peak_ = std::max(hand_force_peak_, along);
       handReference(s.t);
     }
     idqp_refs_.q_posture = q_ref_.tail(nj);
@@ -775,10 +778,9 @@ void WalkingController::stepHand(const Sensors& s) {
   in.t = s.t;
   in.max_slack = planner_->result.status == FootstepMpcStatus::Optimal ? planner_->result.max_slack : 0.0;
   in.candidates = hand_candidates_;
-  const ControllerContext::HandContactPoint* held =
-      hand_.contact >= 0 ? &ctx_.contacts[static_cast<size_t>(hand_.contact)] : nullptr;
-  const Eigen::Vector3d& f_meas = hand_side_ == 0 ? s.left_hand_wall_force_W : s.right_hand_wall_force_W;
-  in.hand_force = held != nullptr ? f_meas.dot(held->normal_W) : f_meas.norm();
+  in.hand_force = hand_force_peak_;  // the largest since the last period: a touch between two
+                                     // solves counts
+  hand_force_peak_ = 0.0;
   const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
   if (ev.reach) {
     forwardKinematics(model_, data_, s.q);

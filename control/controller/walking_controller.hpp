@@ -177,6 +177,7 @@ class WalkingController final : public Controller {
   int hand_contacts_ = 0;    // contacts made
   Eigen::Vector3d hand_f_W_ = Eigen::Vector3d::Zero();  // QP1's force for the slack [N]
   Eigen::Vector3d sensed_hand_f_W_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double hand_force_peak_ = 0.0;  // the wall's largest normal force on the hand since the last period [N]
   // reference
   WholeBodyTargets targets_;
   SwingReference swing_;
