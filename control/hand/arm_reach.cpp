@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "control/model/kinematics.hpp"
+#include "control/model/so3.hpp"
 
 namespace pushsim::control {
 
@@ -57,6 +58,25 @@ void validateArmReachDef(const ArmReachDef& def) {
 
 namespace {
 
+// the hand's position and its 3 x n Jacobian over the arm's joints, from the trunk's pose
+// (which the arm does not move): n body transforms instead of the whole tree's
+Eigen::Vector3d armForward(const Model& model, const ArmChain& arm, const Eigen::Isometry3d& X_WTrunk,
+                           const Eigen::VectorXd& q, Eigen::MatrixXd& J, Eigen::Matrix3Xd& p_W,
+                           Eigen::Matrix3Xd& axis_W) {
+  const int n = static_cast<int>(arm.joints.size());
+  Eigen::Isometry3d X = X_WTrunk;
+  for (int k = 0; k < n; ++k) {
+    const Body& body = model.bodies[static_cast<std::size_t>(arm.bodies[static_cast<std::size_t>(k)])];
+    X = X * body.X_PB;  // the joint frame at zero angle
+    axis_W.col(k) = X.linear() * body.axis_B;
+    X.linear() = X.linear() * axisAngleRotation(body.axis_B, q[body.idx_q]);
+    p_W.col(k) = X.translation();
+  }
+  const Eigen::Vector3d p_hand = X * model.frames[static_cast<std::size_t>(arm.hand_frame)].X_BF.translation();
+  for (int k = 0; k < n; ++k) J.col(k) = axis_W.col(k).cross(p_hand - p_W.col(k));
+  return p_hand;
+}
+
 // damped least squares from one start; joints at a limit that the step would push further
 // out leave the Jacobian for that step (else the clamp wastes it and the solve stalls)
 ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
@@ -65,12 +85,14 @@ ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, co
   const int q0 = model.nq - model.nj;  // joint j is q[q0 + j]
   ArmReachResult out;
   out.q = q_start;
-  Eigen::MatrixXd J_full = Eigen::MatrixXd::Zero(6, model.nv);
   Eigen::MatrixXd J(3, n);
+  Eigen::Matrix3Xd p_W(3, n), axis_W(3, n);
   const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
+  forwardKinematics(model, data, q_start);
+  const Eigen::Isometry3d X_WTrunk = data.X_WB[static_cast<std::size_t>(
+      model.bodies[static_cast<std::size_t>(arm.bodies.front())].parent)];
   for (int it = 0;; ++it) {
-    forwardKinematics(model, data, out.q);
-    const Eigen::Vector3d e = p_WTarget - framePlacement(model, data, arm.hand_frame).translation();
+    const Eigen::Vector3d e = p_WTarget - armForward(model, arm, X_WTrunk, out.q, J, p_W, axis_W);
     out.residual = e.norm();
     out.iterations = it;
     if (out.residual <= def.tolerance) {
@@ -78,8 +100,6 @@ ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, co
       return out;
     }
     if (it == def.max_iterations) return out;
-    frameJacobian(model, data, arm.hand_frame, ReferenceFrame::LocalWorldAligned, J_full);
-    for (int k = 0; k < n; ++k) J.col(k) = J_full.block<3, 1>(0, 6 + arm.joints[static_cast<std::size_t>(k)]);
     Eigen::VectorXd dq;
     for (int pass = 0; pass < 2; ++pass) {
       const Eigen::Matrix3d A = J * J.transpose() + def.damping * def.damping * Eigen::Matrix3d::Identity();

@@ -66,6 +66,8 @@ std::shared_ptr<fcl::CollisionGeometryd> fclShape(const control::Model& model, c
 }
 
 bool touching(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
+  // the boxes around them first (computeAABB after every pose): most pairs are far apart
+  if (!a.getAABB().overlap(b.getAABB())) return false;
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   return fcl::collide(&a, &b, request, result) > 0;
