@@ -258,7 +258,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     g.idqp_iterations = telemetry_.add("idqp_iterations");
     g.idqp_fallbacks = telemetry_.add("idqp_fallbacks");
   }
-  telemetry_.state.reserve(32);
+  telemetry_.state.reserve(64);
   telemetry_.state = supportName(phase_.support);
 }
 
@@ -904,6 +904,10 @@ void WalkingController::publish(const Sensors& s) {
     v[g.idqp_fallbacks] = idqp_fallbacks_;
   }
   telemetry_.state = supportName(phase_.support);
+  if (hand_side_ >= 0 && hand_.phase != HandPhase::Idle) {
+    telemetry_.state += ", hand ";  // within the reserved capacity: no allocation
+    telemetry_.state += toString(hand_.phase);
+  }
 
   // the plan, for the renderer and the GUI
   for (size_t k = 0; k < plan_->steps.size(); ++k) {
