@@ -824,6 +824,7 @@ void WalkingController::stepHand(const Sensors& s) {
 void WalkingController::handReference(double t) {
   const bool active = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact;
   idqp_refs_.hand_active = active;
+  idqp_refs_.f_WHand.setZero();  // no force once the hand lets go
   if (!active) return;
   const double T = std::max(hand_T_, 1e-3);
   const double u = std::clamp((t - hand_t0_) / T, 0.0, 1.0);
@@ -835,7 +836,6 @@ void WalkingController::handReference(double t) {
   idqp_refs_.p_WHand = hand_p0_ + s * e;
   idqp_refs_.v_WHand = ds * e;
   idqp_refs_.a_WHand = dds * e;
-  idqp_refs_.f_WHand.setZero();
   if (hand_.phase == HandPhase::Contact) {
     // eq. 5.21's force, with its measured-force feedback, as a known force in the dynamics
     const WalkingDesign& d = *design_;

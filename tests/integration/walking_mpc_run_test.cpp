@@ -158,7 +158,7 @@ TEST(WalkingMpcRun, APushTowardsTheWallSendsTheHandToAReachablePoint) {
       "pushes:\n  - link: chest\n    point: [0.0, 0.0, 0.2]\n    direction: [0.0, 1.0, 0.0]\n"
       "    start: {phase: left_single_support, fraction: 0.4, step: 3}\n    profile: constant\n"
       "    force: 250\n    duration: 0.1\n";
-  std::string yaml = walkYaml(8, 8.0, "mpc", push) + "  hand_contact: on\n";
+  std::string yaml = walkYaml(8, 9.5, "mpc", push) + "  hand_contact: on\n";
   yaml.replace(yaml.find("world:\n"), 7,
                "world:\n  contact_points:\n    grid: {along: [-0.4, 0.4, 5], height: [0.7, 1.3, 4], friction: 0.8}\n");
   engine::Scenario s = engine::loadScenario(dir.write("hand.yaml", yaml));
@@ -166,8 +166,8 @@ TEST(WalkingMpcRun, APushTowardsTheWallSendsTheHandToAReachablePoint) {
   SimLoop loop(s);
   const control::Telemetry& tm = loop.controller().telemetry();
   const int phase = signal(tm, "hand_phase"), contact = signal(tm, "hand_contact"), force = signal(tm, "hand_force"),
-            slack = signal(tm, "mpc_slack");
-  double slack_at_reach = -1.0, max_force = 0.0;
+            slack = signal(tm, "mpc_slack"), force_ref = signal(tm, "hand_force_ref");
+  double slack_at_reach = -1.0, max_force = 0.0, force_ref_outside_contact = 0.0;
   int chosen = -1;
   bool reachable_when_chosen = false, touched = false;
   while (!loop.finished()) {
@@ -181,7 +181,10 @@ TEST(WalkingMpcRun, APushTowardsTheWallSendsTheHandToAReachablePoint) {
     }
     touched |= tm.values[phase] == 2.0;
     max_force = std::max(max_force, tm.values[force]);
+    // the hand asks the wall for a force in contact only: none before, none after the release
+    if (tm.values[phase] != 2.0) force_ref_outside_contact = std::max(force_ref_outside_contact, tm.values[force_ref]);
   }
+  EXPECT_EQ(force_ref_outside_contact, 0.0);
   EXPECT_GT(slack_at_reach, 0.005);
   ASSERT_GE(chosen, 0);
   EXPECT_TRUE(reachable_when_chosen);
