@@ -16,8 +16,8 @@ Experiments:
   standing    from standing: the ankle-only LQR (lqr_momentum) against the walking controller
               with the MPC, which may step
   sweep       nine times around the double support in the eight ground-plane directions,
-              fixed footsteps against the MPC (both on the ID-QP): 144 maxpush runs, about
-              40 min on 2 cores (not part of the default set)
+              fixed footsteps against the MPC (both on the ID-QP): 144 maxpush runs, 95 min
+              on 2 cores shared with other work (not part of the default set)
   bounds      the capture-point bounds for 0, 1 and 2 steps beside what `directions` measured
 Standard library only; each maxpush bisection runs its trials on all cores.
 """
@@ -124,8 +124,7 @@ def phases(out):
 def sweep(out):
     """The largest impulse at nine times around the double support after the fourth step in
     the eight directions of the ground plane, fixed footsteps against the footstep MPC (both on
-    the ID-QP), beside the capture-point bound of the standing soles; one CSV row per time and
-    direction (mpc_sweep.csv) and a PNG per direction."""
+    the ID-QP); one CSV row per time and direction (mpc_sweep.csv) and a PNG per direction."""
     offsets = [-0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4]
     dirs = ["x", "x+y", "y", "-x+y", "-x", "-x-y", "-y", "x-y"]
     variants = ["preview+id_qp", "mpc+id_qp"]

@@ -24,8 +24,6 @@ ContactReach::ContactReach(const engine::Scenario& scenario, engine::HandReachab
     : candidates_(scenario.world.contact_points), arms_{std::move(left), std::move(right)} {
   const std::size_t n = candidates_.size();
   state_.arm.assign(n, ReachingArm::None);
-  state_.left.assign(n, engine::ReachVerdict::OutOfReach);
-  state_.right.assign(n, engine::ReachVerdict::OutOfReach);
   state_.distance.assign(n, 0.0);
 }
 
@@ -36,11 +34,9 @@ void ContactReach::update(const Eigen::VectorXd& q, double t) {
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     const engine::CandidateReach l = arms_[0].check(q, candidates_[i]);
     const engine::CandidateReach r = arms_[1].check(q, candidates_[i]);
-    state_.left[i] = l.verdict;
-    state_.right[i] = r.verdict;
-    state_.arm[i] = state_.left[i] == engine::ReachVerdict::Reachable    ? ReachingArm::Left
-                    : state_.right[i] == engine::ReachVerdict::Reachable ? ReachingArm::Right
-                                                                         : ReachingArm::None;
+    state_.arm[i] = l.verdict == engine::ReachVerdict::Reachable   ? ReachingArm::Left
+                    : r.verdict == engine::ReachVerdict::Reachable ? ReachingArm::Right
+                                                                   : ReachingArm::None;
     state_.distance[i] = state_.arm[i] == ReachingArm::Left    ? l.distance
                          : state_.arm[i] == ReachingArm::Right ? r.distance
                                                                : 0.0;

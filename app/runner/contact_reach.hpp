@@ -18,7 +18,6 @@ enum class ReachingArm { None = -1, Left = 0, Right = 1 };
 
 struct ContactReachState {
   std::vector<ReachingArm> arm;              // per candidate of world.contact_points
-  std::vector<engine::ReachVerdict> left, right;  // each arm's verdict per candidate
   std::vector<double> distance;              // the reaching arm's palm travel [m] (0: none)
   int reachable = 0;                         // candidates some arm reaches
   double t_checked = -1.0;                   // simulated time of the last check [s]

@@ -94,12 +94,9 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   if (controller_->walkingPlan() != nullptr) {
     walking_metrics_.emplace(*controller_, model.nj, scenario_.world.dt);
   }
-  // reachability costs about 1.5 ms a period: only for what shows or logs it (a maxpush trial
-  // writes no log and draws nothing)
-  // and for a controller that reaches for the wall
-  const auto hand = scenario_.controller.params.find("hand_contact");
-  const bool hands = hand != scenario_.controller.params.end() && hand->second.size() > 0 && hand->second[0] >= 0.5;
-  if (scenario_.output.log || hands) enableContactReach();
+  // the reach check costs about 0.7 ms a period: only for a controller that reads it and for
+  // what logs or shows it (a maxpush trial writes no log and draws nothing)
+  if (scenario_.output.log || controller_->readsContactReach()) enableContactReach();
 }
 
 void SimLoop::enableContactReach() {

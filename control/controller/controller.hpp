@@ -129,6 +129,9 @@ class Controller {
   /// The plan of a walking controller (footsteps, ZMP and CoM references); nullptr for the
   /// balance controllers. Valid until the next step().
   virtual const WalkingPlanView* walkingPlan() const { return nullptr; }
+  /// True if the controller reads Sensors::contact_reach_arm / contact_reach_distance: the
+  /// app then runs the reach check every period (app/runner/contact_reach).
+  virtual bool readsContactReach() const { return false; }
   /// The gains in use (see GainsInUse); none by default. Valid until the next step() or
   /// parameter update.
   virtual GainsInUse gainsInUse() const { return {}; }

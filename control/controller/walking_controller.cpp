@@ -550,12 +550,10 @@ void WalkingController::stabilize(const Sensors& s, Eigen::VectorXd& tau) {
     const int nj = model_.nj;
     idqp_refs_.targets = targets_;
     if (hand_side_ >= 0) {
-      sensed_hand_f_W_[0] = s.left_hand_wall_force_W;
-      sensed_hand_f_W_[1] = s.right_hand_wall_force_W;
-      const Eigen::Vector3d& f = sensed_hand_f_W_[hand_side_];
+      const Eigen::Vector3d& f = hand_side_ == 0 ? s.left_hand_wall_force_W : s.right_hand_wall_force_W;
       const double along = hand_.contact >= 0 ? f.dot(ctx_.contacts[static_cast<size_t>(hand_.contact)].normal_W) : f.norm();
       hand_force_peak_ = std::max(hand_force_peak_, along);
-      handReference(s.t);
+      handReference(s);
     }
     idqp_refs_.q_posture = q_ref_.tail(nj);
     idqp_refs_.v_posture = v_ref_.tail(nj);
@@ -821,7 +819,8 @@ void WalkingController::stepHand(const Sensors& s) {
 
 // the hand task: a quintic from where the reach began to the point in the wall, held there in
 // contact; off otherwise (the posture brings the arm back)
-void WalkingController::handReference(double t) {
+void WalkingController::handReference(const Sensors& sensors) {
+  const double t = sensors.t;
   const bool active = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact;
   idqp_refs_.hand_active = active;
   idqp_refs_.f_WHand.setZero();  // no force once the hand lets go
@@ -839,7 +838,7 @@ void WalkingController::handReference(double t) {
   if (hand_.phase == HandPhase::Contact) {
     // eq. 5.21's force, with its measured-force feedback, as a known force in the dynamics
     const WalkingDesign& d = *design_;
-    const Eigen::Vector3d& f_meas = hand_side_ == 0 ? sensed_hand_f_W_[0] : sensed_hand_f_W_[1];
+    const Eigen::Vector3d& f_meas = hand_side_ == 0 ? sensors.left_hand_wall_force_W : sensors.right_hand_wall_force_W;
     idqp_refs_.f_WHand = hand_f_W_ + d.def.hand_force_gain * (hand_f_W_ - f_meas);
   }
 }

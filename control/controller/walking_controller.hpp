@@ -128,9 +128,10 @@ class WalkingController final : public Controller {
   void planMpc(const Sensors& s, double t_plan);
   bool standingStill(double t_plan) const;
   void publishMpcPlan();
+  bool readsContactReach() const override { return hand_side_ >= 0; }
   void checkRecovery(const Sensors& s, double t_plan);
   void stepHand(const Sensors& s);
-  void handReference(double t);
+  void handReference(const Sensors& s);
   void startRecovery(double t_plan, const Eigen::Vector2d& dcm_W);
   void publish(const Sensors& s);
 
@@ -176,7 +177,6 @@ class WalkingController final : public Controller {
   double hand_t0_ = 0.0, hand_T_ = 0.2;
   int hand_contacts_ = 0;    // contacts made
   Eigen::Vector3d hand_f_W_ = Eigen::Vector3d::Zero();  // QP1's force for the slack [N]
-  Eigen::Vector3d sensed_hand_f_W_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   double hand_force_peak_ = 0.0;  // the wall's largest normal force on the hand since the last period [N]
   // reference
   WholeBodyTargets targets_;

@@ -41,6 +41,13 @@ ArmChain makeArmChain(const Model& model, const std::string& hand_frame, const s
     arm.length += model.bodies[static_cast<std::size_t>(arm.bodies[k])].X_PB.translation().norm();
   }
   arm.length += model.frames[static_cast<std::size_t>(arm.hand_frame)].X_BF.translation().norm();
+  arm.lower.resize(static_cast<Eigen::Index>(arm.bodies.size()));
+  arm.upper.resizeLike(arm.lower);
+  for (std::size_t k = 0; k < arm.bodies.size(); ++k) {
+    const JointLimits& lim = model.bodies[static_cast<std::size_t>(arm.bodies[k])].limits;
+    arm.lower[static_cast<Eigen::Index>(k)] = lim.lower;
+    arm.upper[static_cast<Eigen::Index>(k)] = lim.upper;
+  }
   return arm;
 }
 
@@ -87,7 +94,8 @@ ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, co
   out.q = q_start;
   Eigen::MatrixXd J(3, n);
   Eigen::Matrix3Xd p_W(3, n), axis_W(3, n);
-  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
+  const Eigen::VectorXd& lo = arm.lower;
+  const Eigen::VectorXd& hi = arm.upper;
   forwardKinematics(model, data, q_start);
   const Eigen::Isometry3d X_WTrunk = data.X_WB[static_cast<std::size_t>(
       model.bodies[static_cast<std::size_t>(arm.bodies.front())].parent)];
@@ -106,9 +114,8 @@ ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, co
       dq = J.transpose() * A.ldlt().solve(e);
       bool blocked = false;
       for (int k = 0; k < n; ++k) {
-        const int j = arm.joints[static_cast<std::size_t>(k)];
-        const double qj = out.q[q0 + j];
-        if (lo[j] < hi[j] && ((qj <= lo[j] && dq[k] < 0.0) || (qj >= hi[j] && dq[k] > 0.0))) {
+        const double qj = out.q[q0 + arm.joints[static_cast<std::size_t>(k)]];
+        if (lo[k] < hi[k] && ((qj <= lo[k] && dq[k] < 0.0) || (qj >= hi[k] && dq[k] > 0.0))) {
           J.col(k).setZero();
           blocked = true;
         }
@@ -121,7 +128,7 @@ ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, co
       const int j = arm.joints[static_cast<std::size_t>(k)];
       double& qj = out.q[q0 + j];
       qj += dq[k];
-      if (lo[j] < hi[j]) qj = std::clamp(qj, lo[j], hi[j]);
+      if (lo[k] < hi[k]) qj = std::clamp(qj, lo[k], hi[k]);
     }
   }
 }
@@ -143,9 +150,9 @@ ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm
   // a local method stalls where the arm must swing through: once more from the middle of
   // every arm joint's range, and the better of the two
   Eigen::VectorXd q_mid = q;
-  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
-  for (int j : arm.joints) {
-    if (lo[j] < hi[j]) q_mid[model.nq - model.nj + j] = 0.5 * (lo[j] + hi[j]);
+  for (std::size_t k = 0; k < arm.joints.size(); ++k) {
+    const Eigen::Index i = static_cast<Eigen::Index>(k);
+    if (arm.lower[i] < arm.upper[i]) q_mid[model.nq - model.nj + arm.joints[k]] = 0.5 * (arm.lower[i] + arm.upper[i]);
   }
   ArmReachResult second = reachFrom(model, data, arm, def, q_mid, p_WTarget);
   second.iterations += best.iterations;

@@ -29,6 +29,8 @@ struct ArmChain {
   // no configuration puts the hand farther than this from the first joint's origin: the
   // sum of the link offsets outwards of it (the triangle inequality) [m]
   double length = 0.0;
+  Eigen::VectorXd lower, upper;  // the arm joints' URDF limits, same order [rad];
+                                 // lower >= upper: none
 };
 
 /// @throws std::invalid_argument naming the frame if either is missing, if the hand is not

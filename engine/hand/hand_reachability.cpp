@@ -88,13 +88,21 @@ struct HandReachability::Impl {
 
   explicit Impl(const control::Model& m) : model(&m), data(m) {}
 
+  void place(BodyShape& s) {
+    const Eigen::Isometry3d X_WG = data.X_WB[static_cast<std::size_t>(s.body)] * s.X_BG;
+    s.object->setTransform(X_WG.linear(), X_WG.translation());
+    s.object->computeAABB();
+  }
+
   void pose(const Eigen::VectorXd& q) {
     control::forwardKinematics(*model, data, q);
-    for (BodyShape& s : shapes) {
-      const Eigen::Isometry3d X_WG = data.X_WB[static_cast<std::size_t>(s.body)] * s.X_BG;
-      s.object->setTransform(X_WG.linear(), X_WG.translation());
-      s.object->computeAABB();
-    }
+    for (BodyShape& s : shapes) place(s);
+  }
+
+  // along a path only the arm moves: the rest of the robot keeps its pose from pose()
+  void poseArm(const Eigen::VectorXd& q) {
+    control::forwardKinematics(*model, data, q);
+    for (int a : arm_shapes) place(shapes[static_cast<std::size_t>(a)]);
   }
 
   ReachVerdict collidesPosed() {
@@ -180,6 +188,7 @@ CandidateReach HandReachability::check(const Eigen::VectorXd& q, const ContactPo
     return out;
   }
   // 2. the straight path, posed point by point
+  im.pose(q);
   Eigen::VectorXd q_k = q;
   for (int k = 1; k <= im.def.path_samples; ++k) {
     const double s = static_cast<double>(k) / im.def.path_samples;
@@ -191,7 +200,7 @@ CandidateReach HandReachability::check(const Eigen::VectorXd& q, const ContactPo
       return out;
     }
     q_k = step.q;
-    im.pose(q_k);
+    im.poseArm(q_k);
     const ReachVerdict v = im.collidesPosed();
     if (v != ReachVerdict::Reachable) {
       out.verdict = v;
