@@ -83,6 +83,28 @@ std::string summaryJson(const SimLoop& loop, const RunResult& result) {
       j.key("fallbacks").value(static_cast<double>(w->idqp_fallbacks));
       j.endObject();
     }
+    if (w->hand) {
+      j.key("hand").beginObject();
+      j.key("reaches").value(static_cast<double>(w->hand_reaches));
+      j.key("contacts_made").value(static_cast<double>(w->hand_contacts_made));
+      j.key("contacts").beginArray();
+      for (const WalkingFigures::HandContact& c : w->hand_contacts) {
+        j.beginObject();
+        j.key("point").value(static_cast<double>(c.point));
+        j.key("start").value(c.start);
+        j.key("end");
+        if (c.end >= 0.0) {
+          j.value(c.end);
+        } else {
+          j.null();
+        }
+        j.key("peak_force").value(c.peak_force);
+        j.key("peak_force_ref").value(c.peak_force_ref);
+        j.endObject();
+      }
+      j.endArray();
+      j.endObject();
+    }
     j.endObject();
   }
   j.key("wall_time").value(result.wall_time);

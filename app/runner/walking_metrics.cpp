@@ -54,6 +54,14 @@ WalkingMetrics::WalkingMetrics(const control::Controller& controller, int nj, do
   sig_idqp_fallbacks_ = optionalSignal(tm, "idqp_fallbacks");
   f_.mpc = sig_mpc_status_ >= 0;
   f_.id_qp = sig_idqp_fallbacks_ >= 0;
+  sig_hand_phase_ = optionalSignal(tm, "hand_phase");
+  f_.hand = sig_hand_phase_ >= 0;
+  if (f_.hand) {
+    sig_hand_contact_ = signalIndex(tm, "hand_contact");
+    sig_hand_force_ = signalIndex(tm, "hand_force");
+    sig_hand_force_ref_ = signalIndex(tm, "hand_force_ref");
+    f_.hand_contacts.reserve(WalkingFigures::kMaxHandContacts);
+  }
   tau_last_ = Eigen::VectorXd::Zero(nj);
   const std::size_t n = static_cast<std::size_t>(std::ceil(switch_window / dt)) + 2;
   pending_jump_.assign(n, 0.0);
@@ -122,11 +130,36 @@ void WalkingMetrics::add(double t, const Eigen::VectorXd& tau_desired, const Eig
     f_.recovery_walks = static_cast<int>(v[sig_recoveries_]);
   }
   if (f_.id_qp) f_.idqp_fallbacks = static_cast<int>(v[sig_idqp_fallbacks_]);
+  if (f_.hand) addHand(t, v);
   f_.max_landing_error = v[sig_landing_];
   f_.early_touchdowns = static_cast<int>(v[sig_early_]);
   f_.late_touchdowns = static_cast<int>(v[sig_late_]);
   f_.missing_touchdowns = static_cast<int>(v[sig_missing_]);
   f_.unexpected_liftoffs = static_cast<int>(v[sig_unexpected_]);
+}
+
+// the hand's phases as control/hand/hand_phase.hpp numbers them: 1 reaching, 2 contact
+void WalkingMetrics::addHand(double t, const Eigen::VectorXd& v) {
+  const double phase = v[sig_hand_phase_];
+  const bool in_contact = phase == 2.0, was_in_contact = last_hand_phase_ == 2.0;
+  if (phase == 1.0 && last_hand_phase_ != 1.0) ++f_.hand_reaches;
+  if (in_contact && !was_in_contact) {
+    ++f_.hand_contacts_made;
+    if (static_cast<int>(f_.hand_contacts.size()) < WalkingFigures::kMaxHandContacts) {
+      WalkingFigures::HandContact c;
+      c.point = static_cast<int>(v[sig_hand_contact_]);
+      c.start = t;
+      f_.hand_contacts.push_back(c);  // within the reserved capacity: no allocation
+    }
+  }
+  const bool recording = f_.hand_contacts_made > 0 && f_.hand_contacts_made == static_cast<int>(f_.hand_contacts.size());
+  if (recording && in_contact) {
+    WalkingFigures::HandContact& c = f_.hand_contacts.back();
+    c.peak_force = std::max(c.peak_force, v[sig_hand_force_]);
+    c.peak_force_ref = std::max(c.peak_force_ref, v[sig_hand_force_ref_]);
+  }
+  if (recording && was_in_contact && !in_contact) f_.hand_contacts.back().end = t;
+  last_hand_phase_ = phase;
 }
 
 WalkingFigures WalkingMetrics::figures() const {

@@ -36,6 +36,20 @@ struct WalkingFigures {
   // stabilizer id_qp: the ticks the LQR library stood in for a failed solve
   bool id_qp = false;
   int idqp_fallbacks = 0;
+  // hand_contact: the reaches begun and each contact made, in order (the first
+  // kMaxHandContacts; hand_contacts_made counts them all)
+  struct HandContact {
+    int point = -1;          // index into the scenario's contact points
+    double start = 0.0;      // when the wall's force said contact [s]
+    double end = -1.0;       // when the hand let go, -1: still on the wall at the end [s]
+    double peak_force = 0.0; // the wall's largest force on the hand meanwhile [N]
+    double peak_force_ref = 0.0;  // the largest force asked of the wall meanwhile [N]
+  };
+  static constexpr int kMaxHandContacts = 64;
+  bool hand = false;
+  int hand_reaches = 0;
+  int hand_contacts_made = 0;
+  std::vector<HandContact> hand_contacts;
 };
 
 class WalkingMetrics {
@@ -55,12 +69,16 @@ class WalkingMetrics {
   WalkingFigures figures() const;
 
  private:
+  void addHand(double t, const Eigen::VectorXd& v);
+
   const control::Controller* controller_;
   const control::Telemetry* tm_;
   int sig_support_, sig_zmp_x_, sig_zmp_y_, sig_com_x_, sig_com_y_, sig_ik_, sig_ff_;
   int sig_landed_, sig_landing_, sig_early_, sig_late_, sig_missing_, sig_unexpected_, sig_delay_;
   int sig_mpc_status_ = -1, sig_mpc_slack_ = -1, sig_mpc_failures_ = -1, sig_recoveries_ = -1,
-      sig_idqp_fallbacks_ = -1;
+      sig_idqp_fallbacks_ = -1, sig_hand_phase_ = -1, sig_hand_contact_ = -1, sig_hand_force_ = -1,
+      sig_hand_force_ref_ = -1;
+  double last_hand_phase_ = 0.0;
   WalkingFigures f_;
   Eigen::Vector2d zmp_sq_ = Eigen::Vector2d::Zero(), com_sq_ = Eigen::Vector2d::Zero();
   int zmp_samples_ = 0;  // ticks with a measured ZMP

@@ -106,6 +106,7 @@ struct ControllerContext {
   std::vector<HandContactPoint> contacts;
   std::string left_hand_frame = "l_palm";
   std::string right_hand_frame = "r_palm";
+  std::string trunk_frame = "chest";      // the upper body's frame (the ID-QP's torso task)
 };
 
 class Controller {

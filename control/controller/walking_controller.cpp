@@ -1,3 +1,4 @@
+#include <limits>
 #include "control/controller/walking_controller.hpp"
 
 #include <cmath>
@@ -7,6 +8,7 @@
 #include "control/controller/cop_guard.hpp"
 #include "control/controller/walking_gain_poses.hpp"
 #include "control/model/configuration.hpp"
+#include "control/hand/arm_reach.hpp"
 #include "control/hand/force_qp1.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
@@ -46,12 +48,41 @@ const char* supportName(SupportState s) {
 
 }  // namespace
 
+namespace {
+
+// a wall point as the force QPs see it: its friction pyramid in the frame (b, t, n), n out of
+// the wall, b horizontal along the wall
+ContactCandidate handContactCandidate(const ControllerContext::HandContactPoint& c, double fn_max) {
+  ContactCandidate cand;
+  cand.p_WC = c.p_W;
+  const Eigen::Vector3d n = c.normal_W;
+  Eigen::Vector3d b = n.cross(Eigen::Vector3d::UnitZ());
+  b = b.norm() > 1e-9 ? b.normalized() : Eigen::Vector3d::UnitX();
+  cand.R_CW.row(0) = b.transpose();
+  cand.R_CW.row(1) = n.cross(b).transpose();
+  cand.R_CW.row(2) = n.transpose();
+  cand.mu = c.friction;
+  cand.fn_max = fn_max;
+  return cand;
+}
+
+}  // namespace
+
 std::shared_ptr<const WalkingDesign> makeWalkingDesign(const ControllerContext& ctx,
                                                        const ParamValues& params) {
   if (ctx.model == nullptr) throw std::invalid_argument("walking_lqr: the context has no model");
   const Model& model = *ctx.model;
   auto d = std::make_shared<WalkingDesign>();
   d->def = walkingControlDef(params, model.nj);
+  if (d->def.arm_posture_weight != d->def.idqp.posture.weight) {
+    // the arms' own posture weight: the joints of each hand's chain to the trunk
+    Eigen::VectorXd w = Eigen::VectorXd::Constant(model.nj, std::numeric_limits<double>::quiet_NaN());
+    for (const std::string* hand : {&ctx.left_hand_frame, &ctx.right_hand_frame}) {
+      if (model.findFrame(*hand) < 0 || model.findFrame(ctx.trunk_frame) < 0) continue;
+      for (int j : makeArmChain(model, *hand, ctx.trunk_frame).joints) w[j] = d->def.arm_posture_weight;
+    }
+    d->def.idqp.posture_joint_weight = w;
+  }
   const ParamValues lqr = stabilizerParams(params, model.nj);
   d->library = designGainLibrary(ctx, LqrCost::Momentum, lqr, walkingGainPoses(ctx, d->def));
   for (const GainSet& set : d->library->sets) d->pd.push_back(pdDiagGains(model, *set.gains));
@@ -178,6 +209,9 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     IdQpFrames frames;
     frames.left_sole = ctx.left_sole_frame;
     frames.right_sole = ctx.right_sole_frame;
+    if (design_->def.idqp.torso.weight > 0.0 || (design_->def.hand_contact && design_->def.hand_torso_weight > 0.0)) {
+      frames.torso = ctx.trunk_frame;
+    }
     if (design_->def.hand_contact && !ctx.contacts.empty()) {
       // the hand on the side of the contacts: their mean point in the start frame's y
       const SolePose2 M = startFrame(plan_->start);
@@ -189,11 +223,21 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
       hand_frame_ = model_.frameIndex(frames.hand);
       hand_candidates_.resize(ctx.contacts.size());
       for (size_t i = 0; i < ctx.contacts.size(); ++i) hand_candidates_[i].p_W = ctx.contacts[i].p_W;
+      for (const ControllerContext::HandContactPoint& c : ctx.contacts) {
+        hand_pyramids_.push_back(handContactCandidate(c, design_->def.hand_max_force));
+      }
+      const int samples = design_->mpc ? design_->mpc->mpc.samples : 1;
+      hand_steps_.resize(static_cast<size_t>(samples));
+      hand_selection_ = makeContactSelection(samples);
     }
     idqp_model_ = std::make_unique<IdQpModel>(makeIdQpModel(model_, frames, ff_.sole[0], ff_.sole[1]));
     validateIdQpDef(design_->def.idqp, *idqp_model_);
     idqp_ws_ = std::make_unique<IdQpWorkspace>(model_, *idqp_model_);
     idqp_refs_ = holdReferences(model_, *idqp_model_, ctx.q_ref);
+    if (idqp_model_->torso_frame >= 0) {
+      // the chest keeps its standing attitude relative to the pelvis' target heading
+      q_BaseTorso_ = baseQuaternion(ctx.q_ref).conjugate() * idqp_refs_.quat_WTorso;
+    }
   }
   Data d(model_);
   preview_ = initialZmpPreviewState(design_->preview, centerOfMass(model_, d, ctx.q_ref).head<2>());
@@ -549,6 +593,7 @@ void WalkingController::stabilize(const Sensors& s, Eigen::VectorXd& tau) {
     // posture; a failed solve hands this tick to the LQR library below
     const int nj = model_.nj;
     idqp_refs_.targets = targets_;
+    if (idqp_model_->torso_frame >= 0) idqp_refs_.quat_WTorso = targets_.quat_WBase * q_BaseTorso_;
     if (hand_side_ >= 0) {
       const Eigen::Vector3d& f = hand_side_ == 0 ? s.left_hand_wall_force_W : s.right_hand_wall_force_W;
       const double along = hand_.contact >= 0 ? f.dot(ctx_.contacts[static_cast<size_t>(hand_.contact)].normal_W) : f.norm();
@@ -762,6 +807,44 @@ void WalkingController::startRecovery(double t_plan, const Eigen::Vector2d& dcm_
   ++recoveries_;
 }
 
+// the MIQP of eqs. 5.19-5.20 (Alg. 1, not in contact): among the candidates the hand reaches as
+// soon as the nearest one (within the same MPC sample: N_D = ceil(t_reach / T) of the nearest),
+// the point whose forces realize the MPC's slack from sample N_D on at the least cost; -1 if
+// none can, or no slack is left by then (the caller then takes the nearest)
+int WalkingController::selectHandContact() {
+  const WalkingDesign& d = *design_;
+  const FootstepMpcResult& r = planner_->result;
+  const double T = planner_->mpc->def.period;
+  const int N = static_cast<int>(r.slack_W.cols());
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const HandCandidate& c : hand_candidates_) {
+    if (c.arm >= 0) nearest = std::min(nearest, c.distance);
+  }
+  if (!std::isfinite(nearest)) return -1;
+  HandPhaseState idle;
+  const int n_d = handSlackFreeSamples(d.def.hand, idle, nearest, T, N);
+  const double z = planner_->mpc->def.com_height;
+  HandDef hd;
+  hd.mass = model_.total_mass;
+  hd.gravity = model_.gravity_W.norm();
+  int n = 0;
+  for (int i = std::max(n_d - 1, 0); i < N; ++i) {
+    if (r.slack_W.col(i).norm() <= 1e-4) continue;  // below a tenth of a millimetre: the penalty's residue
+    HorizonStep& st = hand_steps_[static_cast<size_t>(n++)];
+    st.com.p_WCom = Eigen::Vector3d(r.p_WCom(0, i), r.p_WCom(1, i), z);
+    st.com.a_WCom_xy = hd.gravity / z * (r.p_WCom.col(i) - r.p_WZmp.col(i));
+    st.dZ = r.slack_W.col(i);
+  }
+  if (n == 0) return -1;
+  const auto in_time = [&](int i) {
+    const HandCandidate& c = hand_candidates_[static_cast<size_t>(i)];
+    return c.arm >= 0 && handSlackFreeSamples(d.def.hand, idle, c.distance, T, N) <= n_d;
+  };
+  selectContact(hd, ContactSelectionDef{}, std::span<const HorizonStep>(hand_steps_.data(), static_cast<size_t>(n)),
+                hand_pyramids_, in_time, hand_selection_);
+  return hand_selection_.status == HandStatus::Optimal ? hand_selection_.best : -1;
+}
+
 // thesis Alg. 1 after the MPC: its slack decides, the reach comes from the app's check
 void WalkingController::stepHand(const Sensors& s) {
   const WalkingDesign& d = *design_;
@@ -779,7 +862,9 @@ void WalkingController::stepHand(const Sensors& s) {
   in.hand_force = hand_force_peak_;  // the largest since the last period: a touch between two
                                      // solves counts
   hand_force_peak_ = 0.0;
+  if (hand_.phase == HandPhase::Idle && in.max_slack > d.def.hand.slack_threshold) in.preferred = selectHandContact();
   const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
+  if (ev.reach && in.preferred >= 0 && hand_.contact == in.preferred) ++hand_selected_;
   if (ev.reach) {
     forwardKinematics(model_, data_, s.q);
     hand_p0_ = framePlacement(model_, data_, hand_frame_).translation();
@@ -792,7 +877,6 @@ void WalkingController::stepHand(const Sensors& s) {
   // in contact: the force that shifts the ZMP by the first sample's slack (QP1, eqs. 5.12-5.15)
   hand_f_W_.setZero();
   if (hand_.phase == HandPhase::Contact && d.def.hand_force && planner_->result.status == FootstepMpcStatus::Optimal) {
-    const ControllerContext::HandContactPoint& c = ctx_.contacts[static_cast<size_t>(hand_.contact)];
     const FootstepMpcResult& r = planner_->result;
     HandDef hd;
     hd.mass = model_.total_mass;
@@ -802,17 +886,7 @@ void WalkingController::stepHand(const Sensors& s) {
     const double z = planner_->mpc->def.com_height;
     com.p_WCom.z() = z;
     com.a_WCom_xy = hd.gravity / z * (r.p_WCom.col(0) - r.p_WZmp.col(0));
-    ContactCandidate cand;
-    cand.p_WC = c.p_W;
-    const Eigen::Vector3d n = c.normal_W;
-    Eigen::Vector3d b = n.cross(Eigen::Vector3d::UnitZ());
-    b = b.norm() > 1e-9 ? b.normalized() : Eigen::Vector3d::UnitX();
-    cand.R_CW.row(0) = b.transpose();
-    cand.R_CW.row(1) = n.cross(b).transpose();
-    cand.R_CW.row(2) = n.transpose();
-    cand.mu = c.friction;
-    cand.fn_max = d.def.hand_max_force;
-    const HandForce f = solveQp1(hd, com, r.slack_W.col(0), cand);
+    const HandForce f = solveQp1(hd, com, r.slack_W.col(0), hand_pyramids_[static_cast<size_t>(hand_.contact)]);
     if (f.status == HandStatus::Optimal) hand_f_W_ = f.f_W;
   }
 }
@@ -823,6 +897,8 @@ void WalkingController::handReference(const Sensors& sensors) {
   const double t = sensors.t;
   const bool active = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact;
   idqp_refs_.hand_active = active;
+  idqp_refs_.torso_weight = active && design_->def.hand_torso_weight > 0.0 ? design_->def.hand_torso_weight
+                                                                            : std::numeric_limits<double>::quiet_NaN();
   idqp_refs_.f_WHand.setZero();  // no force once the hand lets go
   if (!active) return;
   const double T = std::max(hand_T_, 1e-3);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "control/controller/controller.hpp"
+#include "control/hand/contact_selection.hpp"
 #include "control/hand/hand_phase.hpp"
 #include "control/controller/foot_guards.hpp"
 #include "control/controller/gain_library.hpp"
@@ -131,6 +132,7 @@ class WalkingController final : public Controller {
   bool readsContactReach() const override { return hand_side_ >= 0; }
   void checkRecovery(const Sensors& s, double t_plan);
   void stepHand(const Sensors& s);
+  int selectHandContact();
   void handReference(const Sensors& s);
   void startRecovery(double t_plan, const Eigen::Vector2d& dcm_W);
   void publish(const Sensors& s);
@@ -173,10 +175,17 @@ class WalkingController final : public Controller {
   int hand_frame_ = -1;
   HandPhaseState hand_;
   std::vector<HandCandidate> hand_candidates_;
+  // the contact selection of eqs. 5.19-5.20 over the reachable candidates when a reach starts:
+  // the candidates' friction pyramids, the MPC samples that ask for slack, the result
+  std::vector<ContactCandidate> hand_pyramids_;
+  std::vector<HorizonStep> hand_steps_;
+  ContactSelection hand_selection_;
+  int hand_selected_ = 0;    // reaches whose point the selection chose (the others: the nearest)
   Eigen::Vector3d hand_p0_ = Eigen::Vector3d::Zero(), hand_goal_ = Eigen::Vector3d::Zero();
   double hand_t0_ = 0.0, hand_T_ = 0.2;
   int hand_contacts_ = 0;    // contacts made
   Eigen::Vector3d hand_f_W_ = Eigen::Vector3d::Zero();  // QP1's force for the slack [N]
+  Eigen::Quaterniond q_BaseTorso_ = Eigen::Quaterniond::Identity();  // the chest in the pelvis, standing
   double hand_force_peak_ = 0.0;  // the wall's largest normal force on the hand since the last period [N]
   // reference
   WholeBodyTargets targets_;

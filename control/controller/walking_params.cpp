@@ -124,6 +124,16 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"idqp_swing_kp", PShape::Scalar, 1, 400.0, 0.0, 1e5, "1/s^2", "ID-QP: swing sole stiffness (kd = 2 sqrt(kp))"},
       {"idqp_base_weight", PShape::Scalar, 1, 1.0, 0.0, 1e6, "-", "ID-QP: weight of the pelvis orientation task"},
       {"idqp_base_kp", PShape::Scalar, 1, 100.0, 0.0, 1e5, "1/s^2", "ID-QP: pelvis orientation stiffness"},
+      {"idqp_torso_weight", PShape::Scalar, 1, 0.0, 0.0, 1e6, "-",
+       "ID-QP: weight of the chest orientation task, upright over the pelvis' heading (0: off; "
+       "beside a wall it keeps the trunk from bending into it, docs/hand.md sec. 10)"},
+      {"idqp_arm_posture_weight", PShape::Scalar, 1, 1e-4, 0.0, 1e6, "-",
+       "ID-QP: the posture weight of the arms' joints (the hands' chains to the trunk); above "
+       "idqp_posture_weight it keeps the arms from swinging in the redundancy (docs/hand.md sec. 10)"},
+      {"hand_torso_weight", PShape::Scalar, 1, 0.0, 0.0, 1e6, "-",
+       "hand: while the hand reaches or pushes, the weight of the chest orientation task (0: "
+       "idqp_torso_weight's; the chest folding towards the wall takes the arm with it)"},
+      {"idqp_torso_kp", PShape::Scalar, 1, 100.0, 0.0, 1e5, "1/s^2", "ID-QP: chest orientation stiffness"},
       {"idqp_posture_weight", PShape::Scalar, 1, 1e-4, 0.0, 1e6, "-",
        "ID-QP: weight of the posture task (the whole-body IK's joint reference)"},
       {"idqp_posture_kp", PShape::Scalar, 1, 25.0, 0.0, 1e5, "1/s^2", "ID-QP: posture stiffness"},
@@ -251,6 +261,9 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.idqp.swing = task("idqp_swing_weight", "idqp_swing_kp");
   d.idqp.base = task("idqp_base_weight", "idqp_base_kp");
   d.idqp.posture = task("idqp_posture_weight", "idqp_posture_kp");
+  d.idqp.torso = task("idqp_torso_weight", "idqp_torso_kp");
+  d.arm_posture_weight = get(p, "idqp_arm_posture_weight");
+  d.hand_torso_weight = get(p, "hand_torso_weight");
   d.idqp.hand = task("idqp_hand_weight", "idqp_hand_kp");
   d.hand_contact = get(p, "hand_contact") >= 0.5;
   d.hand.slack_threshold = get(p, "hand_slack_threshold");

@@ -75,6 +75,7 @@ struct WalkingControlDef {
   double mpc_freeze_before = 0.2;    // [s]
   double mpc_state_feedback = 0.3;
   double mpc_feedback_horizon = 0.6;  // [s]
+  double arm_posture_weight = 1e-4;  // the ID-QP posture weight of the arms' joints [-]
   // the hand on the wall (planner mpc, stabilizer id_qp)
   bool hand_contact = false;
   HandPhaseDef hand;
@@ -82,6 +83,7 @@ struct WalkingControlDef {
   bool hand_force = true;
   double hand_force_gain = 0.0;   // [-]
   double hand_max_force = 150.0;  // [N]
+  double hand_torso_weight = 0.0;  // the ID-QP's chest task while reaching or pushing, 0: none [-]
   // recovery steps from standing (planner mpc)
   int recovery_steps = 0;
   double recovery_dcm_scale = 0.8;   // [-]

@@ -92,6 +92,13 @@ void validateIdQpDef(const IdQpDef& def) {
   finitePositive(def.torsion, "torsion");
   finitePositive(def.effort_fraction, "effort_fraction");
   finiteAtLeast(def.stance_damping, 0.0, "stance_damping");
+  for (Eigen::Index j = 0; j < def.posture_joint_weight.size(); ++j) {
+    const double w = def.posture_joint_weight[j];
+    if (!std::isnan(w) && !(std::isfinite(w) && w >= 0.0)) {
+      throw std::invalid_argument("IdQpDef.posture_joint_weight[" + std::to_string(j) + "] must be >= 0 or NaN, got " +
+                                  std::to_string(w));
+    }
+  }
   try {
     validateContactForceDistributionDef(def.contact);
   } catch (const std::invalid_argument& e) {
@@ -106,6 +113,10 @@ void validateIdQpDef(const IdQpDef& def) {
 
 void validateIdQpDef(const IdQpDef& def, const IdQpModel& idm) {
   validateIdQpDef(def);
+  if (def.posture_joint_weight.size() != 0 && def.posture_joint_weight.size() != idm.nj) {
+    throw std::invalid_argument("id_qp: posture_joint_weight has " + std::to_string(def.posture_joint_weight.size()) +
+                                " entries for " + std::to_string(idm.nj) + " joints");
+  }
   for (int s = 0; s < 2; ++s) {
     const SoleRectangle& r = idm.feet.sole[s];
     const double m = def.contact.margin;
@@ -227,7 +238,9 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
   const bool sizes_ok = q.size() == model.nq && v.size() == nv && refs.q_posture.size() == nj &&
                         refs.v_posture.size() == nj && refs.a_posture.size() == nj &&
                         result.tau.size() == nj && result.qdd.size() == nv && idm.nv == nv;
-  if (!sizes_ok || !q.allFinite() || !v.allFinite() || !refs.f_WHand.allFinite()) {
+  const bool torso_weight_ok =
+      std::isnan(refs.torso_weight) || (std::isfinite(refs.torso_weight) && refs.torso_weight >= 0.0);
+  if (!sizes_ok || !q.allFinite() || !v.allFinite() || !refs.f_WHand.allFinite() || !torso_weight_ok) {
     zeroOutputs(result);
     result.status = IdQpStatus::InvalidInput;
     result.qp_status = QpStatus::InvalidInput;
@@ -282,7 +295,8 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
     ws.task_rhs.segment<3>(kBaseRow) = pd3(def.base, tg.dw_WBase, tg.w_WBase, w_W, e);
     ws.task_weight.segment<3>(kBaseRow).setConstant(def.base.weight);
   }
-  if (idm.torso_frame >= 0 && def.torso.weight > 0.0) {
+  const double torso_weight = std::isnan(refs.torso_weight) ? def.torso.weight : refs.torso_weight;
+  if (idm.torso_frame >= 0 && torso_weight > 0.0) {
     frameJacobian(model, d, idm.torso_frame, ReferenceFrame::LocalWorldAligned, ws.J_frame);
     const Eigen::Matrix3d R = framePlacement(model, d, idm.torso_frame).linear();
     Eigen::Vector3d w;
@@ -292,7 +306,7 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
     const Eigen::Vector3d e = logSO3(refs.quat_WTorso.toRotationMatrix() * R.transpose());
     T.middleRows(kTorsoRow, 3) = ws.J_frame.bottomRows(3);
     ws.task_rhs.segment<3>(kTorsoRow) = pd3(def.torso, refs.dw_WTorso, refs.w_WTorso, w, e) - drift;
-    ws.task_weight.segment<3>(kTorsoRow).setConstant(def.torso.weight);
+    ws.task_weight.segment<3>(kTorsoRow).setConstant(torso_weight);
   }
   if (idm.hand_frame >= 0 && refs.hand_active && def.hand.weight > 0.0) {
     frameJacobian(model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned, ws.J_frame);
@@ -326,10 +340,18 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
   p.H.setZero();
   p.H.topLeftCorner(nv, nv).noalias() = T.transpose() * ws.TW;
   p.H.diagonal().head(nv).array() += def.qdd_regularization;
-  p.H.diagonal().segment(6, nj).array() += def.posture.weight;
   p.g.setZero();
   p.g.head(nv).noalias() -= ws.TW.transpose() * ws.task_rhs;
-  p.g.segment(6, nj) -= def.posture.weight * ws.a_posture;
+  if (def.posture_joint_weight.size() == nj) {
+    for (int j = 0; j < nj; ++j) {
+      const double wj = std::isnan(def.posture_joint_weight[j]) ? def.posture.weight : def.posture_joint_weight[j];
+      p.H(6 + j, 6 + j) += wj;
+      p.g[6 + j] -= wj * ws.a_posture[j];
+    }
+  } else {
+    p.H.diagonal().segment(6, nj).array() += def.posture.weight;
+    p.g.segment(6, nj) -= def.posture.weight * ws.a_posture;
+  }
 
   p.A_eq.setZero();
   p.C_in.setZero();

@@ -41,6 +41,7 @@
 // never prints.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <string>
 
 #include "control/model/data.hpp"
@@ -74,6 +75,10 @@ struct IdQpDef {
                                         // redundancy the other tasks leave (its 31 rows at
                                         // 0.01 cost 13 % of a CoM command on one foot, at
                                         // 1e-4 0.2 %; docs/id_qp.md)
+  // per joint, the posture weight for that joint instead of posture.weight (nj entries, NaN:
+  // posture.weight); empty: posture.weight for every joint. A walking controller holds the
+  // arms with it, which otherwise swing freely in the redundancy (docs/hand.md sec. 10)
+  Eigen::VectorXd posture_joint_weight;
   // regularization: keeps H positive definite; small so that the tasks dominate
   double qdd_regularization = 1e-6;     // weight of |qdd|^2 [-]
   double wrench_regularization = 1e-4;  // weight of each sole's distribution cost, forces in
@@ -133,6 +138,9 @@ struct IdQpReferences {
   Eigen::Quaterniond quat_WTorso = Eigen::Quaterniond::Identity();
   Eigen::Vector3d w_WTorso = Eigen::Vector3d::Zero();   // world axes [rad/s]
   Eigen::Vector3d dw_WTorso = Eigen::Vector3d::Zero();  // [rad/s^2]
+  // the torso task's weight this tick instead of IdQpDef::torso.weight, NaN: the def's (a
+  // walking controller holds the chest upright only while a hand reaches or pushes)
+  double torso_weight = std::numeric_limits<double>::quiet_NaN();
   bool hand_active = false;                             // off by default
   Eigen::Vector3d p_WHand = Eigen::Vector3d::Zero();    // [m]
   Eigen::Vector3d v_WHand = Eigen::Vector3d::Zero();    // [m/s]

@@ -148,6 +148,18 @@ HandReachability::HandReachability(const control::Model& model, const WallDef& w
     im.wall = std::make_unique<fcl::CollisionObjectd>(box, R, wall.p_WCenter);
     im.wall->computeAABB();
   }
+  // an arm body and its nearest ancestor with a shape meet at their joint by construction (the
+  // upper arm's cylinder ends inside the chest's box through the shapeless shoulder links): an
+  // allowed pair in every posture, as adjacent links are in a planner's collision matrix
+  std::set<int> shaped;
+  for (const BodyShape& s : im.shapes) shaped.insert(s.body);
+  for (int a : im.arm_shapes) {
+    int p = model.bodies[static_cast<std::size_t>(im.shapes[static_cast<std::size_t>(a)].body)].parent;
+    while (p >= 0 && shaped.count(p) == 0) p = model.bodies[static_cast<std::size_t>(p)].parent;
+    for (int o : im.other_shapes) {
+      if (im.shapes[static_cast<std::size_t>(o)].body == p) im.allowed.insert({a, o});
+    }
+  }
   im.pose(q_rest);
   for (int a : im.arm_shapes) {
     for (int o : im.other_shapes) {

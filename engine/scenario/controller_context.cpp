@@ -25,6 +25,7 @@ control::ControllerContext controllerContext(const Scenario& scenario) {
     ctx.contacts.push_back({c.p_W, c.normal_W.normalized(), c.friction});
   }
   ctx.left_hand_frame = scenario.world.left_hand_frame;
+  ctx.trunk_frame = scenario.world.trunk_frame;
   ctx.right_hand_frame = scenario.world.right_hand_frame;
   ctx.joint_sensing = scenario.actuation.joint_sensing;
   if (scenario.actuation.torque_loop.source == control::TorqueSource::Hydraulic) {

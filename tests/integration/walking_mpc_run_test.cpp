@@ -190,6 +190,18 @@ TEST(WalkingMpcRun, APushTowardsTheWallSendsTheHandToAReachablePoint) {
   EXPECT_TRUE(reachable_when_chosen);
   EXPECT_TRUE(touched);
   EXPECT_GE(max_force, 5.0);
+  // summary.json's account of it: the reach, and the contact at the chosen point with its force
+  const std::optional<WalkingFigures> w = loop.walkingFigures();
+  ASSERT_TRUE(w.has_value());
+  ASSERT_TRUE(w->hand);
+  EXPECT_GE(w->hand_reaches, 1);
+  ASSERT_GE(w->hand_contacts_made, 1);
+  ASSERT_EQ(static_cast<int>(w->hand_contacts.size()), w->hand_contacts_made);
+  EXPECT_EQ(w->hand_contacts[0].point, chosen);
+  EXPECT_GE(w->hand_contacts[0].peak_force, 5.0);
+  if (w->hand_contacts[0].end >= 0.0) {
+    EXPECT_GT(w->hand_contacts[0].end, w->hand_contacts[0].start);
+  }
 }
 
 TEST(WalkingMpcRun, BadMpcParametersAreScenarioErrorsNamingTheKey) {

@@ -402,6 +402,57 @@ TEST(IdQp, BadInputIsAStatus) {
   EXPECT_EQ(f.ws.failures, 3);
 }
 
+// a per-joint posture weight: NaN entries keep posture.weight (the same solution as without the
+// vector), and a joint weighted harder than the rest follows its posture command more closely
+TEST(IdQp, APerJointPostureWeightHoldsThatJointHarder) {
+  IdQpFixture f;
+  const Eigen::VectorXd q = f.posture("stand_centered");
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(f.model.nv);
+  IdQpReferences refs = holdReferences(f.model, f.idm, q);
+  const int elbow = f.model.jointIndex("l_elbow");
+  refs.q_posture[elbow] -= 0.3;  // bend it: a* = kp (-0.3) [rad/s^2]
+  const double a_star = f.def.posture.kp * -0.3;
+  ASSERT_EQ(solveIdQp(f.model, f.idm, f.def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  const Eigen::VectorXd uniform = f.out.qdd;
+
+  IdQpDef def = f.def;
+  def.posture_joint_weight = Eigen::VectorXd::Constant(f.model.nj, std::nan(""));
+  ASSERT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  EXPECT_LT((f.out.qdd - uniform).norm(), 1e-9);
+
+  def.posture_joint_weight[elbow] = 1.0;
+  ASSERT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  const double held = f.out.qdd[6 + elbow];
+  EXPECT_LT(std::abs(held - a_star), 0.02 * std::abs(a_star)) << "held " << held << ", a* " << a_star;
+  EXPECT_LT(std::abs(held - a_star), std::abs(uniform[6 + elbow] - a_star)) << "uniform " << uniform[6 + elbow];
+  EXPECT_LT(dynamicsResidual(f.model, f.idm, q, v, f.out), 1e-8);
+}
+
+// the references' torso weight stands in for the def's this tick (a walking controller holds
+// the chest only while a hand reaches): with the def's weight 0 the task is off, with the
+// references' 10 it holds the chest against a posture that would turn it; a negative weight is
+// bad input
+TEST(IdQp, TheReferencesTorsoWeightOverridesTheDefs) {
+  IdQpFixture f;
+  IdQpDef def = f.def;
+  def.torso.weight = 0.0;
+  const Eigen::VectorXd q = f.posture("stand_centered");
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(f.model.nv);
+  IdQpReferences refs = holdReferences(f.model, f.idm, q);
+  refs.q_posture[f.model.jointIndex("torso_aa")] += 0.3;  // the posture would roll the chest
+  def.posture.weight = 1.0;
+  ASSERT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  const double free_roll = std::abs(f.out.qdd[6 + f.model.jointIndex("torso_aa")]);
+  EXPECT_EQ(f.out.residual.torso, 0.0);  // off
+  refs.torso_weight = 10.0;
+  ASSERT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  const double held_roll = std::abs(f.out.qdd[6 + f.model.jointIndex("torso_aa")]);
+  EXPECT_GT(f.out.residual.torso, 0.0);  // on, against the posture
+  EXPECT_LT(held_roll, 0.2 * free_roll) << "free " << free_roll << ", held " << held_roll;
+  refs.torso_weight = -1.0;
+  EXPECT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::InvalidInput);
+}
+
 TEST(IdQp, BadDefValuesThrowNamingTheField) {
   IdQpFixture f;
   const std::vector<std::pair<std::string, std::function<void(IdQpDef&)>>> cases = {
@@ -422,6 +473,8 @@ TEST(IdQp, BadDefValuesThrowNamingTheField) {
       {"cop_length", [](IdQpDef& d) { d.contact.cop_length = 0.0; }},
       {"qp", [](IdQpDef& d) { d.qp.feasibility_tol = -1.0; }},
       {"margin", [](IdQpDef& d) { d.contact.margin = 0.06; }},  // wider than half the sole
+      {"posture_joint_weight", [](IdQpDef& d) { d.posture_joint_weight = Eigen::VectorXd::Constant(3, 1.0); }},
+      {"posture_joint_weight[0]", [](IdQpDef& d) { d.posture_joint_weight = Eigen::VectorXd::Constant(31, -1.0); }},
   };
   EXPECT_NO_THROW(validateIdQpDef(f.def, f.idm));
   for (const auto& [field, spoil] : cases) {

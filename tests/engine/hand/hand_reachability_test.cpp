@@ -117,6 +117,32 @@ TEST(HandReachability, TheOtherArmAndTheWallAreObstacles) {
   EXPECT_EQ(left.collides(inside.q), ReachVerdict::WallCollision);
 }
 
+// the upper arm's cylinder ends inside the chest's box through the shapeless shoulder links: an
+// adjacent pair, allowed in every posture (before, the arm held against the side and swung
+// forward or back 0.6 rad counted as a self collision, and so did reaches from there)
+TEST(HandReachability, TheUpperArmAndTheChestMeetAtTheShoulderInEveryPose) {
+  Fixture f;
+  f.wall.enabled = false;
+  HandReachability left = f.checker("l_palm");
+  const int fe = f.model.nq - f.model.nj + f.model.jointIndex("l_shoulder_fe");
+  const int aa = f.model.nq - f.model.nj + f.model.jointIndex("l_shoulder_aa");
+  const int elbow = f.model.nq - f.model.nj + f.model.jointIndex("l_elbow");
+  for (double swing : {-0.8, -0.6, 0.6}) {
+    Eigen::VectorXd q = f.q0;
+    q[fe] = swing;
+    q[aa] = -0.1;  // its lower limit: the upper arm against the chest's side
+    q[elbow] = 0.0;
+    EXPECT_EQ(left.collides(q), ReachVerdict::Reachable) << "swing " << swing << " rad";
+  }
+  // the forearm is no such neighbour: the arm hanging straight against the side puts it into
+  // the hip, a collision still
+  Eigen::VectorXd q = f.q0;
+  q[fe] = 0.0;
+  q[aa] = -0.1;
+  q[elbow] = 0.0;
+  EXPECT_EQ(left.collides(q), ReachVerdict::SelfCollision);
+}
+
 TEST(HandReachability, BadDefsNameTheirField) {
   HandReachDef def;
   def.path_samples = 0;

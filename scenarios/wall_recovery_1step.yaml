@@ -1,0 +1,38 @@
+# Thesis sec. 5.4.2 / Fig. 5.6, "1-step recovery": walking in place beside the wall under the
+# footstep MPC and the whole-body ID-QP with the hand on, the wall's face at y = 0.72 m. The
+# soles keep wall_clearance 0.5 m from the face, the distance at which this robot's upper body
+# stays off the wall unless an arm reaches out (the thesis' 0.35 m is its own robot's), so the
+# feet can make one widest step of the left foot (the MPC reach, 0.12 m) to the clearance before they meet it. The push comes 0.4 s before the double support
+# after the fourth step, towards the wall. docs/hand.md sec. 10 has the figure and the command
+# (tools/hand_experiments.py --only fig56) that measures every distance and time, hand on and off.
+description: Walking in place, the wall 0.72 m away (1-step recovery), pushed towards it
+robot:
+  urdf: ../assets/humanoid/humanoid.urdf
+  posture: stand_centered
+world:
+  wall:
+    position: [0.0, 0.77, 1.0]   # its face at y = 0.72 m
+  contact_points:
+    grid: {along: [-0.4, 0.4, 5], height: [0.7, 1.3, 4], friction: 0.8}
+duration: 11.0
+gait:
+  pattern: in_place
+  steps: 8
+  single_support: 1.0
+  double_support: 0.1
+  start: 0.5
+  wall_clearance: 0.5
+pushes:
+  - name: towards_the_wall
+    link: chest
+    point: [0.0, 0.0, 0.2]
+    direction: [0.0, 1.0, 0.0]
+    start: 5.4
+    profile: constant
+    force: 200                   # [N] for 0.1 s: 20 N s
+    duration: 0.1
+controller:
+  type: walking_lqr
+  planner: mpc
+  stabilizer: id_qp
+  hand_contact: on
