@@ -14,6 +14,7 @@
 
 #include "control/hand/hand_benchmark.hpp"
 #include "engine/log/atomic_file.hpp"
+#include "engine/log/output_path.hpp"
 
 namespace pushsim::app {
 namespace {
@@ -100,13 +101,8 @@ int runBenchHand(const BenchHandArgs& args) {
   def.slack_max = args.slack_max;
   def.normal_max_tilt = args.max_tilt_deg * 3.141592653589793 / 180.0;
   control::validateHandBenchmarkDef(def);  // std::invalid_argument -> exit 2
-  if (!args.csv.empty()) {
-    // fail before a long run, not after it
-    const std::filesystem::path folder = std::filesystem::path(args.csv).parent_path();
-    if (!folder.empty() && !std::filesystem::is_directory(folder)) {
-      throw std::invalid_argument("--csv: folder '" + folder.string() + "' does not exist");
-    }
-  }
+  // fail before a long run, not after it
+  if (!args.csv.empty()) engine::prepareOutputFile(args.csv, "--csv");
 
   const auto t0 = std::chrono::steady_clock::now();
   const control::HandBenchmarkResult r = control::runHandBenchmark(def, args.threads);

@@ -15,6 +15,7 @@
 #include "control/controller/walking_controller.hpp"
 #include "engine/log/atomic_file.hpp"
 #include "engine/log/csv_writer.hpp"
+#include "engine/log/output_path.hpp"
 #include "engine/log/plot_png.hpp"
 #include "engine/scenario/controller_context.hpp"
 #include "engine/scenario/scenario_loader.hpp"
@@ -223,6 +224,8 @@ void writeWalkingGainLibrary(const engine::Scenario& s, const std::filesystem::p
 
 void runGainsCommand(const GainsArgs& args) {
   const engine::Scenario s = engine::loadScenario(args.scenario);
+  // before the designs, which take seconds (the walking library: minutes)
+  engine::prepareOutputFolder(args.out, "--out");
   const control::Model& model = *s.model;
   std::string type = args.controller;
   if (type.empty()) {

@@ -17,6 +17,7 @@
 #include "control/model/momentum.hpp"
 #include "engine/log/atomic_file.hpp"
 #include "engine/log/csv_writer.hpp"
+#include "engine/log/output_path.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
 namespace pushsim::app {
@@ -297,12 +298,9 @@ void runMaxPushCommand(const MaxPushArgs& args) {
     }
   }
   if (args.point.size() != 3) throw std::invalid_argument("--point: expected three numbers x,y,z");
-  for (const std::string& file : {args.out, args.trials_out}) {
-    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
-    if (!file.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
-      throw std::invalid_argument("output folder '" + folder.string() + "' does not exist");
-    }
-  }
+  // checked before the trials, which take minutes
+  if (!args.out.empty()) engine::prepareOutputFile(args.out, "--out");
+  if (!args.trials_out.empty()) engine::prepareOutputFile(args.trials_out, "--trials");
   MaxPushDef def = args.def;
   def.point_L = Eigen::Vector3d(args.point[0], args.point[1], args.point[2]);
   const std::string controller = def.controller.empty() ? scenario.controller.type : def.controller;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/log/output_path.hpp"
 #include "engine/log/plot_png.hpp"
 
 namespace pushsim::app {
@@ -132,6 +133,7 @@ void runPlotCommand(const PlotArgs& args) {
     throw std::invalid_argument("--height: must be in 150..8000 px");
   }
   if (!(args.from < args.to)) throw std::invalid_argument("--from must be below --to");
+  engine::prepareOutputFile(args.out, "--out");
   const Table t = readTable(args.csv);
   const int xc = t.column(args.x, args.csv);
   const std::vector<double>& xs = t.values[static_cast<std::size_t>(xc)];

@@ -10,7 +10,7 @@
 #include "app/cli/video_options.hpp"
 #include "app/runner/frame_recorder.hpp"
 #include "app/runner/headless_run.hpp"
-#include "engine/log/atomic_file.hpp"
+#include "engine/log/output_path.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
 namespace pushsim::app {
@@ -24,15 +24,13 @@ struct RunArgs {
 };
 
 int runCommand(const RunArgs& args) {
-  if (args.out.empty()) throw std::invalid_argument("--out: an output folder is required, got an empty path");
+  const engine::Scenario scenario = engine::loadScenario(args.scenario);
   // every output is checked before the simulation starts, not found bad after it
   const std::filesystem::path out(args.out);
-  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
-    throw std::invalid_argument("--out: '" + args.out + "' exists and is not a folder");
-  }
-  for (const char* name : {"log.csv", "summary.json", "footsteps.csv"}) engine::requireReplaceableOutput(out / name);
-  if (!args.video.video.empty()) engine::requireReplaceableOutput(args.video.video);
-  const engine::Scenario scenario = engine::loadScenario(args.scenario);
+  engine::prepareOutputFolder(out, "--out");
+  for (const char* name : {"log.csv", "summary.json", "footsteps.csv"}) engine::prepareOutputFile(out / name, "--out");
+  if (!args.video.video.empty()) engine::prepareOutputFile(args.video.video, "--video");
+  if (!args.video.frames.empty()) engine::prepareOutputFolder(args.video.frames, "--frames");
   SimLoop loop(scenario);
   RunOptions options;
   options.out_dir = args.out;

@@ -7,6 +7,7 @@
 
 #include "app/cli/video_options.hpp"
 #include "app/runner/frame_recorder.hpp"
+#include "engine/log/output_path.hpp"
 #include "engine/render/image.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
@@ -28,6 +29,8 @@ void screenshot(const ScreenshotArgs& args) {
     throw engine::ScenarioError("--at " + std::to_string(args.at) + " s is after the end of " +
                                 args.scenario + " (" + std::to_string(scenario.duration) + " s)");
   }
+  // checked before the simulation, which may run for minutes to reach --at
+  engine::prepareOutputFile(args.out, "--out");
   SimLoop loop(scenario);
   loop.enableContactReach();
   const long ticks = std::lround(args.at / scenario.world.dt);

@@ -12,6 +12,7 @@
 #include "control/actuator/torque_loop_response.hpp"
 #include "control/actuator/torque_tracking.hpp"
 #include "engine/log/csv_writer.hpp"
+#include "engine/log/output_path.hpp"
 #include "engine/log/plot_png.hpp"
 
 namespace pushsim::app {
@@ -37,14 +38,6 @@ struct LoopRun {
   control::TorqueTrackingResult result;
   double bandwidth = 0.0;  // locked-joint -3 dB bandwidth [Hz]
 };
-
-void checkFolder(const std::string& file, const char* option) {
-  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
-  if (!folder.empty() && !std::filesystem::is_directory(folder)) {
-    throw std::invalid_argument(std::string(option) + ": folder '" + folder.string() +
-                                "' does not exist");
-  }
-}
 
 engine::LinePlotDef panelFor(const LoopRun& run, const control::TorqueTrackingDef& def) {
   // the last three periods of the measurement window, in steady state
@@ -77,8 +70,8 @@ engine::LinePlotDef panelFor(const LoopRun& run, const control::TorqueTrackingDe
 }
 
 void runTorqueTrackingCommand(const TorqueTrackingArgs& args) {
-  checkFolder(args.out, "--out");
-  if (!args.csv.empty()) checkFolder(args.csv, "--csv");
+  engine::prepareOutputFile(args.out, "--out");
+  if (!args.csv.empty()) engine::prepareOutputFile(args.csv, "--csv");
   control::TorqueTrackingDef def;
   def.frequency = args.frequency;
   def.amplitude = args.amplitude;

@@ -7,9 +7,7 @@
 #include <stdexcept>
 
 namespace pushsim::engine {
-namespace {
-
-std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
+std::filesystem::path atomicTemporaryPath(const std::filesystem::path& path) {
   // the pid keeps two concurrent runs (e.g. maxpush trials) from sharing a temporary
   std::string name = ".";  // appended piecewise: GCC 12 warns falsely on operator+ chains
   name += path.filename().string();
@@ -17,6 +15,8 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
   name += std::to_string(::getpid());
   return path.parent_path() / name;
 }
+
+namespace {
 
 [[noreturn]] void fail(const std::string& what, const std::filesystem::path& path) {
   throw std::runtime_error(what + " '" + path.string() + "': " + std::strerror(errno));
@@ -34,7 +34,7 @@ void requireReplaceableOutput(const std::filesystem::path& path) {
 }
 
 AtomicFile::AtomicFile(std::filesystem::path path)
-    : path_(std::move(path)), tmp_path_(temporaryPathFor(path_)) {
+    : path_(std::move(path)), tmp_path_(atomicTemporaryPath(path_)) {
   requireReplaceableOutput(path_);
   file_ = std::fopen(tmp_path_.c_str(), "wb");
   if (file_ == nullptr) fail("cannot create output file", path_);

@@ -12,6 +12,10 @@ namespace pushsim::engine {
 /// @throws std::invalid_argument naming the path.
 void requireReplaceableOutput(const std::filesystem::path& path);
 
+/// The hidden name in the same folder under which an atomic output is written before the
+/// rename: ".NAME.tmp.PID".
+std::filesystem::path atomicTemporaryPath(const std::filesystem::path& path);
+
 /// Writes `contents` to `path` through a temporary file in the same folder, then renames it
 /// over `path` (rename is atomic on POSIX file systems).
 /// @throws std::runtime_error naming the path when the folder is not writable.

@@ -49,12 +49,8 @@ FfmpegVideoSink::FfmpegVideoSink(std::filesystem::path output, const FfmpegVideo
     throw std::runtime_error("cannot write video '" + output_.string() + "': folder '" +
                              folder.string() + "' does not exist");
   }
-  // the pid keeps concurrent runs apart; the name stays hidden until the rename
-  std::string hidden_name = ".";
-  hidden_name += output_.filename().string();
-  hidden_name += ".tmp.";
-  hidden_name += std::to_string(::getpid());
-  temporary_ = folder / hidden_name;
+  // the name of an atomic file's temporary, which the command checked before the run
+  temporary_ = atomicTemporaryPath(folder / output_.filename());
 
   // a socket instead of a pipe: send(MSG_NOSIGNAL) reports a dead ffmpeg as EPIPE instead of
   // killing this process with SIGPIPE, without touching process-wide signal handling

@@ -1,6 +1,8 @@
 // The pushsim executable as a user meets it: exit codes, messages and output files.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -345,6 +347,60 @@ TEST(Cli, OutputsOverSpecialFilesAreRefusedBeforeTheRun) {
   o = runPushsim("screenshot " + stand + " --at 0 --out " + fifo.string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+}
+
+// every output path that cannot be written is bad input naming the path and its option,
+// found before the simulation starts (issue 18: under a file, in /proc or too long it was an
+// "internal failure" at the start or after the whole run; --video onto a folder ended with
+// "...: Success")
+TEST(Cli, UnwritableOutputPathsAreBadInputNamedWithTheirOption) {
+  TempDir dir;
+  const std::string stand = sourcePath("scenarios/stand.yaml");
+  const std::string file = dir.write("file.txt", "a file\n");
+  const std::string long_name = (dir.path() / std::string(300, 'a')).string();
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"run " + stand + " --out " + file + "/out", "--out: '" + file + "/out' cannot be made as a folder"},
+      {"run " + stand + " --out /proc/pushsim_out", "--out: '/proc/pushsim_out' cannot be made as a folder"},
+      {"run " + stand + " --out " + long_name, "--out: '" + long_name + "' cannot be made as a folder"},
+      {"run " + stand + " --out " + (dir.path() / "a").string() + " --video " + dir.path().string(),
+       "--video: output '" + dir.path().string() + "' exists and is a folder"},
+      {"run " + stand + " --out " + (dir.path() / "b").string() + " --frames " + file,
+       "--frames: '" + file + "' exists and is not a folder"},
+      {"screenshot " + stand + " --at 10 --out /proc/shot.png", "--out: '/proc/shot.png' cannot be written"},
+      {"maxpush " + stand + " --dir x --out /proc/max.csv", "--out: '/proc/max.csv' cannot be written"},
+      {"maxpush " + stand + " --dir x --trials " + file + "/t.csv", "--trials: '" + file + "' (the folder of 't.csv') exists and is not a folder"},
+      {"gains " + sourcePath("scenarios/lqr_stand.yaml") + " --out " + file, "--out: '" + file + "' exists and is not a folder"},
+  };
+  for (const Case& c : cases) {
+    const Outcome o = runPushsim(c.args);
+    EXPECT_EQ(o.exit_code, 2) << c.args << "\n" << o.output;
+    EXPECT_NE(o.output.find(c.message), std::string::npos) << c.args << "\n" << o.output;
+    EXPECT_EQ(o.output.find("internal failure"), std::string::npos) << c.args << "\n" << o.output;
+  }
+  EXPECT_EQ(readFile(file), "a file\n");
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "a" / "log.csv"));
+}
+
+// a device node as the output is refused and stays a device (issue 18: run as root,
+// screenshot --out replaced a character device with a PNG); mknod needs root
+TEST(Cli, ACharacterDeviceAsOutputIsNeverReplaced) {
+  if (::geteuid() != 0) GTEST_SKIP() << "making a device node needs root";
+  TempDir dir;
+  const std::filesystem::path device = dir.path() / "null.png";
+  ASSERT_EQ(::mknod(device.c_str(), S_IFCHR | 0600, ::makedev(1, 3)), 0);
+  const std::string stand = sourcePath("scenarios/stand.yaml");
+  Outcome o = runPushsim("screenshot " + stand + " --at 0 --out " + device.string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("--out: output '" + device.string() + "' exists and is not a regular file"), std::string::npos)
+      << o.output;
+  o = runPushsim("run " + stand + " --out " + (dir.path() / "out").string() + " --video " + device.string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("--video: output '" + device.string() + "' exists and is not a regular file"), std::string::npos)
+      << o.output;
+  EXPECT_TRUE(std::filesystem::is_character_file(device));
 }
 
 }  // namespace
