@@ -146,8 +146,9 @@ void writeOneFootGains(const std::filesystem::path& out, const std::string& type
     shifted.motions.clear();
     const std::shared_ptr<const control::LqrGains> pose = control::computeLqrGains(shifted, cost, params);
     if (pose->status != control::LqrStatus::Ok) {
-      throw std::runtime_error("the double-support design at the " + side + " one-foot posture failed (" +
-                               std::string(control::toString(pose->status)) + "): " + pose->message);
+      throw std::invalid_argument(s.path + ": controller: the double-support design at the " + side +
+                                  " one-foot posture failed (" + control::toString(pose->status) +
+                                  "): " + pose->message);
     }
     std::printf("%s stance (one-foot recovery): ||K|| = %.0f; Frobenius distance to the "
                 "double-support K: %.0f; double-support K at the same posture shifted %.3f m "
@@ -245,12 +246,12 @@ void runGainsCommand(const GainsArgs& args) {
   const control::ControllerContext ctx = engine::controllerContext(s);
   const control::ParamValues params = paramsFor(s, type);
   const std::shared_ptr<const control::LqrGains> gains = control::computeLqrGains(ctx, cost, params);
+  // as in run and maxpush, a design the scenario's parameters cannot give is bad input
   if (gains->status != control::LqrStatus::Ok) {
-    throw std::runtime_error("the LQR design failed (" + std::string(control::toString(gains->status)) +
-                             "): " + gains->message);
+    throw std::invalid_argument(s.path + ": controller: the " + type + " LQR design failed (" +
+                                control::toString(gains->status) + "): " + gains->message);
   }
   const std::filesystem::path out(args.out);
-  std::filesystem::create_directories(out);
   const int nv = model.nv;
   const std::string support = s.left_support && s.right_support ? "double support"
                               : s.left_support                  ? "left support"

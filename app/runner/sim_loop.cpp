@@ -59,7 +59,12 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   if (type == nullptr) {
     throw std::invalid_argument("unknown controller '" + scenario_.controller.type + "'");
   }
-  controller_ = type->make(ctx, scenario_.controller.params);
+  try {
+    controller_ = type->make(ctx, scenario_.controller.params);
+  } catch (const std::invalid_argument& e) {
+    // a design the scenario's parameters cannot give (an LQR that fails): name the file
+    throw std::invalid_argument(scenario_.path + ": controller: " + e.what());
+  }
   params_ = scenario_.controller.params;
   gait_ = scenario_.gait;
 

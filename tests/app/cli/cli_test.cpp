@@ -403,5 +403,20 @@ TEST(Cli, ACharacterDeviceAsOutputIsNeverReplaced) {
   EXPECT_TRUE(std::filesystem::is_character_file(device));
 }
 
+// a controller design that fails is bad input naming the scenario, in gains as in run
+// (issue 18: gains said "internal failure", exit 1)
+TEST(Cli, AFailedDesignIsBadInputInEveryCommand) {
+  TempDir dir;
+  // sampled every 50 ms, the LQR's closed loop is unstable
+  const std::string yaml = dir.write("slow.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                                                      "\nworld:\n  dt: 0.05\ncontroller:\n  type: lqr_momentum\n");
+  for (const std::string command : {"gains", "run"}) {
+    const Outcome o = runPushsim(command + " " + yaml + " --out " + (dir.path() / command).string());
+    EXPECT_EQ(o.exit_code, 2) << command << "\n" << o.output;
+    EXPECT_NE(o.output.find("slow.yaml: controller: "), std::string::npos) << command << "\n" << o.output;
+    EXPECT_NE(o.output.find("LQR design failed (sampled_unstable)"), std::string::npos) << command << "\n" << o.output;
+  }
+}
+
 }  // namespace
 }  // namespace pushsim
