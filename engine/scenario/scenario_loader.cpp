@@ -81,7 +81,14 @@ class Loader {
                               "' does not walk: a gait needs controller.type walking_lqr");
     }
     if (root.has("events")) {
-      for (const YamlNode& e : root.child("events").items()) s.events.push_back(loadEvent(e, s));
+      // the values in force are carried from event to event: recomputed from every earlier
+      // event, loading was quadratic (10,000 events took 12 s)
+      InForce in_force{s.controller.params, s.actuation.params};
+      for (const YamlNode& e : root.child("events").items()) {
+        s.events.push_back(loadEvent(e, s, in_force));
+        if (!s.events.back().params.empty()) in_force.controller = s.events.back().params;
+        if (!s.events.back().actuation.empty()) in_force.actuation = s.events.back().actuation;
+      }
     }
     if (root.has("fall")) loadFall(root.child("fall"), s.fall);
     if (root.has("output")) loadOutput(root.child("output"), s.output);
@@ -459,8 +466,14 @@ class Loader {
     if (spec.integer && x != std::round(x)) node.fail("must be a whole number, got " + std::to_string(x));
   }
 
+  // the controller and actuation parameters in force before an event
+  struct InForce {
+    control::ParamValues controller;
+    control::ParamValues actuation;
+  };
+
   // an event lists only the parameters it changes; the rest keep the values in force before it
-  ControllerEvent loadEvent(const YamlNode& e, const Scenario& s) {
+  ControllerEvent loadEvent(const YamlNode& e, const Scenario& s, const InForce& in_force) {
     e.expectMap({"t", "controller", "actuation", "gait", "stop_walking"});
     ControllerEvent event;
     event.t = e.child("t").asDouble();
@@ -483,13 +496,8 @@ class Loader {
       event.stop_walking = e.child("stop_walking").asBool();
       if (!event.stop_walking) e.child("stop_walking").fail("is true or left out");
     }
-    // the values in force before this event
-    control::ParamValues controller = s.controller.params;
-    control::ParamValues actuation = s.actuation.params;
-    for (const ControllerEvent& prior : s.events) {
-      if (!prior.params.empty()) controller = prior.params;
-      if (!prior.actuation.empty()) actuation = prior.actuation;
-    }
+    const control::ParamValues& controller = in_force.controller;
+    const control::ParamValues& actuation = in_force.actuation;
     if (e.has("controller")) {
       const control::ControllerType* type = control::findControllerType(s.controller.type);
       event.params = overrideParams(e.child("controller"), type->params(), controller, s);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 
 #include <sys/stat.h>
@@ -327,6 +328,30 @@ TEST(ScenarioLoader, InputsMustBeRegularFiles) {
                                              (dir.path() / "push.csv").string() + "}\n");
   EXPECT_NE(msg.find("pushes[0].file: '" + (dir.path() / "push.csv").string() + "' is a folder, not a file"),
             std::string::npos) << msg;
+}
+
+// the values in force before an event are carried along, not recomputed from every earlier
+// event: 10,000 events took 12 s to load (issue 18; these 39 s), well under a second now
+TEST(ScenarioLoader, ManyEventsLoadInLinearTime) {
+  TempDir dir;
+  std::string yaml = robotBlock() + "duration: 20\nevents:\n";
+  for (int i = 0; i < 10000; ++i) {
+    const std::string t = std::to_string(i * 1e-3);
+    yaml += i % 2 == 0 ? "  - {t: " + t + ", controller: {kp: {l_knee: " + std::to_string(100 + i % 50) + "}}}\n"
+                       : "  - {t: " + t + ", controller: {kp: {r_knee: " + std::to_string(200 + i % 50) +
+                             "}}, actuation: {cutoff: " + std::to_string(10 + i % 5) + "}}\n";
+  }
+  const std::string path = dir.write("events.yaml", yaml);
+  const auto start = std::chrono::steady_clock::now();
+  const Scenario s = loadScenario(path);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(s.events.size(), 10000u);
+  // the last event keeps what the one before it set
+  const ControllerEvent& last = s.events.back();
+  EXPECT_DOUBLE_EQ(last.params.at("kp")[s.model->findJoint("l_knee")], 100.0 + 9998 % 50);
+  EXPECT_DOUBLE_EQ(last.params.at("kp")[s.model->findJoint("r_knee")], 200.0 + 9999 % 50);
+  EXPECT_DOUBLE_EQ(last.actuation.at("cutoff")[0], 10.0 + 9999 % 5);
+  EXPECT_LT(seconds, 5.0);
 }
 
 }  // namespace
