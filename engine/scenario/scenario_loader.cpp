@@ -23,6 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr std::size_t kMaxContactPoints = 10000;
+
 // FNV-1a over the bytes of every file the scenario reads
 class ContentHash {
  public:
@@ -308,7 +310,16 @@ class Loader {
       }
     }
     if (c.has("points")) {
-      for (const YamlNode& p : c.child("points").items()) {
+      const YamlNode points = c.child("points");
+      // as many as the largest grid (100 x 100): the hand's reach check looks at every point
+      // each tick, so a list without end would make every tick without end
+      const std::size_t count = points.isSequence() ? points.raw().size() : 0;
+      if (def.contact_points.size() + count > kMaxContactPoints) {
+        points.fail(std::to_string(count) + " points" +
+                    (def.contact_points.empty() ? "" : " and " + std::to_string(def.contact_points.size()) + " from the grid") +
+                    ": at most " + std::to_string(kMaxContactPoints) + " contact points in all");
+      }
+      for (const YamlNode& p : points.items()) {
         p.expectMap({"position", "normal", "friction"});
         ContactPointDef point;
         point.p_W = p.child("position").asVector3();

@@ -354,5 +354,22 @@ TEST(ScenarioLoader, ManyEventsLoadInLinearTime) {
   EXPECT_LT(seconds, 5.0);
 }
 
+// a list of contact points is capped as the grid is (issue 18: it had no cap), counting both
+TEST(ScenarioLoader, ContactPointsAreCapped) {
+  TempDir dir;
+  std::string points;
+  for (int i = 0; i < 10001; ++i) points += "      - {position: [0, 0.6, 1], normal: [0, -1, 0]}\n";
+  std::string msg = loadError(dir, robotBlock() + "world:\n  contact_points:\n    points:\n" + points);
+  EXPECT_NE(msg.find("s.yaml:6:7: world.contact_points.points: 10001 points: at most 10000 contact points in all"),
+            std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "world:\n  contact_points:\n    grid: {along: [-0.4, 0.4, 100], height: [0.7, 1.3, 100]}\n"
+                                      "    points:\n      - {position: [0, 0.6, 1], normal: [0, -1, 0]}\n");
+  EXPECT_NE(msg.find("world.contact_points.points: 1 points and 10000 from the grid: at most 10000"), std::string::npos)
+      << msg;
+  const Scenario s = loadScenario(dir.write("ok.yaml", robotBlock() + "world:\n  contact_points:\n    points:\n" +
+                                                           points.substr(points.find('\n') + 1)));
+  EXPECT_EQ(s.world.contact_points.size(), 10000u);
+}
+
 }  // namespace
 }  // namespace pushsim::engine
