@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "engine/scenario/input_file.hpp"
 
 namespace pushsim::engine {
@@ -26,10 +28,29 @@ std::string typeName(const YAML::Node& n) {
   }
 }
 
+// "line:col" of the file's last character, where a quoted text left open ends
+std::string endOfText(const std::string& text) {
+  int line = 1, col = 0;
+  for (std::size_t i = 0; i + 1 < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 0;
+    } else {
+      ++col;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(col + 1);
+}
+
 }  // namespace
 
 YamlNode YamlNode::loadFile(const std::string& file) {
-  const std::string text = readInputFile(file, "YAML file", 16u << 20);
+  std::string text = readInputFile(file, "YAML file", 16u << 20);
+  const std::size_t size = text.size();
+  // yaml-cpp 0.7 ends a quoted text left open at the end of the file without an error when
+  // a line break comes last ('name: "abc' and a newline loads as "abc "); an empty comment
+  // after the last line break changes no valid file and makes it report the open quote
+  text += text.empty() || text.back() == '\n' ? "#" : "\n#";
   try {
     // every document is parsed, so that a malformed one after the first is found, and more
     // than one is an error: YAML::Load would read the first and ignore the rest
@@ -43,8 +64,18 @@ YamlNode YamlNode::loadFile(const std::string& file) {
     }
     return YamlNode(documents.empty() ? YAML::Node() : documents[0], file, "");
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
-                        std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
+    // an error at the end is placed at the file's end, not in the comment added to it
+    const std::string where = e.mark.pos >= static_cast<int>(size)
+                                  ? endOfText(text.substr(0, size))
+                                  : std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    std::string why = e.msg;
+    if (e.msg == YAML::ErrorMsg::EOF_IN_SCALAR) {
+      why += " (the file ends inside a quoted text: a closing quote is missing)";
+    } else if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&e)) {
+      // yaml-cpp's own message for its depth limit is "bad file"
+      why = "nested too deeply (" + std::to_string(deep->depth()) + " levels of lists or maps)";
+    }
+    throw ScenarioError(file + ":" + where + ": malformed YAML: " + why);
   }
 }
 

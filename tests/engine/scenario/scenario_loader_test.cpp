@@ -297,7 +297,7 @@ TEST(ScenarioLoader, DuplicateAndNonScalarKeysAreErrors) {
 
 // one scenario is one YAML document: a second one is an error even when well-formed, and a
 // malformed one after the first is reported (issue 18)
-TEST(ScenarioLoader, TrailingDocumentsAndOpenQuotesAreErrors) {
+TEST(ScenarioLoader, TrailingDocumentsAreErrors) {
   TempDir dir;
   std::string msg = loadError(dir, robotBlock() + "---\nduration: 3\n");
   EXPECT_NE(msg.find("s.yaml:4:1: the file holds 2 YAML documents"), std::string::npos) << msg;
@@ -328,6 +328,29 @@ TEST(ScenarioLoader, InputsMustBeRegularFiles) {
                                              (dir.path() / "push.csv").string() + "}\n");
   EXPECT_NE(msg.find("pushes[0].file: '" + (dir.path() / "push.csv").string() + "' is a folder, not a file"),
             std::string::npos) << msg;
+}
+
+// yaml-cpp loaded 'name: "abc' and a line break as "abc " (issue 18); a quote left open runs to
+// the end of the file, wherever it was opened, and is reported there
+TEST(ScenarioLoader, AQuoteLeftOpenIsAnError) {
+  TempDir dir;
+  std::string msg = loadError(dir, robotBlock() + "name: \"abc\n");
+  EXPECT_NE(msg.find("s.yaml:3:11: malformed YAML"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("a closing quote is missing"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "name: 'abc\nduration: 3\n\n");
+  EXPECT_NE(msg.find("a closing quote is missing"), std::string::npos) << msg;
+  // closed quotes and a block scalar that keeps its trailing line breaks load as written
+  const Scenario s = loadScenario(dir.write("ok.yaml", robotBlock() + "name: \"abc\"\ndescription: |+\n  x\n\n"));
+  EXPECT_EQ(s.name, "abc");
+  EXPECT_EQ(s.description, "x\n\n");
+}
+
+// yaml-cpp's own message for its nesting limit is "bad file" (issue 18)
+TEST(ScenarioLoader, DeepNestingSaysSo) {
+  TempDir dir;
+  const std::string msg = loadError(dir, robotBlock() + "description: " + std::string(600, '[') + std::string(600, ']') + "\n");
+  EXPECT_NE(msg.find("s.yaml:3:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("malformed YAML: nested too deeply (500 levels of lists or maps)"), std::string::npos) << msg;
 }
 
 // the values in force before an event are carried along, not recomputed from every earlier
