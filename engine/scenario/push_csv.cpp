@@ -29,7 +29,10 @@ std::vector<std::string> splitCells(const std::string& line) {
 }  // namespace
 
 RecordedProfile loadPushCsv(const std::string& path) {
-  std::istringstream in(readInputFile(path, "push profile CSV"));
+  std::string text = readInputFile(path, "push profile CSV");
+  // a spreadsheet's UTF-8 byte order mark, which the YAML files may carry too
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  std::istringstream in(text);
   RecordedProfile profile;
   profile.source = path;
 

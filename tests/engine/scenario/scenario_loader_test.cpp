@@ -394,5 +394,16 @@ TEST(ScenarioLoader, ContactPointsAreCapped) {
   EXPECT_EQ(s.world.contact_points.size(), 10000u);
 }
 
+// a spreadsheet writes a UTF-8 byte order mark first; YAML files may carry one too, and the
+// CSV reader took it for part of the column 't' (issue 18)
+TEST(ScenarioLoader, APushCsvMayStartWithAByteOrderMark) {
+  TempDir dir;
+  dir.write("p.csv", "\xEF\xBB\xBFt,fx,fy,fz\n0,0,0,0\n0.1,10,0,0\n");
+  const Scenario s = loadScenario(dir.write("s.yaml", "\xEF\xBB\xBF" + robotBlock() +
+                                                      "pushes:\n  - {link: chest, start: 1, profile: recorded, file: p.csv}\n"));
+  ASSERT_EQ(s.pushes.size(), 1u);
+  EXPECT_EQ(s.pushes[0].recorded.t.size(), 2u);
+}
+
 }  // namespace
 }  // namespace pushsim::engine
