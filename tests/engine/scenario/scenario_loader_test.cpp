@@ -353,6 +353,16 @@ TEST(ScenarioLoader, DeepNestingSaysSo) {
   EXPECT_NE(msg.find("malformed YAML: nested too deeply (500 levels of lists or maps)"), std::string::npos) << msg;
 }
 
+// world.dt has a lower bound, checked before anything that divides by it (4.9e-324 blamed
+// JointSensingDef.rate; issue 18)
+TEST(ScenarioLoader, TheSmallestPeriodIsBlamedOnWorldDt) {
+  TempDir dir;
+  for (const char* dt : {"4.9e-324", "1e-300", "9e-6"}) {
+    const std::string msg = loadError(dir, robotBlock() + "world:\n  dt: " + dt + "\n");
+    EXPECT_NE(msg.find("s.yaml:4:7: world.dt: must be a period in [1e-5, 0.05] s"), std::string::npos) << msg;
+  }
+}
+
 // the values in force before an event are carried along, not recomputed from every earlier
 // event: 10,000 events took 12 s to load (issue 18; these 39 s), well under a second now
 TEST(ScenarioLoader, ManyEventsLoadInLinearTime) {
@@ -403,6 +413,21 @@ TEST(ScenarioLoader, APushCsvMayStartWithAByteOrderMark) {
                                                       "pushes:\n  - {link: chest, start: 1, profile: recorded, file: p.csv}\n"));
   ASSERT_EQ(s.pushes.size(), 1u);
   EXPECT_EQ(s.pushes[0].recorded.t.size(), 2u);
+}
+
+// a YAML file larger than the cap is refused before it is read (/dev/zero was read until
+// memory ran out; issue 18)
+TEST(ScenarioLoader, AnOversizedYamlFileIsRefused) {
+  TempDir dir;
+  const std::string path = dir.write("big.yaml", robotBlock());
+  std::filesystem::resize_file(path, (16u << 20) + 1);  // sparse: nothing is written
+  try {
+    loadScenario(path);
+    FAIL() << "an oversized file loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.yaml: 16777217 bytes, too large for a YAML file (16 MiB at most)"),
+              std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
