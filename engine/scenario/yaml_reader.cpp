@@ -185,6 +185,7 @@ int YamlNode::asInt() const {
 std::uint64_t YamlNode::asUint64() const {
   if (!node_.IsScalar()) fail("expected a non-negative integer, got " + typeName(node_));
   const std::string& s = node_.Scalar();
+  if (isQuoted(node_)) fail("expected a non-negative integer, got the quoted text \"" + s + "\" (remove the quotes)");
   std::uint64_t value = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size()) {

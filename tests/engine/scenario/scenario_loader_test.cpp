@@ -281,6 +281,9 @@ TEST(ScenarioLoader, QuotedNumbersAndBooleansAreErrors) {
   EXPECT_NE(msg.find("world.wall.enabled: expected true or false, got the quoted text"), std::string::npos) << msg;
   msg = loadError(dir, robotBlock() + "world:\n  substeps: \"2\"\n");
   EXPECT_NE(msg.find("world.substeps: expected an integer, got the quoted text"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "seed: \"7\"\n");
+  EXPECT_NE(msg.find("s.yaml:3:7: seed: expected a non-negative integer, got the quoted text \"7\""), std::string::npos)
+      << msg;
 }
 
 // yaml-cpp keeps a repeated key and a lookup finds the first: refused instead (issue 18); and a
