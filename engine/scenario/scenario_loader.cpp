@@ -24,6 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxContactPoints = 10000;
+constexpr double kMaxPayloadMass = 1000.0;     // [kg], 16 times the shipped robot
+constexpr double kMaxPayloadDistance = 10.0;  // [m] from the link frame
 
 // FNV-1a over the bytes of every file the scenario reads
 class ContentHash {
@@ -126,9 +128,13 @@ class Loader {
         const std::string link = p.child("link").asString();
         const int frame = model.findFrame(link);
         if (frame < 0) p.child("link").fail("the robot has no link '" + link + "'");
+        // bounded so that the dynamics stay finite: 1e308 kg, or a point 1e200 m away, gave a
+        // NaN balance residual blamed on the controller
         const double mass = p.child("mass").asDouble();
-        if (!(mass > 0.0)) p.child("mass").fail("must be > 0 [kg]");
-        model = control::addPointMass(model, frame, mass, p.getVector3("position", Eigen::Vector3d::Zero()));
+        if (!(mass > 0.0 && mass <= kMaxPayloadMass)) p.child("mass").fail("must be in (0, 1000] kg");
+        const Eigen::Vector3d position = p.getVector3("position", Eigen::Vector3d::Zero());
+        if (!(position.norm() <= kMaxPayloadDistance)) p.child("position").fail("must lie within 10 m of the link frame");
+        model = control::addPointMass(model, frame, mass, position);
       }
     }
     s.model = std::make_shared<const control::Model>(std::move(model));
@@ -324,8 +330,10 @@ class Loader {
         ContactPointDef point;
         point.p_W = p.child("position").asVector3();
         point.normal_W = p.child("normal").asVector3();
-        if (point.normal_W.norm() < 1e-9) p.child("normal").fail("must be non-zero");
-        point.normal_W.normalize();
+        // stableNorm: the plain norm of [1e308, 1e308, 0] overflows, and the normal became zero
+        const double length = point.normal_W.stableNorm();
+        if (length < 1e-9) p.child("normal").fail("must be non-zero");
+        point.normal_W /= length;
         point.friction = p.getDouble("friction", def.wall.friction);
         if (point.friction < 0.0) p.child("friction").fail("must be >= 0");
         def.contact_points.push_back(point);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include <sys/stat.h>
@@ -431,6 +432,21 @@ TEST(ScenarioLoader, AnOversizedYamlFileIsRefused) {
     EXPECT_NE(std::string(e.what()).find("big.yaml: 16777217 bytes, too large for a YAML file (16 MiB at most)"),
               std::string::npos) << e.what();
   }
+}
+
+// values that overflow the dynamics are errors at their key (issue 18: a 1e308 kg payload
+// was a NaN balance residual blamed on the controller), and a huge normal is a direction
+TEST(ScenarioLoader, PayloadsAndNormalsThatWouldOverflowAreErrors) {
+  TempDir dir;
+  std::string msg = loadError(dir, robotBlock() + "  payloads:\n    - {link: chest, mass: 1e308}\n");
+  EXPECT_NE(msg.find("s.yaml:4:27: robot.payloads[0].mass: must be in (0, 1000] kg"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "  payloads:\n    - {link: chest, mass: 10, position: [1e200, 0, 0]}\n");
+  EXPECT_NE(msg.find("robot.payloads[0].position: must lie within 10 m of the link frame"), std::string::npos) << msg;
+  const Scenario s = loadScenario(dir.write(
+      "ok.yaml", robotBlock() + "world:\n  contact_points:\n    points:\n      - {position: [0, 0.6, 1], normal: [1e308, -1e308, 0]}\n"));
+  ASSERT_EQ(s.world.contact_points.size(), 1u);
+  EXPECT_NEAR(s.world.contact_points[0].normal_W.x(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(s.world.contact_points[0].normal_W.y(), -std::sqrt(0.5), 1e-12);
 }
 
 }  // namespace
