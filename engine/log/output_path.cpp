@@ -18,15 +18,13 @@ namespace {
 }
 
 // creating the file is the only test that answers for every file system (read-only mounts,
-// /proc, permissions, name length); it is removed at once
+// /proc, permissions, name length); it is removed at once. The name holds this process's id,
+// so a file already there is a temporary a dead process left, which the write would replace
+// too; O_NONBLOCK: a FIFO there fails instead of blocking
 void requireCreatable(const std::filesystem::path& probe, const std::string& option,
                       const std::filesystem::path& shown) {
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-  if (fd < 0) {
-    // an earlier run of this very process id left it: it can be created, then
-    if (errno == EEXIST) return;
-    refuse(option, shown, std::string("cannot be written: ") + std::strerror(errno));
-  }
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_NONBLOCK | O_CLOEXEC, 0600);
+  if (fd < 0) refuse(option, shown, std::string("cannot be written: ") + std::strerror(errno));
   ::close(fd);
   ::unlink(probe.c_str());
 }
