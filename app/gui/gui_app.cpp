@@ -20,6 +20,7 @@
 #include "app/gui/gait_edit.hpp"
 #include "app/gui/gui_panels.hpp"
 #include "app/gui/param_panel.hpp"
+#include "control/actuator/actuation_params.hpp"
 #include "app/gui/physics_thread.hpp"
 #include "app/gui/picking.hpp"
 #include "app/gui/script_runner.hpp"
@@ -195,7 +196,7 @@ class GuiApp final : public GuiActions, public ScriptHost {
         control::findParam(s.controller_specs, key) == nullptr) {
       const control::ParamValues before = st_.edit_actuation;
       setParamEverywhere(s.actuation_specs, st_.edit_actuation, key, value);
-      if (key == "loop" || key == "sensing") adoptChoiceDefaults(before, st_.edit_actuation, s.model->nj);
+      if (key == "loop" || key == "sensing") control::adoptChoiceDefaults(before, st_.edit_actuation, s.model->nj);
       actuationEdited();
       return;
     }

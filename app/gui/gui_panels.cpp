@@ -12,6 +12,7 @@
 #include "app/gui/imgui_util.hpp"
 #include "app/gui/number_format.hpp"
 #include "app/gui/param_panel.hpp"
+#include "control/actuator/actuation_params.hpp"
 #include "app/gui/plot_signals.hpp"
 #include "app/gui/plot_widget.hpp"
 
@@ -236,7 +237,7 @@ void controllerWindow(GuiState& st, GuiActions& act, int height) {
     if (paramPanel("actuation", s.actuation_specs, st.edit_actuation, *s.model)) {
       if (st.edit_actuation.at("loop") != before.at("loop") ||
           st.edit_actuation.at("sensing") != before.at("sensing")) {
-        adoptChoiceDefaults(before, st.edit_actuation, s.model->nj);
+        control::adoptChoiceDefaults(before, st.edit_actuation, s.model->nj);
       }
       act.actuationEdited();
     }

@@ -104,23 +104,4 @@ bool paramPanel(const char* id, const std::vector<control::ParamSpec>& specs,
   return changed;
 }
 
-void adoptChoiceDefaults(const control::ParamValues& before, control::ParamValues& after, int nj) {
-  using control::actuationParamSpecs;
-  const control::ParamValues old_defaults = control::defaultParams(
-      actuationParamSpecs(control::loopChoice(before), control::sensingChoice(before)), nj);
-  const control::ParamValues new_defaults = control::defaultParams(
-      actuationParamSpecs(control::loopChoice(after), control::sensingChoice(after)), nj);
-  for (auto& [key, value] : after) {
-    if (key == "loop" || key == "sensing") continue;
-    const auto b = before.find(key);
-    const auto o = old_defaults.find(key);
-    const auto n = new_defaults.find(key);
-    if (b == before.end() || o == old_defaults.end() || n == new_defaults.end()) continue;
-    // untouched in this edit and still at the old default
-    const bool untouched = b->second.size() == value.size() && (b->second.array() == value.array()).all();
-    const bool at_default = o->second.size() == value.size() && (o->second.array() == value.array()).all();
-    if (untouched && at_default) value = n->second;
-  }
-}
-
 }  // namespace pushsim::app

@@ -25,9 +25,5 @@ float dragSpeed(double value, double min, double max);
 void setParamEverywhere(const std::vector<control::ParamSpec>& specs, control::ParamValues& values,
                         const std::string& key, double value);
 
-/// After a loop or sensing choice changed from `before` to `after` (actuation values): the
-/// entries the user left at the old choice's defaults take the new choice's defaults
-/// (actuation_params.hpp makes the defaults depend on the choices); tuned ones stay.
-void adoptChoiceDefaults(const control::ParamValues& before, control::ParamValues& after, int nj);
 
 }  // namespace pushsim::app

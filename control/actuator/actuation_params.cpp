@@ -109,4 +109,22 @@ JointSensingDef jointSensingFromParams(const ParamValues& values, double rate, s
   return def;
 }
 
+void adoptChoiceDefaults(const ParamValues& before, ParamValues& after, int nj) {
+  const ParamValues old_defaults = defaultParams(
+      actuationParamSpecs(loopChoice(before), sensingChoice(before)), nj);
+  const ParamValues new_defaults = defaultParams(
+      actuationParamSpecs(loopChoice(after), sensingChoice(after)), nj);
+  for (auto& [key, value] : after) {
+    if (key == "loop" || key == "sensing") continue;
+    const auto b = before.find(key);
+    const auto o = old_defaults.find(key);
+    const auto n = new_defaults.find(key);
+    if (b == before.end() || o == old_defaults.end() || n == new_defaults.end()) continue;
+    // untouched in this change and still at the old default
+    const bool untouched = b->second.size() == value.size() && (b->second.array() == value.array()).all();
+    const bool at_default = o->second.size() == value.size() && (o->second.array() == value.array()).all();
+    if (untouched && at_default) value = n->second;
+  }
+}
+
 }  // namespace pushsim::control

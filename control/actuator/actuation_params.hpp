@@ -24,6 +24,11 @@ std::vector<ParamSpec> actuationParamSpecs(LoopChoice loop, SensingChoice sensin
 LoopChoice loopChoice(const ParamValues& values);
 SensingChoice sensingChoice(const ParamValues& values);
 
+/// After a loop or sensing choice changed from `before` to `after` (actuation values): the
+/// entries left at the old choice's defaults take the new choice's defaults; entries set
+/// otherwise stay. The GUI's panel and a scenario event that changes a choice both use it.
+void adoptChoiceDefaults(const ParamValues& before, ParamValues& after, int nj);
+
 /// The torque loop of `values` for joints with these effort limits [N m].
 /// @throws std::invalid_argument naming the parameter when the result is invalid.
 TorqueLoopDef torqueLoopFromParams(const ParamValues& values, const Eigen::VectorXd& effort);

@@ -531,6 +531,9 @@ class Loader {
           parseParamInto(*control::findParam(specs, key), a.child(key), *s.model, start[key]);
         }
       }
+      // a new choice brings its defaults, as at load and in the GUI's panel: `sensing: robot`
+      // kept the ideal sensing's values (no noise, no filters) and changed nothing
+      control::adoptChoiceDefaults(actuation, start, s.model->nj);
       const auto specs = control::actuationParamSpecs(control::loopChoice(start),
                                                       control::sensingChoice(start));
       event.actuation = overrideParams(a, specs, start, s);

@@ -1,5 +1,6 @@
 pushsim_add_test(actuator_tests
   SOURCES
+    actuation_params_test.cpp
     butterworth_test.cpp
     gaussian_noise_test.cpp
     joint_sensing_test.cpp

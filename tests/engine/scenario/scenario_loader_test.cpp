@@ -449,5 +449,25 @@ TEST(ScenarioLoader, PayloadsAndNormalsThatWouldOverflowAreErrors) {
   EXPECT_NEAR(s.world.contact_points[0].normal_W.y(), -std::sqrt(0.5), 1e-12);
 }
 
+// an event that changes the loop or the sensing brings that choice's defaults, as the same keys
+// do at load (issue 18: `sensing: robot` in an event kept the ideal sensing's values and changed
+// nothing; `loop: eq2_1` kept eq2_2's); a key set before keeps its value
+TEST(ScenarioLoader, AnEventsLoopOrSensingBringsItsDefaults) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write(
+      "s.yaml", robotBlock() + "actuation: {loop: eq2_2, crossover: 500}\nevents:\n"
+                               "  - {t: 1, actuation: {sensing: robot}}\n  - {t: 2, actuation: {loop: eq2_1}}\n"));
+  const Scenario robot = loadScenario(dir.write(
+      "robot.yaml", robotBlock() + "actuation: {loop: eq2_2, crossover: 500, sensing: robot}\n"));
+  const Scenario eq21 = loadScenario(dir.write(
+      "eq21.yaml", robotBlock() + "actuation: {loop: eq2_1, crossover: 500, sensing: robot}\n"));
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.events[0].actuation, robot.actuation.params);
+  EXPECT_GT(s.events[0].actuation.at("position_noise")[0], 0.0);
+  EXPECT_EQ(s.events[1].actuation, eq21.actuation.params);
+  EXPECT_DOUBLE_EQ(s.events[1].actuation.at("inner_rate")[0], 1000.0);  // the eq. 2.1 loop's
+  EXPECT_DOUBLE_EQ(s.events[1].actuation.at("crossover")[0], 500.0);    // set at load, kept
+}
+
 }  // namespace
 }  // namespace pushsim::engine
