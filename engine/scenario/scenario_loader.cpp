@@ -330,8 +330,10 @@ class Loader {
         ContactPointDef point;
         point.p_W = p.child("position").asVector3();
         point.normal_W = p.child("normal").asVector3();
-        // stableNorm: the plain norm of [1e308, 1e308, 0] overflows, and the normal became zero
-        const double length = point.normal_W.stableNorm();
+        // the plain norm of [1e308, 1e308, 0] overflows (the normal became zero): stableNorm
+        // then; otherwise the plain one, which a written scenario reads back bit for bit
+        const double plain = point.normal_W.norm();
+        const double length = std::isfinite(plain) ? plain : point.normal_W.stableNorm();
         if (length < 1e-9) p.child("normal").fail("must be non-zero");
         point.normal_W /= length;
         point.friction = p.getDouble("friction", def.wall.friction);
