@@ -166,6 +166,8 @@ engine::Scenario pushTrialScenario(const engine::Scenario& base, const MaxPushDe
 PushTrial runPushTrial(const engine::Scenario& base, const MaxPushDef& def, double impulse) {
   SimLoop loop(pushTrialScenario(base, def, impulse));
   const RunResult r = runHeadless(loop, RunOptions{});
+  // bad input in the scenario, not a push the robot failed to recover from
+  if (r.status == RunStatus::EventFailed) throw std::invalid_argument(base.path + ": " + loop.eventFailure());
   PushTrial t;
   t.impulse = impulse;
   t.fell = r.fell || r.status == RunStatus::NumericalFailure;

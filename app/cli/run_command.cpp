@@ -66,6 +66,11 @@ int runCommand(const RunArgs& args) {
     std::cerr << "pushsim run: " << loop.numericalFailure() << "\n";
     return 1;
   }
+  // the outputs up to the event are written; the event itself is bad input
+  if (result.status == RunStatus::EventFailed) {
+    std::cerr << "pushsim: " << scenario.path << ": " << loop.eventFailure() << "\n";
+    return 2;
+  }
   return 0;
 }
 

@@ -110,6 +110,8 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
                        s.fall_reason.c_str());
   } else if (s.status == RunStatus::NumericalFailure) {
     textWrappedColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "numerical failure");
+  } else if (s.status == RunStatus::EventFailed) {
+    textWrappedColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "a scenario event failed (Reset to start over)");
   } else if (!s.fall_reason.empty()) {
     textWrappedColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "fell: %s", s.fall_reason.c_str());
   }

@@ -66,8 +66,9 @@ void SimSession::open(const engine::Scenario& scenario) {
 void SimSession::tick() {
   if (loop_->finished()) return;
   loop_->tick();
-  // as runHeadless: a row every log_every ticks, none after a numerical failure
-  if (loop_->status() == RunStatus::NumericalFailure) return;
+  // as runHeadless: a row every log_every ticks, none after a numerical failure or for the
+  // tick a failed event stopped
+  if (loop_->status() == RunStatus::NumericalFailure || loop_->status() == RunStatus::EventFailed) return;
   if (log_ && loop_->ticks() % base_.output.log_every == 0) {
     fillLogRow(*loop_, log_row_);
     log_->writeRow(log_row_);

@@ -80,7 +80,8 @@ RunResult runHeadless(SimLoop& loop, const RunOptions& options) {
   };
   while (!loop.finished()) {
     loop.tick();
-    if (loop.status() == RunStatus::NumericalFailure) break;
+    // no row for a tick that did not run, nor after a state that is not finite
+    if (loop.status() == RunStatus::NumericalFailure || loop.status() == RunStatus::EventFailed) break;
     if (log && loop.ticks() % scenario.output.log_every == 0) {
       fillLogRow(loop, row);
       log->writeRow(row);

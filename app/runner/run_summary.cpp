@@ -21,6 +21,7 @@ std::string summaryJson(const SimLoop& loop, const RunResult& result) {
   j.key("controller").value(s.controller.type);
   j.key("status").value(toString(result.status));
   if (!loop.numericalFailure().empty()) j.key("error").value(loop.numericalFailure());
+  if (!loop.eventFailure().empty()) j.key("error").value(loop.eventFailure());
   j.key("fell").value(result.fell);
   j.key("fall_time");
   result.fell ? j.value(result.fall_time) : j.null();

@@ -37,6 +37,7 @@ const char* toString(RunStatus status) {
     case RunStatus::Completed: return "completed";
     case RunStatus::Fell: return "fell";
     case RunStatus::NumericalFailure: return "numerical_failure";
+    case RunStatus::EventFailed: return "event_failed";
   }
   return "unknown";
 }
@@ -156,18 +157,19 @@ void SimLoop::applyDueEvents() {
   const double t = time() + 0.5 * scenario_.world.dt;
   while (next_event_ < scenario_.events.size() && scenario_.events[next_event_].t <= t) {
     const engine::ControllerEvent& e = scenario_.events[next_event_++];
-    if (!e.params.empty()) {
-      controller_->prepareParams(e.params)(*controller_);
-      params_ = e.params;
-    }
-    if (!e.actuation.empty()) replaceActuation(e.actuation);
-    if (e.gait || e.stop_walking) {
-      // the file is read long before: name the event whose walk cannot go on
-      try {
-        replan(e.gait ? &*e.gait : nullptr);
-      } catch (const std::invalid_argument& err) {
-        throw std::invalid_argument("the event at t = " + number(e.t) + " s: " + err.what());
+    // the run ends with a status (summary.json says which event and why), not with an
+    // exception out of tick() that leaves no summary; the file is read long before, so the
+    // message names the event
+    try {
+      if (!e.params.empty()) {
+        controller_->prepareParams(e.params)(*controller_);
+        params_ = e.params;
       }
+      if (!e.actuation.empty()) replaceActuation(e.actuation);
+      if (e.gait || e.stop_walking) replan(e.gait ? &*e.gait : nullptr);
+    } catch (const std::invalid_argument& err) {
+      event_failure_ = "the event at t = " + number(e.t) + " s: " + err.what();
+      return;
     }
   }
 }
@@ -295,6 +297,7 @@ void SimLoop::applyPushes(double t0, double t1) {
 void SimLoop::tick() {
   if (finished()) return;
   applyDueEvents();
+  if (!event_failure_.empty()) return;
   const double t0 = world_->time();
   const double dt = scenario_.world.dt;
   sense();
@@ -418,7 +421,7 @@ std::vector<Eigen::Vector2d> SimLoop::zmpTrail() const {
 double SimLoop::comDeviation() const { return horizontalDistance(record_.p_WCom, p_WCom0_); }
 
 bool SimLoop::finished() const {
-  if (!numerical_failure_.empty()) return true;
+  if (!numerical_failure_.empty() || !event_failure_.empty()) return true;
   const double t = world_->time();
   if (fall_.fell && t >= fall_.time + scenario_.fall.continue_after - 1e-12) return true;
   return t >= scenario_.duration - 0.5 * scenario_.world.dt;
@@ -426,6 +429,7 @@ bool SimLoop::finished() const {
 
 RunStatus SimLoop::status() const {
   if (!numerical_failure_.empty()) return RunStatus::NumericalFailure;
+  if (!event_failure_.empty()) return RunStatus::EventFailed;
   if (!finished()) return RunStatus::Running;
   return fall_.fell ? RunStatus::Fell : RunStatus::Completed;
 }

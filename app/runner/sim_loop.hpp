@@ -40,7 +40,9 @@ struct TickRecord {
   std::vector<ActivePush> active_pushes;
 };
 
-enum class RunStatus { Running, Completed, Fell, NumericalFailure };
+// EventFailed: a scenario event's change could not be applied (a redesign that fails); the
+// run ends before that tick, as the file asked for something it cannot be
+enum class RunStatus { Running, Completed, Fell, NumericalFailure, EventFailed };
 
 struct FallInfo {
   bool fell = false;
@@ -125,6 +127,8 @@ class SimLoop {
   /// The measured ZMP of the last 1.5 s, oldest first, every 20 ms while it exists [m].
   std::vector<Eigen::Vector2d> zmpTrail() const;
   std::string numericalFailure() const { return numerical_failure_; }
+  /// Why a scenario event could not be applied ("the event at t = 0.2 s: ..."); empty if none.
+  const std::string& eventFailure() const { return event_failure_; }
   /// Which candidate contacts each hand reaches (refreshed every ContactReach::kPeriod);
   /// null without a wall, contact points or hands, or until enabled. A scenario that writes
   /// its log enables it from the start; a renderer calls enableContactReach().
@@ -172,6 +176,7 @@ class SimLoop {
   std::vector<Eigen::Vector2d> zmp_trail_;  // ring buffer of zmpTrail(), next write at zmp_trail_next_
   std::size_t zmp_trail_next_ = 0;
   std::string numerical_failure_;
+  std::string event_failure_;
   control::ParamValues params_;   // controller parameters in force
   control::ParamValues actuation_params_;  // actuation parameters in force
   control::TorqueLoopDef loop_def_;        // built from them

@@ -418,5 +418,28 @@ TEST(Cli, AFailedDesignIsBadInputInEveryCommand) {
   }
 }
 
+// an event whose redesign fails ends the run with a status and the outputs so far (issue 18:
+// it threw out of SimLoop::tick and left no summary.json); it is bad input, exit 2
+TEST(Cli, AFailedEventEndsTheRunWithItsStatus) {
+  TempDir dir;
+  // R_acc 0 with R 1e-4: stable in continuous time, not sampled at 1 kHz
+  const std::string yaml = dir.write("ev.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                                                    "\nduration: 1\ncontroller:\n  type: lqr_momentum\nevents:\n"
+                                                    "  - {t: 0.2, controller: {R_acc: 0, R: 1e-4}}\n");
+  Outcome o = runPushsim("run " + yaml + " -q --out " + (dir.path() / "out").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("ev.yaml: the event at t = 0.2 s: lqr_momentum: LQR design failed (sampled_unstable)"),
+            std::string::npos) << o.output;
+  const std::string summary = readFile((dir.path() / "out" / "summary.json").string());
+  EXPECT_NE(summary.find("\"status\": \"event_failed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"error\": \"the event at t = 0.2 s: "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"ticks\": 200,"), std::string::npos) << summary;
+  const std::string log = readFile((dir.path() / "out" / "log.csv").string());
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1 + 200);  // the header and the ticks before the event
+  o = runPushsim("maxpush " + yaml + " --dir x --start 0.5 --settle 0.2 --max-impulse 2 --tolerance 1 --scan 1 -q");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("ev.yaml: the event at t = 0.2 s: "), std::string::npos) << o.output;
+}
+
 }  // namespace
 }  // namespace pushsim
