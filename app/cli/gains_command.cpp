@@ -15,6 +15,7 @@
 #include "control/controller/walking_controller.hpp"
 #include "engine/log/atomic_file.hpp"
 #include "engine/log/csv_writer.hpp"
+#include "engine/log/output_path.hpp"
 #include "engine/log/plot_png.hpp"
 #include "engine/scenario/controller_context.hpp"
 #include "engine/scenario/scenario_loader.hpp"
@@ -145,8 +146,9 @@ void writeOneFootGains(const std::filesystem::path& out, const std::string& type
     shifted.motions.clear();
     const std::shared_ptr<const control::LqrGains> pose = control::computeLqrGains(shifted, cost, params);
     if (pose->status != control::LqrStatus::Ok) {
-      throw std::runtime_error("the double-support design at the " + side + " one-foot posture failed (" +
-                               std::string(control::toString(pose->status)) + "): " + pose->message);
+      throw std::invalid_argument(s.path + ": controller: the double-support design at the " + side +
+                                  " one-foot posture failed (" + control::toString(pose->status) +
+                                  "): " + pose->message);
     }
     std::printf("%s stance (one-foot recovery): ||K|| = %.0f; Frobenius distance to the "
                 "double-support K: %.0f; double-support K at the same posture shifted %.3f m "
@@ -223,6 +225,8 @@ void writeWalkingGainLibrary(const engine::Scenario& s, const std::filesystem::p
 
 void runGainsCommand(const GainsArgs& args) {
   const engine::Scenario s = engine::loadScenario(args.scenario);
+  // before the designs, which take seconds (the walking library: minutes)
+  engine::prepareOutputFolder(args.out, "--out");
   const control::Model& model = *s.model;
   std::string type = args.controller;
   if (type.empty()) {
@@ -242,12 +246,12 @@ void runGainsCommand(const GainsArgs& args) {
   const control::ControllerContext ctx = engine::controllerContext(s);
   const control::ParamValues params = paramsFor(s, type);
   const std::shared_ptr<const control::LqrGains> gains = control::computeLqrGains(ctx, cost, params);
+  // as in run and maxpush, a design the scenario's parameters cannot give is bad input
   if (gains->status != control::LqrStatus::Ok) {
-    throw std::runtime_error("the LQR design failed (" + std::string(control::toString(gains->status)) +
-                             "): " + gains->message);
+    throw std::invalid_argument(s.path + ": controller: the " + type + " LQR design failed (" +
+                                control::toString(gains->status) + "): " + gains->message);
   }
   const std::filesystem::path out(args.out);
-  std::filesystem::create_directories(out);
   const int nv = model.nv;
   const std::string support = s.left_support && s.right_support ? "double support"
                               : s.left_support                  ? "left support"

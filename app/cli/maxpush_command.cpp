@@ -17,6 +17,7 @@
 #include "control/model/momentum.hpp"
 #include "engine/log/atomic_file.hpp"
 #include "engine/log/csv_writer.hpp"
+#include "engine/log/output_path.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
 namespace pushsim::app {
@@ -165,6 +166,8 @@ engine::Scenario pushTrialScenario(const engine::Scenario& base, const MaxPushDe
 PushTrial runPushTrial(const engine::Scenario& base, const MaxPushDef& def, double impulse) {
   SimLoop loop(pushTrialScenario(base, def, impulse));
   const RunResult r = runHeadless(loop, RunOptions{});
+  // bad input in the scenario, not a push the robot failed to recover from
+  if (r.status == RunStatus::EventFailed) throw std::invalid_argument(base.path + ": " + loop.eventFailure());
   PushTrial t;
   t.impulse = impulse;
   t.fell = r.fell || r.status == RunStatus::NumericalFailure;
@@ -297,12 +300,9 @@ void runMaxPushCommand(const MaxPushArgs& args) {
     }
   }
   if (args.point.size() != 3) throw std::invalid_argument("--point: expected three numbers x,y,z");
-  for (const std::string& file : {args.out, args.trials_out}) {
-    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
-    if (!file.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
-      throw std::invalid_argument("output folder '" + folder.string() + "' does not exist");
-    }
-  }
+  // checked before the trials, which take minutes
+  if (!args.out.empty()) engine::prepareOutputFile(args.out, "--out");
+  if (!args.trials_out.empty()) engine::prepareOutputFile(args.trials_out, "--trials");
   MaxPushDef def = args.def;
   def.point_L = Eigen::Vector3d(args.point[0], args.point[1], args.point[2]);
   const std::string controller = def.controller.empty() ? scenario.controller.type : def.controller;

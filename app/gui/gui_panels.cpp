@@ -12,6 +12,7 @@
 #include "app/gui/imgui_util.hpp"
 #include "app/gui/number_format.hpp"
 #include "app/gui/param_panel.hpp"
+#include "control/actuator/actuation_params.hpp"
 #include "app/gui/plot_signals.hpp"
 #include "app/gui/plot_widget.hpp"
 
@@ -109,6 +110,8 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
                        s.fall_reason.c_str());
   } else if (s.status == RunStatus::NumericalFailure) {
     textWrappedColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "numerical failure");
+  } else if (s.status == RunStatus::EventFailed) {
+    textWrappedColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "a scenario event failed (Reset to start over)");
   } else if (!s.fall_reason.empty()) {
     textWrappedColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "fell: %s", s.fall_reason.c_str());
   }
@@ -236,7 +239,7 @@ void controllerWindow(GuiState& st, GuiActions& act, int height) {
     if (paramPanel("actuation", s.actuation_specs, st.edit_actuation, *s.model)) {
       if (st.edit_actuation.at("loop") != before.at("loop") ||
           st.edit_actuation.at("sensing") != before.at("sensing")) {
-        adoptChoiceDefaults(before, st.edit_actuation, s.model->nj);
+        control::adoptChoiceDefaults(before, st.edit_actuation, s.model->nj);
       }
       act.actuationEdited();
     }

@@ -23,6 +23,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr std::size_t kMaxContactPoints = 10000;
+constexpr double kMaxPayloadMass = 1000.0;     // [kg], 16 times the shipped robot
+constexpr double kMaxPayloadDistance = 10.0;  // [m] from the link frame
+
 // FNV-1a over the bytes of every file the scenario reads
 class ContentHash {
  public:
@@ -81,7 +85,14 @@ class Loader {
                               "' does not walk: a gait needs controller.type walking_lqr");
     }
     if (root.has("events")) {
-      for (const YamlNode& e : root.child("events").items()) s.events.push_back(loadEvent(e, s));
+      // the values in force are carried from event to event: recomputed from every earlier
+      // event, loading was quadratic (10,000 events took 12 s)
+      InForce in_force{s.controller.params, s.actuation.params};
+      for (const YamlNode& e : root.child("events").items()) {
+        s.events.push_back(loadEvent(e, s, in_force));
+        if (!s.events.back().params.empty()) in_force.controller = s.events.back().params;
+        if (!s.events.back().actuation.empty()) in_force.actuation = s.events.back().actuation;
+      }
     }
     if (root.has("fall")) loadFall(root.child("fall"), s.fall);
     if (root.has("output")) loadOutput(root.child("output"), s.output);
@@ -117,9 +128,13 @@ class Loader {
         const std::string link = p.child("link").asString();
         const int frame = model.findFrame(link);
         if (frame < 0) p.child("link").fail("the robot has no link '" + link + "'");
+        // bounded so that the dynamics stay finite: 1e308 kg, or a point 1e200 m away, gave a
+        // NaN balance residual blamed on the controller
         const double mass = p.child("mass").asDouble();
-        if (!(mass > 0.0)) p.child("mass").fail("must be > 0 [kg]");
-        model = control::addPointMass(model, frame, mass, p.getVector3("position", Eigen::Vector3d::Zero()));
+        if (!(mass > 0.0 && mass <= kMaxPayloadMass)) p.child("mass").fail("must be in (0, 1000] kg");
+        const Eigen::Vector3d position = p.getVector3("position", Eigen::Vector3d::Zero());
+        if (!(position.norm() <= kMaxPayloadDistance)) p.child("position").fail("must lie within 10 m of the link frame");
+        model = control::addPointMass(model, frame, mass, position);
       }
     }
     s.model = std::make_shared<const control::Model>(std::move(model));
@@ -301,13 +316,26 @@ class Loader {
       }
     }
     if (c.has("points")) {
-      for (const YamlNode& p : c.child("points").items()) {
+      const YamlNode points = c.child("points");
+      // as many as the largest grid (100 x 100): the hand's reach check looks at every point
+      // each tick, so a list without end would make every tick without end
+      const std::size_t count = points.isSequence() ? points.raw().size() : 0;
+      if (def.contact_points.size() + count > kMaxContactPoints) {
+        points.fail(std::to_string(count) + " points" +
+                    (def.contact_points.empty() ? "" : " and " + std::to_string(def.contact_points.size()) + " from the grid") +
+                    ": at most " + std::to_string(kMaxContactPoints) + " contact points in all");
+      }
+      for (const YamlNode& p : points.items()) {
         p.expectMap({"position", "normal", "friction"});
         ContactPointDef point;
         point.p_W = p.child("position").asVector3();
         point.normal_W = p.child("normal").asVector3();
-        if (point.normal_W.norm() < 1e-9) p.child("normal").fail("must be non-zero");
-        point.normal_W.normalize();
+        // the plain norm of [1e308, 1e308, 0] overflows (the normal became zero): stableNorm
+        // then; otherwise the plain one, which a written scenario reads back bit for bit
+        const double plain = point.normal_W.norm();
+        const double length = std::isfinite(plain) ? plain : point.normal_W.stableNorm();
+        if (length < 1e-9) p.child("normal").fail("must be non-zero");
+        point.normal_W /= length;
         point.friction = p.getDouble("friction", def.wall.friction);
         if (point.friction < 0.0) p.child("friction").fail("must be >= 0");
         def.contact_points.push_back(point);
@@ -459,8 +487,14 @@ class Loader {
     if (spec.integer && x != std::round(x)) node.fail("must be a whole number, got " + std::to_string(x));
   }
 
+  // the controller and actuation parameters in force before an event
+  struct InForce {
+    control::ParamValues controller;
+    control::ParamValues actuation;
+  };
+
   // an event lists only the parameters it changes; the rest keep the values in force before it
-  ControllerEvent loadEvent(const YamlNode& e, const Scenario& s) {
+  ControllerEvent loadEvent(const YamlNode& e, const Scenario& s, const InForce& in_force) {
     e.expectMap({"t", "controller", "actuation", "gait", "stop_walking"});
     ControllerEvent event;
     event.t = e.child("t").asDouble();
@@ -483,13 +517,8 @@ class Loader {
       event.stop_walking = e.child("stop_walking").asBool();
       if (!event.stop_walking) e.child("stop_walking").fail("is true or left out");
     }
-    // the values in force before this event
-    control::ParamValues controller = s.controller.params;
-    control::ParamValues actuation = s.actuation.params;
-    for (const ControllerEvent& prior : s.events) {
-      if (!prior.params.empty()) controller = prior.params;
-      if (!prior.actuation.empty()) actuation = prior.actuation;
-    }
+    const control::ParamValues& controller = in_force.controller;
+    const control::ParamValues& actuation = in_force.actuation;
     if (e.has("controller")) {
       const control::ControllerType* type = control::findControllerType(s.controller.type);
       event.params = overrideParams(e.child("controller"), type->params(), controller, s);
@@ -504,6 +533,9 @@ class Loader {
           parseParamInto(*control::findParam(specs, key), a.child(key), *s.model, start[key]);
         }
       }
+      // a new choice brings its defaults, as at load and in the GUI's panel: `sensing: robot`
+      // kept the ideal sensing's values (no noise, no filters) and changed nothing
+      control::adoptChoiceDefaults(actuation, start, s.model->nj);
       const auto specs = control::actuationParamSpecs(control::loopChoice(start),
                                                       control::sensingChoice(start));
       event.actuation = overrideParams(a, specs, start, s);

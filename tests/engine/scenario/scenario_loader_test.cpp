@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include <sys/stat.h>
@@ -280,6 +282,9 @@ TEST(ScenarioLoader, QuotedNumbersAndBooleansAreErrors) {
   EXPECT_NE(msg.find("world.wall.enabled: expected true or false, got the quoted text"), std::string::npos) << msg;
   msg = loadError(dir, robotBlock() + "world:\n  substeps: \"2\"\n");
   EXPECT_NE(msg.find("world.substeps: expected an integer, got the quoted text"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "seed: \"7\"\n");
+  EXPECT_NE(msg.find("s.yaml:3:7: seed: expected a non-negative integer, got the quoted text \"7\""), std::string::npos)
+      << msg;
 }
 
 // yaml-cpp keeps a repeated key and a lookup finds the first: refused instead (issue 18); and a
@@ -296,7 +301,7 @@ TEST(ScenarioLoader, DuplicateAndNonScalarKeysAreErrors) {
 
 // one scenario is one YAML document: a second one is an error even when well-formed, and a
 // malformed one after the first is reported (issue 18)
-TEST(ScenarioLoader, TrailingDocumentsAndOpenQuotesAreErrors) {
+TEST(ScenarioLoader, TrailingDocumentsAreErrors) {
   TempDir dir;
   std::string msg = loadError(dir, robotBlock() + "---\nduration: 3\n");
   EXPECT_NE(msg.find("s.yaml:4:1: the file holds 2 YAML documents"), std::string::npos) << msg;
@@ -327,6 +332,141 @@ TEST(ScenarioLoader, InputsMustBeRegularFiles) {
                                              (dir.path() / "push.csv").string() + "}\n");
   EXPECT_NE(msg.find("pushes[0].file: '" + (dir.path() / "push.csv").string() + "' is a folder, not a file"),
             std::string::npos) << msg;
+}
+
+// yaml-cpp loaded 'name: "abc' and a line break as "abc " (issue 18); a quote left open runs to
+// the end of the file, wherever it was opened, and is reported there
+TEST(ScenarioLoader, AQuoteLeftOpenIsAnError) {
+  TempDir dir;
+  std::string msg = loadError(dir, robotBlock() + "name: \"abc\n");
+  EXPECT_NE(msg.find("s.yaml:3:11: malformed YAML"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("a closing quote is missing"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "name: 'abc\nduration: 3\n\n");
+  EXPECT_NE(msg.find("a closing quote is missing"), std::string::npos) << msg;
+  // closed quotes and a block scalar that keeps its trailing line breaks load as written
+  const Scenario s = loadScenario(dir.write("ok.yaml", robotBlock() + "name: \"abc\"\ndescription: |+\n  x\n\n"));
+  EXPECT_EQ(s.name, "abc");
+  EXPECT_EQ(s.description, "x\n\n");
+}
+
+// yaml-cpp's own message for its nesting limit is "bad file" (issue 18)
+TEST(ScenarioLoader, DeepNestingSaysSo) {
+  TempDir dir;
+  const std::string msg = loadError(dir, robotBlock() + "description: " + std::string(600, '[') + std::string(600, ']') + "\n");
+  EXPECT_NE(msg.find("s.yaml:3:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("malformed YAML: nested too deeply (500 levels of lists or maps)"), std::string::npos) << msg;
+}
+
+// world.dt has a lower bound, checked before anything that divides by it (4.9e-324 blamed
+// JointSensingDef.rate; issue 18)
+TEST(ScenarioLoader, TheSmallestPeriodIsBlamedOnWorldDt) {
+  TempDir dir;
+  for (const char* dt : {"4.9e-324", "1e-300", "9e-6"}) {
+    const std::string msg = loadError(dir, robotBlock() + "world:\n  dt: " + dt + "\n");
+    EXPECT_NE(msg.find("s.yaml:4:7: world.dt: must be a period in [1e-5, 0.05] s"), std::string::npos) << msg;
+  }
+}
+
+// the values in force before an event are carried along, not recomputed from every earlier
+// event: 10,000 events took 12 s to load (issue 18; these 39 s), well under a second now
+TEST(ScenarioLoader, ManyEventsLoadInLinearTime) {
+  TempDir dir;
+  std::string yaml = robotBlock() + "duration: 20\nevents:\n";
+  for (int i = 0; i < 10000; ++i) {
+    const std::string t = std::to_string(i * 1e-3);
+    yaml += i % 2 == 0 ? "  - {t: " + t + ", controller: {kp: {l_knee: " + std::to_string(100 + i % 50) + "}}}\n"
+                       : "  - {t: " + t + ", controller: {kp: {r_knee: " + std::to_string(200 + i % 50) +
+                             "}}, actuation: {cutoff: " + std::to_string(10 + i % 5) + "}}\n";
+  }
+  const std::string path = dir.write("events.yaml", yaml);
+  const auto start = std::chrono::steady_clock::now();
+  const Scenario s = loadScenario(path);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(s.events.size(), 10000u);
+  // the last event keeps what the one before it set
+  const ControllerEvent& last = s.events.back();
+  EXPECT_DOUBLE_EQ(last.params.at("kp")[s.model->findJoint("l_knee")], 100.0 + 9998 % 50);
+  EXPECT_DOUBLE_EQ(last.params.at("kp")[s.model->findJoint("r_knee")], 200.0 + 9999 % 50);
+  EXPECT_DOUBLE_EQ(last.actuation.at("cutoff")[0], 10.0 + 9999 % 5);
+  EXPECT_LT(seconds, 5.0);
+}
+
+// a list of contact points is capped as the grid is (issue 18: it had no cap), counting both
+TEST(ScenarioLoader, ContactPointsAreCapped) {
+  TempDir dir;
+  std::string points;
+  for (int i = 0; i < 10001; ++i) points += "      - {position: [0, 0.6, 1], normal: [0, -1, 0]}\n";
+  std::string msg = loadError(dir, robotBlock() + "world:\n  contact_points:\n    points:\n" + points);
+  EXPECT_NE(msg.find("s.yaml:6:7: world.contact_points.points: 10001 points: at most 10000 contact points in all"),
+            std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "world:\n  contact_points:\n    grid: {along: [-0.4, 0.4, 100], height: [0.7, 1.3, 100]}\n"
+                                      "    points:\n      - {position: [0, 0.6, 1], normal: [0, -1, 0]}\n");
+  EXPECT_NE(msg.find("world.contact_points.points: 1 points and 10000 from the grid: at most 10000"), std::string::npos)
+      << msg;
+  const Scenario s = loadScenario(dir.write("ok.yaml", robotBlock() + "world:\n  contact_points:\n    points:\n" +
+                                                           points.substr(points.find('\n') + 1)));
+  EXPECT_EQ(s.world.contact_points.size(), 10000u);
+}
+
+// a spreadsheet writes a UTF-8 byte order mark first; YAML files may carry one too, and the
+// CSV reader took it for part of the column 't' (issue 18)
+TEST(ScenarioLoader, APushCsvMayStartWithAByteOrderMark) {
+  TempDir dir;
+  dir.write("p.csv", "\xEF\xBB\xBFt,fx,fy,fz\n0,0,0,0\n0.1,10,0,0\n");
+  const Scenario s = loadScenario(dir.write("s.yaml", "\xEF\xBB\xBF" + robotBlock() +
+                                                      "pushes:\n  - {link: chest, start: 1, profile: recorded, file: p.csv}\n"));
+  ASSERT_EQ(s.pushes.size(), 1u);
+  EXPECT_EQ(s.pushes[0].recorded.t.size(), 2u);
+}
+
+// a YAML file larger than the cap is refused before it is read (/dev/zero was read until
+// memory ran out; issue 18)
+TEST(ScenarioLoader, AnOversizedYamlFileIsRefused) {
+  TempDir dir;
+  const std::string path = dir.write("big.yaml", robotBlock());
+  std::filesystem::resize_file(path, (16u << 20) + 1);  // sparse: nothing is written
+  try {
+    loadScenario(path);
+    FAIL() << "an oversized file loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.yaml: 16777217 bytes, too large for a YAML file (16 MiB at most)"),
+              std::string::npos) << e.what();
+  }
+}
+
+// values that overflow the dynamics are errors at their key (issue 18: a 1e308 kg payload
+// was a NaN balance residual blamed on the controller), and a huge normal is a direction
+TEST(ScenarioLoader, PayloadsAndNormalsThatWouldOverflowAreErrors) {
+  TempDir dir;
+  std::string msg = loadError(dir, robotBlock() + "  payloads:\n    - {link: chest, mass: 1e308}\n");
+  EXPECT_NE(msg.find("s.yaml:4:27: robot.payloads[0].mass: must be in (0, 1000] kg"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "  payloads:\n    - {link: chest, mass: 10, position: [1e200, 0, 0]}\n");
+  EXPECT_NE(msg.find("robot.payloads[0].position: must lie within 10 m of the link frame"), std::string::npos) << msg;
+  const Scenario s = loadScenario(dir.write(
+      "ok.yaml", robotBlock() + "world:\n  contact_points:\n    points:\n      - {position: [0, 0.6, 1], normal: [1e308, -1e308, 0]}\n"));
+  ASSERT_EQ(s.world.contact_points.size(), 1u);
+  EXPECT_NEAR(s.world.contact_points[0].normal_W.x(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(s.world.contact_points[0].normal_W.y(), -std::sqrt(0.5), 1e-12);
+}
+
+// an event that changes the loop or the sensing brings that choice's defaults, as the same keys
+// do at load (issue 18: `sensing: robot` in an event kept the ideal sensing's values and changed
+// nothing; `loop: eq2_1` kept eq2_2's); a key set before keeps its value
+TEST(ScenarioLoader, AnEventsLoopOrSensingBringsItsDefaults) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write(
+      "s.yaml", robotBlock() + "actuation: {loop: eq2_2, crossover: 500}\nevents:\n"
+                               "  - {t: 1, actuation: {sensing: robot}}\n  - {t: 2, actuation: {loop: eq2_1}}\n"));
+  const Scenario robot = loadScenario(dir.write(
+      "robot.yaml", robotBlock() + "actuation: {loop: eq2_2, crossover: 500, sensing: robot}\n"));
+  const Scenario eq21 = loadScenario(dir.write(
+      "eq21.yaml", robotBlock() + "actuation: {loop: eq2_1, crossover: 500, sensing: robot}\n"));
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.events[0].actuation, robot.actuation.params);
+  EXPECT_GT(s.events[0].actuation.at("position_noise")[0], 0.0);
+  EXPECT_EQ(s.events[1].actuation, eq21.actuation.params);
+  EXPECT_DOUBLE_EQ(s.events[1].actuation.at("inner_rate")[0], 1000.0);  // the eq. 2.1 loop's
+  EXPECT_DOUBLE_EQ(s.events[1].actuation.at("crossover")[0], 500.0);    // set at load, kept
 }
 
 }  // namespace
