@@ -4,6 +4,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletCollision/CollisionShapes/btEmptyShape.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
@@ -89,6 +90,7 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::unique_ptr<btEmptyShape> empty_shape = std::make_unique<btEmptyShape>();  // shapeless links' colliders
   std::unique_ptr<btCollisionObject> ground;
   std::unique_ptr<btCollisionObject> wall;
 
@@ -334,7 +336,19 @@ PhysicsWorld::PhysicsWorld(const control::Model& model, const WorldDef& def)
     im.shapes.push_back(std::move(shape));
   }
   for (int b = 0; b < nb; ++b) {
-    if (compounds[b] == nullptr) continue;
+    if (compounds[b] == nullptr) {
+      if (b == 0) continue;
+      // a link without shapes still needs a collider: Bullet solves a multibody constraint in
+      // the island of its links' colliders, and without one the link's joint limit is never
+      // solved (the torso, the hips, the ankles' pitch and the shoulders turned through their
+      // stops). An empty shape that collides with nothing (mask 0) gives it the island
+      auto collider = std::make_unique<btMultiBodyLinkCollider>(im.robot.get(), b - 1);
+      collider->setCollisionShape(im.empty_shape.get());
+      im.world->addCollisionObject(collider.get(), kRobotGroup, 0);
+      im.robot->getLink(b - 1).m_collider = collider.get();
+      im.colliders.push_back(std::move(collider));
+      continue;
+    }
     auto collider = std::make_unique<btMultiBodyLinkCollider>(im.robot.get(), b - 1);
     collider->setCollisionShape(compounds[b]);
     collider->setFriction(1.0);  // Bullet multiplies frictions: the surface's value rules

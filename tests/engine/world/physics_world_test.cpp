@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "control/model/urdf_parser.hpp"
 #include "engine/scenario/posture_file.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -152,6 +154,40 @@ TEST(PhysicsWorld, PushOnTheWallSideMakesWallContact) {
     touched = world.contacts().wall_contact;
   }
   EXPECT_TRUE(touched);
+}
+
+// a joint driven into its stop with its full effort stays at the stop: the URDF limits are
+// Bullet's limit constraints, and a controller that pushes through them (an ID-QP does not know
+// them) must not move the joint past them. Bullet's stop is soft (its error reduction): it
+// gives 0.06 rad to the full effort. Before every link had a collider, the joints whose child
+// link has no shape (torso, shoulders, hips, ankle pitch) turned 7-12 rad through their stops
+// here
+TEST(PhysicsWorld, JointStopsHoldAgainstTheFullEffort) {
+  const control::Model m = control::parseUrdfFile(sourcePath("assets/humanoid/humanoid.urdf"));
+  const Posture stand = loadPosture(sourcePath("assets/humanoid/postures.yaml"), "stand", m);
+  for (const char* name : {"torso_aa", "l_shoulder_aa", "l_elbow"}) {
+    for (double sign : {-1.0, 1.0}) {
+      PhysicsWorld world(m, defaultWorldDef());
+      world.setState(stand.q, Eigen::VectorXd::Zero(m.nv));
+      const int j = m.jointIndex(name);
+      const auto body = std::find_if(m.bodies.begin(), m.bodies.end(),
+                                     [&](const control::Body& b) { return b.joint_name == name; });
+      ASSERT_NE(body, m.bodies.end());
+      const control::JointLimits& lim = body->limits;
+      Eigen::VectorXd tau = Eigen::VectorXd::Zero(m.nj), q, v;
+      double worst = 0.0;
+      for (int i = 0; i < 500; ++i) {
+        world.getState(q, v);
+        tau[j] = sign * lim.effort;
+        world.setJointTorques(tau);
+        world.step();
+        world.getState(q, v);
+        const double qj = q[m.nq - m.nj + j];
+        worst = std::max({worst, lim.lower - qj, qj - lim.upper});
+      }
+      EXPECT_LT(worst, 0.1) << name << " pushed " << sign;
+    }
+  }
 }
 
 }  // namespace
