@@ -1,10 +1,10 @@
 # Walking in place beside the wall under the footstep MPC and the whole-body ID-QP, pushed
-# 28 N s towards the wall 40 % into the third left single support. The steps alone cannot
-# take it: the MPC asks for ZMP slack, the left hand reaches the nearest contact point it can
-# reach (the green spheres; the chosen one is orange), touches the wall and lets go, and the
-# walk goes on. With hand_contact: off the left forearm hits the wall and the run is a fall
-# (fall.wall_contact). docs/hand.md sec. 9 has the figures: 23.3 N s without the hand, 31.1
-# with it (maxpush --dir y --scan 10).
+# 28 N s towards the wall 40 % into the third left single support. The MPC asks for ZMP slack,
+# the left hand goes to the point the contact selection picks among those it reaches (the
+# green spheres; the chosen one is orange), touches the wall, pushes with QP1's force for the
+# slack and lets go, and the walk goes on. The soles keep 0.5 m from the wall's face: at the
+# thesis' 0.35 m this robot's forearm brushes the wall after the step towards it, with or
+# without the hand. docs/hand.md sec. 10 has what the hand adds (tools/hand_experiments.py).
 description: Walking beside the wall, pushed 28 N s towards it; the hand catches the wall
 robot:
   urdf: ../assets/humanoid/humanoid.urdf
@@ -21,6 +21,7 @@ gait:
   single_support: 1.0
   double_support: 0.1
   start: 0.5
+  wall_clearance: 0.5
 pushes:
   - name: towards_the_wall
     link: chest

@@ -149,15 +149,15 @@ TEST(WalkingMpcRun, TheStanceDampingHoldsAStandingPushTheRigidContactFallsFrom) 
   EXPECT_LT(r.final_com_deviation, 0.02);
 }
 
-// thesis Alg. 1, its first half: walking beside the wall, a 25 N s push towards it makes the
-// MPC ask for slack, and the hand on the wall's side goes to the nearest point it reaches and
-// touches the wall there (holding the robot with a force is the next stage, docs/hand.md)
+// thesis Alg. 1: walking beside the wall, a 28 N s push towards it makes the MPC ask for slack,
+// and the hand on the wall's side goes to a point it reaches (the contact selection's, among
+// those it reaches as soon as the nearest) and touches the wall there
 TEST(WalkingMpcRun, APushTowardsTheWallSendsTheHandToAReachablePoint) {
   TempDir dir;
   const std::string push =
       "pushes:\n  - link: chest\n    point: [0.0, 0.0, 0.2]\n    direction: [0.0, 1.0, 0.0]\n"
       "    start: {phase: left_single_support, fraction: 0.4, step: 3}\n    profile: constant\n"
-      "    force: 250\n    duration: 0.1\n";
+      "    force: 280\n    duration: 0.1\n";
   std::string yaml = walkYaml(8, 9.5, "mpc", push) + "  hand_contact: on\n";
   yaml.replace(yaml.find("world:\n"), 7,
                "world:\n  contact_points:\n    grid: {along: [-0.4, 0.4, 5], height: [0.7, 1.3, 4], friction: 0.8}\n");
