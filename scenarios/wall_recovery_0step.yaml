@@ -2,10 +2,13 @@
 # footstep MPC and the whole-body ID-QP with the hand on, the wall's face at y = 0.60 m. The
 # soles keep wall_clearance 0.5 m from the face, the distance at which this robot's upper body
 # stays off the wall unless an arm reaches out (the thesis' 0.35 m is its own robot's), so the
-# feet can make no step towards it: the left sole already stands at the clearance before they meet it. The push comes 0.4 s before the double support
-# after the fourth step, towards the wall. docs/hand.md sec. 10 has the figure and the command
+# feet can make no step towards it: the left sole already stands at the clearance. The push:
+# 15 N s 0.3 s after the start of the double support that follows the fourth step, towards the wall: the
+# hand touches the wall three times (7.2, 9.3 and 10.8 s; QP1 asks at most 2 N, the touches
+# and the arm held out do the work) and the walk lands every step; with hand_contact: off the
+# left forearm hits the wall at 7.0 s (a fall). docs/hand.md sec. 10 has the figure and the command
 # (tools/hand_experiments.py --only fig56) that measures every distance and time, hand on and off.
-description: Walking in place, the wall 0.60 m away (0-step recovery), pushed towards it
+description: Walking in place, the wall 0.60 m away (0-step recovery), pushed 15 N s towards it 0.3 s after a double support began
 robot:
   urdf: ../assets/humanoid/humanoid.urdf
   posture: stand_centered
@@ -27,9 +30,9 @@ pushes:
     link: chest
     point: [0.0, 0.0, 0.2]
     direction: [0.0, 1.0, 0.0]
-    start: 5.4
+    start: 6.1
     profile: constant
-    force: 200                   # [N] for 0.1 s: 20 N s
+    force: 150                   # [N] for 0.1 s: 15 N s
     duration: 0.1
 controller:
   type: walking_lqr

@@ -2,10 +2,11 @@
 # footstep MPC and the whole-body ID-QP with the hand on, the wall's face at y = 0.72 m. The
 # soles keep wall_clearance 0.5 m from the face, the distance at which this robot's upper body
 # stays off the wall unless an arm reaches out (the thesis' 0.35 m is its own robot's), so the
-# feet can make one widest step of the left foot (the MPC reach, 0.12 m) to the clearance before they meet it. The push comes 0.4 s before the double support
-# after the fourth step, towards the wall. docs/hand.md sec. 10 has the figure and the command
+# feet can make one widest step of the left foot (the MPC reach, 0.12 m) to the clearance before they meet it. The push:
+# 20 N s at the start of the double support that follows the fourth step, towards the wall;
+# the steps hold it, hand or not (at this distance the hand adds nothing on average). docs/hand.md sec. 10 has the figure and the command
 # (tools/hand_experiments.py --only fig56) that measures every distance and time, hand on and off.
-description: Walking in place, the wall 0.72 m away (1-step recovery), pushed towards it
+description: Walking in place, the wall 0.72 m away (1-step recovery), pushed 20 N s towards it at the start of the double support
 robot:
   urdf: ../assets/humanoid/humanoid.urdf
   posture: stand_centered
@@ -27,7 +28,7 @@ pushes:
     link: chest
     point: [0.0, 0.0, 0.2]
     direction: [0.0, 1.0, 0.0]
-    start: 5.4
+    start: 5.8
     profile: constant
     force: 200                   # [N] for 0.1 s: 20 N s
     duration: 0.1
