@@ -98,15 +98,7 @@ def fig56(out):
 EXPERIMENTS = {"fig56": fig56}
 
 
-def add_arguments(parser):
-    parser.add_argument("--offsets", help="comma-separated times from the double support's start [s] "
-                        "(default: nine from -0.4 to +0.4)")
-
-
-def use_arguments(args):
-    if args.offsets:
-        OFFSETS[:] = [float(x) for x in args.offsets.split(",")]
-
-
 if __name__ == "__main__":
-    walking_experiments.main(__doc__, EXPERIMENTS, add_arguments, use_arguments)
+    add, use = walking_experiments.offsets_option(
+        OFFSETS, "comma-separated times from the double support's start [s] (default: nine from -0.4 to +0.4)")
+    walking_experiments.main(__doc__, EXPERIMENTS, add, use)

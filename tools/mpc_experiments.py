@@ -240,16 +240,8 @@ EXPERIMENTS = {"walk": walk, "directions": directions, "phases": phases, "sweep"
                "bounds": bounds}
 
 
-def add_arguments(parser):
-    parser.add_argument("--offsets", help="phases: comma-separated times from the double support's start [s] "
-                        "(default: ten from -0.4 to +0.4; each costs about 6 min on 2 cores)")
-
-
-def use_arguments(args):
-    if args.offsets:
-        OFFSETS[:] = [float(x) for x in args.offsets.split(",")]
-
-
 if __name__ == "__main__":
-    walking_experiments.main(__doc__, EXPERIMENTS, add_arguments, use_arguments,
-                             default=[e for e in EXPERIMENTS if e != "sweep"])
+    add, use = walking_experiments.offsets_option(
+        OFFSETS, "phases: comma-separated times from the double support's start [s] "
+        "(default: ten from -0.4 to +0.4; each costs about 6 min on 2 cores)")
+    walking_experiments.main(__doc__, EXPERIMENTS, add, use, default=[e for e in EXPERIMENTS if e != "sweep"])

@@ -231,6 +231,18 @@ EXPERIMENTS = {"timing": timing, "step": step, "table41": table41, "fig45": fig4
                "blend": blend}
 
 
+def offsets_option(offsets, help_text):
+    """An --offsets option that overwrites the list `offsets` in place: the (add_arguments,
+    use_arguments) pair that main() takes."""
+    def add(parser):
+        parser.add_argument("--offsets", help=help_text)
+
+    def use(args):
+        if args.offsets:
+            offsets[:] = [float(x) for x in args.offsets.split(",")]
+    return add, use
+
+
 def main(doc=__doc__, experiments=None, add_arguments=None, use_arguments=None, default=None):
     """Runs the experiments named by --only (default: `default`, else all) into --out; the other
     experiment tools call it with their own experiments (and extra arguments)."""
