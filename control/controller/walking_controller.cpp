@@ -1,7 +1,7 @@
-#include <limits>
 #include "control/controller/walking_controller.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -45,10 +45,6 @@ const char* supportName(SupportState s) {
   }
   return "?";
 }
-
-}  // namespace
-
-namespace {
 
 // a wall point as the force QPs see it: its friction pyramid in the frame (b, t, n), n out of
 // the wall, b horizontal along the wall
@@ -864,7 +860,6 @@ void WalkingController::stepHand(const Sensors& s) {
   hand_force_peak_ = 0.0;
   if (hand_.phase == HandPhase::Idle && in.max_slack > d.def.hand.slack_threshold) in.preferred = selectHandContact();
   const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
-  if (ev.reach && in.preferred >= 0 && hand_.contact == in.preferred) ++hand_selected_;
   if (ev.reach) {
     forwardKinematics(model_, data_, s.q);
     hand_p0_ = framePlacement(model_, data_, hand_frame_).translation();

@@ -180,7 +180,6 @@ class WalkingController final : public Controller {
   std::vector<ContactCandidate> hand_pyramids_;
   std::vector<HorizonStep> hand_steps_;
   ContactSelection hand_selection_;
-  int hand_selected_ = 0;    // reaches whose point the selection chose (the others: the nearest)
   Eigen::Vector3d hand_p0_ = Eigen::Vector3d::Zero(), hand_goal_ = Eigen::Vector3d::Zero();
   double hand_t0_ = 0.0, hand_T_ = 0.2;
   int hand_contacts_ = 0;    // contacts made
