@@ -2,13 +2,18 @@
 """The closed-loop hand experiments of docs/hand.md sec. 10, run with the built pushsim.
 
     tools/hand_experiments.py --out /tmp/hand [--only fig56] [--offsets -0.4,0,0.4]
+        [--distances 0step] [--variant NAME=KEY:VALUE;KEY:VALUE ...]
 
 Experiments:
   fig56   thesis Fig. 5.6: the largest impulse towards the wall at nine times around the double
           support after the fourth step, for the three wall distances of
           scenarios/wall_recovery_{0,1,2}step.yaml, with the hand on and off (54 maxpush
-          searches; about 45 min on 2 cores). Writes fig56.csv, one PNG per distance
+          searches; about 18 min on 2 cores). Writes fig56.csv, one PNG per distance
           (fig56_{0,1,2}step.png) and a markdown table with the mean gain of the hand.
+          --variant compares hand settings side by side; --distances picks scenarios.
+  fig57   thesis Fig. 5.7: scenarios/hand_recovery_10Ns.yaml, a 10 N s push caught with the
+          hand; fig57.png plots the push, the hand's desired and measured force, the ZMP
+          reference, the ZMP and the CoM (one run, seconds).
 Standard library only; each maxpush search runs its trials on all cores. PUSHSIM_BIN picks the
 binary (default build/bin/pushsim).
 """
@@ -26,14 +31,17 @@ from walking_experiments import PUSHSIM, ROOT  # noqa: E402
 T_DS = 0.5 + 1.0 + 3 * 1.1 + 1.0
 OFFSETS = [-0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4]
 DISTANCES = ["0step", "1step", "2step"]
+add_offsets, use_offsets = walking_experiments.offsets_option(
+    OFFSETS, "comma-separated times from the double support's start [s] (default: nine from -0.4 to +0.4)")
 
 
-def without_push(text, hand):
-    """The scenario with its pushes section removed and hand_contact set (maxpush pushes)."""
+def without_push(text, hand, keys=()):
+    """The scenario with its pushes section removed, hand_contact set (maxpush pushes) and the
+    controller keys `keys` ("key: value" strings) appended."""
     start, end = text.index("\npushes:"), text.index("\ncontroller:")
     text = text[:start] + text[end:]
-    return text.replace("hand_contact: on", f"hand_contact: {hand}").replace(
-        "../assets/", str(ROOT / "assets") + "/")
+    text = text.replace("hand_contact: on", f"hand_contact: {hand}").replace("../assets/", str(ROOT / "assets") + "/")
+    return text.rstrip("\n") + "\n" + "".join(f"  {k}\n" for k in keys)
 
 
 def maxpush(path, start, out_csv):
@@ -45,60 +53,101 @@ def maxpush(path, start, out_csv):
         return float(next(csv.DictReader(f))["impulse_recovered"])
 
 
+def write_atomic(path, text):
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+
+
 def fig56(out):
+    # the columns: no hand, then each hand variant (the defaults are "hand")
+    columns = ["no_hand"] + list(VARIANTS)
     paths = {}
     for d in DISTANCES:
         text = (ROOT / "scenarios" / f"wall_recovery_{d}.yaml").read_text()
-        for hand in ("on", "off"):
-            p = out / "scenarios" / f"{d}_{hand}.yaml"
-            p.parent.mkdir(parents=True, exist_ok=True)
-            p.write_text(without_push(text, hand))
-            paths[d, hand] = p
+        paths[d, "no_hand"] = out / "scenarios" / f"{d}_no_hand.yaml"
+        paths[d, "no_hand"].parent.mkdir(parents=True, exist_ok=True)
+        paths[d, "no_hand"].write_text(without_push(text, "off"))
+        for name, keys in VARIANTS.items():
+            paths[d, name] = out / "scenarios" / f"{d}_{name}.yaml"
+            paths[d, name].write_text(without_push(text, "on", keys))
     results = out / "fig56.csv"
     rows = []
     for d in DISTANCES:
         for o in OFFSETS:
             row = {"distance": d, "offset": o}
-            for hand in ("off", "on"):
-                row[hand] = maxpush(paths[d, hand], T_DS + o, out / "runs" / f"{d}_{hand}_{o}.csv")
+            for c in columns:
+                row[c] = maxpush(paths[d, c], T_DS + o, out / "runs" / f"{d}_{c}_{o}.csv")
             rows.append(row)
-            print(f"  {d}, offset {o:+.1f} s: no hand {row['off']:.1f}, hand {row['on']:.1f} N s", file=sys.stderr)
-            tmp = results.with_suffix(".csv.tmp")
-            with open(tmp, "w") as f:
-                f.write("distance,offset,no_hand,hand\n")
-                for r in rows:
-                    f.write(f"{r['distance']},{r['offset']},{r['off']},{r['on']}\n")
-            tmp.replace(results)
-    print("### Largest impulse towards the wall [N s], no hand / hand\n")
+            print(f"  {d}, offset {o:+.1f} s: " + ", ".join(f"{c} {row[c]:.1f}" for c in columns) + " N s",
+                  file=sys.stderr)
+            write_atomic(results, "distance,offset," + ",".join(columns) + "\n" + "".join(
+                f"{r['distance']},{r['offset']}," + ",".join(str(r[c]) for c in columns) + "\n" for r in rows))
+    print("### Largest impulse towards the wall [N s], " + " / ".join(columns) + "\n")
     print("| time from the double support [s] | " + " | ".join(DISTANCES) + " |\n|---|" + "---|" * len(DISTANCES))
     for o in OFFSETS:
         cells = []
         for d in DISTANCES:
             r = next(r for r in rows if r["offset"] == o and r["distance"] == d)
-            cells.append(f"{r['off']:.1f} / {r['on']:.1f}")
+            cells.append(" / ".join(f"{r[c]:.1f}" for c in columns))
         print(f"| {o:+.1f} | " + " | ".join(cells) + " |")
     print()
     for d in DISTANCES:
         mine = [r for r in rows if r["distance"] == d]
-        off = sum(r["off"] for r in mine) / len(mine)
-        on = sum(r["on"] for r in mine) / len(mine)
-        print(f"- {d}: mean no hand {off:.1f} N s, hand {on:.1f} N s, gain {100 * (on / off - 1):+.0f} %")
+        mean = {c: sum(r[c] for r in mine) / len(mine) for c in columns}
+        print(f"- {d}: mean " + ", ".join(
+            f"{c} {mean[c]:.1f} N s" + (f" ({100 * (mean[c] / mean['no_hand'] - 1):+.0f} %)" if c != "no_hand" else "")
+            for c in columns))
         per = out / f"fig56_{d}.csv"
-        with open(per, "w") as f:
-            f.write("offset,no_hand,hand\n")
-            for r in mine:
-                f.write(f"{r['offset']},{r['off']},{r['on']}\n")
-        subprocess.run([str(PUSHSIM), "plot", str(per), "--x", "offset", "--y", "no_hand,hand",
+        write_atomic(per, "offset," + ",".join(columns) + "\n" + "".join(
+            f"{r['offset']}," + ",".join(str(r[c]) for c in columns) + "\n" for r in mine))
+        subprocess.run([str(PUSHSIM), "plot", str(per), "--x", "offset", "--y", ",".join(columns),
                         "--out", str(out / f"fig56_{d}.png"), "--height", "360",
                         "--title", f"{d} recovery: largest impulse towards the wall vs time from the double support [N s]"],
                        check=True, stdout=subprocess.DEVNULL)
     print()
 
 
-EXPERIMENTS = {"fig56": fig56}
+def fig57(out):
+    """Thesis Fig. 5.7: scenarios/hand_recovery_10Ns.yaml run with its log; the push and the
+    hand's desired and measured force (world axes), then the ZMP reference, the ZMP and the CoM
+    across the wall (y)."""
+    scenario = ROOT / "scenarios" / "hand_recovery_10Ns.yaml"
+    run = out / "fig57"
+    subprocess.run([str(PUSHSIM), "run", str(scenario), "--out", str(run)], check=True, stdout=subprocess.DEVNULL)
+    forces = ",".join(["push_fy"] + [f"ctl_hand_force_{a}" for a in "xyz"] + [f"ctl_hand_force_ref_{a}" for a in "xyz"])
+    subprocess.run([str(PUSHSIM), "plot", str(run / "log.csv"), "--y", forces, "--y", "ctl_zmp_ref_y,zmp_y,com_y",
+                    "--from", "5.5", "--to", "9.5", "--out", str(out / "fig57.png"),
+                    "--title", "10 N s towards the wall, caught with the hand: forces [N] (world axes), then y [m]"],
+                   check=True, stdout=subprocess.DEVNULL)
+    print(f"fig57: {out / 'fig57.png'}, the run in {run}")
+
+
+# the hand's variants: name -> controller keys added to the scenario ("hand": its defaults)
+VARIANTS = {"hand": []}
+
+
+def add_arguments(parser):
+    add_offsets(parser)
+    parser.add_argument("--distances", help="comma-separated subset of " + ",".join(DISTANCES))
+    parser.add_argument("--variant", action="append", metavar="NAME=KEY:VALUE[;KEY:VALUE]",
+                        help="a hand variant with these controller keys (repeatable; replaces the "
+                             "default 'hand'), e.g. plan=hand_slack_from:plan")
+
+
+def use_arguments(args):
+    use_offsets(args)
+    if args.distances:
+        DISTANCES[:] = args.distances.split(",")
+    if args.variant:
+        VARIANTS.clear()
+        for v in args.variant:
+            name, _, keys = v.partition("=")
+            VARIANTS[name] = [k.replace(":", ": ", 1) for k in keys.split(";") if k]
+
+
+EXPERIMENTS = {"fig56": fig56, "fig57": fig57}
 
 
 if __name__ == "__main__":
-    add, use = walking_experiments.offsets_option(
-        OFFSETS, "comma-separated times from the double support's start [s] (default: nine from -0.4 to +0.4)")
-    walking_experiments.main(__doc__, EXPERIMENTS, add, use)
+    walking_experiments.main(__doc__, EXPERIMENTS, add_arguments, use_arguments)

@@ -217,6 +217,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
       hand_side_ = (Eigen::Rotation2Dd(-M.yaw) * (mean - M.p_W)).y() >= 0.0 ? 0 : 1;
       frames.hand = hand_side_ == 0 ? ctx.left_hand_frame : ctx.right_hand_frame;
       hand_frame_ = model_.frameIndex(frames.hand);
+      hand_trunk_frame_ = model_.findFrame(ctx.trunk_frame);
       hand_candidates_.resize(ctx.contacts.size());
       for (size_t i = 0; i < ctx.contacts.size(); ++i) hand_candidates_[i].p_W = ctx.contacts[i].p_W;
       for (const ControllerContext::HandContactPoint& c : ctx.contacts) {
@@ -292,6 +293,16 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     g.hand_force = telemetry_.add("hand_force");      // the wall's force on the hand [N]
     g.hand_force_ref = telemetry_.add("hand_force_ref");  // the force asked of the wall [N]
     g.hand_contacts = telemetry_.add("hand_contacts");
+    // the same forces per axis, world frame [N] (thesis Fig. 5.7), and N_D of the last solve
+    g.hand_force_x = telemetry_.add("hand_force_x");
+    g.hand_force_y = telemetry_.add("hand_force_y");
+    g.hand_force_z = telemetry_.add("hand_force_z");
+    g.hand_force_ref_x = telemetry_.add("hand_force_ref_x");
+    g.hand_force_ref_y = telemetry_.add("hand_force_ref_y");
+    g.hand_force_ref_z = telemetry_.add("hand_force_ref_z");
+    g.hand_slack_free = telemetry_.add("hand_slack_free");
+    g.hand_slack = telemetry_.add("hand_slack");  // the largest slack of the solve the hand reads [m]
+    g.mpc_slack_free_fallbacks = telemetry_.add("mpc_slack_free_fallbacks");
   }
   if (idqp_model_) {
     g.idqp_status = telemetry_.add("idqp_status");  // IdQpStatus: 0 ok, 1 infeasible, ...
@@ -714,6 +725,16 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
   st.reference = com_;
   st.v_WComRef = nominalPlanVelocity(timeline_, t_plan, planner.mpc->def.samples * planner.mpc->def.period);
   if (recovering_) st.state_feedback = d.def.recovery_state_feedback;
+  if (hand_side_ >= 0) {
+    refreshHandCandidates(s);
+    const int n_d = d.def.hand_slack_delay ? handSlackDelay(s.t) : 0;
+    if (d.def.hand_measured_slack) {
+      st.probe_measured = true;
+      st.probe_slack_free_samples = n_d;
+    } else {
+      st.slack_free_samples = n_d;
+    }
+  }
 
   const bool swinging = phase_.support != SupportState::Double;
   const int swing = phase_.swing_step;
@@ -809,7 +830,7 @@ void WalkingController::startRecovery(double t_plan, const Eigen::Vector2d& dcm_
 // none can, or no slack is left by then (the caller then takes the nearest)
 int WalkingController::selectHandContact() {
   const WalkingDesign& d = *design_;
-  const FootstepMpcResult& r = planner_->result;
+  const FootstepMpcResult& r = handPlan();
   const double T = planner_->mpc->def.period;
   const int N = static_cast<int>(r.slack_W.cols());
   double nearest = std::numeric_limits<double>::infinity();
@@ -841,9 +862,13 @@ int WalkingController::selectHandContact() {
   return hand_selection_.status == HandStatus::Optimal ? hand_selection_.best : -1;
 }
 
-// thesis Alg. 1 after the MPC: its slack decides, the reach comes from the app's check
-void WalkingController::stepHand(const Sensors& s) {
-  const WalkingDesign& d = *design_;
+// the solve the hand decides on: the probe from the measured state when there is one
+const FootstepMpcResult& WalkingController::handPlan() const {
+  return planner_->has_probe ? planner_->probe : planner_->result;
+}
+
+// the candidates the hand on our side reaches now (the app's check, through Sensors)
+void WalkingController::refreshHandCandidates(const Sensors& s) {
   const bool known = s.contact_reach_arm.size() == hand_candidates_.size() &&
                      s.contact_reach_distance.size() == hand_candidates_.size();
   for (size_t i = 0; i < hand_candidates_.size(); ++i) {
@@ -851,28 +876,49 @@ void WalkingController::stepHand(const Sensors& s) {
     hand_candidates_[i].arm = ours ? hand_side_ : -1;
     hand_candidates_[i].distance = ours ? s.contact_reach_distance[i] : 0.0;
   }
+}
+
+// Alg. 1 step 2, N_D: the MPC samples before the hand can push. Idle (or letting go), the
+// reach-time model's to the nearest candidate within reach; reaching, what is left of the
+// reach under way; in contact none. With nothing within reach, 0: the slack is then the soft
+// bound it is without a hand (N_D = N would make every push the steps cannot capture an
+// infeasible plan)
+int WalkingController::handSlackDelay(double t) const {
+  const double T = planner_->mpc->def.period;
+  const int N = planner_->mpc->def.samples;
+  switch (hand_.phase) {
+    case HandPhase::Contact: return 0;
+    case HandPhase::Reaching: {
+      const double left = std::max(hand_t0_ + hand_T_ - t, 0.0);
+      return std::clamp(static_cast<int>(std::ceil(left / T - 1e-9)), 0, N);
+    }
+    case HandPhase::Idle:
+    case HandPhase::Releasing: break;
+  }
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const HandCandidate& c : hand_candidates_) {
+    if (c.arm >= 0) nearest = std::min(nearest, c.distance);
+  }
+  if (!std::isfinite(nearest)) return 0;
+  return handSlackFreeSamples(design_->def.hand, HandPhaseState{}, nearest, T, N);
+}
+
+// thesis Alg. 1 after the MPC: its slack decides, the reach comes from the app's check
+void WalkingController::stepHand(const Sensors& s) {
+  const WalkingDesign& d = *design_;
+  const FootstepMpcResult& plan = handPlan();
   HandPhaseInput in;
   in.t = s.t;
-  in.max_slack = planner_->result.status == FootstepMpcStatus::Optimal ? planner_->result.max_slack : 0.0;
+  in.max_slack = plan.status == FootstepMpcStatus::Optimal ? plan.max_slack : 0.0;
   in.candidates = hand_candidates_;
   in.hand_force = hand_force_peak_;  // the largest since the last period: a touch between two
                                      // solves counts
   hand_force_peak_ = 0.0;
-  if (hand_.phase == HandPhase::Idle && in.max_slack > d.def.hand.slack_threshold) in.preferred = selectHandContact();
-  const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
-  if (ev.reach) {
-    forwardKinematics(model_, data_, s.q);
-    hand_p0_ = framePlacement(model_, data_, hand_frame_).translation();
-    const ControllerContext::HandContactPoint& c = ctx_.contacts[static_cast<size_t>(hand_.contact)];
-    hand_goal_ = c.p_W - d.def.hand_press * c.normal_W;
-    hand_t0_ = s.t;
-    hand_T_ = hand_.t_reach;
-  }
-  if (ev.contact) ++hand_contacts_;
-  // in contact: the force that shifts the ZMP by the first sample's slack (QP1, eqs. 5.12-5.15)
+  // in contact: the force that shifts the ZMP by the first sample's slack (QP1, eqs.
+  // 5.12-5.15). When the wall cannot give it (the slack asks for a pull: the body moves away
+  // from the wall), the slack is none of the hand's business, and its calm lets go
   hand_f_W_.setZero();
-  if (hand_.phase == HandPhase::Contact && d.def.hand_force && planner_->result.status == FootstepMpcStatus::Optimal) {
-    const FootstepMpcResult& r = planner_->result;
+  if (hand_.phase == HandPhase::Contact && plan.status == FootstepMpcStatus::Optimal) {
     HandDef hd;
     hd.mass = model_.total_mass;
     hd.gravity = model_.gravity_W.norm();
@@ -880,17 +926,44 @@ void WalkingController::stepHand(const Sensors& s) {
     com.p_WCom = data_.p_WCom;
     const double z = planner_->mpc->def.com_height;
     com.p_WCom.z() = z;
-    com.a_WCom_xy = hd.gravity / z * (r.p_WCom.col(0) - r.p_WZmp.col(0));
-    const HandForce f = solveQp1(hd, com, r.slack_W.col(0), hand_pyramids_[static_cast<size_t>(hand_.contact)]);
-    if (f.status == HandStatus::Optimal) hand_f_W_ = f.f_W;
+    com.a_WCom_xy = hd.gravity / z * (plan.p_WCom.col(0) - plan.p_WZmp.col(0));
+    const HandForce f = solveQp1(hd, com, plan.slack_W.col(0), hand_pyramids_[static_cast<size_t>(hand_.contact)]);
+    if (f.status == HandStatus::Optimal) {
+      if (d.def.hand_force) hand_f_W_ = f.f_W;
+    } else if (d.def.hand_measured_slack) {
+      in.max_slack = 0.0;
+    }
   }
+  if (hand_.phase == HandPhase::Idle && in.max_slack > d.def.hand.slack_threshold) in.preferred = selectHandContact();
+  const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
+  if (ev.reach || ev.release) forwardKinematics(model_, data_, s.q);
+  if (ev.reach) {
+    hand_p0_ = framePlacement(model_, data_, hand_frame_).translation();
+    if (hand_trunk_frame_ >= 0) {
+      hand_p_TrunkRest_ = framePlacement(model_, data_, hand_trunk_frame_).inverse() * hand_p0_;
+    }
+    const ControllerContext::HandContactPoint& c = ctx_.contacts[static_cast<size_t>(hand_.contact)];
+    hand_goal_ = c.p_W - d.def.hand_press * c.normal_W;
+    hand_t0_ = s.t;
+    hand_T_ = hand_.t_reach;
+  } else if (ev.release && hand_trunk_frame_ >= 0) {
+    // the arm back to where the palm was before the reach, in the trunk's frame: left to the
+    // posture alone, a palm let go beside the wall swung into it as the body came back
+    hand_p0_ = framePlacement(model_, data_, hand_frame_).translation();
+    hand_goal_ = framePlacement(model_, data_, hand_trunk_frame_) * hand_p_TrunkRest_;
+    hand_t0_ = s.t;
+    hand_T_ = d.def.hand.return_time;
+  }
+  if (ev.contact) ++hand_contacts_;
+  if (hand_.phase != HandPhase::Contact) hand_f_W_.setZero();
 }
 
 // the hand task: a quintic from where the reach began to the point in the wall, held there in
 // contact; off otherwise (the posture brings the arm back)
 void WalkingController::handReference(const Sensors& sensors) {
   const double t = sensors.t;
-  const bool active = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact;
+  const bool active = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact ||
+                      (hand_.phase == HandPhase::Releasing && hand_trunk_frame_ >= 0);
   idqp_refs_.hand_active = active;
   idqp_refs_.torso_weight = active && design_->def.hand_torso_weight > 0.0 ? design_->def.hand_torso_weight
                                                                             : std::numeric_limits<double>::quiet_NaN();
@@ -964,9 +1037,19 @@ void WalkingController::publish(const Sensors& s) {
   if (hand_side_ >= 0) {
     v[g.hand_phase] = static_cast<double>(hand_.phase);
     v[g.hand_contact] = hand_.contact;
-    v[g.hand_force] = (hand_side_ == 0 ? s.left_hand_wall_force_W : s.right_hand_wall_force_W).norm();
+    const Eigen::Vector3d& f_W = hand_side_ == 0 ? s.left_hand_wall_force_W : s.right_hand_wall_force_W;
+    v[g.hand_force] = f_W.norm();
     v[g.hand_force_ref] = idqp_refs_.f_WHand.norm();
     v[g.hand_contacts] = hand_contacts_;
+    v[g.hand_force_x] = f_W.x();
+    v[g.hand_force_y] = f_W.y();
+    v[g.hand_force_z] = f_W.z();
+    v[g.hand_force_ref_x] = idqp_refs_.f_WHand.x();
+    v[g.hand_force_ref_y] = idqp_refs_.f_WHand.y();
+    v[g.hand_force_ref_z] = idqp_refs_.f_WHand.z();
+    v[g.hand_slack_free] = (planner_->has_probe ? planner_->probe_input : planner_->input).fixed_slack_samples;
+    v[g.hand_slack] = handPlan().max_slack;
+    v[g.mpc_slack_free_fallbacks] = planner_->slack_free_fallbacks;
   }
   if (idqp_model_) {
     v[g.idqp_status] = static_cast<double>(idqp_status_);

@@ -132,6 +132,9 @@ class WalkingController final : public Controller {
   bool readsContactReach() const override { return hand_side_ >= 0; }
   void checkRecovery(const Sensors& s, double t_plan);
   void stepHand(const Sensors& s);
+  void refreshHandCandidates(const Sensors& s);
+  int handSlackDelay(double t) const;
+  const FootstepMpcResult& handPlan() const;
   int selectHandContact();
   void handReference(const Sensors& s);
   void startRecovery(double t_plan, const Eigen::Vector2d& dcm_W);
@@ -173,6 +176,8 @@ class WalkingController final : public Controller {
   // point hand_press into the wall)
   int hand_side_ = -1;       // 0 left, 1 right; -1: no hand
   int hand_frame_ = -1;
+  int hand_trunk_frame_ = -1;  // the arm returns to its rest in this frame, -1: to the posture
+  Eigen::Vector3d hand_p_TrunkRest_ = Eigen::Vector3d::Zero();  // the palm before the reach [m]
   HandPhaseState hand_;
   std::vector<HandCandidate> hand_candidates_;
   // the contact selection of eqs. 5.19-5.20 over the reachable candidates when a reach starts:
@@ -219,8 +224,10 @@ class WalkingController final : public Controller {
         com_ref_y, com_ref_z, swing_x, swing_y, swing_z, plan_delay, steps, landing_error,
         max_landing_error, early, late, missing, unexpected_liftoffs, ik_residual, ik_iterations,
         ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates, mpc_status, mpc_slack,
-        mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, hand_phase, hand_contact, hand_force, hand_force_ref, hand_contacts, idqp_status,
-        idqp_iterations, idqp_fallbacks;
+        mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, hand_phase,
+        hand_contact, hand_force, hand_force_ref, hand_contacts, hand_force_x, hand_force_y,
+        hand_force_z, hand_force_ref_x, hand_force_ref_y, hand_force_ref_z, hand_slack_free, hand_slack,
+        mpc_slack_free_fallbacks, idqp_status, idqp_iterations, idqp_fallbacks;
   } sig_{};
   int updates_ = 0;
   int replans_ = 0;

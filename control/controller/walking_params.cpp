@@ -154,13 +154,25 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"hand_force", PShape::Scalar, 1, 1.0, 0.0, 1.0, "",
        "hand: off: the palm only touches; on: in contact, QP1's force for the MPC's slack (eqs. "
        "5.12-5.15) enters the ID-QP's dynamics"},
+      {"hand_slack_delay", PShape::Scalar, 1, 0.0, 0.0, 1.0, "",
+       "hand: on: the MPC's slack is fixed to zero over the samples the hand needs to reach the "
+       "nearest candidate (N_D, Alg. 1 step 2), so that the slack plans for when it arrives; off: "
+       "free from the first sample"},
+      {"hand_slack_from", PShape::Scalar, 1, 1.0, 0.0, 1.0, "",
+       "hand: plan: the hand reads the walk's own MPC solve (which starts from mpc_state_feedback "
+       "of the error); measured: a second solve of the period from the measured CoM state, as "
+       "the thesis' Alg. 1 plans"},
       {"hand_force_gain", PShape::Scalar, 1, 0.0, 0.0, 10.0, "-",
        "hand: P of eq. 5.21, f = f_c + P (f_c - f_measured)"},
       {"hand_max_force", PShape::Scalar, 1, 150.0, 1.0, 1000.0, "N", "hand: the largest normal force it asks of the wall"},
       {"idqp_min_force", PShape::Scalar, 1, 20.0, 0.0, 1e4, "N",
        "ID-QP: least normal force of a standing sole (keeps the contact the QP assumes)"},
   };
-  for (const ParamSpec& s : idqp) specs.push_back(s);
+  for (ParamSpec s : idqp) {
+    if (s.key == "hand_force" || s.key == "hand_slack_delay") s.choices = {"off", "on"};
+    if (s.key == "hand_slack_from") s.choices = {"plan", "measured"};
+    specs.push_back(s);
+  }
   const std::vector<ParamSpec> mpc = {
       {"mpc_period", PShape::Scalar, 1, 0.1, 0.01, 0.5, "s",
        "MPC: sample period T, also how often it is solved (a multiple of the control period)"},
@@ -271,6 +283,8 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand.release_after = get(p, "hand_release_after");
   d.hand_press = get(p, "hand_press");
   d.hand_force = get(p, "hand_force") >= 0.5;
+  d.hand_slack_delay = get(p, "hand_slack_delay") >= 0.5;
+  d.hand_measured_slack = get(p, "hand_slack_from") >= 0.5;
   d.hand_force_gain = get(p, "hand_force_gain");
   d.hand_max_force = get(p, "hand_max_force");
   if (d.hand_contact && (d.planner != WalkingPlanner::Mpc || d.stabilizer != WalkingStabilizer::IdQp)) {

@@ -31,6 +31,7 @@ void validateHandPhaseDef(const HandPhaseDef& def) {
   check(def.contact_force, true, "contact_force");
   check(def.release_after, false, "release_after");
   check(def.return_time, false, "return_time");
+  check(def.contact_lost_after, false, "contact_lost_after");
 }
 
 double handReachTime(const HandPhaseDef& def, double distance) {
@@ -90,6 +91,7 @@ HandPhaseEvents stepHandPhase(const HandPhaseDef& def, HandPhaseState& s, const 
       if (in.hand_force >= def.contact_force) {
         enter(s, HandPhase::Contact, in.t);
         s.t_calm = needs_hand ? -1.0 : in.t;
+        s.t_lost = -1.0;
         ev.contact = true;
       } else if (in.t - s.t_enter > s.t_reach + def.reach_timeout ||
                  (s.t_calm >= 0.0 && in.t - s.t_calm >= def.release_after)) {
@@ -99,14 +101,25 @@ HandPhaseEvents stepHandPhase(const HandPhaseDef& def, HandPhaseState& s, const 
       }
       break;
     case HandPhase::Contact:
+      if (in.hand_force >= def.contact_force) {
+        s.t_lost = -1.0;
+      } else if (s.t_lost < 0.0) {
+        s.t_lost = in.t;
+      }
       if (needs_hand) {
         s.t_calm = -1.0;
-      } else {
-        if (s.t_calm < 0.0) s.t_calm = in.t;
-        if (in.t - s.t_calm >= def.release_after) {
-          enter(s, HandPhase::Releasing, in.t);
-          ev.release = true;
-        }
+      } else if (s.t_calm < 0.0) {
+        s.t_calm = in.t;
+      }
+      if (s.t_lost >= 0.0 && in.t - s.t_lost >= def.contact_lost_after - 1e-9) {  // periods of 0.1 s add up inexactly
+        // off the wall (the body moved away, or the palm slid off): a force asked of a wall
+        // that is not there would only push the arm out
+        enter(s, HandPhase::Releasing, in.t);
+        ev.release = true;
+        ev.lost = true;
+      } else if (s.t_calm >= 0.0 && in.t - s.t_calm >= def.release_after) {
+        enter(s, HandPhase::Releasing, in.t);
+        ev.release = true;
       }
       break;
     case HandPhase::Releasing:

@@ -30,6 +30,8 @@ struct HandPhaseDef {
   double contact_force = 5.0;      // the wall's force on the hand that means contact [N], > 0
   double release_after = 0.5;      // slack below the threshold this long lets go [s], >= 0
   double return_time = 0.6;        // the arm's way back before another reach [s], >= 0
+  double contact_lost_after = 0.2;  // in contact, the wall's force below contact_force this
+                                    // long means the hand came off: let go [s], >= 0
 };
 
 /// @throws std::invalid_argument naming the field (HandPhaseDef.reach_speed, ...).
@@ -48,7 +50,7 @@ struct HandPhaseInput {
   std::span<const HandCandidate> candidates;
   int preferred = -1;                    // a choice made outside (the contact selection of
                                          // eqs. 5.19-5.20); -1: the nearest within reach
-  double hand_force = 0.0;               // the wall's normal force on the reaching hand [N]
+  double hand_force = 0.0;               // the wall's normal force on the hand (reaching or in contact) [N]
 };
 
 struct HandPhaseState {
@@ -59,6 +61,8 @@ struct HandPhaseState {
   double t_reach = 0.0;      // the modelled reach time of the current reach [s]
   double t_calm = -1.0;      // since when the slack has been below the threshold (in
                              // contact), -1: it is not [s]
+  double t_lost = -1.0;      // in contact, since when the wall's force has been below
+                             // contact_force, -1: it is not [s]
 };
 
 /// What changed this period.
@@ -67,6 +71,7 @@ struct HandPhaseEvents {
   bool contact = false;  // the hand arrived
   bool gave_up = false;  // the reach timed out
   bool release = false;  // the hand lets go
+  bool lost = false;     // ... because it came off the wall
   bool idle = false;     // the arm is back
 };
 

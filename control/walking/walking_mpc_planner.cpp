@@ -50,6 +50,9 @@ WalkingMpcPlanner makeWalkingMpcPlanner(const WalkingMpcPlannerDef& def) {
   p.workspace = makeFootstepMpcWorkspace(*mpc);
   p.result = makeFootstepMpcResult(*mpc);
   p.plan = makeFootstepMpcResult(*mpc);
+  p.probe_input = makeFootstepMpcInput(*mpc);
+  p.probe_workspace = makeFootstepMpcWorkspace(*mpc);
+  p.probe = makeFootstepMpcResult(*mpc);
   p.mpc = std::move(mpc);
   return p;
 }
@@ -71,7 +74,7 @@ FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan&
   in.sole[0] = phase.stance[0];
   in.sole[1] = phase.stance[1];
   in.wall = wall;
-  in.fixed_slack_samples = 0;
+  in.fixed_slack_samples = std::clamp(state.slack_free_samples, 0, N);
   in.warm_start = true;
 
   // the schedule: each sample takes the carrier of a moment a little after it (header)
@@ -147,8 +150,30 @@ FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan&
   }
 
   solveFootstepMpc(mpc, in, planner.workspace, planner.result);
+  if (planner.result.status == FootstepMpcStatus::Infeasible && in.fixed_slack_samples > 0) {
+    in.fixed_slack_samples = 0;
+    ++planner.slack_free_fallbacks;
+    solveFootstepMpc(mpc, in, planner.workspace, planner.result);
+  }
   ++planner.solves;
   planner.first_step = first;
+  planner.has_probe = false;
+  if (state.probe_measured) {
+    FootstepMpcInput& pin = planner.probe_input;
+    pin = in;  // same sizes: no allocation
+    for (int a = 0; a < 2; ++a) {
+      pin.x0_W(0, a) = state.p_WCom(a);
+      pin.x0_W(1, a) = state.v_WCom(a);
+    }
+    pin.fixed_slack_samples = std::clamp(state.probe_slack_free_samples, 0, N);
+    solveFootstepMpc(mpc, pin, planner.probe_workspace, planner.probe);
+    if (planner.probe.status == FootstepMpcStatus::Infeasible && pin.fixed_slack_samples > 0) {
+      pin.fixed_slack_samples = 0;
+      ++planner.slack_free_fallbacks;
+      solveFootstepMpc(mpc, pin, planner.probe_workspace, planner.probe);
+    }
+    planner.has_probe = true;
+  }
   const FootstepMpcResult& r = planner.result;
   if (r.status != FootstepMpcStatus::Optimal) {
     ++planner.failures;

@@ -79,6 +79,13 @@ struct WalkingMpcPlanner {
   int solves = 0;
   int failures = 0;            // solves not Optimal
   int consecutive_failures = 0;
+  int slack_free_fallbacks = 0;  // solves infeasible with N_D > 0, solved again with N_D = 0
+  // the probe (WalkingMpcState::probe_measured): the same period solved from the measured CoM
+  // state, for the hand's decisions; its own workspace keeps both warm starts
+  FootstepMpcInput probe_input;
+  FootstepMpcWorkspace probe_workspace;
+  FootstepMpcResult probe;
+  bool has_probe = false;  // `probe` is this period's
   int frozen_step = -1;        // the plan step frozen, -1 none
   Eigen::Vector2d frozen_p_W = Eigen::Vector2d::Zero();
 };
@@ -97,11 +104,23 @@ struct WalkingMpcState {
   // in [0, 1]: this solve's state feedback, overriding the def's and its feedback_horizon (a
   // recovery walk plans from the measured state); NaN: the def's
   double state_feedback = std::numeric_limits<double>::quiet_NaN();
+  // N_D of Alg. 1 step 2: the samples the hand needs to reach the wall, whose slack is fixed to
+  // zero (0: the slack is free from the first sample, as without a hand), in [0, N]
+  int slack_free_samples = 0;
+  // also solve the period from the measured state (state feedback 1), into planner.probe, with
+  // N_D = probe_slack_free_samples: the slack of the thesis' Alg. 1, which plans from the
+  // measured state. The walk's own plan keeps its state feedback (a walk planned from a
+  // quarter of the error tracks better, docs/mpc.md) and hides most of a push from its slack
+  bool probe_measured = false;
+  int probe_slack_free_samples = 0;
 };
 
 /// One MPC period: builds the schedule for the walk's state, solves, and on success moves the
-/// targets of the steps that have not landed in `live` (their yaw and timing stay). `nominal`
-/// is the plan as given (for step_weight); both must have the same steps and `timeline` is
+/// targets of the steps that have not landed in `live` (their yaw and timing stay). A solve
+/// infeasible with state.slack_free_samples > 0 (the steps cannot hold the ZMP in its bounds
+/// until the hand arrives) is solved again with the slack free from the first sample: the plan
+/// then asks the feet and the hand for what they can give, and slack_free_fallbacks counts it.
+/// `nominal` is the plan as given (for step_weight); both must have the same steps and `timeline` is
 /// theirs. Returns the solve's status. No allocation, no throw.
 FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan& nominal,
                                  FootstepPlan& live, const GaitTimeline& timeline,

@@ -166,7 +166,7 @@ TEST(WalkingMpcRun, APushTowardsTheWallSendsTheHandToAReachablePoint) {
   SimLoop loop(s);
   const control::Telemetry& tm = loop.controller().telemetry();
   const int phase = signal(tm, "hand_phase"), contact = signal(tm, "hand_contact"), force = signal(tm, "hand_force"),
-            slack = signal(tm, "mpc_slack"), force_ref = signal(tm, "hand_force_ref");
+            slack = signal(tm, "hand_slack"), force_ref = signal(tm, "hand_force_ref");
   double slack_at_reach = -1.0, max_force = 0.0, force_ref_outside_contact = 0.0;
   int chosen = -1;
   bool reachable_when_chosen = false, touched = false;

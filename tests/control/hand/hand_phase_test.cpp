@@ -3,6 +3,7 @@
 // time, let go after a calm spell, and the reach-time model's N_D.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,23 @@ TEST(HandPhase, ContactThenReleaseAfterACalmSpellThenBackToIdle) {
   EXPECT_EQ(s.contact, -1);
 }
 
+// in contact, a hand the wall no longer pushes on (the body moved away) lets go, slack or not
+TEST(HandPhase, AHandOffTheWallLetsGo) {
+  const HandPhaseDef def;  // contact lost after 0.2 s below 5 N
+  HandPhaseState s;
+  const std::vector<HandCandidate> c = wall();
+  stepHandPhase(def, s, at(0.0, 0.02, c));
+  ASSERT_TRUE(stepHandPhase(def, s, at(0.1, 0.02, c, 30.0)).contact);
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.2, 0.02, c, 1.0)).release);  // off since 0.2 s
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.3, 0.02, c, 20.0)).release);  // back on
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.4, 0.02, c, 0.0)).release);   // off since 0.4 s
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.5, 0.02, c, 0.0)).release);
+  const HandPhaseEvents ev = stepHandPhase(def, s, at(0.6, 0.02, c, 0.0));
+  EXPECT_TRUE(ev.release);
+  EXPECT_TRUE(ev.lost);
+  EXPECT_EQ(s.phase, HandPhase::Releasing);
+}
+
 TEST(HandPhase, AReachThatFindsNoWallGivesUp) {
   const HandPhaseDef def;
   HandPhaseState s;
@@ -132,6 +150,14 @@ TEST(HandPhase, BadDefsNameTheirField) {
   def = HandPhaseDef{};
   def.release_after = -1.0;
   EXPECT_THROW(validateHandPhaseDef(def), std::invalid_argument);
+  def = HandPhaseDef{};
+  def.contact_lost_after = std::nan("");
+  try {
+    validateHandPhaseDef(def);
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("contact_lost_after"), std::string::npos);
+  }
   EXPECT_STREQ(toString(HandPhase::Contact), "contact");
 }
 

@@ -265,6 +265,82 @@ TEST(WalkingMpcPlanner, AStateFeedbackOfTheSolveOverridesTheDefs) {
   EXPECT_NEAR(p.input.x0_W(1, 0), 0.05, 1e-12);
 }
 
+// the probe is the same period planned from the measured state: the walk's own plan and its
+// steps stay those of the def's feedback, the probe equals a solve with state feedback 1
+TEST(WalkingMpcPlanner, TheProbeIsThePeriodPlannedFromTheMeasuredState) {
+  WalkingMpcPlannerDef def;
+  def.state_feedback = 0.3;
+  WalkingMpcState s = restingAt(3.25, {0.04, 0.08});
+  s.p_WCom = Eigen::Vector2d(0.07, 0.09);  // pushed: 3 cm ahead, moving forward
+  s.v_WCom = Eigen::Vector2d(0.4, 0.05);
+  Walk w;
+  w.swinging(1);
+  WalkingMpcPlanner with_probe = makeWalkingMpcPlanner(def);
+  WalkingMpcPlanner without = makeWalkingMpcPlanner(def);
+  WalkingMpcPlanner measured = makeWalkingMpcPlanner(def);
+  FootstepPlan live_a = w.plan, live_b = w.plan, live_c = w.plan;
+  WalkingMpcState probed = s;
+  probed.probe_measured = true;
+  planWalkingMpc(with_probe, w.plan, live_a, w.timeline, w.phase, probed, std::nullopt);
+  planWalkingMpc(without, w.plan, live_b, w.timeline, w.phase, s, std::nullopt);
+  WalkingMpcState full = s;
+  full.state_feedback = 1.0;
+  planWalkingMpc(measured, w.plan, live_c, w.timeline, w.phase, full, std::nullopt);
+  ASSERT_TRUE(with_probe.has_probe);
+  EXPECT_FALSE(without.has_probe);
+  ASSERT_EQ(with_probe.probe.status, FootstepMpcStatus::Optimal);
+  // the walk is untouched by the probe
+  EXPECT_EQ(with_probe.result.p_WCom, without.result.p_WCom);
+  for (size_t k = 0; k < live_a.steps.size(); ++k) EXPECT_EQ(live_a.steps[k].target.p_W, live_b.steps[k].target.p_W);
+  // the probe plans what the measured-state solve plans
+  EXPECT_EQ(with_probe.probe_input.x0_W, measured.input.x0_W);
+  EXPECT_LT((with_probe.probe.p_WCom - measured.result.p_WCom).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((with_probe.probe.slack_W - measured.result.slack_W).cwiseAbs().maxCoeff(), 1e-9);
+  // and sees more of the push than the walk's own plan
+  EXPECT_GT((with_probe.probe.p_WCom - without.result.p_WCom).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+// N_D: the slack of the first samples fixed to zero; when the steps cannot hold the ZMP that
+// long the solve is infeasible, and the planner solves again with the slack free
+TEST(WalkingMpcPlanner, SlackFreeSamplesHoldTheSlackAtZeroOrFallBackWhenInfeasible) {
+  Walk w;
+  w.swinging(1);
+  WalkingMpcState s = restingAt(3.25, {0.04, 0.08});
+  s.state_feedback = 1.0;
+  s.p_WCom = Eigen::Vector2d(0.04, 0.12);
+  s.v_WCom = Eigen::Vector2d(0.0, 0.9);  // a hard push to the left, outwards of the stance
+  WalkingMpcPlanner free = defaultPlanner();
+  FootstepPlan live = w.plan;
+  planWalkingMpc(free, w.plan, live, w.timeline, w.phase, s, std::nullopt);
+  ASSERT_EQ(free.result.status, FootstepMpcStatus::Optimal);
+  ASSERT_GT(free.result.max_slack, 1e-3);  // the case needs slack
+  {
+    // N_D = 3: no slack in the first three samples; still optimal
+    WalkingMpcPlanner p = defaultPlanner();
+    FootstepPlan l = w.plan;
+    WalkingMpcState d = s;
+    d.slack_free_samples = 3;
+    planWalkingMpc(p, w.plan, l, w.timeline, w.phase, d, std::nullopt);
+    EXPECT_EQ(p.slack_free_fallbacks, 0);
+    ASSERT_EQ(p.result.status, FootstepMpcStatus::Optimal);
+    EXPECT_EQ(p.input.fixed_slack_samples, 3);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(p.result.slack_W.col(k).norm(), 0.0);
+    EXPECT_GT(p.result.max_slack, 1e-3);  // the slack comes later, for the hand
+  }
+  {
+    // N_D = N: nothing may leave the bounds, which the push makes infeasible; solved again free
+    WalkingMpcPlanner p = defaultPlanner();
+    FootstepPlan l = w.plan;
+    WalkingMpcState d = s;
+    d.slack_free_samples = p.mpc->def.samples;
+    planWalkingMpc(p, w.plan, l, w.timeline, w.phase, d, std::nullopt);
+    EXPECT_EQ(p.slack_free_fallbacks, 1);
+    EXPECT_EQ(p.input.fixed_slack_samples, 0);
+    ASSERT_EQ(p.result.status, FootstepMpcStatus::Optimal);
+    EXPECT_LT((p.result.slack_W - free.result.slack_W).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
 TEST(WalkingMpcPlanner, TheNominalVelocityIsTheWalksAdvance) {
   const SolePose2 start[2] = {{{0.0, 0.1}, 0.0}, {{0.0, -0.1}, 0.0}};
   GaitTiming timing;
