@@ -302,6 +302,10 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     g.hand_force_ref_z = telemetry_.add("hand_force_ref_z");
     g.hand_slack_free = telemetry_.add("hand_slack_free");
     g.hand_slack = telemetry_.add("hand_slack");  // the largest slack of the solve the hand reads [m]
+    // the palm and its task's reference (while the task is on; NaN otherwise), world [m]
+    g.hand_y = telemetry_.add("hand_y");
+    g.hand_ref_y = telemetry_.add("hand_ref_y");
+    g.hand_vy = telemetry_.add("hand_vy");  // [m/s]
     g.mpc_slack_free_fallbacks = telemetry_.add("mpc_slack_free_fallbacks");
   }
   if (idqp_model_) {
@@ -943,14 +947,21 @@ void WalkingController::stepHand(const Sensors& s) {
       hand_p_TrunkRest_ = framePlacement(model_, data_, hand_trunk_frame_).inverse() * hand_p0_;
     }
     const ControllerContext::HandContactPoint& c = ctx_.contacts[static_cast<size_t>(hand_.contact)];
-    hand_goal_ = c.p_W - d.def.hand_press * c.normal_W;
+    // the quintic ends hand_approach_gap off the wall, and the palm goes in from there at
+    // hand_approach_speed: a quintic into the wall meets it at speed, and the touch was an
+    // impact of up to 3 kN for a millisecond (docs/hand.md sec. 11)
+    hand_goal_ = c.p_W + d.def.hand_approach_gap * c.normal_W;
+    hand_normal_W_ = c.normal_W;
+    hand_approach_ = d.def.hand_approach_gap + d.def.hand_press;
     hand_t0_ = s.t;
     hand_T_ = hand_.t_reach;
+    hand_.t_reach += hand_approach_ / d.def.hand_approach_speed;  // the reach's timeout counts it
   } else if (ev.release && hand_trunk_frame_ >= 0) {
     // the arm back to where the palm was before the reach, in the trunk's frame: left to the
     // posture alone, a palm let go beside the wall swung into it as the body came back
     hand_p0_ = framePlacement(model_, data_, hand_frame_).translation();
     hand_goal_ = framePlacement(model_, data_, hand_trunk_frame_) * hand_p_TrunkRest_;
+    hand_approach_ = 0.0;
     hand_t0_ = s.t;
     hand_T_ = d.def.hand.return_time;
   }
@@ -962,6 +973,9 @@ void WalkingController::stepHand(const Sensors& s) {
 // contact; off otherwise (the posture brings the arm back)
 void WalkingController::handReference(const Sensors& sensors) {
   const double t = sensors.t;
+  forwardKinematics(model_, data_, sensors.q, sensors.v);
+  hand_p_W_ = framePlacement(model_, data_, hand_frame_).translation();
+  hand_v_W_ = frameVelocity(model_, data_, hand_frame_, ReferenceFrame::LocalWorldAligned).head<3>();
   const bool active = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact ||
                       (hand_.phase == HandPhase::Releasing && hand_trunk_frame_ >= 0);
   idqp_refs_.hand_active = active;
@@ -979,6 +993,14 @@ void WalkingController::handReference(const Sensors& sensors) {
   idqp_refs_.p_WHand = hand_p0_ + s * e;
   idqp_refs_.v_WHand = ds * e;
   idqp_refs_.a_WHand = dds * e;
+  if (hand_approach_ > 0.0 && hand_.phase != HandPhase::Releasing && t > hand_t0_ + T) {
+    // the approach: straight in along the normal at a constant speed, to hand_press inside
+    const double v = design_->def.hand_approach_speed;
+    const double depth = std::min(v * (t - hand_t0_ - T), hand_approach_);
+    idqp_refs_.p_WHand = hand_goal_ - depth * hand_normal_W_;
+    idqp_refs_.v_WHand = depth < hand_approach_ ? Eigen::Vector3d(-v * hand_normal_W_) : Eigen::Vector3d::Zero();
+    idqp_refs_.a_WHand.setZero();
+  }
   if (hand_.phase == HandPhase::Contact) {
     // eq. 5.21's force, with its measured-force feedback, as a known force in the dynamics
     const WalkingDesign& d = *design_;
@@ -1049,6 +1071,9 @@ void WalkingController::publish(const Sensors& s) {
     v[g.hand_force_ref_z] = idqp_refs_.f_WHand.z();
     v[g.hand_slack_free] = (planner_->has_probe ? planner_->probe_input : planner_->input).fixed_slack_samples;
     v[g.hand_slack] = handPlan().max_slack;
+    v[g.hand_y] = hand_p_W_.y();
+    v[g.hand_vy] = hand_v_W_.y();
+    v[g.hand_ref_y] = idqp_refs_.hand_active ? idqp_refs_.p_WHand.y() : nan;
     v[g.mpc_slack_free_fallbacks] = planner_->slack_free_fallbacks;
   }
   if (idqp_model_) {

@@ -151,6 +151,12 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "hand: the slack below the threshold this long lets the wall go"},
       {"hand_press", PShape::Scalar, 1, 0.02, 0.0, 0.1, "m",
        "hand: the reach aims this far into the wall, so that the palm arrives pressing"},
+      {"hand_approach_gap", PShape::Scalar, 1, 0.08, 0.0, 0.2, "m",
+       "hand: the reach's quintic ends this far off the wall, more than the hand's half extent "
+       "(the position task leaves the hand's attitude free, and an edge meets the wall first); "
+       "from there the palm goes straight in at hand_approach_speed"},
+      {"hand_approach_speed", PShape::Scalar, 1, 0.3, 0.01, 5.0, "m/s",
+       "hand: the palm's speed along the wall's normal in the approach, that of the touch"},
       {"hand_force", PShape::Scalar, 1, 1.0, 0.0, 1.0, "",
        "hand: off: the palm only touches; on: in contact, QP1's force for the MPC's slack (eqs. "
        "5.12-5.15) enters the ID-QP's dynamics"},
@@ -282,6 +288,8 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand.reach_speed = get(p, "hand_reach_speed");
   d.hand.release_after = get(p, "hand_release_after");
   d.hand_press = get(p, "hand_press");
+  d.hand_approach_gap = get(p, "hand_approach_gap");
+  d.hand_approach_speed = get(p, "hand_approach_speed");
   d.hand_force = get(p, "hand_force") >= 0.5;
   d.hand_slack_delay = get(p, "hand_slack_delay") >= 0.5;
   d.hand_measured_slack = get(p, "hand_slack_from") >= 0.5;

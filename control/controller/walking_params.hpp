@@ -80,6 +80,8 @@ struct WalkingControlDef {
   bool hand_contact = false;
   HandPhaseDef hand;
   double hand_press = 0.02;  // [m]
+  double hand_approach_gap = 0.08;   // [m]
+  double hand_approach_speed = 0.3;  // [m/s]
   bool hand_force = true;
   bool hand_slack_delay = false;  // N_D of Alg. 1 step 2 in the MPC
   bool hand_measured_slack = true;  // the hand reads a solve from the measured state

@@ -204,6 +204,43 @@ TEST(WalkingMpcRun, APushTowardsTheWallSendsTheHandToAReachablePoint) {
   }
 }
 
+// thesis Fig. 5.6's 0-step case (scenarios/wall_recovery_0step.yaml): with the wall 0.6 m away
+// no step can go towards it, and 15 N s towards it is a fall (the forearm hits the wall) without
+// the hand; with it the palm goes to a point on the wall's face, the walk lands every step, and
+// once the hand lets go the wall is asked for nothing
+TEST(WalkingMpcRun, APushThatFallsWithoutTheHandIsRecoveredWithIt) {
+  engine::Scenario without = engine::loadScenario(sourcePath("scenarios/wall_recovery_0step.yaml"));
+  without.output.log = false;
+  without.controller.params["hand_contact"] = Eigen::VectorXd::Zero(1);
+  SimLoop off(without);
+  while (!off.finished()) off.tick();
+  EXPECT_TRUE(off.fall().fell);
+
+  engine::Scenario with = engine::loadScenario(sourcePath("scenarios/wall_recovery_0step.yaml"));
+  with.output.log = false;
+  SimLoop on(with);
+  const control::Telemetry& tm = on.controller().telemetry();
+  const int phase = signal(tm, "hand_phase"), force_ref = signal(tm, "hand_force_ref");
+  double force_ref_after_release = 0.0;
+  bool released = false;
+  while (!on.finished()) {
+    on.tick();
+    released |= tm.values[phase] == 3.0;
+    if (released && tm.values[phase] != 2.0) force_ref_after_release = std::max(force_ref_after_release, tm.values[force_ref]);
+  }
+  EXPECT_FALSE(on.fall().fell) << on.fall().reason;
+  const std::optional<WalkingFigures> w = on.walkingFigures();
+  ASSERT_TRUE(w.has_value());
+  EXPECT_EQ(w->steps_landed, w->steps_planned);
+  ASSERT_GE(w->hand_contacts_made, 1);
+  EXPECT_TRUE(released);
+  EXPECT_EQ(force_ref_after_release, 0.0);
+  // the point touched is on the wall's face (y = 0.60 m), within the wall's extent
+  const engine::ContactPointDef& p = with.world.contact_points.at(static_cast<size_t>(w->hand_contacts[0].point));
+  EXPECT_NEAR(p.p_W.y(), 0.60, 1e-9);
+  EXPECT_LE(std::abs(p.p_W.x()), 2.0);
+}
+
 TEST(WalkingMpcRun, BadMpcParametersAreScenarioErrorsNamingTheKey) {
   TempDir dir;
   const std::string yaml = walkYaml(2, 3.0, "mpc") + "  mpc_width_min: 0.3\n  mpc_width_max: 0.2\n";
