@@ -25,12 +25,13 @@ shot walk_forward 8.3 walk_forward.png --camera follow
 shot walk_push_step 8.3 walk_push_step.png --camera side
 shot walk_push_step 1.0 contact_reach.png
 shot wall_push_hand 7.8 wall_push_hand.png
+shot wall_recovery_0step 7.35 hand_catch.png
 # the MPC walk's video for the README (12 s, side camera)
 "$pushsim" run "$root/scenarios/walk_push_step.yaml" --out "$(mktemp -d)" -q \
   --video "$out/walk_push_step.mp4" --camera side --width 960 --height 540
-# the hand catching the wall (12 s)
-"$pushsim" run "$root/scenarios/wall_push_hand.yaml" --out "$(mktemp -d)" -q \
-  --video "$out/wall_push_hand.mp4" --width 960 --height 540
+# the hand catching the wall: the default demo of scripts/run.sh (11 s)
+"$pushsim" run "$root/scenarios/wall_recovery_0step.yaml" --out "$(mktemp -d)" -q \
+  --video "$out/wall_recovery_0step.mp4" --width 960 --height 540
 # the GUI on the MPC walk, 0.45 s after the push: the MPC's slack among the plots (Xvfb)
 gui_script=$(mktemp)
 printf '0.0 move 700 700\n7.6 speed 0.1\n7.85 screenshot %s\n7.9 quit\n' "$out/gui_mpc.png" >"$gui_script"

@@ -27,7 +27,7 @@ constexpr float kMargin = 6.0f;
 enum Series { ComX, ZmpX, ComY, ZmpY, FnLeftFoot, FnRightFoot, FnLeftHand, FnRightHand, Push,
               TauDesired, TauApplied, SeriesCount,
               ComRefX = SeriesCount, ComRefY, ZmpRefX, ZmpRefY, SeriesWithReferences,
-              MpcSlack = SeriesWithReferences, SeriesWithMpc };
+              MpcSlack = SeriesWithReferences, ControllerTime, SeriesWithMpc };
 
 // the left column: the simulation window, the gait window of a walking controller, the
 // controller window; as shares of the height (the view in the middle stays clear)
@@ -78,8 +78,10 @@ void simulationWindow(GuiState& st, GuiActions& act, int height) {
   }
   ImGui::SameLine();
   if (ImGui::Button("Open") && st.scenario_index >= 0) act.open(st.scenario_files[st.scenario_index]);
-  ImGui::Text("%s  (%s%s%s)", s.scenario_name.c_str(), s.controller_type.c_str(),
-              s.controller_state.empty() ? "" : ": ", s.controller_state.c_str());
+  // wrapped: a walking controller's state with the hand's ("on the right foot, hand reaching")
+  // runs past the column
+  ImGui::TextWrapped("%s  (%s%s%s)", s.scenario_name.c_str(), s.controller_type.c_str(),
+                     s.controller_state.empty() ? "" : ": ", s.controller_state.c_str());
 
   // transport
   if (ImGui::Button(s.running ? "Pause" : "Play", ImVec2(60, 0))) act.setRunning(!s.running);
@@ -271,9 +273,9 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
   const bool refs = p.values.size() >= SeriesWithReferences;
   // the footstep MPC's ZMP slack (eq. 5.10), when the controller plans with it
   const bool mpc = p.values.size() == SeriesWithMpc;
-  // five plots (six with the MPC) share the height left, each under a title line and its
+  // five plots (seven with the MPC) share the height left, each under a title line and its
   // legend (two rows at most in this width)
-  const int plots = mpc ? 6 : 5;
+  const int plots = mpc ? 7 : 5;
   const float per_plot = 3.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
   const float h = std::max(60.0f, (ImGui::GetContentRegionAvail().y - plots * per_plot - 30.0f) / plots);
   PlotStyle style;
@@ -314,6 +316,9 @@ void plotsWindow(GuiState& st, GuiActions& act, int width, int height) {
     style.unit = "m";
     ImGui::TextUnformatted("MPC: ZMP slack, what the steps cannot do (eq. 5.10)");
     plotLines("slack", p.t, {{"max |S|", &p.values[MpcSlack], magenta}}, style);
+    style.unit = "ms";
+    ImGui::TextUnformatted("controller time per tick (the peaks: the MPC's solves)");
+    plotLines("solve", p.t, {{"step", &p.values[ControllerTime], cyan}}, style);
   }
   style.unit = "N m";
   style.include_zero = false;
@@ -534,9 +539,13 @@ std::vector<int> plotChannelSelection(const std::vector<std::string>& channels,
   // all four or none: the plots show a reference beside each measured signal
   if (refs.size() == referenceSignals().size()) {
     out.insert(out.end(), refs.begin(), refs.end());
-    // then the MPC's slack, if the controller plans with the MPC
+    // then the MPC's slack and the controller's time, if the controller plans with the MPC
     const auto it = std::find(channels.begin(), channels.end(), mpcSlackSignal());
-    if (it != channels.end()) out.push_back(static_cast<int>(it - channels.begin()));
+    const auto ms = std::find(channels.begin(), channels.end(), controllerTimeChannel());
+    if (it != channels.end() && ms != channels.end()) {
+      out.push_back(static_cast<int>(it - channels.begin()));
+      out.push_back(static_cast<int>(ms - channels.begin()));
+    }
   }
   return out;
 }

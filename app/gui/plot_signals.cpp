@@ -24,6 +24,11 @@ const std::string& mpcSlackSignal() {
   return name;
 }
 
+const std::string& controllerTimeChannel() {
+  static const std::string name = "controller_ms";
+  return name;
+}
+
 std::vector<std::string> plotChannels(const control::Model& model, const control::Telemetry& telemetry) {
   std::vector<std::string> c = {"com_x",     "com_y",     "zmp_x",     "zmp_y", "fn_l_foot",
                                 "fn_r_foot", "fn_l_hand", "fn_r_hand", "push"};
@@ -32,7 +37,10 @@ std::vector<std::string> plotChannels(const control::Model& model, const control
   for (const std::string& name : referenceSignals()) {
     if (telemetryIndex(telemetry, name) >= 0) c.push_back(name);
   }
-  if (telemetryIndex(telemetry, mpcSlackSignal()) >= 0) c.push_back(mpcSlackSignal());
+  if (telemetryIndex(telemetry, mpcSlackSignal()) >= 0) {
+    c.push_back(mpcSlackSignal());
+    c.push_back(controllerTimeChannel());
+  }
   return c;
 }
 
@@ -45,10 +53,14 @@ int appliedTorqueChannel(const control::Model& model, int j) {
 PlotSampler::PlotSampler(const control::Model& model, const control::Telemetry& telemetry,
                          const std::string& left_hand, const std::string& right_hand)
     : row_(plotChannels(model, telemetry).size(), 0.0f) {
+  // the telemetry channels in plotChannels()' order: the references it has, then the slack
   for (const std::string& name : referenceSignals()) {
     const int i = telemetryIndex(telemetry, name);
     if (i >= 0) telemetry_.push_back(i);
   }
+  const int slack = telemetryIndex(telemetry, mpcSlackSignal());
+  if (slack >= 0) telemetry_.push_back(slack);
+  timed_ = slack >= 0;
   const int l = model.findFrame(left_hand);
   const int r = model.findFrame(right_hand);
   if (l >= 0) left_hand_body_ = model.frames[l].body;
@@ -84,6 +96,7 @@ void PlotSampler::sample(const SimLoop& loop, PlotHistory& history) {
   for (std::size_t i = 0; i < telemetry_.size(); ++i) {
     v[kFixedChannels + 2 * nj + static_cast<int>(i)] = static_cast<float>(tm[telemetry_[i]]);
   }
+  if (timed_) v[row_.size() - 1] = static_cast<float>(1e3 * rec.controller_seconds);
   history.append(rec.t, v);
 }
 

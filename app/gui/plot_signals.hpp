@@ -14,7 +14,7 @@ namespace pushsim::app {
 /// Channel names: com_x com_y zmp_x zmp_y fn_l_foot fn_r_foot fn_l_hand fn_r_hand push,
 /// then tau_des_<joint> and tau_<joint> for every joint, in joint order, then the
 /// referenceSignals() the controller's telemetry publishes, by their telemetry names, then
-/// mpcSlackSignal() if it publishes that.
+/// mpcSlackSignal() and controllerTimeChannel() if it publishes the slack.
 std::vector<std::string> plotChannels(const control::Model& model, const control::Telemetry& telemetry);
 
 /// The telemetry signals plotted against the measured CoM and ZMP when a controller publishes
@@ -24,6 +24,10 @@ const std::vector<std::string>& referenceSignals();
 /// The footstep MPC's largest ZMP slack of its last solve (the walking controller with
 /// planner mpc), plotted on its own: "mpc_slack".
 const std::string& mpcSlackSignal();
+
+/// The wall time of the controller's step in each tick [ms] (SimLoop's TickRecord): with the
+/// MPC, its solves are the peaks every mpc_period. "controller_ms".
+const std::string& controllerTimeChannel();
 
 /// Index of the desired (applied) torque channel of joint j in plotChannels().
 int desiredTorqueChannel(int j);
@@ -41,7 +45,8 @@ class PlotSampler {
  private:
   int left_hand_body_ = -1;
   int right_hand_body_ = -1;
-  std::vector<int> telemetry_;  // the telemetry index of each reference channel
+  std::vector<int> telemetry_;  // the telemetry index of each reference channel and the slack
+  bool timed_ = false;          // the last channel is controllerTimeChannel()
   std::vector<float> row_;
 };
 

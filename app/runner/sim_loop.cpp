@@ -1,6 +1,7 @@
 #include "app/runner/sim_loop.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -301,7 +302,9 @@ void SimLoop::tick() {
   const double t0 = world_->time();
   const double dt = scenario_.world.dt;
   sense();
+  const auto c0 = std::chrono::steady_clock::now();
   controller_->step(sensors_, command_);
+  record_.controller_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
   if (!command_.tau.allFinite()) {
     numerical_failure_ = "controller '" + scenario_.controller.type +
                          "' returned a non-finite torque at t = " + number(t0) + " s";

@@ -38,6 +38,9 @@ struct TickRecord {
     Eigen::Vector3d f_W = Eigen::Vector3d::Zero();   // mean force over the tick [N]
   };
   std::vector<ActivePush> active_pushes;
+  // wall time of this tick's controller step [s]: for the GUI's plot of it, never logged (the
+  // logs are the same from run to run)
+  double controller_seconds = 0.0;
 };
 
 // EventFailed: a scenario event's change could not be applied (a redesign that fails); the

@@ -956,7 +956,7 @@ void WalkingController::stepHand(const Sensors& s) {
     hand_t0_ = s.t;
     hand_T_ = hand_.t_reach;
     hand_.t_reach += hand_approach_ / d.def.hand_approach_speed;  // the reach's timeout counts it
-  } else if (ev.release && hand_trunk_frame_ >= 0) {
+  } else if (ev.release && hand_trunk_frame_ >= 0 && d.def.hand_return_path) {
     // the arm back to where the palm was before the reach, in the trunk's frame: left to the
     // posture alone, a palm let go beside the wall swung into it as the body came back
     hand_p0_ = framePlacement(model_, data_, hand_frame_).translation();
@@ -977,7 +977,8 @@ void WalkingController::handReference(const Sensors& sensors) {
   hand_p_W_ = framePlacement(model_, data_, hand_frame_).translation();
   hand_v_W_ = frameVelocity(model_, data_, hand_frame_, ReferenceFrame::LocalWorldAligned).head<3>();
   const bool active = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact ||
-                      (hand_.phase == HandPhase::Releasing && hand_trunk_frame_ >= 0);
+                      (hand_.phase == HandPhase::Releasing && hand_trunk_frame_ >= 0 &&
+                       design_->def.hand_return_path);
   idqp_refs_.hand_active = active;
   idqp_refs_.torso_weight = active && design_->def.hand_torso_weight > 0.0 ? design_->def.hand_torso_weight
                                                                             : std::numeric_limits<double>::quiet_NaN();

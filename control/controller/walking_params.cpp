@@ -151,10 +151,10 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "hand: the slack below the threshold this long lets the wall go"},
       {"hand_press", PShape::Scalar, 1, 0.02, 0.0, 0.1, "m",
        "hand: the reach aims this far into the wall, so that the palm arrives pressing"},
-      {"hand_approach_gap", PShape::Scalar, 1, 0.08, 0.0, 0.2, "m",
-       "hand: the reach's quintic ends this far off the wall, more than the hand's half extent "
-       "(the position task leaves the hand's attitude free, and an edge meets the wall first); "
-       "from there the palm goes straight in at hand_approach_speed"},
+      {"hand_approach_gap", PShape::Scalar, 1, 0.04, 0.0, 0.2, "m",
+       "hand: the reach's quintic ends this far off the wall; from there the palm goes straight "
+       "in at hand_approach_speed (the position task leaves the hand's attitude free, so an edge "
+       "of the hand may meet the wall before the palm: docs/hand.md sec. 11)"},
       {"hand_approach_speed", PShape::Scalar, 1, 0.3, 0.01, 5.0, "m/s",
        "hand: the palm's speed along the wall's normal in the approach, that of the touch"},
       {"hand_force", PShape::Scalar, 1, 1.0, 0.0, 1.0, "",
@@ -164,10 +164,15 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "hand: on: the MPC's slack is fixed to zero over the samples the hand needs to reach the "
        "nearest candidate (N_D, Alg. 1 step 2), so that the slack plans for when it arrives; off: "
        "free from the first sample"},
-      {"hand_slack_from", PShape::Scalar, 1, 1.0, 0.0, 1.0, "",
+      {"hand_slack_from", PShape::Scalar, 1, 0.0, 0.0, 1.0, "",
        "hand: plan: the hand reads the walk's own MPC solve (which starts from mpc_state_feedback "
        "of the error); measured: a second solve of the period from the measured CoM state, as "
        "the thesis' Alg. 1 plans"},
+      {"hand_return_time", PShape::Scalar, 1, 0.6, 0.1, 5.0, "s",
+       "hand: after letting go, the arm's way back before another reach"},
+      {"hand_return", PShape::Scalar, 1, 1.0, 0.0, 1.0, "",
+       "hand: how the arm comes back after letting go: posture, the posture task alone; path, "
+       "the hand task along a quintic to where the palm was before the reach, in the trunk's frame"},
       {"hand_force_gain", PShape::Scalar, 1, 0.0, 0.0, 10.0, "-",
        "hand: P of eq. 5.21, f = f_c + P (f_c - f_measured)"},
       {"hand_max_force", PShape::Scalar, 1, 150.0, 1.0, 1000.0, "N", "hand: the largest normal force it asks of the wall"},
@@ -177,6 +182,7 @@ std::vector<ParamSpec> walkingParamSpecs() {
   for (ParamSpec s : idqp) {
     if (s.key == "hand_force" || s.key == "hand_slack_delay") s.choices = {"off", "on"};
     if (s.key == "hand_slack_from") s.choices = {"plan", "measured"};
+    if (s.key == "hand_return") s.choices = {"posture", "path"};
     specs.push_back(s);
   }
   const std::vector<ParamSpec> mpc = {
@@ -292,6 +298,8 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand_approach_speed = get(p, "hand_approach_speed");
   d.hand_force = get(p, "hand_force") >= 0.5;
   d.hand_slack_delay = get(p, "hand_slack_delay") >= 0.5;
+  d.hand.return_time = get(p, "hand_return_time");
+  d.hand_return_path = get(p, "hand_return") >= 0.5;
   d.hand_measured_slack = get(p, "hand_slack_from") >= 0.5;
   d.hand_force_gain = get(p, "hand_force_gain");
   d.hand_max_force = get(p, "hand_max_force");

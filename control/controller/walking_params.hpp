@@ -80,11 +80,12 @@ struct WalkingControlDef {
   bool hand_contact = false;
   HandPhaseDef hand;
   double hand_press = 0.02;  // [m]
-  double hand_approach_gap = 0.08;   // [m]
+  double hand_approach_gap = 0.04;   // [m]
   double hand_approach_speed = 0.3;  // [m/s]
   bool hand_force = true;
   bool hand_slack_delay = false;  // N_D of Alg. 1 step 2 in the MPC
-  bool hand_measured_slack = true;  // the hand reads a solve from the measured state
+  bool hand_return_path = true;  // the arm back along a path (false: the posture alone)
+  bool hand_measured_slack = false;  // the hand reads a solve from the measured state
   double hand_force_gain = 0.0;   // [-]
   double hand_max_force = 150.0;  // [N]
   double hand_torso_weight = 0.0;  // the ID-QP's chest task while reaching or pushing, 0: none [-]

@@ -175,20 +175,25 @@ TEST(GuiPanels, AWalkingControllerAddsReferencesAndTheGaitPanel) {
 }
 
 // planner mpc: the plots add the MPC's ZMP slack after the references; all still fits
-TEST(GuiPanels, TheMpcWalkAddsItsSlackPlot) {
+// the slack and the controller's time per tick are sampled (the slack of wall_push_hand.yaml's
+// 28 N s push, 7.4 s, reaches about 2 cm)
+TEST(GuiPanels, TheMpcWalkAddsItsSlackAndControllerTimePlots) {
   HeadlessImGui gui(1280.0f, 720.0f);
   NoActions act;
-  // 7.6 s: 0.2 s after the 24 N s push of walk_push_step.yaml
-  GuiState st = stateFor(snapshotOf("scenarios/walk_push_step.yaml", 7600));
+  GuiState st = stateFor(snapshotOf("scenarios/wall_push_hand.yaml", 7800));
   const SimSnapshot& s = *st.snapshot;
-  ASSERT_EQ(s.plots.values.size(), 16u);
+  ASSERT_EQ(s.plots.values.size(), 17u);
   const std::vector<float>& slack = s.plots.values[15];
   ASSERT_FALSE(slack.empty());
   EXPECT_GE(*std::min_element(slack.begin(), slack.end()), 0.0f);
-  EXPECT_LT(*std::max_element(slack.begin(), slack.end()), 0.05f);
+  EXPECT_GT(*std::max_element(slack.begin(), slack.end()), 0.005f);
+  EXPECT_LT(*std::max_element(slack.begin(), slack.end()), 0.2f);
+  const std::vector<float>& ms = s.plots.values[16];
+  ASSERT_EQ(ms.size(), slack.size());
+  EXPECT_GT(*std::max_element(ms.begin(), ms.end()), 0.0f);
   st.edit_gait = *s.gait;
   drawFrames(gui, st, act, 4);
-  expectEverythingFits("walk_push_step", 5);
+  expectEverythingFits("wall_push_hand", 5);
 }
 
 TEST(GuiPanels, EscClosesAnOpenComboBeforeItCancelsAnAimedPush) {
