@@ -1,4 +1,4 @@
-foreach(sub runner cli gui)
+foreach(sub runner sweep cli gui)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

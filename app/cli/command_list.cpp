@@ -6,6 +6,8 @@
 #include "app/cli/plot_command.hpp"
 #include "app/cli/run_command.hpp"
 #include "app/cli/screenshot_command.hpp"
+#include "app/cli/sweep_command.hpp"
+#include "app/cli/sweep_merge_command.hpp"
 #include "app/cli/torque_tracking_command.hpp"
 
 namespace pushsim::app {
@@ -18,6 +20,8 @@ void registerCommands(CLI::App& app) {
   registerMaxPushCommand(app);
   registerGainsCommand(app);
   registerPlotCommand(app);
+  registerSweepCommand(app);
+  registerSweepMergeCommand(app);
 }
 
 }  // namespace pushsim::app

@@ -34,7 +34,10 @@ class ContentHash {
     std::ifstream in(path, std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();
-    for (unsigned char c : text.str()) hash_ = (hash_ ^ c) * 1099511628211ull;
+    addText(text.str());
+  }
+  void addText(const std::string& text) {
+    for (unsigned char c : text) hash_ = (hash_ ^ c) * 1099511628211ull;
   }
   std::uint64_t value() const { return hash_; }
 
@@ -47,8 +50,20 @@ class Loader {
   explicit Loader(const std::string& path) : path_(path), dir_(fs::path(path).parent_path()) {}
 
   Scenario load() {
-    const YamlNode root = YamlNode::loadFile(path_);
     hash_.addFile(path_);
+    return load(YamlNode::loadFile(path_));
+  }
+
+  // a tree held in memory is hashed as the text it emits: its overridden keys count
+  Scenario loadTree(const YAML::Node& tree) {
+    YAML::Emitter text;
+    text << tree;
+    hash_.addText(text.c_str());
+    return load(YamlNode(tree, path_, ""));
+  }
+
+ private:
+  Scenario load(const YamlNode& root) {
     root.expectMap({"name", "description", "robot", "world", "duration", "seed", "gait", "pushes",
                     "motions", "controller", "events", "actuation", "fall", "output", "camera"});
     Scenario s;
@@ -101,7 +116,6 @@ class Loader {
     return s;
   }
 
- private:
   std::string resolve(const YamlNode& node) const {
     const fs::path p(node.asString());
     const fs::path full = p.is_absolute() ? p : dir_ / p;
@@ -664,5 +678,9 @@ class Loader {
 }  // namespace
 
 Scenario loadScenario(const std::string& path) { return Loader(path).load(); }
+
+Scenario loadScenarioTree(const YAML::Node& tree, const std::string& path) {
+  return Loader(path).loadTree(tree);
+}
 
 }  // namespace pushsim::engine

@@ -1,5 +1,7 @@
 #pragma once
 // scenarios/*.yaml -> Scenario. The format reference is in README.md ("Scenario format").
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 
 #include "engine/scenario/scenario_def.hpp"
@@ -11,5 +13,13 @@ namespace pushsim::engine {
 /// relative paths resolve against the scenario's folder.
 /// @throws ScenarioError naming file:line:col and the key for every kind of bad input.
 Scenario loadScenario(const std::string& path);
+
+/// Loads a scenario from a YAML tree held in memory, such as a file's tree with some keys
+/// overridden (the cases of a sweep), with the same checks as loadScenario(). `path` is the
+/// file the tree came from: relative paths resolve against its folder and messages name it
+/// (keys set in memory have no line). Scenario::hash covers the tree's emitted text instead
+/// of the file's bytes, and every file the tree refers to.
+/// @throws ScenarioError as loadScenario().
+Scenario loadScenarioTree(const YAML::Node& tree, const std::string& path);
 
 }  // namespace pushsim::engine

@@ -1,3 +1,7 @@
 pushsim_add_test(cli_tests SOURCES cli_test.cpp LIBS)
 target_compile_definitions(cli_tests PRIVATE PUSHSIM_BINARY="$<TARGET_FILE:pushsim>")
 add_dependencies(cli_tests pushsim)
+# the sweep commands: each test runs small sweeps (seconds)
+pushsim_add_test(sweep_cli_tests SOURCES sweep_cli_test.cpp LIBS)
+target_compile_definitions(sweep_cli_tests PRIVATE PUSHSIM_BINARY="$<TARGET_FILE:pushsim>")
+add_dependencies(sweep_cli_tests pushsim)
