@@ -15,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libstb-dev ffmpeg
   xvfb xauth                              # the GUI smoke test
+  parallel                                # sweeps: shards on the cores or hosts (GNU parallel)
+  slurm-wlm munge                         # sweeps: shards as a Slurm job array (scripts/slurm/)
 )
 
 missing=()

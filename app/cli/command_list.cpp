@@ -8,6 +8,7 @@
 #include "app/cli/screenshot_command.hpp"
 #include "app/cli/sweep_command.hpp"
 #include "app/cli/sweep_merge_command.hpp"
+#include "app/cli/sweep_plot_command.hpp"
 #include "app/cli/torque_tracking_command.hpp"
 
 namespace pushsim::app {
@@ -22,6 +23,7 @@ void registerCommands(CLI::App& app) {
   registerPlotCommand(app);
   registerSweepCommand(app);
   registerSweepMergeCommand(app);
+  registerSweepPlotCommand(app);
 }
 
 }  // namespace pushsim::app

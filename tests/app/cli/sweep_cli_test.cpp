@@ -119,6 +119,24 @@ TEST(SweepCli, ThreadsAndShardsGiveTheSameResults) {
   EXPECT_NE(refused.output.find("another spec"), std::string::npos) << refused.output;
 }
 
+// the README's one-liner: GNU parallel runs the shards as separate processes, then they merge
+TEST(SweepCli, GnuParallelRunsTheShards) {
+  if (shell("command -v parallel").exit_code != 0) {
+    GTEST_SKIP() << "GNU parallel is not installed (scripts/install-deps.sh installs it)";
+  }
+  const TempDir dir;
+  const std::string spec = tinySpec(dir);
+  const std::string root = dir.path().string();
+  ASSERT_EQ(pushsim("sweep " + spec + " -q --out " + root + "/whole").exit_code, 0);
+  const Outcome p = shell("parallel --will-cite --halt now,fail=1 -j 2 " + std::string(PUSHSIM_BINARY) + " sweep " +
+                          spec + " -q --out " + root + "/shard{} --shard {}/2 ::: 0 1");
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  const Outcome merge = pushsim("sweep-merge " + root + "/shard0 " + root + "/shard1 --out " + root + "/merged");
+  ASSERT_EQ(merge.exit_code, 0) << merge.output;
+  EXPECT_EQ(lines(readFile(root + "/shard0/results.csv")), 5u);
+  EXPECT_EQ(withoutTiming(readFile(root + "/merged/results.csv")), withoutTiming(readFile(root + "/whole/results.csv")));
+}
+
 TEST(SweepCli, AKilledSweepResumesToTheSameResults) {
   const TempDir dir;
   const std::string spec = tinySpec(dir, "1.2");
@@ -174,6 +192,25 @@ TEST(SweepCli, BadSpecsExitWithTwoAndNameTheKey) {
   EXPECT_FALSE(fs::exists(dir.path() / "out" / "results.csv"));
   EXPECT_EQ(pushsim("sweep " + tinySpec(dir) + " --out " + (dir.path() / "o2").string() + " --shard 4/4").exit_code, 2);
   EXPECT_EQ(pushsim("sweep " + tinySpec(dir) + " --out " + (dir.path() / "o3").string() + " --jobs 0").exit_code, 2);
+}
+
+TEST(SweepCli, PlotWritesTheFiguresOfAResultsFile) {
+  const TempDir dir;
+  const std::string csv = dir.write("results.csv",
+                                    "case,controller.type,push.direction,push.start,outcome,impulse_recovered,wall_time\n"
+                                    "0,a,0,1,bracketed,10,1\n1,a,90,1,bracketed,20,1\n2,a,180,2,bracketed,10,1\n"
+                                    "3,b,0,1,bracketed,5,1\n4,b,90,2,bracketed,6,1\n5,b,180,2,bracketed,5,1\n");
+  const std::string out = (dir.path() / "plots").string();
+  const Outcome o = pushsim("sweep-plot " + csv + " --out " + out + " --group controller.type");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const char* png : {"capture_region.png", "impulse_recovered_vs_push_start.png"}) {
+    EXPECT_EQ(readFile(out + "/" + png).substr(1, 3), "PNG") << png;
+  }
+  EXPECT_EQ(pushsim("sweep-plot " + csv + " --out " + out + " --heatmap push.direction,controller.type").exit_code, 0);
+  EXPECT_TRUE(fs::exists(out + "/heatmap_push_direction_controller_type.png"));
+  const Outcome bad = pushsim("sweep-plot " + csv + " --out " + out + " --value nothing");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("no column 'nothing'"), std::string::npos) << bad.output;
 }
 
 // a max_impulse case is the maxpush bisection: the same bracket as `pushsim maxpush` finds
