@@ -12,8 +12,9 @@
 namespace pushsim::app {
 namespace {
 
+// push_start: the push's start as a time [s], also when the spec gives a gait phase
 const std::vector<std::string> kSearchFigures = {"impulse_recovered", "impulse_failed", "trials",
-                                                 "capture_point_bound"};
+                                                 "capture_point_bound", "push_start"};
 
 std::string number(double x) {
   std::string out;
@@ -54,7 +55,7 @@ void runSearch(const SweepSpec& spec, const engine::Scenario& scenario, CaseResu
   const MaxPushResult r = findMaxPush(scenario, def);
   out.outcome = r.bracketed && r.failed == 0.0 ? "fell_unpushed" : r.bracketed ? "bracketed" : "not_bracketed";
   out.figures = {number(r.recovered), number(r.failed), number(static_cast<double>(r.trials.size())),
-                 number(r.capture_point_bound)};
+                 number(r.capture_point_bound), number(push.start)};
 }
 
 }  // namespace

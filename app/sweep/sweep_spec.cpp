@@ -233,7 +233,9 @@ SweepSpec loadSweepSpec(const std::string& path) {
     const std::vector<YamlNode> axes = root.child("axes").items();
     std::set<std::string> columns = {"case", "outcome", "wall_time"};
     for (const SummaryOutput& o : spec.outputs) columns.insert(o.field);
-    for (const char* f : {"impulse_recovered", "impulse_failed", "trials", "capture_point_bound"}) columns.insert(f);
+    for (const char* f : {"impulse_recovered", "impulse_failed", "trials", "capture_point_bound", "push_start"}) {
+      columns.insert(f);
+    }
     for (std::size_t i = 0; i < axes.size(); ++i) {
       spec.axes.push_back(loadAxis(axes[i], i, spec.seed, spec.kind));
       if (!columns.insert(spec.axes.back().column).second) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "engine/scenario/scenario_error.hpp"
@@ -113,6 +114,30 @@ TEST(SweepCases, AKeyOutsideTheScenarioSchemaIsAnErrorAtTheAxis) {
   const std::string index = validationError(specOf(dir, "axes:\n  - {key: push.magnitude, values: [1]}\n"));
   EXPECT_NE(index.find("axes[0]: push.magnitude = 1: "), std::string::npos) << index;
   EXPECT_EQ(validationError(specOf(dir, "axes:\n  - {key: controller.kp, values: [100, 200]}\n")), "");
+}
+
+TEST(SweepCases, ShippedSweepsLoadEveryAxisValue) {
+  std::size_t n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(sourcePath("sweeps"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++n;
+    const SweepSpec spec = loadSweepSpec(entry.path().string());
+    EXPECT_NO_THROW(validateSweepAxes(spec)) << entry.path();
+    EXPECT_GE(spec.case_count, 2u) << entry.path();
+  }
+  EXPECT_GE(n, 2u);
+}
+
+// fig5_6.yaml's times run through one gait cycle in order
+TEST(SweepCases, TheGaitTimesOfFig56Ascend) {
+  const SweepSpec spec = loadSweepSpec(sourcePath("sweeps/fig5_6.yaml"));
+  ASSERT_EQ(spec.axes.size(), 2u);
+  double last = -1.0;
+  for (std::size_t k = 0; k < spec.axes[1].values.size(); ++k) {
+    const double t = loadCaseScenario(spec, k).pushes.at(0).start;
+    EXPECT_GT(t, last) << "case " << k;
+    last = t;
+  }
 }
 
 TEST(SweepCases, AxisValuesAsCsvText) {
