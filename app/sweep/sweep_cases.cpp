@@ -93,7 +93,7 @@ YAML::Node treeOf(const SweepSpec& spec, const std::vector<std::size_t>& indices
 
 engine::Scenario loadIndices(const SweepSpec& spec, const std::vector<std::size_t>& idx,
                              std::size_t only = kAllAxes) {
-  return engine::loadScenarioTree(treeOf(spec, idx, only), spec.scenario_path);
+  return engine::loadScenarioTree(treeOf(spec, idx, only), spec.scenario_path, spec.digests.get());
 }
 
 }  // namespace

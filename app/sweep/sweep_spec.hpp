@@ -5,11 +5,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "app/runner/max_push_search.hpp"
 #include "app/sweep/key_path.hpp"
+#include "engine/scenario/file_digests.hpp"
 
 namespace pushsim::app {
 
@@ -51,6 +53,8 @@ struct SweepSpec {
   std::uint64_t seed = 1;        // of the random samples
   std::vector<SweepAxis> axes;   // the first varies slowest
   std::size_t case_count = 1;    // the product of the axes' sizes
+  // the files the cases read (URDF, meshes, postures), hashed once for all of them
+  std::shared_ptr<engine::FileDigestCache> digests = std::make_shared<engine::FileDigestCache>();
 };
 
 /// Most cases a spec may expand to (a typo in a step should not plan a year of runs).

@@ -13,6 +13,7 @@
 #include "control/model/model_edit.hpp"
 #include "control/model/urdf_parser.hpp"
 #include "control/model/kinematics.hpp"
+#include "engine/scenario/file_digests.hpp"
 #include "engine/scenario/gait_section.hpp"
 #include "engine/scenario/posture_file.hpp"
 #include "engine/scenario/push_csv.hpp"
@@ -27,31 +28,40 @@ constexpr std::size_t kMaxContactPoints = 10000;
 constexpr double kMaxPayloadMass = 1000.0;     // [kg], 16 times the shipped robot
 constexpr double kMaxPayloadDistance = 10.0;  // [m] from the link frame
 
-// FNV-1a over the bytes of every file the scenario reads
+// FNV-1a over the bytes of every file the scenario reads; or, for a tree in memory, over its
+// text and the digest of each file it reads, which a sweep's cases share (file_digests.hpp)
 class ContentHash {
  public:
+  explicit ContentHash(FileDigestCache* digests = nullptr) : digests_(digests) {}
   void addFile(const std::string& path) {
+    if (digests_ != nullptr) {
+      const std::uint64_t d = digests_->digest(path);
+      addText(std::string(reinterpret_cast<const char*>(&d), sizeof(d)));
+      return;
+    }
     std::ifstream in(path, std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();
     addText(text.str());
   }
-  void addText(const std::string& text) {
-    for (unsigned char c : text) hash_ = (hash_ ^ c) * 1099511628211ull;
-  }
+  void addText(const std::string& text) { hash_ = fnv1a(hash_, text); }
   std::uint64_t value() const { return hash_; }
 
  private:
-  std::uint64_t hash_ = 14695981039346656037ull;
+  FileDigestCache* digests_;
+  std::uint64_t hash_ = kFnvOffset;
 };
 
 class Loader {
  public:
-  explicit Loader(const std::string& path) : path_(path), dir_(fs::path(path).parent_path()) {}
+  explicit Loader(const std::string& path, FileDigestCache* digests = nullptr)
+      : path_(path), dir_(fs::path(path).parent_path()), hash_(digests) {}
 
   Scenario load() {
+    // read first: it refuses a FIFO or a device, which hashing would block on or read for ever
+    const YamlNode root = YamlNode::loadFile(path_);
     hash_.addFile(path_);
-    return load(YamlNode::loadFile(path_));
+    return load(root);
   }
 
   // a tree held in memory is hashed as the text it emits: its overridden keys count
@@ -679,8 +689,10 @@ class Loader {
 
 Scenario loadScenario(const std::string& path) { return Loader(path).load(); }
 
-Scenario loadScenarioTree(const YAML::Node& tree, const std::string& path) {
-  return Loader(path).loadTree(tree);
+Scenario loadScenarioTree(const YAML::Node& tree, const std::string& path, FileDigestCache* digests) {
+  if (digests != nullptr) return Loader(path, digests).loadTree(tree);
+  FileDigestCache once;
+  return Loader(path, &once).loadTree(tree);
 }
 
 }  // namespace pushsim::engine

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "engine/scenario/file_digests.hpp"
 #include "engine/scenario/scenario_def.hpp"
 #include "engine/scenario/scenario_error.hpp"
 
@@ -18,8 +19,10 @@ Scenario loadScenario(const std::string& path);
 /// overridden (the cases of a sweep), with the same checks as loadScenario(). `path` is the
 /// file the tree came from: relative paths resolve against its folder and messages name it
 /// (keys set in memory have no line). Scenario::hash covers the tree's emitted text instead
-/// of the file's bytes, and every file the tree refers to.
+/// of the file's bytes, and the digest of every file the tree refers to, taken from
+/// `digests` when given (loads of many trees over the same files hash each file once).
 /// @throws ScenarioError as loadScenario().
-Scenario loadScenarioTree(const YAML::Node& tree, const std::string& path);
+Scenario loadScenarioTree(const YAML::Node& tree, const std::string& path,
+                          FileDigestCache* digests = nullptr);
 
 }  // namespace pushsim::engine
