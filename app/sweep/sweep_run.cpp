@@ -35,7 +35,11 @@ class SweepProgress {
   void finished(const CaseResult& r, bool failed) {
     ++done_;
     failures_ += failed ? 1 : 0;
-    if (!enabled_) return;
+    // why a case errored is said even when quiet: the row only says that it did
+    if (!enabled_) {
+      if (!r.error.empty()) std::fprintf(stderr, "sweep: case %zu: %s\n", r.id, r.error.c_str());
+      return;
+    }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
     const double rate = static_cast<double>(done_ - start_) / std::max(elapsed, 1e-9);  // [cases/s]
     const double eta = static_cast<double>(total_ - done_) / std::max(rate, 1e-9);      // [s]

@@ -14,7 +14,8 @@ struct SweepRunDef {
   std::size_t shard_index = 0;
   std::size_t shard_count = 1;
   bool resume = false;         // skip the cases whose files exist
-  bool progress = true;        // a bar on a terminal, else a line per case (on stderr)
+  bool progress = true;        // a bar on a terminal, else a line per case (on stderr);
+                               // why a case errored is printed either way
 };
 
 struct SweepRunReport {

@@ -194,6 +194,22 @@ TEST(SweepCli, BadSpecsExitWithTwoAndNameTheKey) {
   EXPECT_EQ(pushsim("sweep " + tinySpec(dir) + " --out " + (dir.path() / "o3").string() + " --jobs 0").exit_code, 2);
 }
 
+// a design that fails for one case's parameters is that case's result, and the reason is
+// said even with -q
+TEST(SweepCli, AFailedDesignIsACaseResultNotABadSpec) {
+  const TempDir dir;
+  const std::string spec = dir.write("dt.yaml", "scenario: " + sourcePath("scenarios/lqr_stand.yaml") +
+                                                    "\nset: {duration: 0.2}\naxes:\n  - {key: world.dt, values: [0.001, 0.05]}\n");
+  const std::string out = (dir.path() / "out").string();
+  const Outcome o = pushsim("sweep " + spec + " -q --out " + out);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("sweep: case 1: "), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("LQR design failed (sampled_unstable)"), std::string::npos) << o.output;
+  const std::string csv = readFile(out + "/results.csv");
+  EXPECT_NE(csv.find("\n0,0.001,completed,false,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n1,0.05,error,,,,,"), std::string::npos) << csv;
+}
+
 TEST(SweepCli, PlotWritesTheFiguresOfAResultsFile) {
   const TempDir dir;
   const std::string csv = dir.write("results.csv",
