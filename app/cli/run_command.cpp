@@ -10,6 +10,7 @@
 #include "app/cli/video_options.hpp"
 #include "app/runner/frame_recorder.hpp"
 #include "app/runner/headless_run.hpp"
+#include "app/runner/interrupt.hpp"
 #include "engine/log/output_path.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
@@ -48,6 +49,8 @@ int runCommand(const RunArgs& args) {
     recorder = std::make_unique<FrameRecorder>(loop, video);
     options.on_tick = [&recorder](const SimLoop& l) { recorder->onTick(l); };
   }
+  installInterruptHandlers();
+  options.stop_on_interrupt = true;
   const RunResult result = runHeadless(loop, options);
   if (recorder) recorder->finish();
   if (!args.quiet) {
@@ -70,6 +73,11 @@ int runCommand(const RunArgs& args) {
   if (result.status == RunStatus::EventFailed) {
     std::cerr << "pushsim: " << scenario.path << ": " << loop.eventFailure() << "\n";
     return 2;
+  }
+  if (result.status == RunStatus::Interrupted) {
+    std::cerr << "pushsim run: interrupted by signal " << result.interrupt_signal << " at t = "
+              << result.sim_time << " s; the outputs hold the run up to there\n";
+    return interruptExitCode(result.interrupt_signal);
   }
   return 0;
 }

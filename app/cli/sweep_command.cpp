@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/runner/interrupt.hpp"
 #include "app/sweep/sweep_run.hpp"
 #include "app/sweep/sweep_spec.hpp"
 
@@ -43,7 +44,13 @@ void runSweepCommand(const SweepArgs& args) {
   def.resume = args.resume;
   def.progress = !args.quiet;
   const SweepSpec spec = loadSweepSpec(args.spec);
+  installInterruptHandlers();
   const SweepRunReport r = runSweep(spec, def);
+  if (r.interrupt_signal != 0) {
+    std::fprintf(stderr, "pushsim sweep: interrupted by signal %d after %zu cases; the finished cases are in %s/cases, "
+                 "--resume goes on\n", r.interrupt_signal, r.ran, args.out.c_str());
+    throw CLI::RuntimeError(interruptExitCode(r.interrupt_signal));
+  }
   if (!args.quiet) {
     std::printf("sweep: %zu cases in shard %zu/%zu of %zu: %zu ran, %zu already done, %zu failed; %.3g cases/s\n",
                 r.shard_cases, def.shard_index, def.shard_count, spec.case_count, r.ran, r.skipped, r.failures,

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "app/runner/interrupt.hpp"
 #include "app/runner/run_summary.hpp"
 #include "app/runner/tick_log.hpp"
 #include "control/walking/walking_plan_view.hpp"
@@ -78,7 +79,9 @@ RunResult runHeadless(SimLoop& loop, const RunOptions& options) {
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  int interrupted = 0;
   while (!loop.finished()) {
+    if (options.stop_on_interrupt && (interrupted = interruptSignal()) != 0) break;
     loop.tick();
     // no row for a tick that did not run, nor after a state that is not finite
     if (loop.status() == RunStatus::NumericalFailure || loop.status() == RunStatus::EventFailed) break;
@@ -93,7 +96,8 @@ RunResult runHeadless(SimLoop& loop, const RunOptions& options) {
   bar.finish();
 
   RunResult result;
-  result.status = loop.status();
+  result.status = interrupted != 0 ? RunStatus::Interrupted : loop.status();
+  result.interrupt_signal = interrupted;
   result.sim_time = loop.world().time();
   result.wall_time = elapsed();
   result.real_time_factor = result.wall_time > 0 ? result.sim_time / result.wall_time : 0.0;

@@ -13,6 +13,9 @@ struct RunOptions {
   bool progress = false;               // draw a progress bar on stderr
   // called after every tick, e.g. to render frames; may be empty
   std::function<void(const SimLoop&)> on_tick;
+  // stop at the next tick when a signal asks to (interrupt.hpp); off for the runs inside a
+  // search or a sweep case, whose result would otherwise be a run cut short
+  bool stop_on_interrupt = false;
 };
 
 struct RunResult {
@@ -25,9 +28,12 @@ struct RunResult {
   double final_com_deviation = 0.0;  // [m]
   double max_com_deviation = 0.0;    // [m]
   std::string summary_json;          // the summary document
+  int interrupt_signal = 0;          // status Interrupted: the signal that stopped it
 };
 
-/// Runs the loop to completion. Writes out_dir/log.csv and out_dir/summary.json.
+/// Runs the loop to completion, or until a signal asks to stop (interrupt.hpp: status
+/// Interrupted, the outputs up to that tick written as for a finished run). Writes
+/// out_dir/log.csv and out_dir/summary.json.
 /// @throws std::runtime_error on I/O failure.
 RunResult runHeadless(SimLoop& loop, const RunOptions& options);
 

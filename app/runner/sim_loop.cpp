@@ -39,6 +39,7 @@ const char* toString(RunStatus status) {
     case RunStatus::Fell: return "fell";
     case RunStatus::NumericalFailure: return "numerical_failure";
     case RunStatus::EventFailed: return "event_failed";
+    case RunStatus::Interrupted: return "interrupted";
   }
   return "unknown";
 }

@@ -45,7 +45,9 @@ struct TickRecord {
 
 // EventFailed: a scenario event's change could not be applied (a redesign that fails); the
 // run ends before that tick, as the file asked for something it cannot be
-enum class RunStatus { Running, Completed, Fell, NumericalFailure, EventFailed };
+// Interrupted: a run stopped early by a signal (app/runner/interrupt.hpp); SimLoop itself never
+// reports it, the loop that runs it does
+enum class RunStatus { Running, Completed, Fell, NumericalFailure, EventFailed, Interrupted };
 
 struct FallInfo {
   bool fell = false;

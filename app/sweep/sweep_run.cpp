@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/runner/interrupt.hpp"
 #include "app/sweep/sweep_case_run.hpp"
 #include "app/sweep/sweep_cases.hpp"
 #include "app/sweep/sweep_output.hpp"
@@ -136,7 +137,8 @@ SweepRunReport runSweep(const SweepSpec& spec, const SweepRunDef& def) {
   std::exception_ptr error;
   const auto start = std::chrono::steady_clock::now();
   auto work = [&] {
-    for (std::size_t k = next++; k < todo.size() && !stop; k = next++) {
+    // a signal stops the sweep between cases: the cases in flight finish and are written
+    for (std::size_t k = next++; k < todo.size() && !stop && interruptSignal() == 0; k = next++) {
       const std::size_t i = todo[k];
       try {
         const CaseResult r = runCase(spec, cases[i]);
@@ -162,6 +164,7 @@ SweepRunReport runSweep(const SweepSpec& spec, const SweepRunDef& def) {
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   report.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if ((report.interrupt_signal = interruptSignal()) != 0) return report;  // no results.csv: --resume
 
   // cases ascend within a shard, so the rows are in case order
   std::string csv = header + "\n";

@@ -24,6 +24,8 @@ struct SweepRunReport {
   std::size_t ran = 0;
   std::size_t failures = 0;     // cases that fell, failed numerically or errored
   double wall_time = 0.0;       // of the cases run [s]
+  int interrupt_signal = 0;     // a signal stopped the sweep between cases (interrupt.hpp):
+                                // the finished cases are written, results.csv is not
 };
 
 /// Runs the shard's cases. @throws engine::ScenarioError for a bad spec (found before any

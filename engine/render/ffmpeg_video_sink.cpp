@@ -86,8 +86,15 @@ FfmpegVideoSink::FfmpegVideoSink(std::filesystem::path output, const FfmpegVideo
   posix_spawn_file_actions_adddup2(&actions, fds[1], STDIN_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, ::fileno(log_), STDERR_FILENO);
-  const int spawn_error = ::posix_spawnp(&pid_, def_.program.c_str(), &actions, nullptr,
+  // its own process group: a Ctrl-C (or a signal to our group) stops pushsim, which then closes
+  // the pipe so that ffmpeg finishes a video that plays; sent to ffmpeg too it left none
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
+  const int spawn_error = ::posix_spawnp(&pid_, def_.program.c_str(), &actions, &attributes,
                                          argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   ::close(fds[1]);
   if (spawn_error != 0) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/support/temp_dir.hpp"
@@ -439,6 +440,48 @@ TEST(Cli, AFailedEventEndsTheRunWithItsStatus) {
   o = runPushsim("maxpush " + yaml + " --dir x --start 0.5 --settle 0.2 --max-impulse 2 --tolerance 1 --scan 1 -q");
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("ev.yaml: the event at t = 0.2 s: "), std::string::npos) << o.output;
+}
+
+// a signal stops a run at the next tick: log.csv up to there, summary.json "interrupted", the
+// video closed so that it plays, and the shell's exit code (128 + the signal); `timeout` sends
+// the signal to the run's process group, as a Ctrl-C on a terminal does
+TEST(Cli, ASignalEndsTheRunWithItsOutputsAndTheShellsExitCode) {
+  TempDir dir;
+  const std::string yaml = dir.write("long.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                                                      "\n  posture: stand\nduration: 600.0\ncontroller:\n  type: lqr_momentum\n");
+  for (const auto& [signal, code] : {std::pair<std::string, int>{"INT", 130}, {"TERM", 143}}) {
+    const std::filesystem::path out = dir.path() / signal;
+    const std::string video = signal == "INT" ? " --video " + (out / "v.mp4").string() : "";
+    const std::string cmd = "timeout --preserve-status -s " + signal + " 3 " + std::string(PUSHSIM_BINARY) + " run " + yaml +
+                            " --out " + out.string() + video + " 2>&1";
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string output;
+    std::array<char, 4096> buf;
+    std::size_t n;
+    while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) output.append(buf.data(), n);
+    const int status = ::pclose(pipe);
+    ASSERT_TRUE(WIFEXITED(status)) << output;
+    EXPECT_EQ(WEXITSTATUS(status), code) << output;
+    EXPECT_NE(output.find("interrupted by signal"), std::string::npos) << output;
+    const std::string summary = readFile(out / "summary.json");
+    EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+    const std::string log = readFile(out / "log.csv");
+    EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 100) << signal;
+    for (const auto& f : std::filesystem::directory_iterator(out)) {
+      EXPECT_EQ(f.path().string().find(".tmp"), std::string::npos) << "a temporary file is left: " << f.path();
+    }
+    if (!video.empty()) {
+      // the MP4 is complete: ffprobe reads its duration
+      const std::string probe = "ffprobe -v error -show_entries format=duration -of csv=p=0 " + (out / "v.mp4").string();
+      FILE* p = ::popen(probe.c_str(), "r");
+      ASSERT_NE(p, nullptr);
+      double duration = 0.0;
+      EXPECT_EQ(std::fscanf(p, "%lf", &duration), 1);
+      ::pclose(p);
+      EXPECT_GT(duration, 0.1);
+    }
+  }
 }
 
 }  // namespace

@@ -181,6 +181,44 @@ TEST(SweepCli, AKilledSweepResumesToTheSameResults) {
   EXPECT_NE(refused.output.find("another spec"), std::string::npos) << refused.output;
 }
 
+// SIGINT stops the sweep between cases: the cases in flight finish and are written, results.csv
+// is not, the exit code is 130, and --resume goes on to the same results
+TEST(SweepCli, AnInterruptedSweepStopsBetweenCasesAndResumes) {
+  const TempDir dir;
+  const std::string spec = tinySpec(dir, "1.2");
+  const std::string root = dir.path().string();
+  ASSERT_EQ(pushsim("sweep " + spec + " -q --out " + root + "/whole").exit_code, 0);
+  const std::string out = root + "/interrupted";
+  std::vector<std::string> args = {PUSHSIM_BINARY, "sweep", spec, "-q", "--out", out};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(::posix_spawn(&pid, PUSHSIM_BINARY, nullptr, nullptr, argv.data(), environ), 0);
+  auto finished = [&] {
+    std::size_t n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out + "/cases", ec)) n += e.path().extension() == ".csv";
+    return n;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (finished() < 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "the signal killed the sweep instead of stopping it";
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the sweep ended before the signal came";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::size_t done = finished();
+  ASSERT_LT(done, 8u);
+  EXPECT_FALSE(fs::exists(out + "/results.csv"));
+  const Outcome resumed = pushsim("sweep " + spec + " -q --out " + out + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(withoutTiming(readFile(out + "/results.csv")), withoutTiming(readFile(root + "/whole/results.csv")));
+}
+
 TEST(SweepCli, BadSpecsExitWithTwoAndNameTheKey) {
   const TempDir dir;
   const std::string spec = dir.write("bad.yaml", "scenario: " + sourcePath("scenarios/stand.yaml") +
