@@ -328,7 +328,8 @@ class GuiApp final : public GuiActions, public ScriptHost {
     ImGuiIO& io = ImGui::GetIO();
     if (script_) {
       try {
-        script_->beforeNewFrame(io, st_.snapshot->t, *this);
+        // a session that has ended (a fall, the scenario's end) never reaches later times
+        script_->beforeNewFrame(io, st_.snapshot->t, st_.snapshot->status != RunStatus::Running, *this);
       } catch (const std::exception& e) {
         std::cerr << "pushsim-gui: script: " << e.what() << "\n";
         exit_code_ = 2;

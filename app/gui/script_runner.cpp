@@ -32,7 +32,7 @@ int ScriptRunner::keyCode(const std::string& name) {
   return -1;
 }
 
-void ScriptRunner::beforeNewFrame(ImGuiIO& io, double sim_time, ScriptHost& host) {
+void ScriptRunner::beforeNewFrame(ImGuiIO& io, double sim_time, bool clock_stopped, ScriptHost& host) {
   if (owns_mouse_) {
     // the real cursor (e.g. Xvfb's, parked mid-screen) does not move the scripted one
     io.MousePos = mouse_;
@@ -45,7 +45,7 @@ void ScriptRunner::beforeNewFrame(ImGuiIO& io, double sim_time, ScriptHost& host
   // commands that take no frame run back to back; the first one that does ends the frame
   while (next_ < commands_.size() && phase_ == 0) {
     const ScriptCommand& c = commands_[next_];
-    if (c.t > sim_time + 1e-9) return;
+    if (c.t > sim_time + 1e-9 && !clock_stopped) return;
     ++next_;
     start(c, io, host);
   }

@@ -38,9 +38,11 @@ class ScriptRunner {
  public:
   ScriptRunner(std::vector<ScriptCommand> commands, std::string file);
 
-  /// Call after the platform backend's NewFrame and before ImGui::NewFrame().
+  /// Call after the platform backend's NewFrame and before ImGui::NewFrame(). `clock_stopped`:
+  /// the simulation has ended (it stops a second after a fall, or at the scenario's end) and
+  /// its time will not reach the commands still to come, which then run in order at once.
   /// @throws std::invalid_argument naming the script line on a bad argument.
-  void beforeNewFrame(ImGuiIO& io, double sim_time, ScriptHost& host);
+  void beforeNewFrame(ImGuiIO& io, double sim_time, bool clock_stopped, ScriptHost& host);
   /// Call once the frame is drawn, before it is shown.
   void afterRender(ScriptHost& host);
   bool done() const { return next_ >= commands_.size() && phase_ == 0; }

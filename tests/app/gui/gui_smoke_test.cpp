@@ -261,6 +261,33 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
 // walking_lqr in the app: the gait panel's single support shortened mid-walk by the script
 // (as the panel's fields and Apply do), the plots with the CoM and ZMP references, the saved
 // session replaying the walk and its gait change to the same log bytes
+// a session that has ended never reaches later script times (the simulation stops a second
+// after a fall): the rest of the script runs at once (it hung for ever before, and --stats was
+// never written)
+TEST(GuiSmoke, AScriptGoesOnAfterTheSessionHasEnded) {
+  const std::string xvfb = findInPath("xvfb-run");
+  if (xvfb.empty()) {
+    GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb): the GUI smoke test needs it";
+  }
+  const TempDir dir;
+  const fs::path d = dir.path();
+  const std::string scenario_path = dir.write(
+      "short.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                        "\n  posture: stand\nduration: 20.0\npushes:\n  - {link: chest, direction: [1.0, 0.0, 0.0], start: 0.1, "
+                        "force: 2000, duration: 0.1}\ncontroller:\n  type: lqr_momentum\n");
+  const std::string script_path =
+      dir.write("script.txt", "5.0 screenshot " + (d / "after.png").string() + "\n5.0 quit\n");
+  const std::string command = "timeout 120 " + xvfb + " -a -s \"-screen 0 " + std::to_string(kWidth) + "x" +
+                              std::to_string(kHeight) + "x24\" " + PUSHSIM_GUI_BINARY + " " + scenario_path +
+                              " --width " + std::to_string(kWidth) + " --height " + std::to_string(kHeight) +
+                              " --script " + script_path + " --stats " + (d / "stats.json").string() + " > " +
+                              (d / "gui.log").string() + " 2>&1";
+  const int rc = std::system(command.c_str());
+  ASSERT_EQ(rc, 0) << command << "\n" << readFile((d / "gui.log").string());
+  EXPECT_TRUE(fs::is_regular_file(d / "after.png"));
+  EXPECT_TRUE(fs::is_regular_file(d / "stats.json"));
+}
+
 TEST(GuiSmoke, AWalkChangesItsGaitLiveAndReplaysExactly) {
   const std::string xvfb = findInPath("xvfb-run");
   if (xvfb.empty()) {
