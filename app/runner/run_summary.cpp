@@ -35,6 +35,7 @@ std::string summaryJson(const SimLoop& loop, const RunResult& result) {
     j.key("name").value(p.name);
     j.key("link").value(p.link);
     j.key("start").value(p.start);
+    j.key("end").value(engine::pushEnd(p));
     j.key("peak_force").value(engine::peakForce(p));
     j.key("impulse").value(loop.pushImpulses()[i]);
     j.key("impulse_norm").value(loop.pushImpulses()[i].norm());

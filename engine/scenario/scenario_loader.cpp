@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "control/actuator/actuation_params.hpp"
 #include "control/controller/controller_registry.hpp"
@@ -18,6 +20,7 @@
 #include "engine/scenario/posture_file.hpp"
 #include "engine/scenario/push_csv.hpp"
 #include "engine/scenario/yaml_reader.hpp"
+#include "engine/world/random_pushes.hpp"
 
 namespace pushsim::engine {
 namespace {
@@ -75,7 +78,8 @@ class Loader {
  private:
   Scenario load(const YamlNode& root) {
     root.expectMap({"name", "description", "robot", "world", "duration", "seed", "gait", "pushes",
-                    "motions", "controller", "events", "actuation", "fall", "output", "camera"});
+                    "random_pushes", "motions", "controller", "events", "actuation", "fall", "output",
+                    "camera"});
     Scenario s;
     s.path = path_;
     s.name = root.getString("name", fs::path(path_).stem().string());
@@ -90,6 +94,7 @@ class Loader {
     if (root.has("pushes")) {
       for (const YamlNode& p : root.child("pushes").items()) s.pushes.push_back(loadPush(p, s));
     }
+    if (root.has("random_pushes")) loadRandomPushes(root.child("random_pushes"), s);
     if (root.has("motions")) {
       for (const YamlNode& m : root.child("motions").items()) s.motions.push_back(loadMotion(m, s));
     }
@@ -365,6 +370,73 @@ class Loader {
         def.contact_points.push_back(point);
       }
     }
+  }
+
+  // a number (fixed) or [min, max]
+  static std::pair<double, double> loadRange(const YamlNode& node) {
+    if (!node.isSequence()) {
+      const double x = node.asDouble();
+      return {x, x};
+    }
+    const std::vector<YamlNode> v = node.items();
+    if (v.size() != 2) node.fail("expected a number or [min, max]");
+    const double lo = v[0].asDouble();
+    const double hi = v[1].asDouble();
+    if (hi < lo) node.fail("max below min");
+    return {lo, hi};
+  }
+
+  void loadRandomPushes(const YamlNode& r, Scenario& s) {
+    r.expectMap({"seed", "force", "duration", "interval", "start", "end", "directions", "cone", "links", "point"});
+    RandomPushesDef def;
+    def.seed = r.has("seed") ? r.child("seed").asUint64() : s.seed;
+    std::tie(def.force_min, def.force_max) = loadRange(r.child("force"));
+    if (def.force_min < 0.0) r.child("force").fail("must be >= 0 [N] (directions give the sign)");
+    if (r.has("duration")) std::tie(def.duration_min, def.duration_max) = loadRange(r.child("duration"));
+    if (!(def.duration_min > 0.0)) r.child("duration").fail("must be > 0 [s]");
+    if (r.has("interval")) std::tie(def.interval_min, def.interval_max) = loadRange(r.child("interval"));
+    if (def.interval_min < 0.0 || !(def.interval_max > 0.0)) r.child("interval").fail("must be >= 0 and not all 0 [s]");
+    def.start = r.getDouble("start", def.start);
+    if (def.start < 0.0) r.child("start").fail("must be >= 0 [s]");
+    def.end = r.getDouble("end", s.duration);
+    if (!(def.end > def.start)) r.child(r.has("end") ? "end" : "start").fail("the pushes' end must be after their start");
+    if (r.has("directions") && r.has("cone")) r.child("cone").fail("give directions or a cone, not both");
+    if (r.has("directions")) {
+      for (const YamlNode& d : r.child("directions").items()) {
+        const Eigen::Vector3d v = d.asVector3();
+        if (v.norm() < 1e-9) d.fail("must be non-zero");
+        def.directions.push_back(v.normalized());
+      }
+      if (def.directions.empty()) r.child("directions").fail("at least one direction");
+    }
+    if (r.has("cone")) {
+      const YamlNode c = r.child("cone");
+      c.expectMap({"axis", "half_angle"});
+      def.cone_axis_W = c.child("axis").asVector3();
+      if (def.cone_axis_W.norm() < 1e-9) c.child("axis").fail("must be non-zero");
+      const double deg = c.child("half_angle").asDouble();
+      if (deg < 0.0 || deg > 180.0) c.child("half_angle").fail("must be in [0, 180] [deg]");
+      def.cone_half_angle = deg * 3.14159265358979323846 / 180.0;
+    }
+    if (r.has("links")) {
+      for (const YamlNode& l : r.child("links").items()) {
+        const std::string link = l.asString();
+        if (s.model->findFrame(link) < 0) l.fail("the robot has no link '" + link + "'");
+        def.links.push_back(link);
+      }
+      if (def.links.empty()) r.child("links").fail("at least one link");
+    } else {
+      if (s.model->findFrame("chest") < 0) r.fail("links: the robot has no link 'chest' (the default): name the links");
+      def.links = {"chest"};
+    }
+    def.p_L = r.getVector3("point", def.p_L);
+    std::vector<PushDef> pushes;
+    try {
+      pushes = generateRandomPushes(def);
+    } catch (const std::invalid_argument& e) {
+      r.fail(e.what());
+    }
+    for (PushDef& p : pushes) s.pushes.push_back(std::move(p));
   }
 
   PushDef loadPush(const YamlNode& p, const Scenario& s) {

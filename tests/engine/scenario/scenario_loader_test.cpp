@@ -53,6 +53,39 @@ TEST(ScenarioLoader, ShippedScenariosLoad) {
   }
 }
 
+// random_pushes: generated at load after the listed pushes, from the scenario's seed unless
+// the section has its own; its errors name the file, the line and the key
+TEST(ScenarioLoader, RandomPushesAreGeneratedFromTheSeedAndCheckedLikeTheRest) {
+  TempDir dir;
+  const std::string section = "duration: 20\nseed: 5\nrandom_pushes:\n  force: [40, 80]\n  duration: 0.1\n"
+                              "  interval: [1, 2]\n  start: 1.0\n  cone: {axis: [0, 1, 0], half_angle: 20}\n";
+  const Scenario a = loadScenario(dir.write("a.yaml", robotBlock() + section));
+  const Scenario b = loadScenario(dir.write("b.yaml", robotBlock() + section));
+  ASSERT_GE(a.pushes.size(), 6u);
+  ASSERT_EQ(a.pushes.size(), b.pushes.size());
+  for (std::size_t i = 0; i < a.pushes.size(); ++i) {
+    EXPECT_EQ(a.pushes[i].start, b.pushes[i].start);
+    EXPECT_EQ(a.pushes[i].link, "chest");
+    EXPECT_GE(a.pushes[i].force, 40.0);
+    EXPECT_LE(a.pushes[i].force, 80.0);
+    EXPECT_LT(a.pushes[i].start, 20.0);
+    EXPECT_GT(a.pushes[i].direction_W.y(), std::cos(20.0 * 3.14159265358979 / 180.0) - 1e-9);
+  }
+  const Scenario c = loadScenario(dir.write("c.yaml", robotBlock() + "duration: 20\nseed: 6\nrandom_pushes:\n"
+                                                              "  force: [40, 80]\n  interval: [1, 2]\n"));
+  EXPECT_NE(c.pushes[0].start, a.pushes[0].start);
+  // errors
+  std::string msg = loadError(dir, robotBlock() + "random_pushes:\n  force: [80, 40]\n");
+  EXPECT_NE(msg.find("s.yaml:4:10: random_pushes.force"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "random_pushes:\n  force: 50\n  links: [wing]\n");
+  EXPECT_NE(msg.find("random_pushes.links"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("no link 'wing'"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "random_pushes:\n  force: 50\n  directions: [[1, 0, 0]]\n  cone: {axis: [1, 0, 0], half_angle: 5}\n");
+  EXPECT_NE(msg.find("not both"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "random_pushes:\n  force: 50\n  spin: 3\n");
+  EXPECT_NE(msg.find("random_pushes.spin"), std::string::npos) << msg;
+}
+
 TEST(ScenarioLoader, UnknownKeyIsReportedWithLineAndColumn) {
   TempDir dir;
   const std::string msg = loadError(dir, robotBlock() + "world:\n  dt: 0.001\n  gravty: [0, 0, -9.81]\n");
