@@ -969,8 +969,10 @@ void WalkingController::stepHand(const Sensors& s) {
   if (hand_.phase != HandPhase::Contact) hand_f_W_.setZero();
 }
 
-// the hand task: a quintic from where the reach began to the point in the wall, held there in
-// contact; off otherwise (the posture brings the arm back)
+// the hand task: a quintic from where the reach began to hand_approach_gap off the point, then
+// straight in at hand_approach_speed to hand_press inside the wall, held there in contact; after
+// letting go a quintic back to the palm's place before the reach (hand_return: path); off
+// otherwise (the posture holds the arm)
 void WalkingController::handReference(const Sensors& sensors) {
   const double t = sensors.t;
   forwardKinematics(model_, data_, sensors.q, sensors.v);
