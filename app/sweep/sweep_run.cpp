@@ -118,7 +118,7 @@ SweepRunReport runSweep(const SweepSpec& spec, const SweepRunDef& def) {
 
   const std::string header = csvHeader(resultColumns(spec));
   std::vector<std::string> rows(cases.size());
-  std::vector<std::size_t> todo;  // indices into cases
+  std::vector<std::size_t> pending;  // indices into cases
   SweepRunReport report;
   report.shard_cases = cases.size();
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -126,7 +126,7 @@ SweepRunReport runSweep(const SweepSpec& spec, const SweepRunDef& def) {
       rows[i] = *row;
       ++report.skipped;
     } else {
-      todo.push_back(i);
+      pending.push_back(i);
     }
   }
 
@@ -138,8 +138,8 @@ SweepRunReport runSweep(const SweepSpec& spec, const SweepRunDef& def) {
   const auto start = std::chrono::steady_clock::now();
   auto work = [&] {
     // a signal stops the sweep between cases: the cases in flight finish and are written
-    for (std::size_t k = next++; k < todo.size() && !stop && interruptSignal() == 0; k = next++) {
-      const std::size_t i = todo[k];
+    for (std::size_t k = next++; k < pending.size() && !stop && interruptSignal() == 0; k = next++) {
+      const std::size_t i = pending[k];
       try {
         const CaseResult r = runCase(spec, cases[i]);
         const std::string row = caseRow(spec, r);
@@ -157,7 +157,7 @@ SweepRunReport runSweep(const SweepSpec& spec, const SweepRunDef& def) {
       }
     }
   };
-  const int n = std::max(1, std::min<int>(def.jobs, static_cast<int>(todo.size())));
+  const int n = std::max(1, std::min<int>(def.jobs, static_cast<int>(pending.size())));
   std::vector<std::thread> pool;
   for (int t = 1; t < n; ++t) pool.emplace_back(work);
   work();

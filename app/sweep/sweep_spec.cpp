@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "control/random/splitmix64.hpp"
 #include "engine/log/csv_writer.hpp"
 #include "engine/scenario/yaml_reader.hpp"
 
@@ -30,14 +31,6 @@ YAML::Node numberNode(double x) {
   std::string text;
   engine::appendNumber(text, x);
   return YAML::Node(text);
-}
-
-// splitmix64: a fixed, portable stream (std:: distributions differ between libraries)
-std::uint64_t splitmix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
 }
 
 // from + k step up to `to`: each value computed from k, never accumulated, so that the
@@ -74,7 +67,7 @@ std::vector<YAML::Node> randomValues(const YamlNode& r, std::uint64_t seed, std:
   std::uint64_t state = seed ^ (0xd1b54a32d192ed03ull * (axis + 1));
   std::vector<YAML::Node> out;
   for (int k = 0; k < count; ++k) {
-    const double u = static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
+    const double u = control::unitInterval(control::splitMix64(state));
     const double x = log ? std::exp(std::log(lo) + u * (std::log(hi) - std::log(lo))) : lo + u * (hi - lo);
     out.push_back(numberNode(x));
   }

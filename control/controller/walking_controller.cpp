@@ -305,7 +305,6 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     // the palm and its task's reference (while the task is on; NaN otherwise), world [m]
     g.hand_y = telemetry_.add("hand_y");
     g.hand_ref_y = telemetry_.add("hand_ref_y");
-    g.hand_vy = telemetry_.add("hand_vy");  // [m/s]
     g.mpc_slack_free_fallbacks = telemetry_.add("mpc_slack_free_fallbacks");
   }
   if (idqp_model_) {
@@ -579,6 +578,7 @@ GainsInUse WalkingController::gainsInUse() const {
 void WalkingController::measureSoles(const Sensors& s) {
   forwardKinematics(model_, data_, s.q);
   for (int i = 0; i < 2; ++i) measured_[i] = flatPose(framePlacement(model_, data_, ff_.sole_frame[i]));
+  if (hand_frame_ >= 0) hand_p_W_ = framePlacement(model_, data_, hand_frame_).translation();  // telemetry
 }
 
 void WalkingController::landed(Side side) {
@@ -975,9 +975,6 @@ void WalkingController::stepHand(const Sensors& s) {
 // otherwise (the posture holds the arm)
 void WalkingController::handReference(const Sensors& sensors) {
   const double t = sensors.t;
-  forwardKinematics(model_, data_, sensors.q, sensors.v);
-  hand_p_W_ = framePlacement(model_, data_, hand_frame_).translation();
-  hand_v_W_ = frameVelocity(model_, data_, hand_frame_, ReferenceFrame::LocalWorldAligned).head<3>();
   const bool active = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact ||
                       (hand_.phase == HandPhase::Releasing && hand_trunk_frame_ >= 0 &&
                        design_->def.hand_return_path);
@@ -1075,7 +1072,6 @@ void WalkingController::publish(const Sensors& s) {
     v[g.hand_slack_free] = (planner_->has_probe ? planner_->probe_input : planner_->input).fixed_slack_samples;
     v[g.hand_slack] = handPlan().max_slack;
     v[g.hand_y] = hand_p_W_.y();
-    v[g.hand_vy] = hand_v_W_.y();
     v[g.hand_ref_y] = idqp_refs_.hand_active ? idqp_refs_.p_WHand.y() : nan;
     v[g.mpc_slack_free_fallbacks] = planner_->slack_free_fallbacks;
   }

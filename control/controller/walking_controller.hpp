@@ -189,7 +189,7 @@ class WalkingController final : public Controller {
   double hand_t0_ = 0.0, hand_T_ = 0.2;
   Eigen::Vector3d hand_normal_W_ = Eigen::Vector3d::UnitY();  // the reached point's, out of the wall
   double hand_approach_ = 0.0;  // the straight approach after the quintic [m], 0: none
-  Eigen::Vector3d hand_p_W_ = Eigen::Vector3d::Zero(), hand_v_W_ = Eigen::Vector3d::Zero();  // the palm [m, m/s]
+  Eigen::Vector3d hand_p_W_ = Eigen::Vector3d::Zero();  // the palm, measured with the soles [m]
   int hand_contacts_ = 0;    // contacts made
   Eigen::Vector3d hand_f_W_ = Eigen::Vector3d::Zero();  // QP1's force for the slack [N]
   Eigen::Quaterniond q_BaseTorso_ = Eigen::Quaterniond::Identity();  // the chest in the pelvis, standing
@@ -229,7 +229,7 @@ class WalkingController final : public Controller {
         ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates, mpc_status, mpc_slack,
         mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, hand_phase,
         hand_contact, hand_force, hand_force_ref, hand_contacts, hand_force_x, hand_force_y,
-        hand_force_z, hand_force_ref_x, hand_force_ref_y, hand_force_ref_z, hand_slack_free, hand_slack, hand_y, hand_ref_y, hand_vy,
+        hand_force_z, hand_force_ref_x, hand_force_ref_y, hand_force_ref_z, hand_slack_free, hand_slack, hand_y, hand_ref_y,
         mpc_slack_free_fallbacks, idqp_status, idqp_iterations, idqp_fallbacks;
   } sig_{};
   int updates_ = 0;

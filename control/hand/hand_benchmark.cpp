@@ -14,6 +14,7 @@
 #include "control/hand/force_qp2.hpp"
 #include "control/hand/force_qp2_exact.hpp"
 #include "control/hand/zmp_shift.hpp"
+#include "control/random/splitmix64.hpp"
 
 namespace pushsim::control {
 
@@ -22,26 +23,14 @@ namespace {
 constexpr std::int64_t kBlock = 4096;
 constexpr double kTwoPi = 6.283185307179586;
 
-// SplitMix64 (Steele, Lea, Flood 2014): a counter-based generator, one stream per key
-std::uint64_t mix64(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+// SplitMix64 (control/random/splitmix64.hpp) as a counter-based generator, one stream per key
+std::uint64_t mix64(std::uint64_t z) { return splitMix64(z); }
 
 class Stream {
  public:
   Stream(std::uint64_t seed, std::uint64_t stream, std::uint64_t index)
       : state_(mix64(mix64(seed ^ (0xA0761D6478BD642Full * (stream + 1))) ^ index)) {}
-  double uniform() {  // in [0, 1)
-    state_ += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
+  double uniform() { return unitInterval(splitMix64(state_)); }  // in [0, 1)
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
  private:

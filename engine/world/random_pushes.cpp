@@ -6,21 +6,15 @@
 
 #include <Eigen/Geometry>
 
+#include "control/random/splitmix64.hpp"
+
 namespace pushsim::engine {
 namespace {
 
-// SplitMix64 (Steele, Lea and Flood 2014): a fixed, portable stream of 64-bit draws
 class Draws {
  public:
   explicit Draws(std::uint64_t seed) : state_(seed) {}
-  double uniform() {  // [0, 1)
-    state_ += 0x9e3779b97f4a7c15ull;
-    std::uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
+  double uniform() { return control::unitInterval(control::splitMix64(state_)); }  // [0, 1)
   double between(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   std::size_t index(std::size_t n) {
     const std::size_t i = static_cast<std::size_t>(uniform() * static_cast<double>(n));

@@ -137,6 +137,33 @@ TEST(SweepCli, GnuParallelRunsTheShards) {
   EXPECT_EQ(withoutTiming(readFile(root + "/merged/results.csv")), withoutTiming(readFile(root + "/whole/results.csv")));
 }
 
+// the case files a sweep into `out` has written
+std::size_t finishedCases(const std::string& out) {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out + "/cases", ec)) n += e.path().extension() == ".csv";
+  return n;
+}
+
+// runs `pushsim sweep spec -q --out out`, sends `signal` once two cases are written, and
+// returns its wait status (-1 if it could not start)
+int sweepStoppedBySignal(const std::string& spec, const std::string& out, int signal) {
+  std::vector<std::string> args = {PUSHSIM_BINARY, "sweep", spec, "-q", "--out", out};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (::posix_spawn(&pid, PUSHSIM_BINARY, nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (finishedCases(out) < 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, signal);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
 TEST(SweepCli, AKilledSweepResumesToTheSameResults) {
   const TempDir dir;
   const std::string spec = tinySpec(dir, "1.2");
@@ -144,27 +171,10 @@ TEST(SweepCli, AKilledSweepResumesToTheSameResults) {
   ASSERT_EQ(pushsim("sweep " + spec + " -q --out " + root + "/whole").exit_code, 0);
   // kill -9 once the first cases are written
   const std::string out = root + "/killed";
-  std::vector<std::string> args = {PUSHSIM_BINARY, "sweep", spec, "-q", "--out", out};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(::posix_spawn(&pid, PUSHSIM_BINARY, nullptr, nullptr, argv.data(), environ), 0);
-  auto finished = [&] {
-    std::size_t n = 0;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(out + "/cases", ec)) n += e.path().extension() == ".csv";
-    return n;
-  };
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (finished() < 2 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  const int status = sweepStoppedBySignal(spec, out, SIGKILL);
+  ASSERT_NE(status, -1) << "cannot start " << PUSHSIM_BINARY;
   ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep ended before it was killed; make its cases longer";
-  const std::size_t done = finished();
+  const std::size_t done = finishedCases(out);
   ASSERT_LT(done, 8u);
   EXPECT_FALSE(fs::exists(out + "/results.csv"));
   // without --resume the folder is refused, not overwritten
@@ -189,29 +199,12 @@ TEST(SweepCli, AnInterruptedSweepStopsBetweenCasesAndResumes) {
   const std::string root = dir.path().string();
   ASSERT_EQ(pushsim("sweep " + spec + " -q --out " + root + "/whole").exit_code, 0);
   const std::string out = root + "/interrupted";
-  std::vector<std::string> args = {PUSHSIM_BINARY, "sweep", spec, "-q", "--out", out};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(::posix_spawn(&pid, PUSHSIM_BINARY, nullptr, nullptr, argv.data(), environ), 0);
-  auto finished = [&] {
-    std::size_t n = 0;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(out + "/cases", ec)) n += e.path().extension() == ".csv";
-    return n;
-  };
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (finished() < 2 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  const int status = sweepStoppedBySignal(spec, out, SIGINT);
+  ASSERT_NE(status, -1) << "cannot start " << PUSHSIM_BINARY;
   ASSERT_TRUE(WIFEXITED(status)) << "the signal killed the sweep instead of stopping it";
   if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the sweep ended before the signal came";
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  const std::size_t done = finished();
+  const std::size_t done = finishedCases(out);
   ASSERT_LT(done, 8u);
   EXPECT_FALSE(fs::exists(out + "/results.csv"));
   const Outcome resumed = pushsim("sweep " + spec + " -q --out " + out + " --resume");
