@@ -18,6 +18,8 @@ Experiments:
   sweep       nine times around the double support in the eight ground-plane directions,
               fixed footsteps against the MPC (both on the ID-QP): 144 maxpush runs, 95 min
               on 2 cores shared with other work (not part of the default set)
+  timing      the phases' pushes on the MPC + ID-QP walk with the gait's fixed step timing
+              against mpc_step_timing adapt (the next step's swing quickened to a push)
   bounds      the capture-point bounds for 0, 1 and 2 steps beside what `directions` measured
 Standard library only; each maxpush bisection runs its trials on all cores.
 """
@@ -36,6 +38,9 @@ VARIANTS = {
     "preview+id_qp": {"planner": "preview", "stabilizer": "id_qp"},
     "mpc+id_qp": {"planner": "mpc", "stabilizer": "id_qp"},
 }
+# the timing experiment's second walk: the MPC + ID-QP with the next step's timing adapted
+TIMING_VARIANTS = {"mpc+id_qp": VARIANTS["mpc+id_qp"],
+                   "mpc+id_qp+timing": {**VARIANTS["mpc+id_qp"], "mpc_step_timing": "adapt"}}
 GAIT = {"pattern": "in_place", "steps": 8, "single_support": 1.0, "double_support": 0.1, "start": 0.5}
 # 40 % into the third left single support (the right foot's third swing, [7.0, 8.0] s)
 T_PUSH = 0.5 + 1.0 + 5 * 1.1 + 0.4
@@ -119,6 +124,38 @@ def phases(out):
         subprocess.run([str(PUSHSIM), "plot", str(results), "--x", "offset", "--y", cols,
                         "--out", str(out / f"mpc_pushes_by_phase_{key}.png"), "--height", "420",
                         "--title", f"Largest impulse ({key}) vs time from the double support [N s]"], check=True)
+
+
+def timing(out):
+    offsets = OFFSETS
+    variants = list(TIMING_VARIANTS)
+    rows = []
+    for o in offsets:
+        row = {"offset": o}
+        for v in variants:
+            path = write(out, f"timing_{v}", scenario_yaml(GAIT, walk_duration(GAIT, 8), TIMING_VARIANTS[v], wall=False))
+            for d, key in [("x", "forward"), ("-y", "sideways")]:
+                row[f"{v}_{key}"] = maxpush(path, d, T_DS + o, out / "runs" / f"timing_{v}_{o}_{d}.csv", settle=2.0)
+        rows.append(row)
+        print("  offset %+.2f s: " % o + ", ".join(f"{k} {x:.1f}" for k, x in row.items() if k != "offset"),
+              file=sys.stderr)
+    keys = [k for k in rows[0] if k != "offset"]
+    results = out / "mpc_step_timing.csv"
+    with open(results, "w") as f:
+        f.write("offset," + ",".join(keys) + "\n")
+        for r in rows:
+            f.write(f"{r['offset']}," + ",".join(str(r[k]) for k in keys) + "\n")
+    print("### Largest chest impulse, fixed step timing against adapted [N s]\n")
+    print("| time from the double support's start [s] | " + " | ".join(keys) + " |\n|---|" + "---|" * len(keys))
+    for r in rows:
+        print(f"| {r['offset']:+.2f} | " + " | ".join(f"{r[k]:.1f}" for k in keys) + " |")
+    mean = {k: sum(r[k] for r in rows) / len(rows) for k in keys}
+    print("| **mean** | " + " | ".join(f"{mean[k]:.1f}" for k in keys) + " |\n")
+    for key in ["forward", "sideways"]:
+        cols = ",".join(f"{v}_{key}" for v in variants)
+        subprocess.run([str(PUSHSIM), "plot", str(results), "--x", "offset", "--y", cols,
+                        "--out", str(out / f"mpc_step_timing_{key}.png"), "--height", "420",
+                        "--title", f"Largest impulse ({key}), fixed vs adapted step timing [N s]"], check=True)
 
 
 def sweep(out):
@@ -236,8 +273,8 @@ def bounds(out):
     print()
 
 
-EXPERIMENTS = {"walk": walk, "directions": directions, "phases": phases, "sweep": sweep, "standing": standing,
-               "bounds": bounds}
+EXPERIMENTS = {"walk": walk, "directions": directions, "phases": phases, "timing": timing, "sweep": sweep,
+               "standing": standing, "bounds": bounds}
 
 
 if __name__ == "__main__":

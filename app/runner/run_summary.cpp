@@ -78,6 +78,7 @@ std::string summaryJson(const SimLoop& loop, const RunResult& result) {
       j.key("max_slack").value(w->max_mpc_slack);
       j.key("failed_solves").value(static_cast<double>(w->mpc_failures));
       j.key("recovery_walks").value(static_cast<double>(w->recovery_walks));
+      j.key("retimed_steps").value(static_cast<double>(w->retimed_steps));
       j.endObject();
     }
     if (w->id_qp) {

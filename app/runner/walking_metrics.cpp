@@ -51,6 +51,7 @@ WalkingMetrics::WalkingMetrics(const control::Controller& controller, int nj, do
   sig_mpc_slack_ = optionalSignal(tm, "mpc_slack");
   sig_mpc_failures_ = optionalSignal(tm, "mpc_failures");
   sig_recoveries_ = optionalSignal(tm, "recovery_walks");
+  sig_retimed_ = optionalSignal(tm, "retimed_steps");
   sig_idqp_fallbacks_ = optionalSignal(tm, "idqp_fallbacks");
   f_.mpc = sig_mpc_status_ >= 0;
   f_.id_qp = sig_idqp_fallbacks_ >= 0;
@@ -128,6 +129,7 @@ void WalkingMetrics::add(double t, const Eigen::VectorXd& tau_desired, const Eig
     f_.max_mpc_slack = std::max(f_.max_mpc_slack, v[sig_mpc_slack_]);
     f_.mpc_failures = static_cast<int>(v[sig_mpc_failures_]);
     f_.recovery_walks = static_cast<int>(v[sig_recoveries_]);
+    if (sig_retimed_ >= 0) f_.retimed_steps = static_cast<int>(v[sig_retimed_]);
   }
   if (f_.id_qp) f_.idqp_fallbacks = static_cast<int>(v[sig_idqp_fallbacks_]);
   if (f_.hand) addHand(t, v);

@@ -33,6 +33,7 @@ struct WalkingFigures {
   double max_mpc_slack = 0.0;  // [m]
   int mpc_failures = 0;
   int recovery_walks = 0;
+  int retimed_steps = 0;  // mpc_step_timing adapt: the swings it shortened or lengthened again
   // stabilizer id_qp: the ticks the LQR library stood in for a failed solve
   bool id_qp = false;
   int idqp_fallbacks = 0;
@@ -75,7 +76,7 @@ class WalkingMetrics {
   const control::Telemetry* tm_;
   int sig_support_, sig_zmp_x_, sig_zmp_y_, sig_com_x_, sig_com_y_, sig_ik_, sig_ff_;
   int sig_landed_, sig_landing_, sig_early_, sig_late_, sig_missing_, sig_unexpected_, sig_delay_;
-  int sig_mpc_status_ = -1, sig_mpc_slack_ = -1, sig_mpc_failures_ = -1, sig_recoveries_ = -1,
+  int sig_mpc_status_ = -1, sig_mpc_slack_ = -1, sig_mpc_failures_ = -1, sig_recoveries_ = -1, sig_retimed_ = -1,
       sig_idqp_fallbacks_ = -1, sig_hand_phase_ = -1, sig_hand_contact_ = -1, sig_hand_force_ = -1,
       sig_hand_force_ref_ = -1;
   double last_hand_phase_ = 0.0;

@@ -194,6 +194,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
       tau_old_(Eigen::VectorXd::Zero(ctx.model->nj)) {
   idqp_result_ = makeIdQpResult(*ctx.model);
   phase_ = initialWalkingPhase(*plan_);
+  givenTimings();
   const std::string soles[2] = {ctx.left_sole_frame, ctx.right_sole_frame};
   for (int s = 0; s < 2; ++s) {
     ff_.sole_frame[s] = model_.frameIndex(soles[s]);
@@ -286,6 +287,11 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     g.mpc_step_x = telemetry_.add("mpc_step_x");  // where it puts the next landing [m]
     g.mpc_step_y = telemetry_.add("mpc_step_y");
     g.recoveries = telemetry_.add("recovery_walks");
+    // mpc_step_timing adapt: the next step's single support [s] (NaN: none to retime), the
+    // slack the MPC needs from the measured state with its given one [m], the changes made
+    g.step_timing = telemetry_.add("step_timing");
+    g.step_timing_slack = telemetry_.add("step_timing_slack");
+    g.retimed_steps = telemetry_.add("retimed_steps");
   }
   if (hand_side_ >= 0) {
     g.hand_phase = telemetry_.add("hand_phase");      // HandPhase: 0 idle, 1 reaching, 2 contact, 3 releasing
@@ -332,6 +338,15 @@ void WalkingController::planFootstepsView() {
   }
   view_.plan = plan_;
   view_.replans = replans_;
+}
+
+void WalkingController::givenTimings() {
+  given_single_support_.resize(plan_->steps.size());
+  for (size_t k = 0; k < plan_->steps.size(); ++k) given_single_support_[k] = plan_->steps[k].single_support;
+  if (timing_ws_) {
+    timing_ws_->live = live_;
+    timing_ws_->timeline = timeline_;
+  }
 }
 
 int WalkingController::stepsStarted() const {
@@ -484,6 +499,7 @@ void WalkingController::usePlan(std::shared_ptr<const FootstepPlan> plan, GaitTi
   live_ = std::move(live);
   plan_ = std::move(plan);
   timeline_ = std::move(timeline);
+  givenTimings();
   solve_now_ = true;
   recovering_ = false;  // startRecovery sets it again for its own plan
   if (restart) {
@@ -536,6 +552,13 @@ void WalkingController::install(std::shared_ptr<const WalkingDesign> design) {
     }
     planner_ = std::move(planner);
     solve_now_ = true;
+    timing_ws_.reset();
+    timing_ = StepTimingChoice{};
+    if (design_->def.mpc_step_timing) {
+      timing_ws_ = std::make_unique<StepTimingWorkspace>(makeStepTimingWorkspace(*planner_->mpc));
+      timing_ws_->live = live_;  // sized for the plan: the candidates' copies do not allocate
+      timing_ws_->timeline = timeline_;
+    }
     const int N = design_->mpc->mpc.samples;
     view_.mpc = true;
     view_.mpc_com_W.assign(static_cast<size_t>(N), Eigen::Vector2d::Zero());
@@ -743,6 +766,7 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
   const bool swinging = phase_.support != SupportState::Double;
   const int swing = phase_.swing_step;
   const SolePose2 was = swinging ? live_.steps[static_cast<size_t>(swing)].target : SolePose2{};
+  if (timing_ws_) adaptStepTiming(st);
   planWalkingMpc(planner, *plan_, live_, timeline_, phase_, st, ctx_.wall);
   mpc_tick_ = tick_;
   solve_now_ = false;
@@ -769,6 +793,29 @@ void WalkingController::planMpc(const Sensors& s, double t_plan) {
     }
   }
 
+}
+
+// the next step's swing from the MPC solved at its candidate timings (step_timing.hpp); a new
+// duration is a new plan, like a replan: the given plan with that step retimed, and the rest
+// of the walk moved with it
+void WalkingController::adaptStepTiming(const WalkingMpcState& st) {
+  const int k = stepsStarted();
+  if (k >= static_cast<int>(given_single_support_.size())) {
+    timing_ = StepTimingChoice{};
+    return;
+  }
+  timing_ = chooseStepTiming(design_->def.mpc_timing, *planner_, *timing_ws_, *plan_, live_, timeline_, phase_, st,
+                             ctx_.wall, given_single_support_[static_cast<size_t>(k)]);
+  if (timing_.step < 0) return;
+  Footstep& step = live_.steps[static_cast<size_t>(timing_.step)];
+  if (timing_.single_support == step.single_support) return;
+  auto retimed = std::make_shared<FootstepPlan>(*plan_);
+  retimed->steps[static_cast<size_t>(timing_.step)].single_support = timing_.single_support;
+  step.single_support = timing_.single_support;
+  retimeGaitTimeline(*retimed, timeline_);
+  plan_ = std::move(retimed);
+  ++retimed_steps_;
+  planFootstepsView();
 }
 
 // standing, a push the ankles cannot hold starts a recovery walk: the measured DCM outside the
@@ -1055,6 +1102,10 @@ void WalkingController::publish(const Sensors& s) {
     v[g.mpc_step_x] = r.num_steps > 0 ? r.p_WStep(0, 0) : nan;
     v[g.mpc_step_y] = r.num_steps > 0 ? r.p_WStep(1, 0) : nan;
     v[g.recoveries] = recoveries_;
+    const bool timed = timing_ws_ && timing_.step >= 0;
+    v[g.step_timing] = timed ? live_.steps[static_cast<size_t>(timing_.step)].single_support : nan;
+    v[g.step_timing_slack] = timed ? timing_.given_slack : nan;
+    v[g.retimed_steps] = retimed_steps_;
   }
   if (hand_side_ >= 0) {
     v[g.hand_phase] = static_cast<double>(hand_.phase);

@@ -34,6 +34,7 @@
 #include "control/walking/feedforward_torque.hpp"
 #include "control/walking/footstep_plan.hpp"
 #include "control/walking/gait_timeline.hpp"
+#include "control/walking/step_timing.hpp"
 #include "control/walking/walking_phase.hpp"
 #include "control/walking/walking_plan_view.hpp"
 #include "control/walking/swing_retarget.hpp"
@@ -123,10 +124,12 @@ class WalkingController final : public Controller {
   ReferenceChange referenceChange(const GaitTimeline& timeline, double t_plan) const;
   void planFootstepsView();
   int stepsStarted() const;
+  void givenTimings();
   void measureSoles(const Sensors& s);
   void landed(Side side);
   void stabilize(const Sensors& s, Eigen::VectorXd& tau);
   void planMpc(const Sensors& s, double t_plan);
+  void adaptStepTiming(const WalkingMpcState& st);
   bool standingStill(double t_plan) const;
   void publishMpcPlan();
   bool readsContactReach() const override { return hand_side_ >= 0; }
@@ -165,6 +168,12 @@ class WalkingController final : public Controller {
   int recoveries_ = 0;
   bool recovering_ = false;  // a recovery walk is under way (its MPC plans from the measured state)
   int landed_before_plan_ = 0;  // touchdowns before the plan in use began (a new walk)
+  // mpc_step_timing adapt: the candidates' scratch, each step's single support in the plan as
+  // given (the longest candidate), the last choice, and the changes made
+  std::unique_ptr<StepTimingWorkspace> timing_ws_;
+  std::vector<double> given_single_support_;
+  StepTimingChoice timing_;
+  int retimed_steps_ = 0;
   // stabilizer id_qp
   std::unique_ptr<IdQpModel> idqp_model_;
   std::unique_ptr<IdQpWorkspace> idqp_ws_;
@@ -230,7 +239,8 @@ class WalkingController final : public Controller {
         mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, hand_phase,
         hand_contact, hand_force, hand_force_ref, hand_contacts, hand_force_x, hand_force_y,
         hand_force_z, hand_force_ref_x, hand_force_ref_y, hand_force_ref_z, hand_slack_free, hand_slack, hand_y, hand_ref_y,
-        mpc_slack_free_fallbacks, idqp_status, idqp_iterations, idqp_fallbacks;
+        mpc_slack_free_fallbacks, idqp_status, idqp_iterations, idqp_fallbacks, step_timing,
+        step_timing_slack, retimed_steps;
   } sig_{};
   int updates_ = 0;
   int replans_ = 0;

@@ -221,6 +221,16 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"mpc_feedback_horizon", PShape::Scalar, 1, 0.6, 0.0, 5.0, "s",
        "MPC: > 0: the measured CoM weighs in (mpc_state_feedback) only while the next step it may "
        "still move lands within this time; 0: always"},
+      {"mpc_step_timing", PShape::Scalar, 1, 0.0, 0.0, 1.0, "",
+       "MPC: fixed keeps the gait's timing (the thesis); adapt gives the next step that has not "
+       "lifted off the longest swing from its own down to mpc_timing_min with which the MPC, from "
+       "the measured state, needs at most mpc_timing_slack of slack (docs/mpc.md)"},
+      {"mpc_timing_min", PShape::Scalar, 1, 0.5, 0.2, 3.0, "s",
+       "MPC, step timing adapt: the quickest swing offered"},
+      {"mpc_timing_candidates", PShape::Scalar, 1, 4.0, 2.0, 10.0, "-",
+       "MPC, step timing adapt: the swings tried, evenly from the step's own down to mpc_timing_min"},
+      {"mpc_timing_slack", PShape::Scalar, 1, 0.005, 0.0, 1.0, "m",
+       "MPC, step timing adapt: the slack a swing may need and still be long enough"},
       {"recovery_steps", PShape::Scalar, 1, 0.0, 0.0, 10.0, "-",
        "MPC, standing: steps of a recovery walk started when the ankles cannot hold the push "
        "(the measured DCM leaves the soles' box scaled by recovery_dcm_scale); 0: never step"},
@@ -237,7 +247,11 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "recovery walk: the double support after each step"},
   };
   for (ParamSpec s : mpc) {
-    if (s.key == "mpc_samples" || s.key == "mpc_max_steps" || s.key == "recovery_steps") s.integer = true;
+    if (s.key == "mpc_samples" || s.key == "mpc_max_steps" || s.key == "recovery_steps" ||
+        s.key == "mpc_timing_candidates") {
+      s.integer = true;
+    }
+    if (s.key == "mpc_step_timing") s.choices = {"fixed", "adapt"};
     specs.push_back(s);
   }
   return specs;
@@ -329,6 +343,11 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.mpc_freeze_before = get(p, "mpc_freeze_before");
   d.mpc_state_feedback = get(p, "mpc_state_feedback");
   d.mpc_feedback_horizon = get(p, "mpc_feedback_horizon");
+  d.mpc_step_timing = get(p, "mpc_step_timing") >= 0.5;
+  d.mpc_timing.min_single_support = get(p, "mpc_timing_min");
+  d.mpc_timing.candidates = static_cast<int>(get(p, "mpc_timing_candidates"));
+  d.mpc_timing.slack_tolerance = get(p, "mpc_timing_slack");
+  validateStepTimingDef(d.mpc_timing);
   d.recovery_steps = static_cast<int>(get(p, "recovery_steps"));
   d.recovery_dcm_scale = get(p, "recovery_dcm_scale");
   d.recovery_shift = get(p, "recovery_shift");

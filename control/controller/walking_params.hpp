@@ -8,6 +8,7 @@
 #include "control/controller/param_spec.hpp"
 #include "control/walking/feedforward_torque.hpp"
 #include "control/walking/footstep_checks.hpp"
+#include "control/walking/step_timing.hpp"
 #include "control/hand/hand_phase.hpp"
 #include "control/wbc/id_qp.hpp"
 
@@ -75,6 +76,9 @@ struct WalkingControlDef {
   double mpc_freeze_before = 0.2;    // [s]
   double mpc_state_feedback = 0.3;
   double mpc_feedback_horizon = 0.6;  // [s]
+  // adapting the next step's timing to a push (step_timing.hpp), off: the gait's timing
+  bool mpc_step_timing = false;
+  StepTimingDef mpc_timing;
   double arm_posture_weight = 1e-4;  // the ID-QP posture weight of the arms' joints [-]
   // the hand on the wall (planner mpc, stabilizer id_qp)
   bool hand_contact = false;

@@ -5,7 +5,7 @@ target_sources(pushsim_control PRIVATE
 # the CoM: cart-table model and ZMP preview control
 target_sources(pushsim_control PRIVATE cart_table.cpp zmp_preview.cpp)
 # the MPC of the CoM and the footsteps with ZMP slack (thesis sec. 5.3.1)
-target_sources(pushsim_control PRIVATE footstep_mpc.cpp stance_box.cpp walking_mpc_planner.cpp)
+target_sources(pushsim_control PRIVATE footstep_mpc.cpp stance_box.cpp walking_mpc_planner.cpp step_timing.cpp)
 # swing trajectories and the contact estimator
 target_sources(pushsim_control PRIVATE swing_trajectory.cpp swing_retarget.cpp contact_estimator.cpp)
 # the contact phase, the targets, the whole-body reference and its feed-forward torque

@@ -139,6 +139,61 @@ GaitTimeline makeGaitTimeline(const FootstepPlan& plan) {
   return timeline;
 }
 
+void retimeGaitTimeline(const FootstepPlan& plan, GaitTimeline& timeline) {
+  const std::vector<Footstep>& steps = plan.steps;
+  std::size_t count = steps.empty() ? 1 : 4;
+  for (const Footstep& s : steps) count += s.double_support > 0.0 ? 2 : 1;
+  if (count != timeline.phases.size()) {
+    throw std::invalid_argument("retimeGaitTimeline: the plan has " + std::to_string(count) +
+                                " phases, the timeline " + std::to_string(timeline.phases.size()));
+  }
+  const auto positive = [](double d) { return std::isfinite(d) && d > 0.0; };
+  if (!steps.empty() && !(positive(plan.initial_double_support) && positive(plan.final_double_support))) {
+    throw std::invalid_argument("retimeGaitTimeline: the initial and final double supports must be > 0 s");
+  }
+  for (const Footstep& s : steps) {
+    if (!positive(s.single_support) || !(std::isfinite(s.double_support) && s.double_support >= 0.0)) {
+      throw std::invalid_argument("retimeGaitTimeline: a step's single support must be > 0 s and its double "
+                                  "support >= 0 s");
+    }
+  }
+  timeline.t_start = plan.t_start;
+  if (steps.empty()) {
+    timeline.t_end = plan.t_start;
+    return;
+  }
+  // the accumulation of makeGaitTimeline, so that the times are its own to the bit; each
+  // phase must be the one the plan makes there (the same step, single or double)
+  const int n = static_cast<int>(steps.size());
+  std::size_t i = 0;
+  const auto set = [&](double t_begin, double t_end, int step, bool single) {
+    GaitPhase& p = timeline.phases[i++];
+    if (p.step != step || (p.type != GaitPhaseType::DoubleSupport) != single) {
+      throw std::invalid_argument("retimeGaitTimeline: phase " + std::to_string(i - 1) +
+                                  " of the timeline is not the plan's (another double support)");
+    }
+    p.t_begin = t_begin;
+    p.t_end = t_end;
+  };
+  double t = plan.t_start;
+  set(-kInf, t, -1, false);
+  set(t, t + plan.initial_double_support, -1, false);
+  t += plan.initial_double_support;
+  for (int k = 0; k < n; ++k) {
+    const Footstep& s = steps[static_cast<std::size_t>(k)];
+    set(t, t + s.single_support, k, true);
+    t += s.single_support;
+    if (s.double_support > 0.0) {
+      set(t, t + s.double_support, k, false);
+      t += s.double_support;
+    }
+  }
+  set(t, t + plan.final_double_support, n, false);
+  t += plan.final_double_support;
+  set(t, kInf, n, false);
+  timeline.t_end = t;
+}
+
 int phaseIndexAt(const GaitTimeline& timeline, double t) {
   assert(!std::isnan(t));
   const std::vector<GaitPhase>& ph = timeline.phases;

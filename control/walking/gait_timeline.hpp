@@ -62,6 +62,15 @@ struct GaitTimeline {
 /// (step -1, t_start = t_end = plan.t_start), a robot that stands.
 GaitTimeline makeGaitTimeline(const FootstepPlan& plan);
 
+/// The times of `timeline` rewritten for `plan`, in place and without allocating: the same
+/// numbers as makeGaitTimeline(plan), bit for bit, for a plan that differs from the timeline's
+/// only in its durations (a step retimed while walking, step_timing.hpp). The phases' soles,
+/// steps and occurrences stay.
+/// @throws std::invalid_argument when the plan does not have the timeline's phases (another
+///   step count, a double support that became 0 s or stopped being 0 s) or a duration is not
+///   finite and positive.
+void retimeGaitTimeline(const FootstepPlan& plan, GaitTimeline& timeline);
+
 /// The index of the phase containing t (binary search). @pre t is not NaN.
 int phaseIndexAt(const GaitTimeline& timeline, double t);
 

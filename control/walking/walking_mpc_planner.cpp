@@ -57,15 +57,13 @@ WalkingMpcPlanner makeWalkingMpcPlanner(const WalkingMpcPlannerDef& def) {
   return p;
 }
 
-FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan& nominal,
-                                 FootstepPlan& live, const GaitTimeline& timeline,
-                                 const WalkingPhaseState& phase, const WalkingMpcState& state,
-                                 const std::optional<WallLine>& wall) {
+int fillWalkingMpcInput(const WalkingMpcPlanner& planner, const FootstepPlan& nominal, const FootstepPlan& live,
+                        const GaitTimeline& timeline, const WalkingPhaseState& phase, const WalkingMpcState& state,
+                        const std::optional<WallLine>& wall, FootstepMpcInput& in) {
   const FootstepMpc& mpc = *planner.mpc;
   const int N = mpc.def.samples;
   const int M = mpc.def.max_steps;
   const double T = mpc.def.period;
-  FootstepMpcInput& in = planner.input;
   const bool previews = live.lift_feet && M > 0;
   const int first = phase.support != SupportState::Double ? phase.swing_step : phase.next_step;
 
@@ -113,15 +111,30 @@ FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan&
     }
   }
 
-  // the step in swing keeps its target once it is about to come down
+  // the step in swing keeps its target once it is about to come down: where it was when the
+  // planner froze it, or where it is now if this is the period that freezes it
   in.frozen_first_step_p_W.reset();
   if (m > 0 && phase.support != SupportState::Double &&
       state.t_plan >= phase.t_touchdown_plan - planner.def.freeze_before) {
-    if (planner.frozen_step != first) {
-      planner.frozen_step = first;
-      planner.frozen_p_W = live.steps[static_cast<std::size_t>(first)].target.p_W;
-    }
-    in.frozen_first_step_p_W = planner.frozen_p_W;
+    in.frozen_first_step_p_W = planner.frozen_step == first
+                                   ? planner.frozen_p_W
+                                   : Eigen::Vector2d(live.steps[static_cast<std::size_t>(first)].target.p_W);
+  }
+  return first;
+}
+
+FootstepMpcStatus planWalkingMpc(WalkingMpcPlanner& planner, const FootstepPlan& nominal,
+                                 FootstepPlan& live, const GaitTimeline& timeline,
+                                 const WalkingPhaseState& phase, const WalkingMpcState& state,
+                                 const std::optional<WallLine>& wall) {
+  const FootstepMpc& mpc = *planner.mpc;
+  const int N = mpc.def.samples;
+  FootstepMpcInput& in = planner.input;
+  const int first = fillWalkingMpcInput(planner, nominal, live, timeline, phase, state, wall, in);
+  const int m = in.num_steps;
+  if (in.frozen_first_step_p_W && planner.frozen_step != first) {
+    planner.frozen_step = first;
+    planner.frozen_p_W = *in.frozen_first_step_p_W;
   }
 
   // the state: the measured CoM weighs in only while a step that can still move lands soon

@@ -115,6 +115,14 @@ struct WalkingMpcState {
   int probe_slack_free_samples = 0;
 };
 
+/// The MPC input of one period for the walk's state, as planWalkingMpc builds it: the soles, the
+/// wall, the velocity reference, the schedule on `timeline`, the previewed steps and the frozen
+/// swing step; N_D from state.slack_free_samples; the state x0 is left to the caller. Returns the
+/// plan step of previewed step 0. Changes nothing in the planner; no allocation, no throw.
+int fillWalkingMpcInput(const WalkingMpcPlanner& planner, const FootstepPlan& nominal, const FootstepPlan& live,
+                        const GaitTimeline& timeline, const WalkingPhaseState& phase, const WalkingMpcState& state,
+                        const std::optional<WallLine>& wall, FootstepMpcInput& in);
+
 /// One MPC period: builds the schedule for the walk's state, solves, and on success moves the
 /// targets of the steps that have not landed in `live` (their yaw and timing stay). A solve
 /// infeasible with state.slack_free_samples > 0 (the steps cannot hold the ZMP in its bounds

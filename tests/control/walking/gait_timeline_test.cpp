@@ -130,6 +130,57 @@ TEST(GaitTimeline, ZeroDoubleSupportsAreLeftOut) {
   EXPECT_EQ(tl.phases[3].t_begin, tl.phases[2].t_end);
 }
 
+// a step retimed while walking (step_timing.hpp): the timeline rewritten in place has the very
+// times of the retimed plan's own timeline, and keeps its soles, steps and occurrences
+TEST(GaitTimeline, RetimingGivesTheRetimedPlansTimesBitForBit) {
+  const auto start = standStart();
+  const FootstepPlan plan = walkInPlace(start.data(), 4, Side::Left, thesisTiming());
+  GaitTimeline tl = makeGaitTimeline(plan);
+  const GaitTimeline before = tl;
+  FootstepPlan quick = plan;
+  quick.steps[2].single_support = 0.6;
+  quick.steps[1].double_support = 0.15;
+  quick.t_start = 1.3;
+  retimeGaitTimeline(quick, tl);
+  const GaitTimeline made = makeGaitTimeline(quick);
+  ASSERT_EQ(tl.phases.size(), made.phases.size());
+  for (size_t i = 0; i < tl.phases.size(); ++i) {
+    EXPECT_EQ(tl.phases[i].t_begin, made.phases[i].t_begin) << i;
+    EXPECT_EQ(tl.phases[i].t_end, made.phases[i].t_end) << i;
+    EXPECT_EQ(tl.phases[i].occurrence, before.phases[i].occurrence) << i;
+    EXPECT_EQ(tl.phases[i].step, before.phases[i].step) << i;
+    expectPoseNear(tl.phases[i].sole_end[0], before.phases[i].sole_end[0], 0.0);
+  }
+  EXPECT_EQ(tl.t_start, 1.3);
+  EXPECT_EQ(tl.t_end, made.t_end);
+  EXPECT_NEAR(tl.t_end, before.t_end + 0.3 - 0.4 + 0.05, kTol);
+  // and back: the given plan gives the given times again
+  retimeGaitTimeline(plan, tl);
+  for (size_t i = 0; i < tl.phases.size(); ++i) EXPECT_EQ(tl.phases[i].t_end, before.phases[i].t_end) << i;
+}
+
+TEST(GaitTimeline, RetimingRefusesAPlanWithOtherPhases) {
+  const auto start = standStart();
+  const FootstepPlan plan = walkInPlace(start.data(), 4, Side::Left, thesisTiming());
+  GaitTimeline tl = makeGaitTimeline(plan);
+  FootstepPlan longer = walkInPlace(start.data(), 5, Side::Left, thesisTiming());
+  EXPECT_THROW(retimeGaitTimeline(longer, tl), std::invalid_argument);
+  // as many phases, but the double support after step 1 is gone and one after step 2 is new:
+  // caught by the phases' steps
+  FootstepPlan gap = plan;
+  gap.steps[1].double_support = 0.0;
+  GaitTimeline tl_gap = makeGaitTimeline(gap);
+  FootstepPlan moved = plan;
+  moved.steps[2].double_support = 0.0;
+  ASSERT_EQ(makeGaitTimeline(moved).phases.size(), tl_gap.phases.size());
+  EXPECT_THROW(retimeGaitTimeline(moved, tl_gap), std::invalid_argument);
+  FootstepPlan bad = plan;
+  bad.steps[0].single_support = 0.0;
+  EXPECT_THROW(retimeGaitTimeline(bad, tl), std::invalid_argument);
+  bad.steps[0].single_support = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(retimeGaitTimeline(bad, tl), std::invalid_argument);
+}
+
 TEST(GaitTimeline, ABoundaryBelongsToTheLaterPhase) {
   const GaitTimeline tl = inPlaceTimeline();
   for (std::size_t i = 1; i < tl.phases.size(); ++i) {
