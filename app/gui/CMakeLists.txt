@@ -22,6 +22,7 @@ endif()
 
 # the session, physics thread and the GUI's geometry: no ImGui, no GLFW (tested headless)
 add_library(pushsim_gui_core STATIC
+  decision_status.cpp
   gait_edit.cpp
   gain_matrix.cpp
   gui_script.cpp

@@ -438,6 +438,20 @@ void gaitWindow(GuiState& st, GuiActions& act, int height) {
   if (w.plan_delay > 1e-3) counts += ", the plan " + formatQuantity(w.plan_delay, "s") + " late";
   if (w.replans > 0) counts += ", replanned " + std::to_string(w.replans) + "x";
   ImGui::TextWrapped("%s", counts.c_str());
+  // what the MPC and the hand decide, live (thesis Alg. 1): push the robot towards the wall
+  if (s.decisions) {
+    const DecisionStatus& d = *s.decisions;
+    ImGui::TextWrapped("%s", mpcDecisionText(d).c_str());
+    if (const std::string t = timingDecisionText(d); !t.empty()) ImGui::TextWrapped("%s", t.c_str());
+    if (const std::string h = handDecisionText(d); !h.empty()) {
+      const bool busy = d.hand_phase != "idle";
+      if (busy) {
+        textWrappedColored(ImVec4(0.4f, 1.0f, 0.5f, 1.0f), "%s", h.c_str());
+      } else {
+        ImGui::TextWrapped("%s", h.c_str());
+      }
+    }
+  }
 
   // the gait: edited here; Start walks it from standing, Apply hands it to the walk
   ImGui::Separator();

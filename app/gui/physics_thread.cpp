@@ -376,6 +376,7 @@ void PhysicsThread::publish() {
     w.replans = v->replans;
     snap.walk = w;
   }
+  snap.decisions = decisionStatus(loop.controller().telemetry());
   snap.gait = loop.gait();
   s.plots().copy(channels, window, snap.plots);
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/gui/decision_status.hpp"
 #include "app/gui/gain_matrix.hpp"
 #include "app/gui/plot_history.hpp"
 #include "app/runner/scene_builder.hpp"
@@ -61,6 +62,8 @@ struct SimSnapshot {
     int replans = 0;
   };
   std::optional<WalkStatus> walk;
+  // what a controller with the footstep MPC has just decided (slack, step timing, hand)
+  std::optional<DecisionStatus> decisions;
   std::optional<control::GaitDef> gait;
 
   // drawing and picking

@@ -555,7 +555,8 @@ void WalkingController::install(std::shared_ptr<const WalkingDesign> design) {
     timing_ws_.reset();
     timing_ = StepTimingChoice{};
     if (design_->def.mpc_step_timing) {
-      timing_ws_ = std::make_unique<StepTimingWorkspace>(makeStepTimingWorkspace(*planner_->mpc));
+      timing_ws_ = std::make_unique<StepTimingWorkspace>(
+          makeStepTimingWorkspace(design_->def.mpc_timing, design_->mpc->mpc));
       timing_ws_->live = live_;  // sized for the plan: the candidates' copies do not allocate
       timing_ws_->timeline = timeline_;
     }

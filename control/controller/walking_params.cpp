@@ -231,6 +231,9 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "MPC, step timing adapt: the swings tried, evenly from the step's own down to mpc_timing_min"},
       {"mpc_timing_slack", PShape::Scalar, 1, 0.005, 0.0, 1.0, "m",
        "MPC, step timing adapt: the slack a swing may need and still be long enough"},
+      {"mpc_timing_support_scale", PShape::Scalar, 1, 1.0, 0.01, 1.0, "-",
+       "MPC, step timing adapt: the one-foot ZMP bounds of the timing's solves, the sole scaled by "
+       "this (1: the whole sole, so that slack means the push cannot be held)"},
       {"recovery_steps", PShape::Scalar, 1, 0.0, 0.0, 10.0, "-",
        "MPC, standing: steps of a recovery walk started when the ankles cannot hold the push "
        "(the measured DCM leaves the soles' box scaled by recovery_dcm_scale); 0: never step"},
@@ -347,6 +350,7 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.mpc_timing.min_single_support = get(p, "mpc_timing_min");
   d.mpc_timing.candidates = static_cast<int>(get(p, "mpc_timing_candidates"));
   d.mpc_timing.slack_tolerance = get(p, "mpc_timing_slack");
+  d.mpc_timing.support_scale = get(p, "mpc_timing_support_scale");
   validateStepTimingDef(d.mpc_timing);
   d.recovery_steps = static_cast<int>(get(p, "recovery_steps"));
   d.recovery_dcm_scale = get(p, "recovery_dcm_scale");

@@ -15,14 +15,23 @@ void validateStepTimingDef(const StepTimingDef& def) {
   if (def.candidates < 2) {
     throw std::invalid_argument("StepTimingDef.candidates: must be >= 2, got " + std::to_string(def.candidates));
   }
+  if (!(def.support_scale > 0.0 && def.support_scale <= 1.0)) {
+    throw std::invalid_argument("StepTimingDef.support_scale: must be in (0, 1], got " + formatNumber(def.support_scale));
+  }
   if (!(std::isfinite(def.slack_tolerance) && def.slack_tolerance >= 0.0)) {
     throw std::invalid_argument("StepTimingDef.slack_tolerance: must be finite and >= 0, got " +
                                 formatNumber(def.slack_tolerance));
   }
 }
 
-StepTimingWorkspace makeStepTimingWorkspace(const FootstepMpc& mpc) {
+StepTimingWorkspace makeStepTimingWorkspace(const StepTimingDef& def, const FootstepMpcDef& walk_mpc) {
+  validateStepTimingDef(def);
+  FootstepMpcDef d = walk_mpc;
+  d.support_scale = def.support_scale;
+  auto design = std::make_shared<const FootstepMpc>(makeFootstepMpc(d));
+  const FootstepMpc& mpc = *design;
   StepTimingWorkspace ws;
+  ws.design = design;
   ws.input = makeFootstepMpcInput(mpc);
   ws.mpc = makeFootstepMpcWorkspace(mpc);
   ws.result = makeFootstepMpcResult(mpc);
@@ -68,7 +77,7 @@ StepTimingChoice chooseStepTiming(const StepTimingDef& def, const WalkingMpcPlan
       in.x0_W(1, a) = state.v_WCom(a);
       in.x0_W(2, a) = state.reference.a_WCom(a);
     }
-    solveFootstepMpc(*planner.mpc, in, ws.mpc, ws.result);
+    solveFootstepMpc(*ws.design, in, ws.mpc, ws.result);
     ++choice.solves;
     if (ws.result.status != FootstepMpcStatus::Optimal) continue;
     const double slack = ws.result.max_slack;

@@ -25,6 +25,7 @@
 // Cost: one extra MPC solve per period while no push needs slack, up to `candidates` after a
 // push. The workspace is sized for a plan (makeStepTimingWorkspace); chooseStepTiming never
 // allocates while the plan keeps its size.
+#include <memory>
 #include <optional>
 
 #include "control/walking/footstep_mpc.hpp"
@@ -39,14 +40,21 @@ struct StepTimingDef {
   double min_single_support = 0.5;  // the quickest swing offered [s], > 0
   int candidates = 4;               // durations from the plan's down to the minimum, >= 2
   double slack_tolerance = 0.005;   // slack a timing may need and still count as enough [m], >= 0
+  // the one-foot ZMP bounds of the candidates' MPC: the sole scaled by this about its centre,
+  // in (0, 1]. 1, the whole sole: slack then means that the robot cannot hold the push with that
+  // timing, not merely that the ZMP leaves the walk's conservative box (0.1 x the sole, where
+  // every push of a few N s needs slack whatever the timing)
+  double support_scale = 1.0;
 };
 
 /// @throws std::invalid_argument naming the field (StepTimingDef.min_single_support, ...).
 void validateStepTimingDef(const StepTimingDef& def);
 
-/// Scratch for the candidate solves: a copy of the live plan and its timeline to retime, and an
-/// MPC input, workspace and result of their own (the walk's warm start stays the walk's).
+/// Scratch for the candidate solves: their MPC (the walk's with the timing's support_scale), a
+/// copy of the live plan and its timeline to retime, and an input, workspace and result of their
+/// own (the walk's warm start stays the walk's).
 struct StepTimingWorkspace {
+  std::shared_ptr<const FootstepMpc> design;
   FootstepPlan live;
   GaitTimeline timeline;
   FootstepMpcInput input;
@@ -54,7 +62,8 @@ struct StepTimingWorkspace {
   FootstepMpcResult result;
 };
 
-StepTimingWorkspace makeStepTimingWorkspace(const FootstepMpc& mpc);
+/// @throws std::invalid_argument from makeFootstepMpc, naming the field.
+StepTimingWorkspace makeStepTimingWorkspace(const StepTimingDef& def, const FootstepMpcDef& walk_mpc);
 
 /// What the evaluation found.
 struct StepTimingChoice {

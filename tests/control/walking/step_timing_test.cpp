@@ -58,7 +58,8 @@ WalkingMpcState at3s(const Eigen::Vector2d& v) {
 
 // the slack the MPC needs from the measured state with step k's swing lasting `duration`, on a
 // plan and timeline made from scratch and a fresh workspace
-double slackWith(const WalkingMpcPlanner& p, const Walk& w, const WalkingMpcState& s, int k, double duration) {
+double slackWith(const WalkingMpcPlanner& p, const StepTimingWorkspace& timing, const Walk& w, const WalkingMpcState& s,
+                 int k, double duration) {
   FootstepPlan live = w.plan;
   live.steps[static_cast<size_t>(k)].single_support = duration;
   const GaitTimeline tl = makeGaitTimeline(live);
@@ -72,9 +73,9 @@ double slackWith(const WalkingMpcPlanner& p, const Walk& w, const WalkingMpcStat
     in.x0_W(1, a) = s.v_WCom(a);
     in.x0_W(2, a) = s.reference.a_WCom(a);
   }
-  FootstepMpcWorkspace ws = makeFootstepMpcWorkspace(*p.mpc);
-  FootstepMpcResult r = makeFootstepMpcResult(*p.mpc);
-  solveFootstepMpc(*p.mpc, in, ws, r);
+  FootstepMpcWorkspace ws = makeFootstepMpcWorkspace(*timing.design);
+  FootstepMpcResult r = makeFootstepMpcResult(*timing.design);
+  solveFootstepMpc(*timing.design, in, ws, r);
   EXPECT_EQ(r.status, FootstepMpcStatus::Optimal);
   return r.max_slack;
 }
@@ -83,7 +84,7 @@ TEST(StepTiming, AWalkTheStepsHoldKeepsTheGivenTiming) {
   Walk w;
   w.swingingStep1();
   const WalkingMpcPlanner p = planner();
-  StepTimingWorkspace ws = makeStepTimingWorkspace(*p.mpc);
+  StepTimingWorkspace ws = makeStepTimingWorkspace(StepTimingDef{}, p.def.mpc);
   const StepTimingDef def;
   const StepTimingChoice c =
       chooseStepTiming(def, p, ws, w.plan, w.plan, w.timeline, w.phase, at3s({0.0, 0.0}), std::nullopt, 1.0);
@@ -100,7 +101,7 @@ TEST(StepTiming, APushTheGivenTimingCannotHoldQuickensTheNextStep) {
   Walk w;
   w.swingingStep1();
   const WalkingMpcPlanner p = planner();
-  StepTimingWorkspace ws = makeStepTimingWorkspace(*p.mpc);
+  StepTimingWorkspace ws = makeStepTimingWorkspace(StepTimingDef{}, p.def.mpc);
   StepTimingDef def;
   def.candidates = 5;  // 1.0, 0.875, 0.75, 0.625, 0.5 s
   const WalkingMpcState s = at3s({0.0, 0.35});
@@ -111,7 +112,7 @@ TEST(StepTiming, APushTheGivenTimingCannotHoldQuickensTheNextStep) {
   EXPECT_LT(c.slack, c.given_slack);
   // the choice is the longest candidate that is enough, or the least slack when none is
   std::vector<double> slack;
-  for (int i = 0; i < def.candidates; ++i) slack.push_back(slackWith(p, w, s, 2, 1.0 - 0.125 * i));
+  for (int i = 0; i < def.candidates; ++i) slack.push_back(slackWith(p, ws, w, s, 2, 1.0 - 0.125 * i));
   EXPECT_NEAR(c.given_slack, slack[0], 1e-9);
   int expected = -1;
   for (int i = 0; i < def.candidates && expected < 0; ++i) {
@@ -133,6 +134,26 @@ TEST(StepTiming, APushTheGivenTimingCannotHoldQuickensTheNextStep) {
   for (int i = 1; i <= expected; ++i) EXPECT_LE(slack[static_cast<size_t>(i)], slack[static_cast<size_t>(i - 1)]);
 }
 
+// a push the whole sole holds: the walk's 0.1-scaled box needs slack for it whatever the timing,
+// so a timing judged on that box quickens the step; judged on the sole (the default) it keeps it
+TEST(StepTiming, APushTheWholeSoleHoldsKeepsTheGivenTiming) {
+  Walk w;
+  w.swingingStep1();
+  const WalkingMpcPlanner p = planner();
+  const WalkingMpcState s = at3s({0.0, 0.1});
+  StepTimingDef sole;
+  StepTimingWorkspace ws_sole = makeStepTimingWorkspace(sole, p.def.mpc);
+  const StepTimingChoice kept = chooseStepTiming(sole, p, ws_sole, w.plan, w.plan, w.timeline, w.phase, s, std::nullopt, 1.0);
+  EXPECT_EQ(kept.single_support, 1.0);
+  EXPECT_LE(kept.given_slack, sole.slack_tolerance);
+  StepTimingDef box = sole;
+  box.support_scale = p.def.mpc.support_scale;
+  StepTimingWorkspace ws_box = makeStepTimingWorkspace(box, p.def.mpc);
+  const StepTimingChoice quick = chooseStepTiming(box, p, ws_box, w.plan, w.plan, w.timeline, w.phase, s, std::nullopt, 1.0);
+  EXPECT_GT(quick.given_slack, box.slack_tolerance);
+  EXPECT_LT(quick.single_support, 1.0);
+}
+
 TEST(StepTiming, AQuickenedStepIsNotSlowedAgain) {
   Walk w;
   w.swingingStep1();
@@ -140,7 +161,7 @@ TEST(StepTiming, AQuickenedStepIsNotSlowedAgain) {
   live.steps[2].single_support = 0.5;
   GaitTimeline tl = makeGaitTimeline(live);
   const WalkingMpcPlanner p = planner();
-  StepTimingWorkspace ws = makeStepTimingWorkspace(*p.mpc);
+  StepTimingWorkspace ws = makeStepTimingWorkspace(StepTimingDef{}, p.def.mpc);
   const StepTimingChoice c =
       chooseStepTiming(StepTimingDef{}, p, ws, w.plan, live, tl, w.phase, at3s({0.0, 0.0}), std::nullopt, 1.0);
   EXPECT_EQ(c.step, 2);
@@ -151,7 +172,7 @@ TEST(StepTiming, AQuickenedStepIsNotSlowedAgain) {
 TEST(StepTiming, NothingIsRetimedWithoutAStepOnTheGround) {
   Walk w;
   const WalkingMpcPlanner p = planner();
-  StepTimingWorkspace ws = makeStepTimingWorkspace(*p.mpc);
+  StepTimingWorkspace ws = makeStepTimingWorkspace(StepTimingDef{}, p.def.mpc);
   const StepTimingDef def;
   const WalkingMpcState s = at3s({0.0, 0.35});
   // the last step swings
@@ -183,6 +204,9 @@ TEST(StepTiming, BadDefsNameTheirField) {
   }
   d = StepTimingDef{};
   d.slack_tolerance = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(validateStepTimingDef(d), std::invalid_argument);
+  d = StepTimingDef{};
+  d.support_scale = 1.5;
   EXPECT_THROW(validateStepTimingDef(d), std::invalid_argument);
 }
 
