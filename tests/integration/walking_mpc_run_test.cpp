@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "app/runner/headless_run.hpp"
 #include "app/runner/sim_loop.hpp"
@@ -239,6 +240,77 @@ TEST(WalkingMpcRun, APushThatFallsWithoutTheHandIsRecoveredWithIt) {
   const engine::ContactPointDef& p = with.world.contact_points.at(static_cast<size_t>(w->hand_contacts[0].point));
   EXPECT_NEAR(p.p_W.y(), 0.60, 1e-9);
   EXPECT_LE(std::abs(p.p_W.x()), 2.0);
+}
+
+// mpc_step_timing adapt: a forward push of 21.5 N s just before the double support after the
+// fourth step shows up in the measured CoM 0.5 s later (the ID-QP takes it with the trunk first)
+// and quickens the step after the one in flight. The quickened step really swings for its new
+// duration in Bullet, the walk goes on and lands every step, and the plan the walk reports is
+// the retimed one. With the gait's fixed timing every swing lasts its second.
+TEST(WalkingMpcRun, AQuickenedStepLandsOnItsNewTimeAndTheWalkGoesOn) {
+  TempDir dir;
+  const std::string push =
+      "pushes:\n  - link: chest\n    point: [0.0, 0.0, 0.2]\n    direction: [1.0, 0.0, 0.0]\n"
+      "    start: 5.6\n    profile: constant\n    force: 215\n    duration: 0.1\n";
+  struct Walked {
+    bool fell = false;
+    WalkingFigures figures;
+    std::vector<double> swing;  // each step's lift-off to touchdown [s]
+    control::FootstepPlan live, reported;
+  };
+  const auto walk = [&](const std::string& name, const std::string& timing) {
+    std::string yaml = walkYaml(8, 12.3, "mpc", push) + "  mpc_step_timing: " + timing + "\n";
+    const std::string wall = "  wall:\n    position: [0.0, 0.65, 1.0]\n";
+    yaml.replace(yaml.find(wall), wall.size(), "  wall:\n    enabled: false\n");  // forward: no wall needed
+    SimLoop loop(engine::loadScenario(dir.write(name, yaml)));
+    const auto* c = dynamic_cast<const control::WalkingController*>(&loop.controller());
+    EXPECT_NE(c, nullptr);
+    Walked w;
+    w.swing.assign(8, -1.0);
+    std::vector<double> liftoff(8, -1.0);
+    int swinging = -1;
+    while (!loop.finished()) {
+      loop.tick();
+      const int k = c->phase().swing_step;
+      if (k != swinging) {
+        if (swinging >= 0) w.swing[static_cast<size_t>(swinging)] = loop.time() - liftoff[static_cast<size_t>(swinging)];
+        if (k >= 0) liftoff[static_cast<size_t>(k)] = loop.time();
+        swinging = k;
+      }
+    }
+    w.fell = loop.fall().fell;
+    w.figures = loop.walkingFigures().value_or(WalkingFigures{});
+    w.live = c->livePlan();
+    w.reported = c->plan();
+    return w;
+  };
+  const Walked fixed = walk("fixed.yaml", "fixed");
+  EXPECT_EQ(fixed.figures.retimed_steps, 0);
+  // (a foot pushed down early after the push may land up to 0.12 s before its time)
+  for (size_t k = 0; k < fixed.swing.size(); ++k) {
+    EXPECT_GT(fixed.swing[k], 0.85) << k;
+    EXPECT_LT(fixed.swing[k], 1.1) << k;
+  }
+
+  const Walked adapted = walk("adapt.yaml", "adapt");
+  EXPECT_FALSE(adapted.fell);
+  EXPECT_EQ(adapted.figures.steps_landed, 8);
+  EXPECT_GE(adapted.figures.retimed_steps, 1);
+  int quick = 0;
+  for (size_t k = 0; k < adapted.live.steps.size(); ++k) {
+    const double planned = adapted.live.steps[k].single_support;
+    EXPECT_EQ(adapted.reported.steps[k].single_support, planned) << k;
+    EXPECT_GE(planned, 0.5 - 1e-12) << k;
+    if (planned < 1.0) {
+      ++quick;
+      EXPECT_GT(k, 4u) << "the step in flight at the push, or an earlier one, cannot be retimed";
+      EXPECT_NEAR(adapted.swing[k], planned, 0.1) << k;
+    } else {
+      EXPECT_GT(adapted.swing[k], 0.85) << k;
+      EXPECT_LT(adapted.swing[k], 1.1) << k;
+    }
+  }
+  EXPECT_GE(quick, 1);
 }
 
 TEST(WalkingMpcRun, BadMpcParametersAreScenarioErrorsNamingTheKey) {
