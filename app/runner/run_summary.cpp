@@ -1,5 +1,6 @@
 #include "app/runner/run_summary.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "engine/log/json_writer.hpp"
@@ -43,6 +44,26 @@ std::string summaryJson(const SimLoop& loop, const RunResult& result) {
     j.endObject();
   }
   j.endArray();
+  if (const FaultInjector* faults = loop.faults()) {
+    // what each fault was and when it acted (first and last tick; null if the run ended first)
+    j.key("faults").beginArray();
+    for (std::size_t i = 0; i < faults->faults().size(); ++i) {
+      const engine::FaultDef& f = faults->faults()[i];
+      j.beginObject();
+      j.key("name").value(f.name);
+      j.key("type").value(engine::toString(f.type));
+      j.key("target").value(engine::faultTarget(f));
+      j.key("start").value(f.start);
+      j.key("end");
+      std::isfinite(engine::faultEnd(f)) ? j.value(engine::faultEnd(f)) : j.null();
+      j.key("first_active");
+      std::isnan(faults->firstActive()[i]) ? j.null() : j.value(faults->firstActive()[i]);
+      j.key("last_active");
+      std::isnan(faults->lastActive()[i]) ? j.null() : j.value(faults->lastActive()[i]);
+      j.endObject();
+    }
+    j.endArray();
+  }
   j.key("max_com_deviation").value(result.max_com_deviation);
   j.key("final_com_deviation").value(result.final_com_deviation);
   j.key("max_sole_slide").beginObject();

@@ -105,6 +105,11 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   // the reach check costs about 0.7 ms a period: only for a controller that reads it and for
   // what logs or shows it (a maxpush trial writes no log and draws nothing)
   if (scenario_.output.log || controller_->readsContactReach()) enableContactReach();
+  if (!scenario_.faults.empty()) {
+    const auto footBody = [&](int sole_frame) { return model.frames[static_cast<std::size_t>(sole_frame)].body; };
+    faults_ = std::make_unique<FaultInjector>(model, scenario_.faults, footBody(left_sole_frame_),
+                                              footBody(right_sole_frame_));
+  }
 }
 
 void SimLoop::enableContactReach() {
@@ -303,6 +308,7 @@ void SimLoop::tick() {
   const double t0 = world_->time();
   const double dt = scenario_.world.dt;
   sense();
+  if (faults_) faults_->corruptSensors(t0, sensors_);
   const auto c0 = std::chrono::steady_clock::now();
   controller_->step(sensors_, command_);
   record_.controller_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
@@ -319,6 +325,10 @@ void SimLoop::tick() {
   control::stepTorqueLoop(loop, torque_loop_, command_.tau, record_.v.tail(nj),
                           joint_sensing_.qdot, dt);
   record_.tau_applied = torque_loop_.tau_applied;
+  if (faults_) {
+    faults_->corruptTorques(t0, record_.tau_applied);
+    faults_->applyToWorld(t0, *world_);
+  }
   world_->setJointTorques(record_.tau_applied);
   applyPushes(t0, t0 + dt);
   world_->step();

@@ -12,6 +12,7 @@
 #include "control/controller/controller.hpp"
 #include "control/model/data.hpp"
 #include "app/runner/contact_reach.hpp"
+#include "app/runner/fault_injector.hpp"
 #include "app/runner/walking_metrics.hpp"
 #include "engine/scenario/scenario_def.hpp"
 #include "engine/world/physics_world.hpp"
@@ -138,6 +139,8 @@ class SimLoop {
   /// null without a wall, contact points or hands, or until enabled. A scenario that writes
   /// its log enables it from the start; a renderer calls enableContactReach().
   const ContactReachState* contactReach() const { return reach_ ? &reach_->state() : nullptr; }
+  /// The scenario's faults and what they did; nullptr when it has none.
+  const FaultInjector* faults() const { return faults_.get(); }
   void enableContactReach();
   /// The walk's figures so far (a scenario with a gait section); none otherwise.
   std::optional<WalkingFigures> walkingFigures() const;
@@ -161,6 +164,7 @@ class SimLoop {
   control::TorqueLoopState torque_loop_;
   control::Data data_;  // the model's scratch, for CoM and momentum of the true state
   std::unique_ptr<ContactReach> reach_;
+  std::unique_ptr<FaultInjector> faults_;  // the scenario's faults; none without
   TickRecord record_;
   FallInfo fall_;
   long ticks_ = 0;

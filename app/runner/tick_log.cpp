@@ -22,6 +22,10 @@ std::vector<std::string> logColumns(const SimLoop& loop) {
   for (const char* prefix : {"q_", "qd_", "tau_des_", "tau_"}) {
     for (const std::string& joint : model.joint_names) c.push_back(prefix + joint);
   }
+  // 1 while the fault acts (only with a faults section: other logs keep their columns)
+  if (const FaultInjector* f = loop.faults()) {
+    for (const engine::FaultDef& fault : f->faults()) c.push_back("fault_" + fault.name);
+  }
   for (const std::string& name : loop.controller().telemetry().names) c.push_back("ctl_" + name);
   return c;
 }
@@ -61,6 +65,9 @@ void fillLogRow(const SimLoop& loop, Eigen::VectorXd& row) {
   i += nj;
   row.segment(i, nj) = r.tau_applied;
   i += nj;
+  if (const FaultInjector* f = loop.faults()) {
+    for (const double a : f->active()) put(a);
+  }
   const Eigen::VectorXd& tel = loop.controller().telemetry().values;
   row.segment(i, tel.size()) = tel;
 }

@@ -16,6 +16,7 @@
 #include "control/walking/gait_def.hpp"
 #include "control/walking/gait_timeline.hpp"
 #include "engine/render/camera.hpp"
+#include "engine/world/fault.hpp"
 #include "engine/world/push.hpp"
 #include "engine/world/world_def.hpp"
 
@@ -80,6 +81,7 @@ struct Scenario {
   double duration = 10.0;   // simulated time [s]
   std::uint64_t seed = 1;   // every random stream of the run derives from it
   std::vector<PushDef> pushes;
+  std::vector<FaultDef> faults;  // the `faults:` section, in the file's order
   ControllerDef controller;
   std::vector<ControllerEvent> events;  // in time order
   ActuationDef actuation;

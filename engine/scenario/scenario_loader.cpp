@@ -3,6 +3,7 @@
 #include <fnmatch.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -78,8 +79,8 @@ class Loader {
  private:
   Scenario load(const YamlNode& root) {
     root.expectMap({"name", "description", "robot", "world", "duration", "seed", "gait", "pushes",
-                    "random_pushes", "motions", "controller", "events", "actuation", "fall", "output",
-                    "camera"});
+                    "random_pushes", "faults", "motions", "controller", "events", "actuation", "fall",
+                    "output", "camera"});
     Scenario s;
     s.path = path_;
     s.name = root.getString("name", fs::path(path_).stem().string());
@@ -95,6 +96,10 @@ class Loader {
       for (const YamlNode& p : root.child("pushes").items()) s.pushes.push_back(loadPush(p, s));
     }
     if (root.has("random_pushes")) loadRandomPushes(root.child("random_pushes"), s);
+    if (root.has("faults")) {
+      int k = 0;
+      for (const YamlNode& f : root.child("faults").items()) s.faults.push_back(loadFault(f, s, k++));
+    }
     if (root.has("motions")) {
       for (const YamlNode& m : root.child("motions").items()) s.motions.push_back(loadMotion(m, s));
     }
@@ -437,6 +442,73 @@ class Loader {
       r.fail(e.what());
     }
     for (PushDef& p : pushes) s.pushes.push_back(std::move(p));
+  }
+
+  // a fault (engine/world/fault.hpp): its type decides which keys it takes
+  FaultDef loadFault(const YamlNode& f, const Scenario& s, int index) {
+    f.expectMap({"name", "type", "start", "duration", "joint", "foot", "link", "limit", "bias", "std_q",
+                 "std_v", "seed", "friction", "mass"});
+    FaultDef fault;
+    fault.name = f.getString("name", "fault" + std::to_string(index));
+    for (const FaultDef& other : s.faults) {
+      if (other.name == fault.name) f.child("name").fail("another fault is named '" + fault.name + "'");
+    }
+    const YamlNode type = f.child("type");
+    const std::optional<FaultType> t = parseFaultType(type.asString());
+    if (!t) type.fail("expected one of " + std::string(faultTypeNames()) + ", got '" + type.asString() + "'");
+    fault.type = *t;
+    fault.start = loadPushStart(f.child("start"), s);
+    if (f.has("duration")) {
+      fault.duration = f.child("duration").asDouble();
+      if (!(fault.duration > 0.0 && std::isfinite(fault.duration))) f.child("duration").fail("must be a finite time > 0 [s]");
+    }
+    // the keys each type takes; any other is an error, not ignored
+    std::vector<std::string> keys;
+    switch (fault.type) {
+      case FaultType::TorqueLoss:
+      case FaultType::SensorStuck: keys = {"joint"}; break;
+      case FaultType::TorqueLimit: keys = {"joint", "limit"}; break;
+      case FaultType::SensorBias: keys = {"joint", "bias"}; break;
+      case FaultType::SensorNoise: keys = {"joint", "std_q", "std_v", "seed"}; break;
+      case FaultType::FootSensorZero: keys = {"foot"}; break;
+      case FaultType::Friction: keys = {"foot", "friction"}; break;
+      case FaultType::Payload: keys = {"link", "mass"}; break;
+    }
+    for (const char* k : {"joint", "foot", "link", "limit", "bias", "std_q", "std_v", "seed", "friction", "mass"}) {
+      if (f.has(k) && std::find(keys.begin(), keys.end(), k) == keys.end()) {
+        f.child(k).fail(std::string("a ") + toString(fault.type) + " fault does not take '" + k + "'");
+      }
+    }
+    for (const std::string& k : keys) {
+      const bool optional = k == "seed" || k == "std_q" || k == "std_v";
+      if (!optional && !f.has(k)) f.fail("a " + std::string(toString(fault.type)) + " fault needs '" + k + "'");
+    }
+    if (f.has("joint")) {
+      fault.joint = f.child("joint").asString();
+      if (s.model->findJoint(fault.joint) < 0) f.child("joint").fail("the robot has no actuated joint '" + fault.joint + "'");
+    }
+    if (f.has("foot")) fault.foot = f.child("foot").asString();
+    if (f.has("link")) {
+      fault.link = f.child("link").asString();
+      if (s.model->findFrame(fault.link) < 0) f.child("link").fail("the robot has no link '" + fault.link + "'");
+    }
+    fault.limit = f.getDouble("limit", fault.limit);
+    fault.bias = f.getDouble("bias", fault.bias);
+    fault.std_q = f.getDouble("std_q", fault.std_q);
+    fault.std_v = f.getDouble("std_v", fault.std_v);
+    // a noise stream of its own, from the scenario's seed unless given
+    fault.seed = f.has("seed") ? f.child("seed").asUint64() : s.seed + 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(index + 1);
+    fault.friction = f.getDouble("friction", fault.friction);
+    fault.mass = f.getDouble("mass", fault.mass);
+    if (fault.type == FaultType::SensorNoise && !f.has("std_q") && !f.has("std_v")) {
+      f.fail("a sensor_noise fault needs std_q, std_v or both");
+    }
+    try {
+      validateFaultDef(fault);
+    } catch (const std::invalid_argument& e) {
+      f.fail(e.what());
+    }
+    return fault;
   }
 
   PushDef loadPush(const YamlNode& p, const Scenario& s) {

@@ -357,6 +357,43 @@ std::string pushesSection(const Scenario& s, const fs::path& dir, const std::str
   return out;
 }
 
+// the faults with every key their type takes, the start as the time it resolved to (a phase
+// trigger is a time once loaded, as for the pushes)
+std::string faultsSection(const Scenario& s) {
+  if (s.faults.empty()) return "";
+  std::string out = "faults:\n";
+  for (std::size_t i = 0; i < s.faults.size(); ++i) {
+    const FaultDef& f = s.faults[i];
+    const std::string field = "faults[" + std::to_string(i) + "]";
+    out += "  - name: " + quoted(f.name) + "\n";
+    out += std::string("    type: ") + toString(f.type) + "\n";
+    out += "    start: " + number(f.start, field + ".start") + "\n";
+    if (std::isfinite(f.duration)) out += "    duration: " + number(f.duration, field + ".duration") + "\n";
+    switch (f.type) {
+      case FaultType::TorqueLoss:
+      case FaultType::SensorStuck: out += "    joint: " + quoted(f.joint) + "\n"; break;
+      case FaultType::TorqueLimit:
+        out += "    joint: " + quoted(f.joint) + "\n    limit: " + number(f.limit, field + ".limit") + "\n";
+        break;
+      case FaultType::SensorBias:
+        out += "    joint: " + quoted(f.joint) + "\n    bias: " + number(f.bias, field + ".bias") + "\n";
+        break;
+      case FaultType::SensorNoise:
+        out += "    joint: " + quoted(f.joint) + "\n    std_q: " + number(f.std_q, field + ".std_q") +
+               "\n    std_v: " + number(f.std_v, field + ".std_v") + "\n    seed: " + std::to_string(f.seed) + "\n";
+        break;
+      case FaultType::FootSensorZero: out += "    foot: " + f.foot + "\n"; break;
+      case FaultType::Friction:
+        out += "    foot: " + f.foot + "\n    friction: " + number(f.friction, field + ".friction") + "\n";
+        break;
+      case FaultType::Payload:
+        out += "    link: " + quoted(f.link) + "\n    mass: " + number(f.mass, field + ".mass") + "\n";
+        break;
+    }
+  }
+  return out;
+}
+
 // a gait as it was given, so that the reloaded plan is the same to the bit: the keys of the
 // gait section, each line indented by `in`; `field` names it in errors ("gait", "events[2].gait")
 std::string gaitKeys(const control::GaitDef& g, const std::string& in, const std::string& field) {
@@ -502,6 +539,7 @@ std::string scenarioYaml(const Scenario& s, const fs::path& yaml_dir, const std:
   out += "seed: " + std::to_string(s.seed) + "\n";
   out += gaitSection(s);
   out += pushesSection(s, yaml_dir, csv_stem, extra_files);
+  out += faultsSection(s);
   out += motionsSection(s);
   out += controllerSection(s);
   out += eventsSection(s);

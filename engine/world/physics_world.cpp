@@ -496,6 +496,52 @@ void PhysicsWorld::Impl::applyLoads() {
   }
 }
 
+void PhysicsWorld::setBodyFriction(int body, double factor) {
+  Impl& im = *impl_;
+  const int nb = static_cast<int>(model_.bodies.size());
+  if (body < 0 || body >= nb) throw std::invalid_argument("PhysicsWorld::setBodyFriction: no body " + std::to_string(body));
+  if (!(std::isfinite(factor) && factor >= 0.0)) {
+    throw std::invalid_argument("PhysicsWorld::setBodyFriction: the factor must be finite and >= 0");
+  }
+  btMultiBodyLinkCollider* c = body == 0 ? im.robot->getBaseCollider() : im.robot->getLink(body - 1).m_collider;
+  if (c == nullptr || c->getCollisionShape() == im.empty_shape.get()) {
+    throw std::invalid_argument("PhysicsWorld::setBodyFriction: body '" + model_.bodies[static_cast<size_t>(body)].name +
+                                "' has no collision shape");
+  }
+  c->setFriction(factor);
+  // the points already in contact keep their combined friction: with friction anchors Bullet
+  // keeps a sticking point instead of replacing it, so the new value would wait for a slip that
+  // the old friction prevents. Bullet's rule (btManifoldResult): the product, clamped at 10
+  for (int m = 0; m < im.dispatcher.getNumManifolds(); ++m) {
+    btPersistentManifold* manifold = im.dispatcher.getManifoldByIndexInternal(m);
+    if (manifold->getBody0() != c && manifold->getBody1() != c) continue;
+    const btScalar combined =
+        std::clamp(manifold->getBody0()->getFriction() * manifold->getBody1()->getFriction(), btScalar(-10), btScalar(10));
+    for (int p = 0; p < manifold->getNumContacts(); ++p) manifold->getContactPoint(p).m_combinedFriction = combined;
+  }
+}
+
+void PhysicsWorld::addBodyMass(int body, double mass) {
+  Impl& im = *impl_;
+  const int nb = static_cast<int>(model_.bodies.size());
+  if (body < 0 || body >= nb) throw std::invalid_argument("PhysicsWorld::addBodyMass: no body " + std::to_string(body));
+  const btScalar m = body == 0 ? im.robot->getBaseMass() : im.robot->getLinkMass(body - 1);
+  const btVector3 I = body == 0 ? im.robot->getBaseInertia() : im.robot->getLinkInertia(body - 1);
+  const double m_new = m + mass;
+  if (!(std::isfinite(m_new) && m_new > 0.0)) {
+    throw std::invalid_argument("PhysicsWorld::addBodyMass: body '" + model_.bodies[static_cast<size_t>(body)].name +
+                                "' would weigh " + std::to_string(m_new) + " kg");
+  }
+  const btVector3 I_new = I * (m_new / m);
+  if (body == 0) {
+    im.robot->setBaseMass(m_new);
+    im.robot->setBaseInertia(I_new);
+  } else {
+    im.robot->getLink(body - 1).m_mass = m_new;
+    im.robot->getLink(body - 1).m_inertiaLocal = I_new;
+  }
+}
+
 void PhysicsWorld::step() {
   Impl& im = *impl_;
   contacts_.points.clear();

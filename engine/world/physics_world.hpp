@@ -43,6 +43,18 @@ class PhysicsWorld {
   /// Adds an external force for the next step only.
   void addBodyForce(const BodyForce& force);
 
+  /// The friction coefficient of body `body`'s contacts, as a factor on the surface's (Bullet
+  /// multiplies the two bodies' values; a body is built with 1, so the surface's value rules):
+  /// 0.1 under a foot is ice. Contacts take it at the next collision pass.
+  /// @throws std::invalid_argument on a bad body, a body without a collider, or a factor < 0.
+  void setBodyFriction(int body, double factor);
+
+  /// Adds `mass` [kg] to body `body` at its centre of mass, its inertia scaled with its mass
+  /// (a payload shaped like the link); a negative mass takes it off again. The Model the
+  /// controllers use does not change: they meet the payload as a disturbance.
+  /// @throws std::invalid_argument on a bad body or when the body's mass would not stay > 0.
+  void addBodyMass(int body, double mass);
+
   /// Advances the simulation by def().dt and refreshes contacts().
   void step();
 

@@ -86,6 +86,56 @@ TEST(ScenarioLoader, RandomPushesAreGeneratedFromTheSeedAndCheckedLikeTheRest) {
   EXPECT_NE(msg.find("random_pushes.spin"), std::string::npos) << msg;
 }
 
+// faults: each type takes its own keys; a key another type takes, an unknown joint or link, a
+// missing value or a second fault of the same name is an error at its line and key
+TEST(ScenarioLoader, FaultsAreLoadedWithTheKeysOfTheirType) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("f.yaml", robotBlock() +
+      "seed: 3\nfaults:\n"
+      "  - {name: knee, type: torque_loss, joint: r_knee, start: 1.0, duration: 0.2}\n"
+      "  - {type: sensor_noise, joint: l_knee, std_q: 0.01, start: 0.5}\n"
+      "  - {name: ice, type: friction, foot: left, friction: 0.05, start: 2}\n"
+      "  - {name: bag, type: payload, link: chest, mass: 5, start: 0}\n"));
+  ASSERT_EQ(s.faults.size(), 4u);
+  EXPECT_EQ(s.faults[0].type, FaultType::TorqueLoss);
+  EXPECT_EQ(s.faults[0].joint, "r_knee");
+  EXPECT_EQ(s.faults[0].duration, 0.2);
+  EXPECT_EQ(s.faults[1].name, "fault1");
+  EXPECT_EQ(s.faults[1].std_q, 0.01);
+  EXPECT_EQ(s.faults[1].std_v, 0.0);
+  EXPECT_TRUE(std::isinf(s.faults[1].duration));
+  EXPECT_EQ(s.faults[2].foot, "left");
+  EXPECT_EQ(s.faults[3].mass, 5.0);
+  // the noise's stream comes from the scenario's seed: another seed, another stream
+  const Scenario t = loadScenario(dir.write("g.yaml", robotBlock() +
+      "seed: 4\nfaults:\n  - {type: sensor_noise, joint: l_knee, std_q: 0.01, start: 0.5}\n"));
+  EXPECT_NE(t.faults[0].seed, s.faults[1].seed);
+
+  std::string msg = loadError(dir, robotBlock() + "faults:\n  - {type: torque_loss, joint: r_kneee, start: 1}\n");
+  EXPECT_NE(msg.find("s.yaml:4:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("faults[0].joint"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("no actuated joint 'r_kneee'"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "faults:\n  - {type: torque_loss, joint: r_knee, mass: 3, start: 1}\n");
+  EXPECT_NE(msg.find("faults[0].mass"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("does not take 'mass'"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "faults:\n  - {type: torque_limit, joint: r_knee, start: 1}\n");
+  EXPECT_NE(msg.find("needs 'limit'"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "faults:\n  - {type: melt, start: 1}\n");
+  EXPECT_NE(msg.find("faults[0].type"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("torque_loss"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "faults:\n  - {type: friction, foot: middle, friction: 0.1, start: 1}\n");
+  EXPECT_NE(msg.find("expected left or right"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "faults:\n  - {type: payload, link: chest, mass: -2, start: 1}\n");
+  EXPECT_NE(msg.find("mass"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "faults:\n  - {name: a, type: foot_sensor_zero, foot: left, start: 1}\n"
+                                      "  - {name: a, type: foot_sensor_zero, foot: right, start: 1}\n");
+  EXPECT_NE(msg.find("faults[1].name"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "faults:\n  - {type: sensor_noise, joint: r_knee, start: 1}\n");
+  EXPECT_NE(msg.find("std_q, std_v or both"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + "faults:\n  - {type: sensor_bias, joint: r_knee, bias: 0.1, start: 1, duration: .inf}\n");
+  EXPECT_NE(msg.find("faults[0].duration"), std::string::npos) << msg;
+}
+
 TEST(ScenarioLoader, UnknownKeyIsReportedWithLineAndColumn) {
   TempDir dir;
   const std::string msg = loadError(dir, robotBlock() + "world:\n  dt: 0.001\n  gravty: [0, 0, -9.81]\n");

@@ -121,6 +121,27 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
       EXPECT_EQ(p.duration, q.duration);
     }
   }
+  ASSERT_EQ(a.faults.size(), b.faults.size());
+  for (std::size_t i = 0; i < a.faults.size(); ++i) {
+    const FaultDef& f = a.faults[i];
+    const FaultDef& g = b.faults[i];
+    EXPECT_EQ(f.name, g.name);
+    EXPECT_EQ(f.type, g.type);
+    EXPECT_EQ(f.start, g.start);
+    EXPECT_EQ(f.duration, g.duration);
+    EXPECT_EQ(f.joint, g.joint);
+    EXPECT_EQ(f.foot, g.foot);
+    EXPECT_EQ(f.link, g.link);
+    EXPECT_EQ(f.limit, g.limit);
+    EXPECT_EQ(f.bias, g.bias);
+    EXPECT_EQ(f.std_q, g.std_q);
+    EXPECT_EQ(f.std_v, g.std_v);
+    EXPECT_EQ(f.friction, g.friction);
+    EXPECT_EQ(f.mass, g.mass);
+    if (f.type == FaultType::SensorNoise) {
+      EXPECT_EQ(f.seed, g.seed);
+    }
+  }
   EXPECT_EQ(a.controller.type, b.controller.type);
   EXPECT_EQ(a.controller.params, b.controller.params);
   ASSERT_EQ(a.events.size(), b.events.size());
@@ -208,6 +229,11 @@ std::string richYaml() {
          "     direction: [-0.3, 0.2, 0], force: 80, duration: 0.05}\n"
          "  - {name: rec, link: chest, start: 1.5, profile: recorded, file: " +
          sourcePath("scenarios/data/torso_impact.csv") + ", scale: 0.5}\n"
+         "faults:\n  - {name: knee, type: torque_limit, joint: r_knee, limit: 12.5, start: 0.7, duration: 0.3}\n"
+         "  - {type: sensor_noise, joint: l_knee, std_q: 0.001, std_v: 0.02, start: 0.1}\n"
+         "  - {name: ice, type: friction, foot: right, friction: 0.05, start: 1}\n"
+         "  - {name: bag, type: payload, link: chest, mass: 2.5, start: 1.1, duration: 0.5}\n"
+         "  - {name: fsr, type: foot_sensor_zero, foot: left, start: 0.4}\n"
          "motions:\n  - {joint: torso_fe, amplitude: 0.1, frequency: 0.8, start: 1.0}\n"
          "controller:\n  type: pd_posture\n  kp: {\"*\": 300, \"*_knee\": 800}\n  kd: 12\n"
          "  left_load_share: 0.6\n"
