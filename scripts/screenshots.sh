@@ -37,4 +37,8 @@ gui_script=$(mktemp)
 printf '0.0 move 700 700\n7.6 speed 0.1\n7.85 screenshot %s\n7.9 quit\n' "$out/gui_mpc.png" >"$gui_script"
 xvfb-run -a -s "-screen 0 1280x720x24" "$(dirname "$pushsim")/pushsim-gui" \
   "$root/scenarios/walk_push_step.yaml" --script "$gui_script" --width 1280 --height 720
+# the GUI on the default demo with the palm on the wall: the hand's decisions in the Gait window
+printf '0.0 move 700 700\n7.2 speed 0.1\n7.5 screenshot %s\n7.55 quit\n' "$out/gui_hand.png" >"$gui_script"
+xvfb-run -a -s "-screen 0 1280x720x24" "$(dirname "$pushsim")/pushsim-gui" \
+  "$root/scenarios/wall_recovery_0step.yaml" --script "$gui_script" --width 1280 --height 720
 rm -f "$gui_script"
