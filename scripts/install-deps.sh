@@ -17,6 +17,7 @@ packages=(
   xvfb xauth                              # the GUI smoke test
   parallel                                # sweeps: shards on the cores or hosts (GNU parallel)
   slurm-wlm munge                         # sweeps: shards as a Slurm job array (scripts/slurm/)
+  clang-14 libclang-rt-14-dev             # scripts/fuzz.sh: libFuzzer, ASan, UBSan
 )
 
 missing=()

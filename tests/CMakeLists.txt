@@ -20,7 +20,7 @@ foreach(sub
     control/urdf control/model control/actuator control/qp control/hand control/lqr control/walking
     control/wbc
     control/controller engine/world engine/scenario engine/log engine/render engine/hand
-    app/runner app/sweep app/cli app/gui integration)
+    app/runner app/sweep app/cli app/gui integration fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

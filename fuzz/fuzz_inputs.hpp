@@ -1,0 +1,40 @@
+#pragma once
+// The four input loaders the fuzz targets exercise, each fed one input's bytes the way a user's
+// file reaches it. Shared by the libFuzzer programs (fuzz/fuzz_*.cpp) and by the GCC test that
+// replays the regression inputs (tests/fuzz/), so that both drive exactly the same path.
+#include <string>
+#include <string_view>
+
+namespace pushsim::fuzz {
+
+enum class FuzzTarget { Scenario, Urdf, PushCsv, SweepSpec };
+
+/// "scenario", "urdf", "push_csv", "sweep_spec": the names of the fuzz programs (fuzz_NAME)
+/// and of the regression folders (tests/data/fuzz_regressions/NAME).
+const char* fuzzTargetName(FuzzTarget target);
+
+/// Feeds `bytes` to the target's real loader: a scenario is written to scenarios/ of a
+/// per-process copy of the repository's layout (so that ../assets/... and data/... resolve),
+/// a sweep spec to sweeps/, a push CSV to a file; a URDF is parsed from memory with the
+/// shipped robot's mesh folder. Returns when the input loads.
+/// @throws engine::ScenarioError (scenario, CSV, sweep spec) or control::UrdfError (URDF),
+///   the loaders' documented bad-input errors; anything else thrown is a bug.
+void loadFuzzInput(FuzzTarget target, std::string_view bytes);
+
+/// The file a scenario, CSV or sweep input is written to (messages about the input name it).
+std::string fuzzInputPath(FuzzTarget target);
+
+// loadFuzzInput() for one target each, in files of their own so that a fuzz program links
+// only its own loader (fuzz/CMakeLists.txt)
+void loadScenarioInput(std::string_view bytes);
+void loadUrdfInput(std::string_view bytes);
+void loadPushCsvInput(std::string_view bytes);
+void loadSweepSpecInput(std::string_view bytes);
+
+/// Writes `bytes` to `path` (the fuzz work folder's files). @throws std::runtime_error.
+void writeFuzzFile(const std::string& path, std::string_view bytes);
+
+/// The shipped robot's folder, against which a fuzzed URDF's mesh paths resolve.
+std::string fuzzMeshDir();
+
+}  // namespace pushsim::fuzz

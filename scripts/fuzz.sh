@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Fuzzes one input loader with libFuzzer for a while (docs/fuzzing.md).
+#   scripts/fuzz.sh TARGET SECONDS      TARGET: scenario, urdf, push_csv or sweep_spec
+# Configures and builds the clang fuzz build in build-fuzz/ (PUSHSIM_FUZZ_BUILD_DIR overrides
+# it) when needed, seeds the corpus from the shipped files, runs at the lowest priority, and
+# ends with libFuzzer's executions per second and coverage. Findings (crash-*, timeout-*,
+# oom-*, leak-*) go to build-fuzz/findings/TARGET/; each becomes a file under
+# tests/data/fuzz_regressions/TARGET/ once fixed, which the normal test suite replays.
+# Not part of scripts/test.sh.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${PUSHSIM_FUZZ_BUILD_DIR:-$root/build-fuzz}
+
+usage() { echo "usage: scripts/fuzz.sh {scenario|urdf|push_csv|sweep_spec} SECONDS" >&2; exit 2; }
+[ $# -eq 2 ] || usage
+target=$1 seconds=$2
+case $target in scenario|urdf|push_csv|sweep_spec) ;; *) usage ;; esac
+[[ $seconds =~ ^[1-9][0-9]*$ ]] || usage
+
+"$root/scripts/install-deps.sh"
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  mkdir -p "$build"
+  CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+    -DPUSHSIM_FUZZ=ON -DPUSHSIM_BUILD_TESTS=OFF -DPUSHSIM_BUILD_BENCH=OFF \
+    -DPUSHSIM_WERROR="${PUSHSIM_WERROR:-OFF}" >"$build/configure.log" 2>&1 || {
+    cat "$build/configure.log" >&2
+    echo "fuzz: cmake configure failed (log above)" >&2
+    exit 1
+  }
+fi
+echo "fuzz: building fuzz_$target in $build (a first build takes about 10 min on 2 cores)"
+nice -n 19 cmake --build "$build" -j "$(nproc)" --target "fuzz_$target" >"$build/build.log" 2>&1 || {
+  tail -50 "$build/build.log" >&2
+  echo "fuzz: build failed (log: $build/build.log)" >&2
+  exit 1
+}
+
+# the seeds: every shipped file of the kind, copied so that libFuzzer may add to the folder
+corpus=$build/corpus/$target findings=$build/findings/$target
+mkdir -p "$corpus" "$findings"
+case $target in
+  scenario) seeds=("$root"/scenarios/*.yaml) ;;
+  urdf) mapfile -t seeds < <(find "$root/assets" -name '*.urdf') ;;
+  push_csv) mapfile -t seeds < <(find "$root/scenarios" "$root/tests/data" -name '*.csv' 2>/dev/null) ;;
+  sweep_spec) seeds=("$root"/sweeps/*.yaml) ;;
+esac
+cp -n "${seeds[@]}" "$corpus/"
+# the inputs found and fixed before are seeds too
+regressions=$root/tests/data/fuzz_regressions/$target
+[ -d "$regressions" ] && cp -n "$regressions"/* "$corpus/" 2>/dev/null || true
+case $target in scenario|sweep_spec) dict=$root/fuzz/dict/yaml.dict ;; *) dict=$root/fuzz/dict/$target.dict ;; esac
+
+echo "fuzz: $target for $seconds s, corpus $corpus, findings $findings"
+log=$build/fuzz-$target.log
+set +e
+nice -n 19 "$build/fuzz/fuzz_$target" "$corpus" -dict="$dict" -max_total_time="$seconds" \
+  -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+  -artifact_prefix="$findings/" 2>&1 | tee "$log" | grep --line-buffered -E '^#[0-9]+[[:space:]]+(INITED|DONE|pulse)|ERROR|SUMMARY|Test unit written|^artifact_prefix'
+rc=${PIPESTATUS[0]}
+set -e
+# the last status line has the coverage (cov: edges, ft: features), the final stats exec/s
+last=$(grep -E '^#[0-9]+[[:space:]]' "$log" | tail -1)
+echo "fuzz: $target: last status: $last"
+grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" | sed 's/^/fuzz: /'
+findings_n=$(find "$findings" -type f | wc -l)
+echo "fuzz: $findings_n finding(s) in $findings (log: $log)"
+exit "$rc"

@@ -1,0 +1,1 @@
+<robot name="ÿþÃ("><link name="À¯"/></robot>
