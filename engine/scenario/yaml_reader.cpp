@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "engine/scenario/input_file.hpp"
 
@@ -42,6 +43,44 @@ std::string endOfText(const std::string& text) {
   return std::to_string(line) + ":" + std::to_string(col + 1);
 }
 
+// Where each document starts, nothing else: the parser's events for refuseStuckDocument().
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// yaml-cpp 0.7's LoadAll never returns when a top-level ',' stands where a document's value
+// should start (",a", or '"a"' then a line ", b"; found by fuzz/): its parser ends an empty
+// document there without consuming the ',' and starts the next one at the same place, for
+// ever, allocating as it goes. The parser is run here first, and a document that starts where
+// the previous one did is refused at that place.
+void refuseStuckDocument(const std::string& file, const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts docs;
+  while (parser.HandleNextDocument(docs)) {
+    const std::size_t n = docs.starts.size();
+    if (n >= 2 && docs.starts[n - 1].pos == docs.starts[n - 2].pos) {
+      const YAML::Mark& m = docs.starts[n - 1];
+      const std::string token = m.pos >= 0 && static_cast<std::size_t>(m.pos) < text.size()
+                                    ? std::string(1, text[static_cast<std::size_t>(m.pos)])
+                                    : "";
+      throw ScenarioError(file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) +
+                          ": malformed YAML: unexpected '" + token + "' where a value should start" +
+                          (token == "," ? " (a ',' separates items inside [ ] or { } only)" : ""));
+    }
+  }
+}
+
 }  // namespace
 
 YamlNode YamlNode::loadFile(const std::string& file) {
@@ -52,6 +91,7 @@ YamlNode YamlNode::loadFile(const std::string& file) {
   // after the last line break changes no valid file and makes it report the open quote
   text += text.empty() || text.back() == '\n' ? "#" : "\n#";
   try {
+    refuseStuckDocument(file, text);
     // every document is parsed, so that a malformed one after the first is found, and more
     // than one is an error: YAML::Load would read the first and ignore the rest
     const std::vector<YAML::Node> documents = YAML::LoadAll(text);

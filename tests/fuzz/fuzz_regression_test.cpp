@@ -4,7 +4,9 @@
 //   reject_*  the documented bad-input error, whose message names the input file
 //   load_*    loads
 //   other     either, but nothing else (an other exception type fails; a crash or a hang
-//             ends the test program, which ctest reports)
+//             ends the test program, which ctest reports); open_* are findings not fixed
+//             yet, listed in docs/fuzzing.md
+// (Invalid UTF-8 in a text value loads by design: the JSON writer escapes it.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -76,10 +78,53 @@ void replayAll(FuzzTarget target) {
     }
     if (startsWith(name, "reject_")) {
       EXPECT_TRUE(threw) << "loaded, expected a bad-input error";
-      if (threw) EXPECT_NE(message.find(input_name), std::string::npos) << "the message does not name the file: " << message;
+      if (threw) {
+        EXPECT_NE(message.find(input_name), std::string::npos) << "the message does not name the file: " << message;
+      }
     } else if (startsWith(name, "load_")) {
       EXPECT_FALSE(threw) << "expected to load: " << message;
     }
+  }
+}
+
+// the fuzzers' first finding: yaml-cpp's LoadAll looped for ever (allocating) on a top-level
+// ','; the message must place it, not just end the loop
+TEST(FuzzRegressions, TopLevelCommaIsRefusedWhereItStands) {
+  for (FuzzTarget target : {FuzzTarget::Scenario, FuzzTarget::SweepSpec}) {
+    for (const auto& [text, where] : {std::pair<std::string, std::string>{",a\n", ":1:1: "},
+                                      {"\"a\"\n, b\n", ":2:1: "}}) {
+      SCOPED_TRACE(text);
+      try {
+        loadFuzzInput(target, text);
+        ADD_FAILURE() << "loaded";
+      } catch (const engine::ScenarioError& e) {
+        EXPECT_NE(std::string(e.what()).find("fuzz_input.yaml" + where + "malformed YAML: unexpected ','"),
+                  std::string::npos)
+            << e.what();
+      }
+    }
+  }
+}
+
+// found past the fuzzers' 64 KiB inputs, from the slow deep-nesting URDFs they made: tinyxml
+// recurses per element and overflowed the stack at about 10^5 levels. Written at run time: the
+// file is 7 MB.
+TEST(FuzzRegressions, DeeplyNestedUrdfOfAScenarioIsRefused) {
+  const fs::path dir = fs::path(fuzzInputPath(FuzzTarget::Scenario)).parent_path();
+  const int levels = 1000000;
+  std::string xml = "<robot name=\"deep\">\n";
+  for (int i = 0; i < levels; ++i) xml += "<a>";
+  for (int i = 0; i < levels; ++i) xml += "</a>";
+  xml += "</robot>\n";
+  writeFuzzFile((dir / "deep.urdf").string(), xml);
+  try {
+    loadFuzzInput(FuzzTarget::Scenario, "robot:\n  urdf: deep.urdf\n  posture: stand\n");
+    ADD_FAILURE() << "loaded";
+  } catch (const engine::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("fuzz_input.yaml:2:9: robot.urdf: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("deep.urdf:2: XML elements nested more than 100 levels deep"),
+              std::string::npos)
+        << e.what();
   }
 }
 

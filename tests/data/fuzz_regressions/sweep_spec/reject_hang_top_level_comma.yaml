@@ -1,0 +1,1 @@
+, The sweep used to measure how cases per second scale with --jobs (READ "ÿþÃ(" 32 pushed 3 s runs for the --jobs scaling figures
