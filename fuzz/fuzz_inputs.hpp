@@ -15,10 +15,10 @@ const char* fuzzTargetName(FuzzTarget target);
 
 /// Feeds `bytes` to the target's real loader: a scenario is written to scenarios/ of a
 /// per-process copy of the repository's layout (so that ../assets/... and data/... resolve),
-/// a sweep spec to sweeps/, a push CSV to a file; a URDF is parsed from memory with the
-/// shipped robot's mesh folder. Returns when the input loads.
-/// @throws engine::ScenarioError (scenario, CSV, sweep spec) or control::UrdfError (URDF),
-///   the loaders' documented bad-input errors; anything else thrown is a bug.
+/// a sweep spec to sweeps/, a push CSV to a file; a URDF is parsed from memory as a scenario
+/// parses it, with the shipped robot's mesh folder. Returns when the input loads.
+/// @throws engine::ScenarioError, and for a URDF also control::UrdfError: the loaders'
+///   documented bad-input errors; anything else thrown is a bug.
 void loadFuzzInput(FuzzTarget target, std::string_view bytes);
 
 /// The file a scenario, CSV or sweep input is written to (messages about the input name it).
@@ -33,8 +33,5 @@ void loadSweepSpecInput(std::string_view bytes);
 
 /// Writes `bytes` to `path` (the fuzz work folder's files). @throws std::runtime_error.
 void writeFuzzFile(const std::string& path, std::string_view bytes);
-
-/// The shipped robot's folder, against which a fuzzed URDF's mesh paths resolve.
-std::string fuzzMeshDir();
 
 }  // namespace pushsim::fuzz

@@ -63,7 +63,8 @@ const char* fuzzTargetName(FuzzTarget target) {
 }
 
 std::string fuzzInputPath(FuzzTarget target) {
-  if (target == FuzzTarget::Urdf) return "fuzz_input.urdf";  // parsed from memory
+  // parsed from memory, beside the shipped robot so that its mesh paths resolve
+  if (target == FuzzTarget::Urdf) return (kSource / "assets" / "humanoid" / "fuzz_input.urdf").string();
   const fs::path& root = workDir().root();
   switch (target) {
     case FuzzTarget::Scenario: return (root / "scenarios" / "fuzz_input.yaml").string();
@@ -73,8 +74,6 @@ std::string fuzzInputPath(FuzzTarget target) {
   }
   return "?";
 }
-
-std::string fuzzMeshDir() { return (kSource / "assets" / "humanoid").string(); }
 
 void writeFuzzFile(const std::string& path, std::string_view bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

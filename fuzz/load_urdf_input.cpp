@@ -1,11 +1,11 @@
-#include "control/model/urdf_parser.hpp"
+#include "engine/scenario/urdf_input.hpp"
 #include "fuzz/fuzz_inputs.hpp"
 
 namespace pushsim::fuzz {
 
-// from memory: parseUrdfFile() reads the file and calls the same parser
+// from memory, the way a scenario's URDF is parsed once read (engine/scenario/urdf_input.hpp)
 void loadUrdfInput(std::string_view bytes) {
-  (void)control::parseUrdfString(bytes, fuzzInputPath(FuzzTarget::Urdf), fuzzMeshDir());
+  (void)engine::parseUrdfInput(bytes, fuzzInputPath(FuzzTarget::Urdf));
 }
 
 }  // namespace pushsim::fuzz

@@ -17,10 +17,9 @@
 #include "control/model/kinematics.hpp"
 #include "engine/scenario/file_digests.hpp"
 #include "engine/scenario/gait_section.hpp"
-#include "engine/scenario/input_file.hpp"
 #include "engine/scenario/posture_file.hpp"
 #include "engine/scenario/push_csv.hpp"
-#include "engine/scenario/xml_depth.hpp"
+#include "engine/scenario/urdf_input.hpp"
 #include "engine/scenario/yaml_reader.hpp"
 #include "engine/world/random_pushes.hpp"
 
@@ -149,12 +148,7 @@ class Loader {
     s.urdf_path = resolve(robot.child("urdf"));
     control::Model model;
     try {
-      // read here rather than by parseUrdfFile(): the size cap of every input file, and the
-      // nesting bound that keeps a deep file from overflowing tinyxml's stack
-      const std::string xml = readInputFile(s.urdf_path, "URDF file");
-      checkXmlDepth(xml, s.urdf_path);
-      const std::string dir = fs::path(s.urdf_path).parent_path().string();
-      model = control::parseUrdfString(xml, s.urdf_path, dir.empty() ? "." : dir);
+      model = loadUrdfInput(s.urdf_path);
     } catch (const control::UrdfError& e) {
       throw ScenarioError(robot.child("urdf").where() + ": robot.urdf: " + e.what());
     } catch (const ScenarioError& e) {

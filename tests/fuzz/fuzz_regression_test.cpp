@@ -46,17 +46,22 @@ std::string readBytes(const fs::path& path) {
 
 bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
-// the error the target documents; its message, or "" when the input loaded
-template <class Error>
-std::string loadMessage(FuzzTarget target, const std::string& bytes, bool& threw) {
-  threw = false;
+// the documented bad-input errors: ScenarioError, and for the URDF path also UrdfError
+struct Outcome {
+  bool threw = false;
+  std::string message;
+};
+
+Outcome load(FuzzTarget target, const std::string& bytes) {
   try {
     loadFuzzInput(target, bytes);
-  } catch (const Error& e) {
-    threw = true;
-    return e.what();
+  } catch (const engine::ScenarioError& e) {
+    return {true, e.what()};
+  } catch (const control::UrdfError& e) {
+    if (target == FuzzTarget::Urdf) return {true, e.what()};
+    throw;  // a scenario must name its key: the URDF's errors arrive as ScenarioError
   }
-  return "";
+  return {};
 }
 
 void replayAll(FuzzTarget target) {
@@ -67,22 +72,20 @@ void replayAll(FuzzTarget target) {
     SCOPED_TRACE(file.string());
     const std::string name = file.filename().string();
     const std::string bytes = readBytes(file);
-    bool threw = false;
-    std::string message;
+    Outcome out;
     try {
-      message = target == FuzzTarget::Urdf ? loadMessage<control::UrdfError>(target, bytes, threw)
-                                            : loadMessage<engine::ScenarioError>(target, bytes, threw);
+      out = load(target, bytes);
     } catch (const std::exception& e) {
       ADD_FAILURE() << "not the documented bad-input error: " << e.what();
       continue;
     }
     if (startsWith(name, "reject_")) {
-      EXPECT_TRUE(threw) << "loaded, expected a bad-input error";
-      if (threw) {
-        EXPECT_NE(message.find(input_name), std::string::npos) << "the message does not name the file: " << message;
+      EXPECT_TRUE(out.threw) << "loaded, expected a bad-input error";
+      if (out.threw) {
+        EXPECT_NE(out.message.find(input_name), std::string::npos) << "the message does not name the file: " << out.message;
       }
     } else if (startsWith(name, "load_")) {
-      EXPECT_FALSE(threw) << "expected to load: " << message;
+      EXPECT_FALSE(out.threw) << "expected to load: " << out.message;
     }
   }
 }
