@@ -20,6 +20,7 @@
 #include "engine/scenario/gait_section.hpp"
 #include "engine/scenario/posture_file.hpp"
 #include "engine/scenario/push_csv.hpp"
+#include "engine/scenario/urdf_input.hpp"
 #include "engine/scenario/yaml_reader.hpp"
 #include "engine/world/random_pushes.hpp"
 
@@ -152,8 +153,10 @@ class Loader {
     s.urdf_path = resolve(robot.child("urdf"));
     control::Model model;
     try {
-      model = control::parseUrdfFile(s.urdf_path);
+      model = loadUrdfInput(s.urdf_path);
     } catch (const control::UrdfError& e) {
+      throw ScenarioError(robot.child("urdf").where() + ": robot.urdf: " + e.what());
+    } catch (const ScenarioError& e) {
       throw ScenarioError(robot.child("urdf").where() + ": robot.urdf: " + e.what());
     }
     if (robot.has("payloads")) {
