@@ -95,57 +95,28 @@ def directions(out):
 OFFSETS = [-0.4, -0.3, -0.2, -0.1, 0.0, 0.05, 0.1, 0.2, 0.3, 0.4]
 
 
-def phases(out):
-    offsets = OFFSETS
-    variants = ["preview+lqr", "preview+id_qp", "mpc+id_qp"]
+def pushes_by_phase(out, name, prefix, variants, heading, plot_title):
+    """The largest chest impulse forward (+x) and sideways (-y) at OFFSETS around the double
+    support after the fourth step, per variant (name -> controller keys): NAME.csv, a table on
+    stdout with the means, and NAME_forward.png, NAME_sideways.png; the scenarios and the runs'
+    CSVs are named PREFIX_VARIANT..."""
     rows = []
-    for o in offsets:
+    for o in OFFSETS:
         row = {"offset": o}
-        for v in variants:
-            path = write(out, f"phases_{v}", scenario_yaml(GAIT, walk_duration(GAIT, 8), VARIANTS[v], wall=False))
+        for v, params in variants.items():
+            path = write(out, f"{prefix}_{v}", scenario_yaml(GAIT, walk_duration(GAIT, 8), params, wall=False))
             for d, key in [("x", "forward"), ("-y", "sideways")]:
-                row[f"{v}_{key}"] = maxpush(path, d, T_DS + o, out / "runs" / f"phases_{v}_{o}_{d}.csv", settle=2.0)
+                row[f"{v}_{key}"] = maxpush(path, d, T_DS + o, out / "runs" / f"{prefix}_{v}_{o}_{d}.csv", settle=2.0)
         rows.append(row)
         print("  offset %+.2f s: " % o + ", ".join(f"{k} {x:.1f}" for k, x in row.items() if k != "offset"),
               file=sys.stderr)
     keys = [k for k in rows[0] if k != "offset"]
-    results = out / "mpc_pushes_by_phase.csv"
+    results = out / f"{name}.csv"
     with open(results, "w") as f:
         f.write("offset," + ",".join(keys) + "\n")
         for r in rows:
             f.write(f"{r['offset']}," + ",".join(str(r[k]) for k in keys) + "\n")
-    print("### Largest chest impulse around the double support after the fourth step [N s]\n")
-    print("| time from the double support's start [s] | " + " | ".join(keys) + " |\n|---|" + "---|" * len(keys))
-    for r in rows:
-        print(f"| {r['offset']:+.2f} | " + " | ".join(f"{r[k]:.1f}" for k in keys) + " |")
-    print()
-    for key in ["forward", "sideways"]:
-        cols = ",".join(f"{v}_{key}" for v in variants)
-        subprocess.run([str(PUSHSIM), "plot", str(results), "--x", "offset", "--y", cols,
-                        "--out", str(out / f"mpc_pushes_by_phase_{key}.png"), "--height", "420",
-                        "--title", f"Largest impulse ({key}) vs time from the double support [N s]"], check=True)
-
-
-def timing(out):
-    offsets = OFFSETS
-    variants = list(TIMING_VARIANTS)
-    rows = []
-    for o in offsets:
-        row = {"offset": o}
-        for v in variants:
-            path = write(out, f"timing_{v}", scenario_yaml(GAIT, walk_duration(GAIT, 8), TIMING_VARIANTS[v], wall=False))
-            for d, key in [("x", "forward"), ("-y", "sideways")]:
-                row[f"{v}_{key}"] = maxpush(path, d, T_DS + o, out / "runs" / f"timing_{v}_{o}_{d}.csv", settle=2.0)
-        rows.append(row)
-        print("  offset %+.2f s: " % o + ", ".join(f"{k} {x:.1f}" for k, x in row.items() if k != "offset"),
-              file=sys.stderr)
-    keys = [k for k in rows[0] if k != "offset"]
-    results = out / "mpc_step_timing.csv"
-    with open(results, "w") as f:
-        f.write("offset," + ",".join(keys) + "\n")
-        for r in rows:
-            f.write(f"{r['offset']}," + ",".join(str(r[k]) for k in keys) + "\n")
-    print("### Largest chest impulse, fixed step timing against adapted [N s]\n")
+    print(f"### {heading} [N s]\n")
     print("| time from the double support's start [s] | " + " | ".join(keys) + " |\n|---|" + "---|" * len(keys))
     for r in rows:
         print(f"| {r['offset']:+.2f} | " + " | ".join(f"{r[k]:.1f}" for k in keys) + " |")
@@ -154,8 +125,19 @@ def timing(out):
     for key in ["forward", "sideways"]:
         cols = ",".join(f"{v}_{key}" for v in variants)
         subprocess.run([str(PUSHSIM), "plot", str(results), "--x", "offset", "--y", cols,
-                        "--out", str(out / f"mpc_step_timing_{key}.png"), "--height", "420",
-                        "--title", f"Largest impulse ({key}), fixed vs adapted step timing [N s]"], check=True)
+                        "--out", str(out / f"{name}_{key}.png"), "--height", "420",
+                        "--title", plot_title.format(key=key)], check=True)
+
+
+def phases(out):
+    pushes_by_phase(out, "mpc_pushes_by_phase", "phases", {v: VARIANTS[v] for v in ["preview+lqr", "preview+id_qp", "mpc+id_qp"]},
+                    "Largest chest impulse around the double support after the fourth step",
+                    "Largest impulse ({key}) vs time from the double support [N s]")
+
+
+def timing(out):
+    pushes_by_phase(out, "mpc_step_timing", "timing", TIMING_VARIANTS, "Largest chest impulse, fixed step timing against adapted",
+                    "Largest impulse ({key}), fixed vs adapted step timing [N s]")
 
 
 def sweep(out):

@@ -10,32 +10,15 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tests/control/walking/walking_test_support.hpp"
+
 namespace pushsim::control {
 namespace {
 
-// four steps in place from soles at y = +-0.1, the left foot first: the initial double support
-// over [0.5, 1.5] s, then step k swings over [1.5 + 1.1 k, 2.5 + 1.1 k]
-struct Walk {
-  FootstepPlan plan;
-  GaitTimeline timeline;
-  WalkingPhaseState phase;
-  Walk() {
-    const SolePose2 start[2] = {{{0.0, 0.1}, 0.0}, {{0.0, -0.1}, 0.0}};
-    GaitTiming timing;
-    timing.t_start = 0.5;
-    plan = walkInPlace(start, 4, Side::Left, timing);
-    timeline = makeGaitTimeline(plan);
-    phase = initialWalkingPhase(plan);
-  }
-  // step 1 (the right foot) swings over [2.6, 3.6] s on the left foot; step 2 lifts off next
-  void swingingStep1() {
-    phase.support = standingOn(Side::Left);
-    phase.swing_step = 1;
-    phase.next_step = 2;
-    phase.t_liftoff = 2.6;
-    phase.t_touchdown_plan = 3.6;
-    phase.phase_hint = phaseIndexAt(timeline, 3.0);
-  }
+// the walk of the planner's tests; step 1 (the right foot) swings over [2.6, 3.6] s on the left
+// foot and step 2 lifts off next
+struct Walk : testing::InPlaceWalk {
+  void swingingStep1() { swinging(1); }
 };
 
 WalkingMpcPlanner planner() {

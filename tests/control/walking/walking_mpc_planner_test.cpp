@@ -8,43 +8,12 @@
 #include <cmath>
 #include <vector>
 
+#include "tests/control/walking/walking_test_support.hpp"
+
 namespace pushsim::control {
 namespace {
 
-// four steps in place from soles at y = +-0.1, the left foot first: standing until 0.5 s, the
-// initial double support to 1.5 s, then step k swings over [1.5 + 1.1 k, 2.5 + 1.1 k] and the
-// final double support runs from 5.9 s to 6.9 s
-struct Walk {
-  FootstepPlan plan;
-  GaitTimeline timeline;
-  WalkingPhaseState phase;
-  Walk() {
-    const SolePose2 start[2] = {{{0.0, 0.1}, 0.0}, {{0.0, -0.1}, 0.0}};
-    GaitTiming timing;
-    timing.single_support = 1.0;
-    timing.double_support = 0.1;
-    timing.t_start = 0.5;
-    timing.initial_double_support = 1.0;
-    timing.final_double_support = 1.0;
-    plan = walkInPlace(start, 4, Side::Left, timing);
-    timeline = makeGaitTimeline(plan);
-    phase = initialWalkingPhase(plan);
-  }
-  // the phase state while step k swings (the other foot carries), on the plan's clock
-  void swinging(int k) {
-    const Side side = plan.steps[static_cast<size_t>(k)].side;
-    phase.support = standingOn(otherSide(side));
-    phase.swing_step = k;
-    phase.next_step = k + 1;
-    phase.t_touchdown_plan = 2.5 + 1.1 * k;
-    phase.t_liftoff = 1.5 + 1.1 * k;
-  }
-  void standing(int next_step) {
-    phase.support = SupportState::Double;
-    phase.swing_step = -1;
-    phase.next_step = next_step;
-  }
-};
+using Walk = testing::InPlaceWalk;
 
 WalkingMpcPlanner defaultPlanner() {
   WalkingMpcPlannerDef def;
