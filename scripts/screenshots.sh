@@ -26,6 +26,8 @@ shot walk_push_step 8.3 walk_push_step.png --camera side
 shot walk_push_step 1.0 contact_reach.png
 shot wall_push_hand 7.8 wall_push_hand.png
 shot wall_recovery_0step 7.35 hand_catch.png
+shot jvrc1_stand 2.0 jvrc1_stand_front.png --camera front
+shot jvrc1_lqr_push 1.05 jvrc1_lqr_push.png
 # the MPC walk's video for the README (12 s, side camera)
 "$pushsim" run "$root/scenarios/walk_push_step.yaml" --out "$(mktemp -d)" -q \
   --video "$out/walk_push_step.mp4" --camera side --width 960 --height 540

@@ -248,7 +248,7 @@ void runGainsCommand(const GainsArgs& args) {
   const std::shared_ptr<const control::LqrGains> gains = control::computeLqrGains(ctx, cost, params);
   // as in run and maxpush, a design the scenario's parameters cannot give is bad input
   if (gains->status != control::LqrStatus::Ok) {
-    throw std::invalid_argument(s.path + ": controller: the " + type + " LQR design failed (" +
+    throw std::invalid_argument(s.path + ": controller: at posture '" + s.posture_name + "': the " + type + " LQR design failed (" +
                                 control::toString(gains->status) + "): " + gains->message);
   }
   const std::filesystem::path out(args.out);

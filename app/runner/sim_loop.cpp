@@ -65,8 +65,10 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
   try {
     controller_ = type->make(ctx, scenario_.controller.params);
   } catch (const std::invalid_argument& e) {
-    // a design the scenario's parameters cannot give (an LQR that fails): name the file
-    throw std::invalid_argument(scenario_.path + ": controller: " + e.what());
+    // a design the scenario's parameters cannot give (an LQR that fails): name the file and
+    // the posture it was designed at
+    throw std::invalid_argument(scenario_.path + ": controller: at posture '" +
+                                scenario_.posture_name + "': " + e.what());
   }
   params_ = scenario_.controller.params;
   gait_ = scenario_.gait;

@@ -25,7 +25,10 @@ const engine::Scenario& scenario(const std::string& name) {
       engine::loadScenario(std::string(PUSHSIM_SOURCE_DIR) + "/scenarios/lqr_stand.yaml");
   static const engine::Scenario one_foot =
       engine::loadScenario(std::string(PUSHSIM_SOURCE_DIR) + "/scenarios/single_support_push.yaml");
-  return name == "double" ? stand : one_foot;
+  // the second robot (issue 17): 32 joints with the fingers locked, nv = 38
+  static const engine::Scenario jvrc1 =
+      engine::loadScenario(std::string(PUSHSIM_SOURCE_DIR) + "/scenarios/jvrc1_lqr_push.yaml");
+  return name == "double" ? stand : name == "jvrc1" ? jvrc1 : one_foot;
 }
 
 control::ParamValues momentumParams(const engine::Scenario& s) {
@@ -52,6 +55,7 @@ void BM_LqrDesign(benchmark::State& state, const std::string& support) {
 }
 BENCHMARK_CAPTURE(BM_LqrDesign, double_support, std::string("double"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LqrDesign, single_support, std::string("single"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LqrDesign, jvrc1_double_support, std::string("jvrc1"))->Unit(benchmark::kMillisecond);
 
 // the double-support design checked through the robot's joint sensing (filters and finite
 // differences in the sampled loop), with an R_acc it passes: /0 the sensing alone (205 states

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/QR>
+
+#include "control/model/kinematics.hpp"
 #include "control/model/mass_factorization.hpp"
 
 namespace pushsim::control {
@@ -21,6 +24,8 @@ const char* toString(WrenchGuardOutcome outcome) {
 namespace {
 
 constexpr int kRowsPerSole = 11;
+// relative pivot below which Jc counts as rank deficient (ContactLinearizationDef's default)
+constexpr double kRankTolerance = 1e-10;
 
 QpDims guardDims(const Model& model, const ContactWrenchGuard& guard) {
   return {model.nj, 0, kRowsPerSole * static_cast<int>(guard.soles.size())};
@@ -49,6 +54,19 @@ ContactWrenchGuard makeContactWrenchGuard(const Model& model, const Eigen::Vecto
     g.soles.push_back(makeFootGuard(model, q, sole));
   }
   g.feet = makeContactSet(model, defs);
+  if (g.enabled && g.feet.rows > 0) {
+    // the guard predicts the foot wrenches from the torques; with a rank-deficient Jc at the
+    // posture (two flat feet on legs without ankle roll: a squeeze no torque determines) the
+    // prediction near it is dominated by an arbitrary squeeze, so the guard stays off and the
+    // CoP clamp guards each foot alone
+    Data data(model);
+    ContactData cdata(model, g.feet);
+    forwardKinematics(model, data, q);
+    contactJacobian(model, data, g.feet, cdata);
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(cdata.Jc.transpose());
+    qr.setThreshold(kRankTolerance);
+    if (qr.rank() < g.feet.rows) g.enabled = false;
+  }
   g.effort = model.effortLimits();
   if (!(g.effort.array() > 0.0).all()) {
     throw std::invalid_argument("contact wrench guard: every joint needs an effort limit > 0 in the URDF");

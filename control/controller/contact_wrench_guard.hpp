@@ -102,7 +102,9 @@ struct ContactWrenchGuardData {
 };
 
 /// The guard of the soles `soles` at posture q: their rectangles from the feet's collision
-/// boxes (as makeFootGuard) and the constraint rows.
+/// boxes (as makeFootGuard) and the constraint rows. It is built disabled, whatever
+/// `enabled`, when the soles' contact Jacobian at q is rank deficient (relative QR pivot
+/// 1e-10): the foot wrenches are then not determined by the torques.
 /// @throws std::invalid_argument as makeFootGuard(), for an unknown frame, a margin that
 ///   leaves no sole, a friction coefficient that is not > 0, a torsion radius < 0, or a joint
 ///   without an effort limit.

@@ -8,6 +8,12 @@
 #include "control/model/kinematics.hpp"
 
 namespace pushsim::control {
+namespace {
+
+// a joint axis this close to the ankle centre passes through it [m]
+constexpr double kAnkleAxisTolerance = 1e-6;
+
+}  // namespace
 
 FootGuard makeFootGuard(const Model& model, const Eigen::VectorXd& q, const std::string& sole_frame) {
   FootGuard g;
@@ -21,11 +27,17 @@ FootGuard makeFootGuard(const Model& model, const Eigen::VectorXd& q, const std:
   const Eigen::Isometry3d X_WS = data.X_WB[foot] * X_BS;
   g.X_WS = X_WS;
 
-  // the ankle: the foot's own joint origin; its pitch and roll joints among the nearest three
+  // the ankle: the foot's own joint origin. Its pitch and roll joints are the nearest joints
+  // of the foot's chain whose axes pass through it along the sole's y and x axes: whatever
+  // the chain (three ankle joints, two, or a leg without ankle roll), only a joint turning
+  // the sole about the ankle centre enters the moment balance below
   g.p_SAnkle = X_SB.translation();
-  int b = foot;
-  for (int k = 0; k < 3 && b > 0; ++k, b = model.bodies[b].parent) {
-    const Eigen::Vector3d u_S = X_WS.linear().transpose() * (data.X_WB[b].linear() * model.bodies[b].axis_B);
+  const Eigen::Vector3d p_WAnkle = X_WS * g.p_SAnkle;
+  for (int b = foot; b > 0; b = model.bodies[b].parent) {
+    const Eigen::Vector3d u_W = data.X_WB[b].linear() * model.bodies[b].axis_B;
+    const Eigen::Vector3d r_W = p_WAnkle - data.X_WB[b].translation();
+    if ((r_W - r_W.dot(u_W) * u_W).norm() > kAnkleAxisTolerance) continue;
+    const Eigen::Vector3d u_S = X_WS.linear().transpose() * u_W;
     // the axes may be tilted by the other ankle joint (a one-foot posture rolls the ankle):
     // the sign is then the axis component along the sole axis, which scales the moment
     if (g.pitch_joint < 0 && std::abs(u_S.y()) > 0.9) {
@@ -35,10 +47,6 @@ FootGuard makeFootGuard(const Model& model, const Eigen::VectorXd& q, const std:
       g.roll_joint = b - 1;
       g.roll_sign = u_S.x();
     }
-  }
-  if (g.pitch_joint < 0 || g.roll_joint < 0) {
-    throw std::invalid_argument("CoP guard: the foot of '" + sole_frame +
-                                "' has no ankle pitch and roll joints along its sole axes");
   }
   const SpatialInertia& I = model.bodies[foot].inertia;
   g.p_SFoot = X_SB * I.p_BCom;
@@ -123,11 +131,18 @@ int applyCopGuard(const CopGuard& guard, const FootReading* readings, CopGuardSt
         state.has_prev ? footTorqueOffset(f, readings[i], state.tau_prev[i]) : Eigen::Vector2d::Zero();
     Eigen::Vector2d pitch, roll;
     footTorqueBounds(f, readings[i].normal_force, guard.margin, b, pitch, roll);
-    const double tp = std::clamp(tau[f.pitch_joint], pitch[0], pitch[1]);
-    const double tr = std::clamp(tau[f.roll_joint], roll[0], roll[1]);
-    clamped += (tp != tau[f.pitch_joint]) + (tr != tau[f.roll_joint]);
-    tau[f.pitch_joint] = tp;
-    tau[f.roll_joint] = tr;
+    // a sole axis without an ankle joint is not clamped (nothing at the ankle turns it)
+    double tp = 0.0, tr = 0.0;
+    if (f.pitch_joint >= 0) {
+      tp = std::clamp(tau[f.pitch_joint], pitch[0], pitch[1]);
+      clamped += tp != tau[f.pitch_joint];
+      tau[f.pitch_joint] = tp;
+    }
+    if (f.roll_joint >= 0) {
+      tr = std::clamp(tau[f.roll_joint], roll[0], roll[1]);
+      clamped += tr != tau[f.roll_joint];
+      tau[f.roll_joint] = tr;
+    }
     state.tau_prev[i] = Eigen::Vector2d(tp, tr);
   }
   state.has_prev = true;

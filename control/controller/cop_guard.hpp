@@ -31,8 +31,8 @@ namespace pushsim::control {
 
 struct FootGuard {
   std::string sole_frame;
-  int pitch_joint = -1;       // joint whose axis is the sole's y axis (ankle_fe)
-  int roll_joint = -1;        // joint whose axis is the sole's x axis (ankle_aa)
+  int pitch_joint = -1;       // joint whose axis is the sole's y axis (ankle_fe); -1: none
+  int roll_joint = -1;        // joint whose axis is the sole's x axis (ankle_aa); -1: none
   double pitch_sign = 1.0;    // u_pitch . e_y (|.| >= 0.9; +-1 when the axes are aligned)
   double roll_sign = 1.0;     // u_roll . e_x (|.| >= 0.9)
   Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();  // sole pose at the posture (the
@@ -61,10 +61,12 @@ struct CopGuardState {
   bool has_prev = false;
 };
 
-/// Builds the guard of a foot: its ankle pitch and roll joints (the nearest ancestors of the
-/// sole's body whose axes are the sole's y and x axes at q), its sole rectangle (the bottom
-/// face of the foot body's collision boxes) and its weight.
-/// @throws std::invalid_argument naming the frame if it has no collision box or no such joints.
+/// Builds the guard of a foot: its ankle pitch and roll joints (the nearest joints of the
+/// sole body's chain whose axes pass through the ankle centre, the foot's own joint origin,
+/// along the sole's y and x axes at q; -1 where the chain has none, which the clamp then
+/// leaves alone), its sole rectangle (the bottom face of the foot body's collision boxes) and
+/// its weight.
+/// @throws std::invalid_argument naming the frame if it has no collision box.
 FootGuard makeFootGuard(const Model& model, const Eigen::VectorXd& q, const std::string& sole_frame);
 
 /// The interval [lo, hi] of the pitch and roll torques [N m] that put the CoP inside the sole

@@ -125,8 +125,17 @@ CopGuard copGuardFromParams(const ControllerContext& ctx, const ParamValues& par
   CopGuard guard;
   guard.enabled = params.at("cop_guard")[0] >= 0.5;
   guard.margin = params.at("cop_margin")[0];
-  if (ctx.left_support) guard.feet.push_back(makeFootGuard(*ctx.model, ctx.q_ref, ctx.left_sole_frame));
-  if (ctx.right_support) guard.feet.push_back(makeFootGuard(*ctx.model, ctx.q_ref, ctx.right_sole_frame));
+  // switched off, the guard has no feet: a robot whose ankles it cannot clamp still runs
+  if (!guard.enabled) return guard;
+  for (int side = 0; side < 2; ++side) {
+    if (!(side == 0 ? ctx.left_support : ctx.right_support)) continue;
+    const std::string& sole = side == 0 ? ctx.left_sole_frame : ctx.right_sole_frame;
+    guard.feet.push_back(makeFootGuard(*ctx.model, ctx.q_ref, sole));
+    if (guard.feet.back().pitch_joint < 0 && guard.feet.back().roll_joint < 0) {
+      throw std::invalid_argument("CoP guard: no joint of the foot of '" + sole +
+                                  "' turns its sole about the ankle centre; set cop_guard: 0");
+    }
+  }
   return guard;
 }
 

@@ -21,6 +21,18 @@
 // so N = blkdiag(N_c, N_c), N_c an orthonormal basis of null(Jc) (nv x (nv - m)), and
 //     A_m = N^T A N,  B_m = N^T B    (2 (nv - m) states)
 // is the minimal realization the LQR is designed on (thesis sec. 3.3, after eq. 3.18).
+//
+// A rank-deficient Jc (rank r < m at q0, by a column-pivoted QR with relative threshold
+// rank_tolerance) has contact forces that no motion and no torque determine: two flat feet
+// on legs without ankle roll can squeeze each other along the line through the hips at no
+// cost, so Jc M^-1 Jc^T is singular and eq. 3.7 has no unique fc. The motion is unique all
+// the same (Jc^T fc does not see the left null space of Jc), and eq. 3.7's null space exists
+// whatever the rank. So the constraints are then enforced along P, an orthonormal basis of
+// range(Jc(q0)) (m x r): P^T Jc qdd = -P^T Jcdot v, the same P at q0 and at every finite-
+// difference sample. At q0 this gives the minimum-norm least-squares forces pinv(G) rhs
+// (G = P (P^T G P) P^T), and near q0 the squeeze stays zero, so the samples are smooth in q
+// (with the full Jc the squeeze jumps to O(1/h) at a sample that breaks the degeneracy).
+// N_c has nv - r columns. With r = m nothing changes (the full Jc as above).
 #include <Eigen/Core>
 #include <string>
 
@@ -31,7 +43,8 @@ namespace pushsim::control {
 
 struct ContactLinearizationDef {
   double fd_step = 1e-5;  // central-difference step h on the tangent space [m or rad]; > 0
-  double rank_tolerance = 1e-10;  // relative pivot below which Jc counts as rank deficient
+  double rank_tolerance = 1e-10;  // |pivot| of the column-pivoted QR of Jc, relative to the
+                                  // largest, below which Jc counts as rank deficient
 };
 
 struct ContactLinearization {
@@ -53,7 +66,8 @@ struct ContactLinearization {
 };
 
 /// Linearizes and reduces (see above). tau0: joint torques [N m], size nj.
-/// @return ok = false (with a message) if M or Jc M^-1 Jc^T is singular at a sample.
+/// @return ok = false (with a message) if M or the enforced part of Jc M^-1 Jc^T is singular
+///   at a sample.
 /// @throws std::invalid_argument on wrong sizes or fd_step <= 0.
 ContactLinearization linearizeContactDynamics(const Model& model, const ContactSet& contacts,
                                               const Eigen::VectorXd& q0,

@@ -1,6 +1,7 @@
 #include "control/model/urdf_parser.hpp"
 
 #include <console_bridge/console.h>
+#include <fnmatch.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -11,6 +12,8 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "control/model/spatial_inertia_ops.hpp"
@@ -97,8 +100,12 @@ bool finite(const Eigen::Isometry3d& X) { return X.matrix().allFinite(); }
 class TreeBuilder {
  public:
   TreeBuilder(const urdf::ModelInterface& urdf, const XmlIndex& index, std::string source,
-              std::string mesh_dir)
-      : urdf_(urdf), index_(index), source_(std::move(source)), mesh_dir_(std::move(mesh_dir)) {}
+              std::string mesh_dir, const UrdfOptions& options)
+      : urdf_(urdf),
+        index_(index),
+        source_(std::move(source)),
+        mesh_dir_(std::move(mesh_dir)),
+        options_(options) {}
 
   Model build() {
     const urdf::LinkConstSharedPtr root = urdf_.getRoot();
@@ -108,6 +115,20 @@ class TreeBuilder {
     Body base;
     base.name = root->name;
     model_.bodies.push_back(base);
+    for (const std::string& pattern : options_.locked_joints) {
+      bool matched = false;
+      for (const auto& [name, joint] : urdf_.joints_) {
+        if (fnmatch(pattern.c_str(), name.c_str(), 0) != 0) continue;
+        if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS) {
+          locked_.insert(name);
+          matched = true;
+        }
+      }
+      if (!matched) {
+        throw UrdfError(source_ + ": cannot lock '" + pattern +
+                        "': it matches no revolute or continuous joint of the URDF");
+      }
+    }
     visit(*root, 0, Eigen::Isometry3d::Identity());
     finish();
     return std::move(model_);
@@ -143,7 +164,8 @@ class TreeBuilder {
       const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
       const Eigen::Isometry3d X_LJ = toIsometry(joint->parent_to_joint_origin_transform);
       if (!finite(X_LJ)) jointError(joint->name, "non-finite <origin>");
-      switch (joint->type) {
+      const bool locked = locked_.count(joint->name) > 0;
+      switch (locked ? urdf::Joint::FIXED : joint->type) {
         case urdf::Joint::FIXED:
           visit(*child, body, X_BL * X_LJ);
           break;
@@ -265,8 +287,20 @@ class TreeBuilder {
   std::string resolveMesh(const std::string& link, const std::string& filename) const {
     std::string name = filename;
     if (name.rfind("package://", 0) == 0) {
-      linkError(link, "mesh '" + filename +
-                          "': package:// URIs need ROS; give a path relative to the URDF");
+      std::optional<std::string> path;
+      try {
+        path = resolvePackageUri(options_.packages, name);
+      } catch (const std::invalid_argument& e) {
+        linkError(link, "mesh '" + filename + "': " + e.what());
+      }
+      if (!path) {
+        const std::string package = name.substr(10, name.find('/', 10) - 10);
+        linkError(link, "mesh '" + filename + "': package '" + package + "' is not in " +
+                            describePackagePaths(options_.packages) +
+                            "; add its folder (or the folder holding it) to the robot "
+                            "description's package_paths or to ROS_PACKAGE_PATH");
+      }
+      name = *path;
     }
     if (name.rfind("file://", 0) == 0) name = name.substr(7);
     std::filesystem::path path(name);
@@ -301,26 +335,28 @@ class TreeBuilder {
   const XmlIndex& index_;
   std::string source_;
   std::string mesh_dir_;
+  const UrdfOptions& options_;
+  std::set<std::string> locked_;  // joint names the patterns of options_.locked_joints match
   Model model_;
 };
 
 }  // namespace
 
 Model parseUrdfString(std::string_view xml_view, const std::string& source,
-                      const std::string& mesh_dir) {
+                      const std::string& mesh_dir, const UrdfOptions& options) {
   const std::string xml(xml_view);
   const XmlIndex index = indexXml(xml, source);
   const urdf::ModelInterfaceSharedPtr urdf = parseWithUrdfdom(xml, source);
-  return TreeBuilder(*urdf, index, source, mesh_dir).build();
+  return TreeBuilder(*urdf, index, source, mesh_dir, options).build();
 }
 
-Model parseUrdfFile(const std::string& path) {
+Model parseUrdfFile(const std::string& path, const UrdfOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UrdfError(path + ": cannot read URDF file");
   std::ostringstream text;
   text << in.rdbuf();
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parseUrdfString(text.str(), path, dir.empty() ? "." : dir);
+  return parseUrdfString(text.str(), path, dir.empty() ? "." : dir, options);
 }
 
 }  // namespace pushsim::control

@@ -65,6 +65,7 @@ struct Scenario {
   std::string name;         // file stem unless given
   std::string description;
   std::string urdf_path;    // resolved
+  std::string robot_description;  // the robot.yaml beside the URDF, or empty (robot_description.hpp)
   std::string posture_name; // named posture it starts from
   std::shared_ptr<const control::Model> model;
   Eigen::VectorXd q0;       // initial configuration, size nq

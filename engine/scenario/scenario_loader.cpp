@@ -19,6 +19,7 @@
 #include "engine/scenario/gait_section.hpp"
 #include "engine/scenario/posture_file.hpp"
 #include "engine/scenario/push_csv.hpp"
+#include "engine/scenario/robot_description.hpp"
 #include "engine/scenario/yaml_reader.hpp"
 #include "engine/world/random_pushes.hpp"
 
@@ -145,12 +146,21 @@ class Loader {
   void loadRobot(const YamlNode& robot, Scenario& s) {
     robot.expectMap({"urdf", "postures", "posture", "joints", "base_position", "payloads"});
     s.urdf_path = resolve(robot.child("urdf"));
+    // robot.yaml beside the URDF: package paths, locked joints, frames, postures file
+    const RobotDescription description = loadRobotDescription(s.urdf_path);
     control::Model model;
     try {
-      model = control::parseUrdfFile(s.urdf_path);
+      model = control::parseUrdfFile(s.urdf_path, urdfOptions(description));
     } catch (const control::UrdfError& e) {
       throw ScenarioError(robot.child("urdf").where() + ": robot.urdf: " + e.what());
     }
+    model = applyRobotDescription(description, std::move(model));
+    s.robot_description = description.path;
+    s.world.left_sole_frame = description.feet[0].frame;
+    s.world.right_sole_frame = description.feet[1].frame;
+    s.world.left_hand_frame = description.left_hand_frame;
+    s.world.right_hand_frame = description.right_hand_frame;
+    s.world.trunk_frame = description.trunk_frame;
     if (robot.has("payloads")) {
       for (const YamlNode& p : robot.child("payloads").items()) {
         p.expectMap({"link", "mass", "position"});
@@ -168,20 +178,20 @@ class Loader {
     }
     s.model = std::make_shared<const control::Model>(std::move(model));
     hash_.addFile(s.urdf_path);
+    if (!description.path.empty()) hash_.addFile(description.path);
     for (const control::Geometry& g : s.model->visuals) {
       if (g.shape.type == control::Shape::Type::Mesh) hash_.addFile(g.shape.mesh_path);
     }
     const std::string postures =
-        robot.has("postures")
-            ? resolve(robot.child("postures"))
-            : (fs::path(s.urdf_path).parent_path() / "postures.yaml").string();
+        robot.has("postures") ? resolve(robot.child("postures")) : description.postures;
     s.posture_name = robot.getString("posture", "stand");
     // the default file is an assumption of ours: say so, and what it must hold
-    if (!robot.has("postures") && !fs::exists(postures)) {
+    if (!robot.has("postures") && !description.postures_given && !fs::exists(postures)) {
       robot.child("urdf").fail("the robot has no postures file: robot.postures is not set and its default, '" +
                                postures + "' (postures.yaml beside the URDF), does not exist; give robot.postures, "
                                "a YAML map 'postures:' of named postures, each with support, base_position, "
-                               "base_orientation [w, x, y, z] and joints (assets/humanoid/postures.yaml is one)");
+                               "base_orientation [w, x, y, z] and joints (assets/humanoid/postures.yaml is one), "
+                               "or name it in robot.yaml beside the URDF (postures: <file>)");
     }
     const Posture posture = loadPosture(postures, s.posture_name, *s.model);
     hash_.addFile(postures);

@@ -15,6 +15,7 @@
 #include "engine/log/csv_writer.hpp"
 #include "engine/scenario/posture_file.hpp"
 #include "engine/scenario/push_csv.hpp"
+#include "engine/scenario/robot_description.hpp"
 #include "engine/scenario/yaml_reader.hpp"
 
 namespace pushsim::engine {
@@ -208,7 +209,9 @@ RobotSource robotSource(const Scenario& s) {
 
 // the URDF plus the payloads must give the scenario's model exactly
 void checkModel(const Scenario& s, const RobotSource& src) {
-  control::Model model = control::parseUrdfFile(s.urdf_path);
+  const RobotDescription description = loadRobotDescription(s.urdf_path);
+  control::Model model =
+      applyRobotDescription(description, control::parseUrdfFile(s.urdf_path, urdfOptions(description)));
   for (const RobotSource::Payload& p : src.payloads) {
     model = control::addPointMass(model, model.frameIndex(p.link), p.mass, p.p);
   }

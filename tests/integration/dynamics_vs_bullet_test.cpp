@@ -10,6 +10,7 @@
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
 #include "control/model/urdf_parser.hpp"
+#include "engine/scenario/robot_description.hpp"
 #include "engine/world/physics_world.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -45,6 +46,12 @@ struct Trees : ::testing::TestWithParam<const char*> {
   control::Model load() const {
     const std::string which = GetParam();
     if (which == "humanoid") return control::parseUrdfFile(sourcePath("assets/humanoid/humanoid.urdf"));
+    if (which == "jvrc1") {
+      // as a scenario loads it: package:// meshes, fingers locked, sole frames and boxes added
+      const std::string urdf = sourcePath("assets/jvrc1/urdf/jvrc1.urdf");
+      const engine::RobotDescription d = engine::loadRobotDescription(urdf);
+      return engine::applyRobotDescription(d, control::parseUrdfFile(urdf, engine::urdfOptions(d)));
+    }
     return control::parseUrdfString(kArmUrdf, "arm.urdf");
   }
 };
@@ -137,7 +144,7 @@ TEST_P(Trees, ContactDynamicsMatchesBulletWithTheFeetHeld) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(BothTrees, Trees, ::testing::Values("humanoid", "arm"));
+INSTANTIATE_TEST_SUITE_P(BothTrees, Trees, ::testing::Values("humanoid", "arm", "jvrc1"));
 
 }  // namespace
 }  // namespace pushsim

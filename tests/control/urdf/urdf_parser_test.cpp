@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "tests/support/temp_dir.hpp"
 
@@ -133,6 +134,82 @@ TEST(UrdfParser, ErrorsNameTheFileAndTheElement) {
                     "<limit lower=\"0\" upper=\"1\" effort=\"0\" velocity=\"1\"/></joint></robot>")
                 .find("effort"),
             std::string::npos);
+}
+
+// issue 17: package:// URIs resolve through the description's package paths and through
+// ROS_PACKAGE_PATH's lists, by package.xml's <name> or the folder's name
+TEST(UrdfParser, PackageUrisResolveThroughThePackagePathLists) {
+  pushsim::testing::TempDir dir;
+  dir.write("share/jvrc_description/package.xml", "<package format=\"3\"><name>my_robot_description</name></package>");
+  const std::string mesh = dir.write("share/jvrc_description/meshes/part.stl", "solid s\nendsolid s\n");
+  dir.write("other/plain_pkg/meshes/part.stl", "solid s\nendsolid s\n");
+  const std::string urdf = "<robot name=\"r\"><link name=\"a\">" + inertial(1) +
+                           "<visual><geometry><mesh filename=\"package://my_robot_description/meshes/part.stl\"/>"
+                           "</geometry></visual></link></robot>";
+  const std::string share = (dir.path() / "share").string();
+  const std::string package = (dir.path() / "share" / "jvrc_description").string();
+  // the package itself, or the folder holding it, in the description's list
+  for (const std::string& d : {share, package}) {
+    UrdfOptions options;
+    options.packages = {{"robot.yaml package_paths", {d}}};
+    const Model m = parseUrdfString(urdf, "r.urdf", dir.path().string(), options);
+    ASSERT_EQ(m.visuals.size(), 1u);
+    EXPECT_EQ(m.visuals[0].shape.mesh_path, std::filesystem::path(mesh).lexically_normal().string()) << d;
+  }
+  // in ROS_PACKAGE_PATH (':'-separated), after an empty description list
+  UrdfOptions options;
+  options.packages = {{"robot.yaml package_paths", {}},
+                      rosPackagePath(("/nonexistent::" + share).c_str())};
+  EXPECT_EQ(options.packages[1].dirs.size(), 2u);
+  EXPECT_EQ(parseUrdfString(urdf, "r.urdf", ".", options).visuals[0].shape.mesh_path,
+            std::filesystem::path(mesh).lexically_normal().string());
+  // a folder without package.xml is the package of its name
+  const std::string plain = "<robot name=\"r\"><link name=\"a\">" + inertial(1) +
+                            "<visual><geometry><mesh filename=\"package://plain_pkg/meshes/part.stl\"/>"
+                            "</geometry></visual></link></robot>";
+  options.packages = {{"robot.yaml package_paths", {(dir.path() / "other").string()}}};
+  EXPECT_NO_THROW(parseUrdfString(plain, "r.urdf", ".", options));
+}
+
+TEST(UrdfParser, UnknownPackageNamesBothListsAndTheLink) {
+  const std::string urdf = "<robot name=\"r\">\n<link name=\"a\">" + inertial(1) +
+                           "<visual><geometry><mesh filename=\"package://nowhere/x.stl\"/></geometry></visual>"
+                           "</link></robot>";
+  UrdfOptions options;
+  options.packages = {{"assets/x/robot.yaml package_paths", {"/tmp/a_folder"}}, rosPackagePath(nullptr)};
+  try {
+    parseUrdfString(urdf, "r.urdf", ".", options);
+    FAIL() << "no error";
+  } catch (const UrdfError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("r.urdf:2: <link name=\"a\">: mesh 'package://nowhere/x.stl': package 'nowhere' is not in"),
+              std::string::npos) << msg;
+    EXPECT_NE(msg.find("assets/x/robot.yaml package_paths (/tmp/a_folder)"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("ROS_PACKAGE_PATH (empty or unset)"), std::string::npos) << msg;
+  }
+}
+
+// issue 17: the fingers of a robot are locked at 0 rad, their links merged into the hand
+TEST(UrdfParser, LockedJointsBecomeFixedAndMergeTheirLinks) {
+  const Model full = parseUrdfString(branchedUrdf(), "tiny.urdf");
+  UrdfOptions options;
+  options.locked_joints = {"z_*"};
+  const Model locked = parseUrdfString(branchedUrdf(), "tiny.urdf", ".", options);
+  EXPECT_EQ(locked.nj, full.nj - 1);
+  EXPECT_EQ(locked.findJoint("z_joint"), -1);
+  EXPECT_GE(locked.findJoint("a_joint"), 0);
+  EXPECT_NEAR(locked.total_mass, full.total_mass, 1e-12);
+  // the locked arm and its hand are part of the base now: the hand frame sits on body 0
+  EXPECT_EQ(locked.frames[locked.frameIndex("hand")].body, 0);
+  options.locked_joints = {"hand_fixed"};
+  EXPECT_THROW(parseUrdfString(branchedUrdf(), "tiny.urdf", ".", options), UrdfError);
+  options.locked_joints = {"no_such_*"};
+  try {
+    parseUrdfString(branchedUrdf(), "tiny.urdf", ".", options);
+    FAIL() << "no error";
+  } catch (const UrdfError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot lock 'no_such_*': it matches no revolute"), std::string::npos) << e.what();
+  }
 }
 
 TEST(UrdfParser, UnreadableFileIsAnError) {

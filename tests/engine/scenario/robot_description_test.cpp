@@ -1,0 +1,148 @@
+// Robot descriptions (robot.yaml beside the URDF, issue 17): the frames and files a robot
+// names for itself, and the errors that point at its keys.
+#include "engine/scenario/robot_description.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "control/model/urdf_parser.hpp"
+#include "engine/scenario/scenario_loader.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace pushsim::engine {
+namespace {
+
+using pushsim::testing::sourcePath;
+using pushsim::testing::TempDir;
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// a copy of the test biped (tests/data/biped5) with this robot.yaml, or none if empty
+std::string bipedCopy(const TempDir& dir, const std::string& robot_yaml) {
+  const std::string urdf = dir.write("biped/biped5.urdf", readText(sourcePath("tests/data/biped5/biped5.urdf")));
+  dir.write("biped/postures.yaml", readText(sourcePath("tests/data/biped5/postures.yaml")));
+  if (!robot_yaml.empty()) dir.write("biped/robot.yaml", robot_yaml);
+  return urdf;
+}
+
+std::string errorOf(const std::string& scenario) {
+  try {
+    loadScenario(scenario);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RobotDescription, OurHumanoidsFileSpellsOutTheDefaults) {
+  const RobotDescription d = loadRobotDescription(sourcePath("assets/humanoid/humanoid.urdf"));
+  EXPECT_EQ(d.path, sourcePath("assets/humanoid/robot.yaml"));
+  const RobotDescription defaults;
+  EXPECT_EQ(d.feet[0].frame, defaults.feet[0].frame);
+  EXPECT_EQ(d.feet[1].frame, defaults.feet[1].frame);
+  EXPECT_TRUE(d.feet[0].link.empty());
+  EXPECT_FALSE(d.ignore_collision_meshes);
+  EXPECT_EQ(d.left_hand_frame, defaults.left_hand_frame);
+  EXPECT_EQ(d.right_hand_frame, defaults.right_hand_frame);
+  EXPECT_EQ(d.trunk_frame, defaults.trunk_frame);
+  EXPECT_EQ(d.postures, sourcePath("assets/humanoid/postures.yaml"));
+  EXPECT_TRUE(d.locked_joints.empty());
+}
+
+TEST(RobotDescription, SoleFramesComeFromTheDescription) {
+  TempDir dir;
+  const std::string urdf = bipedCopy(dir, readText(sourcePath("tests/data/biped5/robot.yaml")));
+  const std::string yaml = dir.write("s.yaml", "robot:\n  urdf: " + urdf + "\n");
+  const Scenario s = loadScenario(yaml);
+  EXPECT_EQ(s.world.left_sole_frame, "left_sole");
+  EXPECT_EQ(s.world.right_sole_frame, "right_sole");
+  EXPECT_EQ(s.world.trunk_frame, "pelvis");
+  EXPECT_EQ(s.robot_description, (dir.path() / "biped" / "robot.yaml").string());
+  EXPECT_EQ(s.model->nj, 10);
+  // the description is an input of the run: changing it changes the scenario's hash
+  const std::uint64_t hash = s.hash;
+  dir.write("biped/robot.yaml", readText(sourcePath("tests/data/biped5/robot.yaml")) + "# changed\n");
+  EXPECT_NE(loadScenario(yaml).hash, hash);
+}
+
+TEST(RobotDescription, ErrorsNameTheFileTheLineAndTheKey) {
+  TempDir dir;
+  std::string urdf = bipedCopy(dir, "feet:\n  left: {frame: left_sole}\n  right: {frame: r_foot}\n");
+  const std::string yaml = dir.write("s.yaml", "robot:\n  urdf: " + urdf + "\n");
+  std::string msg = errorOf(yaml);
+  EXPECT_NE(msg.find("robot.yaml:3:18: feet.right.frame: the robot has no frame 'r_foot'"), std::string::npos) << msg;
+
+  dir.write("biped/robot.yaml", "feet:\n  left: {name: left_sole}\n");
+  msg = errorOf(yaml);
+  EXPECT_NE(msg.find("robot.yaml:2:10: feet.left.name: unknown key (allowed here: frame, link, position, sole)"),
+            std::string::npos) << msg;
+
+  // a sole frame made on a link that does not exist, and one that exists already
+  dir.write("biped/robot.yaml", "feet:\n  left: {frame: l_sole, link: left_toe, position: [0, 0, 0]}\n");
+  msg = errorOf(yaml);
+  EXPECT_NE(msg.find("robot.yaml:2:31: feet.left.link: the robot has no link 'left_toe'"), std::string::npos) << msg;
+  dir.write("biped/robot.yaml", "feet:\n  left: {frame: left_sole, link: left_foot, sole: [0.2, 0]}\n");
+  msg = errorOf(yaml);
+  EXPECT_NE(msg.find("feet.left.sole: expected [length, width] in (0, 1) m"), std::string::npos) << msg;
+
+  dir.write("biped/robot.yaml", "package_paths: [no_such_folder]\n");
+  msg = errorOf(yaml);
+  EXPECT_NE(msg.find("robot.yaml:1:17: package_paths[0]: "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("is not a folder"), std::string::npos) << msg;
+
+  dir.write("biped/robot.yaml", "locked_joints: [\"*_finger\"]\n");
+  msg = errorOf(yaml);
+  EXPECT_NE(msg.find("cannot lock '*_finger'"), std::string::npos) << msg;
+
+  dir.write("biped/robot.yaml", "postures: stances.yaml\n");
+  msg = errorOf(yaml);
+  EXPECT_NE(msg.find("robot.yaml:1:11: postures: the postures file"), std::string::npos) << msg;
+}
+
+// a sole frame the URDF lacks, made on the foot link, and a sole box under it: the biped's
+// own left_sole sits at (0.03, 0, -0.05) in left_foot, so the made frame must coincide with it
+TEST(RobotDescription, MakesASoleFrameAndItsBoxOnALink) {
+  TempDir dir;
+  const std::string urdf = bipedCopy(dir,
+      "postures: postures.yaml\nignore_collision_meshes: true\nfeet:\n"
+      "  left: {frame: l_made, link: left_foot, position: [0.03, 0.0, -0.05], sole: [0.2, 0.08]}\n"
+      "  right: {frame: right_sole}\n");
+  const Scenario s = loadScenario(dir.write("s.yaml", "robot:\n  urdf: " + urdf + "\n"));
+  const control::Model& m = *s.model;
+  EXPECT_EQ(s.world.left_sole_frame, "l_made");
+  const control::Frame& made = m.frames[m.frameIndex("l_made")];
+  const control::Frame& own = m.frames[m.frameIndex("left_sole")];
+  EXPECT_EQ(made.body, own.body);
+  EXPECT_LT((made.X_BF.matrix() - own.X_BF.matrix()).norm(), 1e-12);
+  const control::Model bare = control::parseUrdfFile(urdf);
+  ASSERT_EQ(m.collisions.size(), bare.collisions.size() + 1);
+  const control::Geometry& box = m.collisions.back();
+  EXPECT_EQ(box.body, own.body);
+  EXPECT_EQ(box.shape.type, control::Shape::Type::Box);
+  EXPECT_LT((box.shape.size - Eigen::Vector3d(0.2, 0.08, 0.02)).norm(), 1e-12);
+  // its bottom face is the sole: the box centre 1 cm above the frame
+  const Eigen::Vector3d centre_F = made.X_BF.inverse() * box.X_BG.translation();
+  EXPECT_LT((centre_F - Eigen::Vector3d(0, 0, 0.01)).norm(), 1e-12);
+}
+
+TEST(RobotDescription, MissingPosturesFileSaysWhatItIsAndWhatItHolds) {
+  TempDir dir;
+  const std::string urdf = dir.write("bare/biped5.urdf", readText(sourcePath("tests/data/biped5/biped5.urdf")));
+  const std::string msg = errorOf(dir.write("s.yaml", "robot:\n  urdf: " + urdf + "\n"));
+  EXPECT_NE(msg.find("s.yaml:2:9: robot.urdf: the robot has no postures file"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("postures.yaml beside the URDF"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("support, base_position, base_orientation [w, x, y, z] and joints"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("robot.yaml"), std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace pushsim::engine
