@@ -9,3 +9,7 @@ hands:                    # the frames that reach for wall contacts
   left: {frame: l_palm}
   right: {frame: r_palm}
 trunk: chest              # the frame the arms start from
+joint_groups:             # "@legs" in a per-joint parameter map sets all of them
+  legs: ["*_hip_*", "*_knee", "*_ankle_*"]
+  torso: ["torso_*"]
+  arms: ["*_shoulder_*", "*_elbow", "*_wrist_*"]

@@ -1,5 +1,7 @@
 #include "engine/scenario/robot_description.hpp"
 
+#include <fnmatch.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
@@ -50,7 +52,7 @@ RobotDescription loadRobotDescription(const std::string& urdf_path) {
   const YamlNode root = YamlNode::loadFile(d.path);
   if (!root.isMap()) root.fail("a robot description is a map (package_paths, postures, feet, ...)");
   root.expectMap({"package_paths", "postures", "locked_joints", "feet", "hands", "trunk",
-                  "ignore_collision_meshes"});
+                  "ignore_collision_meshes", "joint_groups"});
   if (root.has("package_paths")) {
     for (const YamlNode& p : root.child("package_paths").items()) {
       const fs::path path = dir / p.asString();
@@ -82,6 +84,14 @@ RobotDescription loadRobotDescription(const std::string& urdf_path) {
   }
   d.trunk_frame = root.getString("trunk", d.trunk_frame);
   d.ignore_collision_meshes = root.getBool("ignore_collision_meshes", false);
+  if (root.has("joint_groups")) {
+    for (const auto& [name, globs] : root.child("joint_groups").entries()) {
+      std::vector<std::string> patterns;
+      for (const YamlNode& g : globs.items()) patterns.push_back(g.asString());
+      if (patterns.empty()) globs.fail("a joint group needs at least one joint pattern");
+      d.joint_groups.emplace_back(name, std::move(patterns));
+    }
+  }
   return d;
 }
 
@@ -141,6 +151,17 @@ control::Model applyRobotDescription(const RobotDescription& d, control::Model m
     for (int i = 0; i < 2; ++i) {
       if (hands.has(sides[i]) && model.findFrame(*frames[i]) < 0) {
         hands.child(sides[i]).child("frame").fail("the robot has no frame '" + *frames[i] + "'");
+      }
+    }
+  }
+  if (root.has("joint_groups")) {
+    for (const auto& [name, globs] : root.child("joint_groups").entries()) {
+      for (const YamlNode& g : globs.items()) {
+        bool matched = false;
+        for (const std::string& joint : model.joint_names) {
+          matched = matched || fnmatch(g.asString().c_str(), joint.c_str(), 0) == 0;
+        }
+        if (!matched) g.fail("matches no joint of the robot");
       }
     }
   }

@@ -19,8 +19,11 @@
 //     left: {frame: l_palm}
 //     right: {frame: r_palm}
 //   trunk: chest                     # the frame the arms start from
+//   joint_groups:                    # named globs of joints; "@legs" in a per-joint
+//     legs: ["*_hip_*", "*_knee", "*_ankle_*"]   # parameter map sets all of them
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/model/model.hpp"
@@ -48,6 +51,7 @@ struct RobotDescription {
   std::string left_hand_frame = "l_palm";
   std::string right_hand_frame = "r_palm";
   std::string trunk_frame = "chest";
+  std::vector<std::pair<std::string, std::vector<std::string>>> joint_groups;  // in file order
 };
 
 /// The description beside `urdf_path` (its folder's robot.yaml), or the defaults when there
@@ -59,8 +63,9 @@ RobotDescription loadRobotDescription(const std::string& urdf_path);
 control::UrdfOptions urdfOptions(const RobotDescription& description);
 
 /// The model of the URDF with what the description adds (sole frames and boxes) and drops
-/// (collision meshes), its frames checked.
-/// @throws ScenarioError at the key that names a frame or link the model lacks.
+/// (collision meshes), its frames and joint groups checked.
+/// @throws ScenarioError at the key that names a frame or link the model lacks, or at a
+///   joint group pattern that matches no joint.
 control::Model applyRobotDescription(const RobotDescription& description, control::Model model);
 
 }  // namespace pushsim::engine

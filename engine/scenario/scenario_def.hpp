@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/actuator/joint_sensing.hpp"
@@ -66,6 +67,8 @@ struct Scenario {
   std::string description;
   std::string urdf_path;    // resolved
   std::string robot_description;  // the robot.yaml beside the URDF, or empty (robot_description.hpp)
+  // its joint groups: name -> glob patterns, "@name" in a per-joint parameter map
+  std::vector<std::pair<std::string, std::vector<std::string>>> joint_groups;
   std::string posture_name; // named posture it starts from
   std::shared_ptr<const control::Model> model;
   Eigen::VectorXd q0;       // initial configuration, size nq

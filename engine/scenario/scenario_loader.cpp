@@ -3,6 +3,7 @@
 #include <fnmatch.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -156,6 +157,7 @@ class Loader {
     }
     model = applyRobotDescription(description, std::move(model));
     s.robot_description = description.path;
+    s.joint_groups = description.joint_groups;
     s.world.left_sole_frame = description.feet[0].frame;
     s.world.right_sole_frame = description.feet[1].frame;
     s.world.left_hand_frame = description.left_hand_frame;
@@ -521,7 +523,7 @@ class Loader {
     for (const auto& [key, value] : c.entries()) {
       if (key == "type") continue;
       const control::ParamSpec& spec = *control::findParam(specs, key);
-      def.params[key] = parseParam(spec, value, *s.model);
+      def.params[key] = parseParam(spec, value, s);
     }
     try {
       control::validateParams(specs, def.params, nj);
@@ -533,17 +535,18 @@ class Loader {
   // a scalar (broadcast), a full list, or for per-joint values a map of joint names or
   // glob patterns ("*_knee") to values, applied in file order
   static Eigen::VectorXd parseParam(const control::ParamSpec& spec, const YamlNode& node,
-                                    const control::Model& model) {
+                                    const Scenario& s) {
     Eigen::VectorXd out =
-        Eigen::VectorXd::Constant(control::paramSize(spec, model.nj), spec.default_value);
-    parseParamInto(spec, node, model, out);
+        Eigen::VectorXd::Constant(control::paramSize(spec, s.model->nj), spec.default_value);
+    parseParamInto(spec, node, s, out);
     return out;
   }
 
   // `out` holds the values before this node (defaults, or the value in force); map entries
-  // change only the joints they match
+  // change only the joints they match: a glob, or "@group" for a joint group of robot.yaml
   static void parseParamInto(const control::ParamSpec& spec, const YamlNode& node,
-                             const control::Model& model, Eigen::VectorXd& out) {
+                             const Scenario& s, Eigen::VectorXd& out) {
+    const control::Model& model = *s.model;
     const int n = control::paramSize(spec, model.nj);
     if (!spec.choices.empty()) {
       const std::string name = node.asString();
@@ -570,11 +573,25 @@ class Loader {
         const double x = value.asDouble();
         // each entry on its own: a later glob must not hide an earlier entry's bad value
         checkParamValue(spec, x, value);
+        std::vector<std::string> globs{pattern};
+        if (!pattern.empty() && pattern[0] == '@') {
+          const auto group = std::find_if(s.joint_groups.begin(), s.joint_groups.end(),
+                                          [&](const auto& g) { return "@" + g.first == pattern; });
+          if (group == s.joint_groups.end()) {
+            std::string names;
+            for (const auto& g : s.joint_groups) names += (names.empty() ? "" : ", ") + g.first;
+            value.fail("the robot has no joint group '" + pattern.substr(1) + "' (" +
+                       (names.empty() ? std::string("no joint_groups in its robot.yaml") : "have: " + names) + ")");
+          }
+          globs = group->second;
+        }
         bool matched = false;
-        for (int j = 0; j < model.nj; ++j) {
-          if (fnmatch(pattern.c_str(), model.joint_names[j].c_str(), 0) == 0) {
-            out[j] = x;
-            matched = true;
+        for (const std::string& glob : globs) {
+          for (int j = 0; j < model.nj; ++j) {
+            if (fnmatch(glob.c_str(), model.joint_names[j].c_str(), 0) == 0) {
+              out[j] = x;
+              matched = true;
+            }
           }
         }
         if (!matched) value.fail("'" + pattern + "' matches no joint of the robot");
@@ -636,7 +653,7 @@ class Loader {
         if (a.has(key)) {
           const auto specs = control::actuationParamSpecs(control::loopChoice(actuation),
                                                           control::sensingChoice(actuation));
-          parseParamInto(*control::findParam(specs, key), a.child(key), *s.model, start[key]);
+          parseParamInto(*control::findParam(specs, key), a.child(key), s, start[key]);
         }
       }
       // a new choice brings its defaults, as at load and in the GUI's panel: `sensing: robot`
@@ -662,7 +679,7 @@ class Loader {
     for (const control::ParamSpec& spec : specs) allowed.push_back(spec.key);
     node.expectMap(allowed);
     for (const auto& [key, value] : node.entries()) {
-      parseParamInto(*control::findParam(specs, key), value, *s.model, values[key]);
+      parseParamInto(*control::findParam(specs, key), value, s, values[key]);
     }
     try {
       control::validateParams(specs, values, s.model->nj);
@@ -693,7 +710,7 @@ class Loader {
     auto choiceOf = [&](const char* key, const std::vector<control::ParamSpec>& specs) {
       Eigen::VectorXd v = Eigen::VectorXd::Zero(1);
       if (node != nullptr && node->has(key)) {
-        parseParamInto(*control::findParam(specs, key), node->child(key), *s.model, v);
+        parseParamInto(*control::findParam(specs, key), node->child(key), s, v);
       }
       return static_cast<int>(v[0]);
     };
@@ -708,7 +725,7 @@ class Loader {
       for (const control::ParamSpec& spec : specs) allowed.push_back(spec.key);
       node->expectMap(allowed);
       for (const auto& [key, value] : node->entries()) {
-        parseParamInto(*control::findParam(specs, key), value, *s.model, a.params[key]);
+        parseParamInto(*control::findParam(specs, key), value, s, a.params[key]);
       }
     }
     try {

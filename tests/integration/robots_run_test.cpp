@@ -33,6 +33,21 @@ TEST(RobotsRun, Jvrc1StandsTenSecondsUnderPdPosture) {
   EXPECT_LT(loop.maxSoleSlide()[1], 1e-3);
 }
 
+TEST(RobotsRun, Jvrc1StandsTenSecondsUnderLqrMomentum) {
+  const std::string path = sourcePath("scenarios/jvrc1_stand.yaml");
+  YAML::Node tree = YAML::LoadFile(path);
+  tree["controller"] = YAML::Load("{type: lqr_momentum}");
+  const engine::Scenario s = engine::loadScenarioTree(tree, path);
+  ASSERT_DOUBLE_EQ(s.duration, 10.0);
+  SimLoop loop(s);
+  const RunResult r = run(loop);
+  EXPECT_EQ(r.status, RunStatus::Completed);
+  EXPECT_FALSE(r.fell);
+  EXPECT_LT(r.max_com_deviation, 1e-3);
+  EXPECT_LT(loop.maxSoleSlide()[0], 1e-3);
+  EXPECT_LT(loop.maxSoleSlide()[1], 1e-3);
+}
+
 TEST(RobotsRun, Jvrc1RecoversChestPushesUnderLqrMomentum) {
   const engine::Scenario s = engine::loadScenario(sourcePath("scenarios/jvrc1_lqr_push.yaml"));
   ASSERT_EQ(s.pushes.size(), 2u);

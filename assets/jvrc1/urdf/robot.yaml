@@ -16,3 +16,8 @@ hands:
   left: {frame: l_wrist}
   right: {frame: r_wrist}
 trunk: WAIST_R_S
+joint_groups:                # "@legs" in a per-joint parameter map sets all of them
+  legs: ["*_HIP_*", "*_KNEE", "*_ANKLE_*"]
+  torso: ["WAIST_*"]
+  head: ["NECK_*"]
+  arms: ["*_SHOULDER_*", "*_ELBOW_*", "*_WRIST_*"]

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -56,6 +57,8 @@ TEST(RobotDescription, OurHumanoidsFileSpellsOutTheDefaults) {
   EXPECT_EQ(d.trunk_frame, defaults.trunk_frame);
   EXPECT_EQ(d.postures, sourcePath("assets/humanoid/postures.yaml"));
   EXPECT_TRUE(d.locked_joints.empty());
+  ASSERT_EQ(d.joint_groups.size(), 3u);
+  EXPECT_EQ(d.joint_groups[0].first, "legs");
 }
 
 TEST(RobotDescription, SoleFramesComeFromTheDescription) {
@@ -132,6 +135,57 @@ TEST(RobotDescription, MakesASoleFrameAndItsBoxOnALink) {
   // its bottom face is the sole: the box centre 1 cm above the frame
   const Eigen::Vector3d centre_F = made.X_BF.inverse() * box.X_BG.translation();
   EXPECT_LT((centre_F - Eigen::Vector3d(0, 0, 0.01)).norm(), 1e-12);
+}
+
+// JVRC-1's URDF alone (no robot.yaml beside it): its package://jvrc_description meshes are
+// found through ROS_PACKAGE_PATH (assets/ holds jvrc1/, whose package.xml names the
+// package), and without it the error names both places it looked
+TEST(RobotDescription, PackageUrisResolveThroughRosPackagePathOrNameBothLists) {
+  TempDir dir;
+  const std::string urdf = dir.write("jvrc1.urdf", readText(sourcePath("assets/jvrc1/urdf/jvrc1.urdf")));
+  const RobotDescription none = loadRobotDescription(urdf);
+  ASSERT_TRUE(none.path.empty());
+  const char* saved = std::getenv("ROS_PACKAGE_PATH");
+  const std::string previous = saved != nullptr ? saved : "";
+  ::setenv("ROS_PACKAGE_PATH", ("/nonexistent:" + sourcePath("assets")).c_str(), 1);
+  const control::Model m = control::parseUrdfFile(urdf, urdfOptions(none));
+  ASSERT_FALSE(m.visuals.empty());
+  EXPECT_EQ(m.visuals[0].shape.mesh_path.rfind(sourcePath("assets/jvrc1/meshes/"), 0), 0u) << m.visuals[0].shape.mesh_path;
+  ::unsetenv("ROS_PACKAGE_PATH");
+  std::string msg;
+  try {
+    control::parseUrdfFile(urdf, urdfOptions(none));
+  } catch (const control::UrdfError& e) {
+    msg = e.what();
+  }
+  if (saved != nullptr) ::setenv("ROS_PACKAGE_PATH", previous.c_str(), 1);
+  EXPECT_NE(msg.find("package 'jvrc_description' is not in the robot description's package_paths"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("ROS_PACKAGE_PATH (empty or unset)"), std::string::npos) << msg;
+}
+
+// issue 17 item 1: joint groups name the robot's joints for parameter maps
+TEST(RobotDescription, JointGroupsSetPerJointParameters) {
+  TempDir dir;
+  const std::string urdf = bipedCopy(dir,
+      "postures: postures.yaml\nfeet:\n  left: {frame: left_sole}\n  right: {frame: right_sole}\n"
+      "joint_groups:\n  knees: [\"*_knee\"]\n  hips: [\"*_hip_*\"]\n");
+  const std::string yaml = dir.write("s.yaml", "robot:\n  urdf: " + urdf +
+                                                   "\ncontroller:\n  type: pd_posture\n  kp: {\"*\": 100, \"@knees\": 700, \"@hips\": 400}\n");
+  const Scenario s = loadScenario(yaml);
+  const Eigen::VectorXd& kp = s.controller.params.at("kp");
+  for (int j = 0; j < s.model->nj; ++j) {
+    const std::string& name = s.model->joint_names[j];
+    const double want = name.find("knee") != std::string::npos ? 700.0 : name.find("hip") != std::string::npos ? 400.0 : 100.0;
+    EXPECT_EQ(kp[j], want) << name;
+  }
+  dir.write("s.yaml", "robot:\n  urdf: " + urdf + "\ncontroller:\n  type: pd_posture\n  kp: {\"@legs\": 700}\n");
+  std::string msg = errorOf(yaml);
+  EXPECT_NE(msg.find("s.yaml:5:17: controller.kp.@legs: the robot has no joint group 'legs' (have: knees, hips)"),
+            std::string::npos) << msg;
+  dir.write("biped/robot.yaml", "feet:\n  left: {frame: left_sole}\n  right: {frame: right_sole}\n"
+                                "joint_groups:\n  toes: [\"*_toe\"]\n");
+  msg = errorOf(yaml);
+  EXPECT_NE(msg.find("robot.yaml:5:10: joint_groups.toes[0]: matches no joint of the robot"), std::string::npos) << msg;
 }
 
 TEST(RobotDescription, MissingPosturesFileSaysWhatItIsAndWhatItHolds) {
