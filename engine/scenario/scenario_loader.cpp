@@ -20,6 +20,7 @@
 #include "engine/scenario/gait_section.hpp"
 #include "engine/scenario/posture_file.hpp"
 #include "engine/scenario/push_csv.hpp"
+#include "engine/scenario/robot_description.hpp"
 #include "engine/scenario/urdf_input.hpp"
 #include "engine/scenario/yaml_reader.hpp"
 #include "engine/world/random_pushes.hpp"
@@ -151,14 +152,24 @@ class Loader {
   void loadRobot(const YamlNode& robot, Scenario& s) {
     robot.expectMap({"urdf", "postures", "posture", "joints", "base_position", "payloads"});
     s.urdf_path = resolve(robot.child("urdf"));
+    // robot.yaml beside the URDF: package paths, locked joints, frames, postures file
+    const RobotDescription description = loadRobotDescription(s.urdf_path);
     control::Model model;
     try {
-      model = loadUrdfInput(s.urdf_path);
+      model = loadUrdfInput(s.urdf_path, urdfOptions(description));
     } catch (const control::UrdfError& e) {
       throw ScenarioError(robot.child("urdf").where() + ": robot.urdf: " + e.what());
     } catch (const ScenarioError& e) {
       throw ScenarioError(robot.child("urdf").where() + ": robot.urdf: " + e.what());
     }
+    model = applyRobotDescription(description, std::move(model));
+    s.robot_description = description.path;
+    s.joint_groups = description.joint_groups;
+    s.world.left_sole_frame = description.feet[0].frame;
+    s.world.right_sole_frame = description.feet[1].frame;
+    s.world.left_hand_frame = description.left_hand_frame;
+    s.world.right_hand_frame = description.right_hand_frame;
+    s.world.trunk_frame = description.trunk_frame;
     if (robot.has("payloads")) {
       for (const YamlNode& p : robot.child("payloads").items()) {
         p.expectMap({"link", "mass", "position"});
@@ -176,20 +187,20 @@ class Loader {
     }
     s.model = std::make_shared<const control::Model>(std::move(model));
     hash_.addFile(s.urdf_path);
+    if (!description.path.empty()) hash_.addFile(description.path);
     for (const control::Geometry& g : s.model->visuals) {
       if (g.shape.type == control::Shape::Type::Mesh) hash_.addFile(g.shape.mesh_path);
     }
     const std::string postures =
-        robot.has("postures")
-            ? resolve(robot.child("postures"))
-            : (fs::path(s.urdf_path).parent_path() / "postures.yaml").string();
+        robot.has("postures") ? resolve(robot.child("postures")) : description.postures;
     s.posture_name = robot.getString("posture", "stand");
     // the default file is an assumption of ours: say so, and what it must hold
-    if (!robot.has("postures") && !fs::exists(postures)) {
+    if (!robot.has("postures") && !description.postures_given && !fs::exists(postures)) {
       robot.child("urdf").fail("the robot has no postures file: robot.postures is not set and its default, '" +
                                postures + "' (postures.yaml beside the URDF), does not exist; give robot.postures, "
                                "a YAML map 'postures:' of named postures, each with support, base_position, "
-                               "base_orientation [w, x, y, z] and joints (assets/humanoid/postures.yaml is one)");
+                               "base_orientation [w, x, y, z] and joints (assets/humanoid/postures.yaml is one), "
+                               "or name it in robot.yaml beside the URDF (postures: <file>)");
     }
     const Posture posture = loadPosture(postures, s.posture_name, *s.model);
     hash_.addFile(postures);
@@ -586,7 +597,7 @@ class Loader {
     for (const auto& [key, value] : c.entries()) {
       if (key == "type") continue;
       const control::ParamSpec& spec = *control::findParam(specs, key);
-      def.params[key] = parseParam(spec, value, *s.model);
+      def.params[key] = parseParam(spec, value, s);
     }
     try {
       control::validateParams(specs, def.params, nj);
@@ -598,17 +609,18 @@ class Loader {
   // a scalar (broadcast), a full list, or for per-joint values a map of joint names or
   // glob patterns ("*_knee") to values, applied in file order
   static Eigen::VectorXd parseParam(const control::ParamSpec& spec, const YamlNode& node,
-                                    const control::Model& model) {
+                                    const Scenario& s) {
     Eigen::VectorXd out =
-        Eigen::VectorXd::Constant(control::paramSize(spec, model.nj), spec.default_value);
-    parseParamInto(spec, node, model, out);
+        Eigen::VectorXd::Constant(control::paramSize(spec, s.model->nj), spec.default_value);
+    parseParamInto(spec, node, s, out);
     return out;
   }
 
   // `out` holds the values before this node (defaults, or the value in force); map entries
-  // change only the joints they match
+  // change only the joints they match: a glob, or "@group" for a joint group of robot.yaml
   static void parseParamInto(const control::ParamSpec& spec, const YamlNode& node,
-                             const control::Model& model, Eigen::VectorXd& out) {
+                             const Scenario& s, Eigen::VectorXd& out) {
+    const control::Model& model = *s.model;
     const int n = control::paramSize(spec, model.nj);
     if (!spec.choices.empty()) {
       const std::string name = node.asString();
@@ -635,11 +647,25 @@ class Loader {
         const double x = value.asDouble();
         // each entry on its own: a later glob must not hide an earlier entry's bad value
         checkParamValue(spec, x, value);
+        std::vector<std::string> globs{pattern};
+        if (!pattern.empty() && pattern[0] == '@') {
+          const auto group = std::find_if(s.joint_groups.begin(), s.joint_groups.end(),
+                                          [&](const auto& g) { return "@" + g.first == pattern; });
+          if (group == s.joint_groups.end()) {
+            std::string names;
+            for (const auto& g : s.joint_groups) names += (names.empty() ? "" : ", ") + g.first;
+            value.fail("the robot has no joint group '" + pattern.substr(1) + "' (" +
+                       (names.empty() ? std::string("no joint_groups in its robot.yaml") : "have: " + names) + ")");
+          }
+          globs = group->second;
+        }
         bool matched = false;
-        for (int j = 0; j < model.nj; ++j) {
-          if (fnmatch(pattern.c_str(), model.joint_names[j].c_str(), 0) == 0) {
-            out[j] = x;
-            matched = true;
+        for (const std::string& glob : globs) {
+          for (int j = 0; j < model.nj; ++j) {
+            if (fnmatch(glob.c_str(), model.joint_names[j].c_str(), 0) == 0) {
+              out[j] = x;
+              matched = true;
+            }
           }
         }
         if (!matched) value.fail("'" + pattern + "' matches no joint of the robot");
@@ -701,7 +727,7 @@ class Loader {
         if (a.has(key)) {
           const auto specs = control::actuationParamSpecs(control::loopChoice(actuation),
                                                           control::sensingChoice(actuation));
-          parseParamInto(*control::findParam(specs, key), a.child(key), *s.model, start[key]);
+          parseParamInto(*control::findParam(specs, key), a.child(key), s, start[key]);
         }
       }
       // a new choice brings its defaults, as at load and in the GUI's panel: `sensing: robot`
@@ -727,7 +753,7 @@ class Loader {
     for (const control::ParamSpec& spec : specs) allowed.push_back(spec.key);
     node.expectMap(allowed);
     for (const auto& [key, value] : node.entries()) {
-      parseParamInto(*control::findParam(specs, key), value, *s.model, values[key]);
+      parseParamInto(*control::findParam(specs, key), value, s, values[key]);
     }
     try {
       control::validateParams(specs, values, s.model->nj);
@@ -758,7 +784,7 @@ class Loader {
     auto choiceOf = [&](const char* key, const std::vector<control::ParamSpec>& specs) {
       Eigen::VectorXd v = Eigen::VectorXd::Zero(1);
       if (node != nullptr && node->has(key)) {
-        parseParamInto(*control::findParam(specs, key), node->child(key), *s.model, v);
+        parseParamInto(*control::findParam(specs, key), node->child(key), s, v);
       }
       return static_cast<int>(v[0]);
     };
@@ -773,7 +799,7 @@ class Loader {
       for (const control::ParamSpec& spec : specs) allowed.push_back(spec.key);
       node->expectMap(allowed);
       for (const auto& [key, value] : node->entries()) {
-        parseParamInto(*control::findParam(specs, key), value, *s.model, a.params[key]);
+        parseParamInto(*control::findParam(specs, key), value, s, a.params[key]);
       }
     }
     try {

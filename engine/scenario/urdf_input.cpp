@@ -8,14 +8,14 @@
 
 namespace pushsim::engine {
 
-control::Model parseUrdfInput(std::string_view xml, const std::string& path) {
+control::Model parseUrdfInput(std::string_view xml, const std::string& path, const control::UrdfOptions& options) {
   checkXmlDepth(xml, path);
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return control::parseUrdfString(xml, path, dir.empty() ? "." : dir);
+  return control::parseUrdfString(xml, path, dir.empty() ? "." : dir, options);
 }
 
-control::Model loadUrdfInput(const std::string& path) {
-  return parseUrdfInput(readInputFile(path, "URDF file"), path);
+control::Model loadUrdfInput(const std::string& path, const control::UrdfOptions& options) {
+  return parseUrdfInput(readInputFile(path, "URDF file"), path, options);
 }
 
 }  // namespace pushsim::engine

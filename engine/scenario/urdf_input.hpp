@@ -6,15 +6,17 @@
 #include <string_view>
 
 #include "control/model/model.hpp"
+#include "control/model/urdf_parser.hpp"
 
 namespace pushsim::engine {
 
-/// Meshes resolve against the folder of `path`, which names the text in messages.
+/// Meshes resolve against the folder of `path`, which names the text in messages; `options`
+/// are the robot description's (package paths, locked joints: robot_description.hpp).
 /// @throws ScenarioError (nested too deeply) or control::UrdfError (anything else).
-control::Model parseUrdfInput(std::string_view xml, const std::string& path);
+control::Model parseUrdfInput(std::string_view xml, const std::string& path, const control::UrdfOptions& options = {});
 
 /// @throws ScenarioError (not a readable regular file of a sane size, nested too deeply) or
 ///   control::UrdfError.
-control::Model loadUrdfInput(const std::string& path);
+control::Model loadUrdfInput(const std::string& path, const control::UrdfOptions& options = {});
 
 }  // namespace pushsim::engine
