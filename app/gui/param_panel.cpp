@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "app/gui/imgui_util.hpp"
+#include "app/gui/number_format.hpp"
 #include "control/actuator/actuation_params.hpp"
 
 namespace pushsim::app {
@@ -41,8 +42,16 @@ void setParamEverywhere(const std::vector<control::ParamSpec>& specs, control::P
                         const std::string& key, double value) {
   const control::ParamSpec* spec = control::findParam(specs, key);
   if (spec == nullptr) throw std::invalid_argument("no parameter '" + key + "'");
-  Eigen::VectorXd& v = values.at(key);
-  v.setConstant(std::clamp(value, spec->min, spec->max));
+  // refused, not clamped: `param R -5` once became 1e-9 without a word, and the robot jittered
+  if (!(std::isfinite(value) && value >= spec->min && value <= spec->max)) {
+    throw std::invalid_argument("parameter '" + key + "' must be in [" + formatNumber(spec->min, 6) + ", " +
+                                formatNumber(spec->max, 6) + "]" + (spec->unit.empty() || spec->unit == "-" ? "" : " " + spec->unit) +
+                                ", got " + formatNumber(value, 6));
+  }
+  if (spec->integer && value != std::round(value)) {
+    throw std::invalid_argument("parameter '" + key + "' takes a whole number, got " + formatNumber(value, 6));
+  }
+  values.at(key).setConstant(value);
 }
 
 bool paramPanel(const char* id, const std::vector<control::ParamSpec>& specs,

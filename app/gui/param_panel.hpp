@@ -20,8 +20,9 @@ bool paramPanel(const char* id, const std::vector<control::ParamSpec>& specs,
 /// magnitude, or of the range for values near 0.
 float dragSpeed(double value, double min, double max);
 
-/// Sets every entry of parameter `key` to `value`, clamped to the spec's bounds.
-/// @throws std::invalid_argument if no spec has that key.
+/// Sets every entry of parameter `key` to `value` (a script's `param KEY VALUE`).
+/// @throws std::invalid_argument, changing nothing, if no spec has that key, or the value is not
+///   finite, outside the spec's bounds (the message gives them) or not whole for an integer spec.
 void setParamEverywhere(const std::vector<control::ParamSpec>& specs, control::ParamValues& values,
                         const std::string& key, double value);
 

@@ -47,7 +47,14 @@ void ScriptRunner::beforeNewFrame(ImGuiIO& io, double sim_time, bool clock_stopp
     const ScriptCommand& c = commands_[next_];
     if (c.t > sim_time + 1e-9 && !clock_stopped) return;
     ++next_;
-    start(c, io, host);
+    try {
+      start(c, io, host);
+    } catch (const std::invalid_argument& e) {
+      // a value the app refuses (a parameter out of its range): the script's line says which
+      const std::string what = e.what();
+      if (what.rfind(file_ + ":", 0) == 0) throw;
+      throw std::invalid_argument(file_ + ":" + std::to_string(c.line) + ": " + c.name + ": " + what);
+    }
   }
 }
 
