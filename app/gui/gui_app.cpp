@@ -329,7 +329,8 @@ class GuiApp final : public GuiActions, public ScriptHost {
     if (script_) {
       try {
         // a session that has ended (a fall, the scenario's end) never reaches later times
-        script_->beforeNewFrame(io, st_.snapshot->t, st_.snapshot->status != RunStatus::Running, *this);
+        script_->beforeNewFrame(io, st_.snapshot->t, st_.snapshot->status != RunStatus::Running, *this,
+                                st_.snapshot->generation);
       } catch (const std::exception& e) {
         std::cerr << "pushsim-gui: script: " << e.what() << "\n";
         exit_code_ = 2;

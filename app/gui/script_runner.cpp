@@ -32,7 +32,14 @@ int ScriptRunner::keyCode(const std::string& name) {
   return -1;
 }
 
-void ScriptRunner::beforeNewFrame(ImGuiIO& io, double sim_time, bool clock_stopped, ScriptHost& host) {
+void ScriptRunner::beforeNewFrame(ImGuiIO& io, double sim_time, bool clock_stopped, ScriptHost& host,
+                                  std::uint64_t generation) {
+  // a new session (Reset, Open) restarts the simulation's time, not the script's
+  if (seen_generation_ && generation != generation_) offset_ += last_sim_time_;
+  generation_ = generation;
+  seen_generation_ = true;
+  last_sim_time_ = sim_time;
+  const double script_time = offset_ + sim_time;
   if (owns_mouse_) {
     // the real cursor (e.g. Xvfb's, parked mid-screen) does not move the scripted one
     io.MousePos = mouse_;
@@ -45,7 +52,7 @@ void ScriptRunner::beforeNewFrame(ImGuiIO& io, double sim_time, bool clock_stopp
   // commands that take no frame run back to back; the first one that does ends the frame
   while (next_ < commands_.size() && phase_ == 0) {
     const ScriptCommand& c = commands_[next_];
-    if (c.t > sim_time + 1e-9 && !clock_stopped) return;
+    if (c.t > script_time + 1e-9 && !clock_stopped) return;
     ++next_;
     try {
       start(c, io, host);

@@ -4,6 +4,7 @@
 // take the same path as real input; the other commands call the app through ScriptHost.
 #include <imgui.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -41,8 +42,14 @@ class ScriptRunner {
   /// Call after the platform backend's NewFrame and before ImGui::NewFrame(). `clock_stopped`:
   /// the simulation has ended (it stops a second after a fall, or at the scenario's end) and
   /// its time will not reach the commands still to come, which then run in order at once.
+  /// `generation` is the session's (SimSnapshot::generation): when it changes (Reset, Open),
+  /// the simulation's time starts again at 0 and the script's clock goes on from where it was,
+  /// so script times count simulated time across sessions and never go backwards.
   /// @throws std::invalid_argument naming the script line on a bad argument.
-  void beforeNewFrame(ImGuiIO& io, double sim_time, bool clock_stopped, ScriptHost& host);
+  void beforeNewFrame(ImGuiIO& io, double sim_time, bool clock_stopped, ScriptHost& host,
+                      std::uint64_t generation = 0);
+  /// The script's clock: the simulated time of the sessions before this one plus this one's [s].
+  double clock() const { return offset_ + last_sim_time_; }
   /// Call once the frame is drawn, before it is shown.
   void afterRender(ScriptHost& host);
   bool done() const { return next_ >= commands_.size() && phase_ == 0; }
@@ -70,6 +77,10 @@ class ScriptRunner {
   ImVec2 mouse_;
   bool idle_wait_ = false;
   int idle_frames_ = 0;
+  std::uint64_t generation_ = 0;
+  bool seen_generation_ = false;
+  double offset_ = 0.0;         // the simulated time of the sessions before this one [s]
+  double last_sim_time_ = 0.0;  // this session's time at the last frame [s]
 };
 
 }  // namespace pushsim::app

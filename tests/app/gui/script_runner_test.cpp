@@ -1,0 +1,58 @@
+// The scripted input's clock: a command runs once the script's time reaches it, and a Reset or
+// Open (a new session generation, whose simulated time starts at 0 again) does not turn the
+// script's clock back, so commands after a reset still come.
+#include "app/gui/script_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "tests/app/gui/headless_imgui.hpp"
+
+namespace pushsim::app {
+namespace {
+
+// records the speeds and resets asked for; the rest does nothing
+struct Host : ScriptHost {
+  std::vector<double> speeds;
+  int resets = 0;
+  void scriptPlay(bool) override {}
+  void scriptReset() override { ++resets; }
+  void scriptStep(int) override {}
+  void scriptSpeed(double s) override { speeds.push_back(s); }
+  void scriptParam(const std::string&, double) override {}
+  void scriptOverlay(const std::string&, bool) override {}
+  void scriptCamera(const std::string&) override {}
+  void scriptJoint(const std::string&) override {}
+  void scriptGait(const std::string&, const std::string&) override {}
+  void scriptWalk(const std::string&) override {}
+  void scriptOpen(const std::string&) override {}
+  void scriptSaveSession(const std::string&) override {}
+  void scriptSaveParams(const std::string&) override {}
+  void scriptScreenshot(const std::string&) override {}
+  void scriptQuit() override {}
+  bool scriptIdle() const override { return true; }
+};
+
+TEST(ScriptRunner, TheScriptsClockGoesOnAcrossAReset) {
+  testing::HeadlessImGui imgui(1280, 720);
+  ImGuiIO& io = ImGui::GetIO();
+  ScriptRunner runner(parseGuiScript("0.2 speed 2\n0.3 reset\n0.45 speed 3\n", "s.txt"), "s.txt");
+  Host host;
+  runner.beforeNewFrame(io, 0.1, false, host, 1);
+  EXPECT_TRUE(host.speeds.empty());
+  runner.beforeNewFrame(io, 0.3, false, host, 1);
+  EXPECT_EQ(host.speeds, std::vector<double>({2.0}));
+  EXPECT_EQ(host.resets, 1);
+  // the new session starts at 0 s: the script's clock is 0.3 s + its time
+  runner.beforeNewFrame(io, 0.0, false, host, 2);
+  EXPECT_DOUBLE_EQ(runner.clock(), 0.3);
+  runner.beforeNewFrame(io, 0.1, false, host, 2);
+  EXPECT_EQ(host.speeds.size(), 1u);
+  runner.beforeNewFrame(io, 0.16, false, host, 2);
+  EXPECT_EQ(host.speeds, std::vector<double>({2.0, 3.0}));
+  EXPECT_TRUE(runner.done());
+}
+
+}  // namespace
+}  // namespace pushsim::app
