@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "app/runner/interrupt.hpp"
 #include "app/runner/max_push_search.hpp"
 #include "engine/log/atomic_file.hpp"
 #include "engine/log/csv_writer.hpp"
@@ -75,6 +76,8 @@ void runMaxPushCommand(const MaxPushArgs& args) {
   if (!args.trials_out.empty()) engine::prepareOutputFile(args.trials_out, "--trials");
   MaxPushDef def = args.def;
   def.point_L = Eigen::Vector3d(args.point[0], args.point[1], args.point[2]);
+  installInterruptHandlers();
+  def.stop_on_interrupt = true;
   const std::string controller = def.controller.empty() ? scenario.controller.type : def.controller;
   if (!args.quiet) {
     std::printf("maxpush: %s, controller %s, %.3g s constant push on %s (%.3g, %.3g, %.3g) m at t = %.3g s;\n",
@@ -99,6 +102,14 @@ void runMaxPushCommand(const MaxPushArgs& args) {
   for (const Eigen::Vector3d& dir : dirs) {
     def.direction_W = dir;
     const MaxPushResult r = findMaxPush(scenario, def);
+    if (r.interrupt_signal != 0) {
+      // the directions searched to the end are written; this one's bracket is not final
+      if (!args.out.empty()) engine::writeFileAtomic(args.out, csv);
+      if (!args.trials_out.empty()) engine::writeFileAtomic(args.trials_out, trials_csv);
+      std::fprintf(stderr, "pushsim maxpush: interrupted by signal %d in direction %s; %s holds the directions done\n",
+                   r.interrupt_signal, directionName(dir), args.out.empty() ? "no --out file" : args.out.c_str());
+      throw CLI::RuntimeError(interruptExitCode(r.interrupt_signal));
+    }
     const double ratio = r.capture_point_bound > 0.0 ? r.recovered / r.capture_point_bound : 0.0;
     const char* name = directionName(dir);
     if (!args.quiet) {

@@ -1,5 +1,7 @@
 #include "app/runner/max_push_search.hpp"
 
+#include "app/runner/interrupt.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -74,6 +76,11 @@ std::vector<PushTrial> runTrials(const engine::Scenario& base, const MaxPushDef&
   std::vector<std::exception_ptr> errors(impulses.size());
   auto work = [&] {
     for (std::size_t i = next++; i < impulses.size(); i = next++) {
+      if (def.stop_on_interrupt && interruptSignal() != 0) {
+        out[i].impulse = impulses[i];
+        out[i].interrupted = true;
+        continue;
+      }
       try {
         out[i] = runPushTrial(base, def, impulses[i]);
       } catch (...) {
@@ -133,11 +140,17 @@ engine::Scenario pushTrialScenario(const engine::Scenario& base, const MaxPushDe
 
 PushTrial runPushTrial(const engine::Scenario& base, const MaxPushDef& def, double impulse) {
   SimLoop loop(pushTrialScenario(base, def, impulse));
-  const RunResult r = runHeadless(loop, RunOptions{});
+  RunOptions options;
+  options.stop_on_interrupt = def.stop_on_interrupt;
+  const RunResult r = runHeadless(loop, options);
   // bad input in the scenario, not a push the robot failed to recover from
   if (r.status == RunStatus::EventFailed) throw std::invalid_argument(base.path + ": " + loop.eventFailure());
   PushTrial t;
   t.impulse = impulse;
+  if (r.status == RunStatus::Interrupted) {
+    t.interrupted = true;
+    return t;
+  }
   t.fell = r.fell || r.status == RunStatus::NumericalFailure;
   t.fall_time = r.fall_time;
   t.final_com_deviation = r.final_com_deviation;
@@ -207,7 +220,10 @@ MaxPushResult findMaxPush(const engine::Scenario& scenario, const MaxPushDef& de
   bool zero_failed = false;
   while (true) {
     const std::vector<PushTrial> round = runTrials(scenario, def, impulses, threads);
-    out.trials.insert(out.trials.end(), round.begin(), round.end());
+    for (const PushTrial& t : round) {
+      if (!t.interrupted) out.trials.push_back(t);
+    }
+    if (def.stop_on_interrupt && interruptSignal() != 0) out.interrupt_signal = interruptSignal();
     // the bracket: the smallest failure, and the largest success below it
     std::vector<PushTrial> all = out.trials;
     std::sort(all.begin(), all.end(),
@@ -226,7 +242,7 @@ MaxPushResult findMaxPush(const engine::Scenario& scenario, const MaxPushDef& de
       if (t.recovered && t.impulse < hi) lo = std::max(lo, t.impulse);
     }
     zero_failed = out.bracketed && hi == 0.0;
-    if (zero_failed || !out.bracketed || hi - lo <= def.tolerance) break;
+    if (out.interrupt_signal != 0 || zero_failed || !out.bracketed || hi - lo <= def.tolerance) break;
     impulses.clear();
     for (int k = 1; k <= threads; ++k) impulses.push_back(lo + (hi - lo) * k / (threads + 1));
   }

@@ -40,6 +40,9 @@ struct MaxPushDef {
                                 // need not be monotonic, and a coarse first round can step over
                                 // a failure below a lucky success: scan finer to rule that out
   std::string controller;       // empty: the scenario's; else this type (params carried over by key)
+  // SIGINT/SIGTERM/SIGHUP (interrupt.hpp) stop the search: the trials in flight stop at their
+  // next tick and are dropped, no new one starts, and the result says so (the maxpush command)
+  bool stop_on_interrupt = false;
 };
 
 struct PushTrial {
@@ -49,6 +52,7 @@ struct PushTrial {
   double fall_time = 0.0;   // [s]
   double final_com_deviation = 0.0;  // [m]
   double max_com_deviation = 0.0;    // [m]
+  bool interrupted = false; // stopped by a signal: no outcome (dropped from MaxPushResult::trials)
 };
 
 struct MaxPushResult {
@@ -58,6 +62,8 @@ struct MaxPushResult {
   double capture_point_bound = 0.0;  // m omega d [N s]
   double support_distance = 0.0;     // d [m]
   std::vector<PushTrial> trials;     // every trial, in the order run
+  int interrupt_signal = 0;  // stop_on_interrupt: the signal that stopped the search; the
+                             // bracket is then that of the trials finished, not final
 };
 
 /// The scenario of one trial: pushes replaced, duration, no logs, stop right after a fall.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -482,6 +483,33 @@ TEST(Cli, ASignalEndsTheRunWithItsOutputsAndTheShellsExitCode) {
       EXPECT_GT(duration, 0.1);
     }
   }
+}
+
+// maxpush interrupted: the trials in flight stop, the directions finished are written (none
+// here: each trial lasts 600 s), and it exits as a shell does, promptly
+TEST(Cli, ASignalEndsAMaxpushSearchWithTheDirectionsDone) {
+  TempDir dir;
+  const std::string yaml = dir.write("long.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                                                      "\n  posture: stand\nduration: 1.0\ncontroller:\n  type: lqr_momentum\n");
+  const std::filesystem::path out = dir.path() / "maxpush.csv";
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string cmd = "timeout --preserve-status -s INT 3 " + std::string(PUSHSIM_BINARY) + " maxpush " + yaml +
+                          " --dir all --settle 600 --out " + out.string() + " -q 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << output;
+  EXPECT_NE(output.find("interrupted by signal 2 in direction +x"), std::string::npos) << output;
+  const std::string csv = readFile(out);
+  EXPECT_EQ(csv.rfind("scenario,controller,direction,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1) << csv;  // the header alone
+  EXPECT_LT(seconds, 60.0) << "the 600 s trials did not stop";
 }
 
 }  // namespace
