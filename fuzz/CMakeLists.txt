@@ -8,7 +8,8 @@ set(fuzz_sources_scenario ${fuzz_yaml}
   ${src}/engine/scenario/push_csv.cpp ${src}/engine/scenario/posture_file.cpp
   ${src}/engine/scenario/gait_section.cpp ${src}/engine/scenario/file_digests.cpp
   ${src}/engine/scenario/scenario_loader.cpp ${src}/engine/scenario/xml_depth.cpp
-  ${src}/engine/scenario/urdf_input.cpp ${src}/engine/world/random_pushes.cpp)
+  ${src}/engine/scenario/urdf_input.cpp ${src}/engine/world/push.cpp
+  ${src}/engine/world/random_pushes.cpp)
 set(fuzz_sources_urdf
   ${src}/engine/scenario/urdf_input.cpp ${src}/engine/scenario/xml_depth.cpp
   ${src}/engine/scenario/input_file.cpp ${src}/control/model/urdf_parser.cpp ${src}/control/model/model.cpp

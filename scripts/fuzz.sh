@@ -52,6 +52,8 @@ case $target in scenario|sweep_spec) dict=$root/fuzz/dict/yaml.dict ;; *) dict=$
 
 echo "fuzz: $target for $seconds s, corpus $corpus, findings $findings"
 log=$build/fuzz-$target.log
+started=$build/fuzz-$target.started
+touch "$started"
 set +e
 nice -n 19 "$build/fuzz/fuzz_$target" "$corpus" -dict="$dict" -max_total_time="$seconds" \
   -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
@@ -62,6 +64,6 @@ set -e
 last=$(grep -E '^#[0-9]+[[:space:]]' "$log" | tail -1)
 echo "fuzz: $target: last status: $last"
 grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" | sed 's/^/fuzz: /'
-findings_n=$(find "$findings" -type f | wc -l)
-echo "fuzz: $findings_n finding(s) in $findings (log: $log)"
+findings_n=$(find "$findings" -type f -newer "$started" | wc -l)
+echo "fuzz: $findings_n new finding(s) in $findings (log: $log)"
 exit "$rc"
