@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes one input loader with libFuzzer for a while (docs/fuzzing.md).
-#   scripts/fuzz.sh TARGET SECONDS      TARGET: scenario, urdf, push_csv or sweep_spec
+#   scripts/fuzz.sh TARGET SECONDS [LIBFUZZER_OPTION...]
+#     TARGET: scenario, urdf, push_csv or sweep_spec; options are passed on (-detect_leaks=0)
 # Configures and builds the clang fuzz build in build-fuzz/ (PUSHSIM_FUZZ_BUILD_DIR overrides
 # it) when needed, seeds the corpus from the shipped files, runs at the lowest priority, and
 # ends with libFuzzer's executions per second and coverage. Findings (crash-*, timeout-*,
@@ -11,9 +12,10 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${PUSHSIM_FUZZ_BUILD_DIR:-$root/build-fuzz}
 
-usage() { echo "usage: scripts/fuzz.sh {scenario|urdf|push_csv|sweep_spec} SECONDS" >&2; exit 2; }
-[ $# -eq 2 ] || usage
+usage() { echo "usage: scripts/fuzz.sh {scenario|urdf|push_csv|sweep_spec} SECONDS [LIBFUZZER_OPTION...]" >&2; exit 2; }
+[ $# -ge 2 ] || usage
 target=$1 seconds=$2
+shift 2
 case $target in scenario|urdf|push_csv|sweep_spec) ;; *) usage ;; esac
 [[ $seconds =~ ^[1-9][0-9]*$ ]] || usage
 
@@ -28,7 +30,8 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
     exit 1
   }
 fi
-echo "fuzz: building fuzz_$target in $build (a first build takes about 10 min on 2 cores)"
+echo "fuzz: building fuzz_$target in $build (a first build: about a minute; the scenario target" \
+  "builds all of control/, half an hour on 2 busy cores)"
 nice -n 19 cmake --build "$build" -j "$(nproc)" --target "fuzz_$target" >"$build/build.log" 2>&1 || {
   tail -50 "$build/build.log" >&2
   echo "fuzz: build failed (log: $build/build.log)" >&2
@@ -57,7 +60,7 @@ touch "$started"
 set +e
 nice -n 19 "$build/fuzz/fuzz_$target" "$corpus" -dict="$dict" -max_total_time="$seconds" \
   -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
-  -artifact_prefix="$findings/" 2>&1 | tee "$log" | grep --line-buffered -E '^#[0-9]+[[:space:]]+(INITED|DONE|pulse)|ERROR|SUMMARY|Test unit written|^artifact_prefix'
+  -artifact_prefix="$findings/" "$@" 2>&1 | tee "$log" | grep --line-buffered -E '^#[0-9]+[[:space:]]+(INITED|DONE|pulse)|ERROR|SUMMARY|Test unit written|^artifact_prefix'
 rc=${PIPESTATUS[0]}
 set -e
 # the last status line has the coverage (cov: edges, ft: features), the final stats exec/s
