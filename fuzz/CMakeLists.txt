@@ -8,12 +8,12 @@ set(fuzz_sources_scenario ${fuzz_yaml}
   ${src}/engine/scenario/push_csv.cpp ${src}/engine/scenario/posture_file.cpp
   ${src}/engine/scenario/gait_section.cpp ${src}/engine/scenario/file_digests.cpp
   ${src}/engine/scenario/scenario_loader.cpp ${src}/engine/scenario/xml_depth.cpp
-  ${src}/engine/scenario/urdf_input.cpp ${src}/engine/world/push.cpp
-  ${src}/engine/world/random_pushes.cpp)
+  ${src}/engine/scenario/urdf_input.cpp ${src}/engine/scenario/robot_description.cpp
+  ${src}/engine/world/push.cpp ${src}/engine/world/random_pushes.cpp ${src}/engine/world/fault.cpp)
 set(fuzz_sources_urdf
   ${src}/engine/scenario/urdf_input.cpp ${src}/engine/scenario/xml_depth.cpp
   ${src}/engine/scenario/input_file.cpp ${src}/control/model/urdf_parser.cpp ${src}/control/model/model.cpp
-  ${src}/control/model/spatial_inertia_ops.cpp)
+  ${src}/control/model/spatial_inertia_ops.cpp ${src}/control/model/package_lookup.cpp)
 set(fuzz_sources_push_csv ${src}/engine/scenario/input_file.cpp ${src}/engine/scenario/push_csv.cpp)
 set(fuzz_sources_sweep_spec ${fuzz_yaml}
   ${src}/engine/log/csv_writer.cpp ${src}/engine/log/atomic_file.cpp

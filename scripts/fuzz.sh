@@ -52,15 +52,24 @@ cp -n "${seeds[@]}" "$corpus/"
 regressions=$root/tests/data/fuzz_regressions/$target
 [ -d "$regressions" ] && cp -n "$regressions"/* "$corpus/" 2>/dev/null || true
 case $target in scenario|sweep_spec) dict=$root/fuzz/dict/yaml.dict ;; *) dict=$root/fuzz/dict/$target.dict ;; esac
+# urdfdom leaks on a URDF whose joints form a loop (its open_ regression input, docs/fuzzing.md):
+# not ours to fix, and LeakSanitizer would stop every urdf run on that seed. Pass
+# -detect_leaks=1 after the seconds to see it again
+leaks=()
+asan=${ASAN_OPTIONS:-}
+if [ "$target" = urdf ]; then
+  leaks=(-detect_leaks=0)
+  asan=${ASAN_OPTIONS:-detect_leaks=0}  # and not at exit either
+fi
 
 echo "fuzz: $target for $seconds s, corpus $corpus, findings $findings"
 log=$build/fuzz-$target.log
 started=$build/fuzz-$target.started
 touch "$started"
 set +e
-nice -n 19 "$build/fuzz/fuzz_$target" "$corpus" -dict="$dict" -max_total_time="$seconds" \
+ASAN_OPTIONS=$asan nice -n 19 "$build/fuzz/fuzz_$target" "$corpus" -dict="$dict" -max_total_time="$seconds" \
   -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
-  -artifact_prefix="$findings/" "$@" 2>&1 | tee "$log" | grep --line-buffered -E '^#[0-9]+[[:space:]]+(INITED|DONE|pulse)|ERROR|SUMMARY|Test unit written|^artifact_prefix'
+  -artifact_prefix="$findings/" "${leaks[@]}" "$@" 2>&1 | tee "$log" | grep --line-buffered -E '^#[0-9]+[[:space:]]+(INITED|DONE|pulse)|ERROR|SUMMARY|Test unit written|^artifact_prefix'
 rc=${PIPESTATUS[0]}
 set -e
 # the last status line has the coverage (cov: edges, ft: features), the final stats exec/s
