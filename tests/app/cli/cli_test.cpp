@@ -28,8 +28,8 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
-Outcome runPushsim(const std::string& args) {
-  const std::string cmd = std::string(PUSHSIM_BINARY) + " " + args + " 2>&1";
+// a shell command's exit code (-1 if it did not exit, e.g. killed) and output
+Outcome runCommand(const std::string& cmd) {
   Outcome out;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (pipe == nullptr) return out;
@@ -40,6 +40,8 @@ Outcome runPushsim(const std::string& args) {
   out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return out;
 }
+
+Outcome runPushsim(const std::string& args) { return runCommand(std::string(PUSHSIM_BINARY) + " " + args + " 2>&1"); }
 
 TEST(Cli, HelpListsTheSubcommands) {
   const Outcome o = runPushsim("--help");
@@ -455,15 +457,9 @@ TEST(Cli, ASignalEndsTheRunWithItsOutputsAndTheShellsExitCode) {
     const std::string video = signal == "INT" ? " --video " + (out / "v.mp4").string() : "";
     const std::string cmd = "timeout --preserve-status -s " + signal + " 3 " + std::string(PUSHSIM_BINARY) + " run " + yaml +
                             " --out " + out.string() + video + " 2>&1";
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::string output;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) output.append(buf.data(), n);
-    const int status = ::pclose(pipe);
-    ASSERT_TRUE(WIFEXITED(status)) << output;
-    EXPECT_EQ(WEXITSTATUS(status), code) << output;
+    const Outcome o = runCommand(cmd);
+    const std::string& output = o.output;
+    EXPECT_EQ(o.exit_code, code) << output;
     EXPECT_NE(output.find("interrupted by signal"), std::string::npos) << output;
     const std::string summary = readFile(out / "summary.json");
     EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
@@ -495,16 +491,10 @@ TEST(Cli, ASignalEndsAMaxpushSearchWithTheDirectionsDone) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string cmd = "timeout --preserve-status -s INT 3 " + std::string(PUSHSIM_BINARY) + " maxpush " + yaml +
                           " --dir all --settle 600 --out " + out.string() + " -q 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
+  const Outcome o = runCommand(cmd);
+  const std::string& output = o.output;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ASSERT_TRUE(WIFEXITED(status)) << output;
-  EXPECT_EQ(WEXITSTATUS(status), 130) << output;
+  EXPECT_EQ(o.exit_code, 130) << output;
   EXPECT_NE(output.find("interrupted by signal 2 in direction +x"), std::string::npos) << output;
   const std::string csv = readFile(out);
   EXPECT_EQ(csv.rfind("scenario,controller,direction,", 0), 0u) << csv;
