@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -89,6 +90,12 @@ class GuiApp final : public GuiActions, public ScriptHost {
     st_.speed = options.speed;
     st_.overlays.text = false;  // the panels show what the text overlay would
     st_.view = viewFromPreset(scenario.camera);
+    if (!options.script.empty()) {
+      script_.emplace(loadGuiScript(options.script), options.script);
+      // the first pause is set before the physics starts: it may come before the first frame
+      scripted_pause_ = script_->nextPause();
+      if (scripted_pause_) def.pause_at = scripted_pause_->t;
+    }
     physics_ = std::make_unique<PhysicsThread>(scenario, def);
     physics_->setOverlays(st_.overlays);
     // the references of a walking controller join once the first snapshot names the channels
@@ -97,7 +104,6 @@ class GuiApp final : public GuiActions, public ScriptHost {
     for (int i = 0; i < static_cast<int>(st_.scenario_files.size()); ++i) {
       if (fs::equivalent(st_.scenario_files[i], scenario.path)) st_.scenario_index = i;
     }
-    if (!options.script.empty()) script_.emplace(loadGuiScript(options.script), options.script);
   }
 
   ~GuiApp() override {
@@ -331,6 +337,11 @@ class GuiApp final : public GuiActions, public ScriptHost {
         // a session that has ended (a fall, the scenario's end) never reaches later times
         script_->beforeNewFrame(io, st_.snapshot->t, st_.snapshot->status != RunStatus::Running, *this,
                                 st_.snapshot->generation);
+        const std::optional<ScriptRunner::PauseAhead> pause = script_->nextPause();
+        if (pause != scripted_pause_) {
+          physics_->pauseAt(pause ? pause->t : std::numeric_limits<double>::infinity());
+          scripted_pause_ = pause;
+        }
       } catch (const std::exception& e) {
         std::cerr << "pushsim-gui: script: " << e.what() << "\n";
         exit_code_ = 2;
@@ -610,6 +621,7 @@ class GuiApp final : public GuiActions, public ScriptHost {
   std::unique_ptr<PhysicsThread> physics_;
   GuiState st_;
   std::optional<ScriptRunner> script_;
+  std::optional<ScriptRunner::PauseAhead> scripted_pause_;  // the one the physics thread has
   bool fresh_snapshot_ = false;
   bool panning_ = false;
   unsigned fbo_ = 0;

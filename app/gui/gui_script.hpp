@@ -14,7 +14,7 @@
 //                                (default 10), release; BUTTON left (default), right or middle
 //   scroll X Y STEPS             mouse wheel at (X, Y)
 //   move X Y                     moves the mouse (no button)
-//   play | pause | reset         as the buttons
+//   play | pause | reset         as the buttons (a pause stops the physics at exactly its time)
 //   step N                       N single steps
 //   speed F                      simulated seconds per wall second (0: as fast as possible)
 //   param KEY VALUE              sets every entry of a controller or actuation parameter (as

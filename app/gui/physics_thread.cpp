@@ -25,6 +25,7 @@ PhysicsThread::PhysicsThread(const engine::Scenario& scenario, const PhysicsThre
     : def_(def),
       session_(std::make_unique<SimSession>(scenario, def.session)),
       running_(def.start_running),
+      pause_at_(def.pause_at),
       speed_(def.speed),
       back_(std::make_unique<SimSnapshot>()),
       tuner_([this](PreparedChange change) {
@@ -82,6 +83,10 @@ void PhysicsThread::pause() {
   enqueue([this](SimSession&) { running_ = false; });
 }
 
+void PhysicsThread::pauseAt(double t) {
+  enqueue([this, t](SimSession&) { pause_at_ = t; });
+}
+
 void PhysicsThread::step(int ticks) {
   enqueue([this, ticks](SimSession& s) {
     running_ = false;
@@ -99,6 +104,7 @@ void PhysicsThread::setSpeed(double speed) {
 void PhysicsThread::reset() {
   enqueue([this](SimSession& s) {
     s.reset();
+    pause_at_ = std::numeric_limits<double>::infinity();
     reanchor();
     message("reset " + s.scenario().name);
   });
@@ -108,6 +114,7 @@ void PhysicsThread::open(const std::filesystem::path& path) {
   enqueue([this, path](SimSession& s) {
     try {
       s.open(engine::loadScenario(path.string()));
+      pause_at_ = std::numeric_limits<double>::infinity();
       reanchor();
       message("opened " + path.string());
     } catch (const std::exception& e) {
@@ -267,11 +274,19 @@ void PhysicsThread::run() {
   }
 }
 
+bool PhysicsThread::pausedAtItsTime() {
+  const SimLoop& loop = session_->loop();
+  if (loop.time() < pause_at_ - 0.5 * loop.scenario().world.dt) return false;
+  running_ = false;
+  pause_at_ = std::numeric_limits<double>::infinity();
+  return true;
+}
+
 void PhysicsThread::advance() {
   const SimLoop& loop = session_->loop();
-  if (!running_ || loop.finished()) return;
-  const Clock::time_point start = Clock::now();
+  if (!running_ || loop.finished() || pausedAtItsTime()) return;
   const double dt = loop.scenario().world.dt;
+  const Clock::time_point start = Clock::now();
   long n = 0;
   if (speed_ > 0.0) {
     const double target =
@@ -288,6 +303,7 @@ void PhysicsThread::advance() {
     n = 1L << 30;  // as fast as possible, until the batch time is up
   }
   for (long i = 0; i < n && !loop.finished(); ++i) {
+    if (pausedAtItsTime()) break;
     session_->tick();
     if ((i & 7) == 7 &&
         std::chrono::duration<double>(Clock::now() - start).count() > kMaxBatch) {

@@ -13,6 +13,7 @@
 #include <deque>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -30,6 +31,8 @@ struct PhysicsThreadDef {
   bool start_running = true;
   double speed = 1.0;          // simulated seconds per wall second; <= 0: as fast as possible
   double publish_rate = 60.0;  // snapshots per second [1/s]
+  /// The thread pauses by itself once the session's time reaches this [s] (see pauseAt).
+  double pause_at = std::numeric_limits<double>::infinity();
 };
 
 class PhysicsThread {
@@ -45,6 +48,9 @@ class PhysicsThread {
   // Commands, from any thread; they run in order on the physics thread between ticks.
   void play();
   void pause();
+  /// Pauses by itself at the first tick whose time is at or after `t` [s], or at once if the
+  /// session is past it; infinity cancels. A new session (Reset, Open) cancels it.
+  void pauseAt(double t);
   /// Pauses and advances `ticks` ticks.
   void step(int ticks);
   void setSpeed(double speed);
@@ -86,6 +92,8 @@ class PhysicsThread {
   void message(std::string text);
   void run();
   void advance();
+  /// Pauses if the session has reached pause_at_. @returns whether it did.
+  bool pausedAtItsTime();
   void publish();
   void reanchor();
 
@@ -94,6 +102,7 @@ class PhysicsThread {
 
   // physics-thread state
   bool running_ = true;
+  double pause_at_ = std::numeric_limits<double>::infinity();  // [s], session time
   double speed_ = 1.0;
   Clock::time_point anchor_wall_;
   double anchor_sim_ = 0.0;

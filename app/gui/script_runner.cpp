@@ -32,10 +32,24 @@ int ScriptRunner::keyCode(const std::string& name) {
   return -1;
 }
 
+std::optional<ScriptRunner::PauseAhead> ScriptRunner::nextPause() const {
+  if (new_session_pending_) return std::nullopt;
+  for (std::size_t i = next_; i < commands_.size(); ++i) {
+    const std::string& n = commands_[i].name;
+    if (n == "pause") return PauseAhead{static_cast<std::size_t>(commands_[i].line), commands_[i].t - offset_};
+    // a new session's clock starts again at 0; `step` pauses by itself
+    if (n == "reset" || n == "open" || n == "step") return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 void ScriptRunner::beforeNewFrame(ImGuiIO& io, double sim_time, bool clock_stopped, ScriptHost& host,
                                   std::uint64_t generation) {
   // a new session (Reset, Open) restarts the simulation's time, not the script's
-  if (seen_generation_ && generation != generation_) offset_ += last_sim_time_;
+  if (seen_generation_ && generation != generation_) {
+    offset_ += last_sim_time_;
+    new_session_pending_ = false;
+  }
   generation_ = generation;
   seen_generation_ = true;
   last_sim_time_ = sim_time;
@@ -101,6 +115,7 @@ void ScriptRunner::start(const ScriptCommand& c, ImGuiIO& io, ScriptHost& host) 
   } else if (n == "play" || n == "pause") {
     host.scriptPlay(n == "play");
   } else if (n == "reset") {
+    new_session_pending_ = true;
     host.scriptReset();
   } else if (n == "step") {
     host.scriptStep(static_cast<int>(num(0)));
@@ -119,6 +134,7 @@ void ScriptRunner::start(const ScriptCommand& c, ImGuiIO& io, ScriptHost& host) 
   } else if (n == "walk") {
     host.scriptWalk(c.args[0]);
   } else if (n == "open") {
+    new_session_pending_ = true;
     host.scriptOpen(c.args[0]);
   } else if (n == "save-session") {
     host.scriptSaveSession(c.args[0]);

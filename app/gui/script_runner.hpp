@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,16 @@ class ScriptRunner {
   /// Call once the frame is drawn, before it is shown.
   void afterRender(ScriptHost& host);
   bool done() const { return next_ >= commands_.size() && phase_ == 0; }
+  /// The session time [s] of the next `pause` still to come, if the session's time can reach it
+  /// without a Reset or Open first. Handed to the physics thread, which pauses at exactly that
+  /// tick: the frames that run the script take wall time, so by the time a frame sees the
+  /// clock past a pause the physics may have run on (more on a loaded machine).
+  struct PauseAhead {
+    std::size_t line = 0;  // the script line of the `pause`
+    double t = 0.0;        // its session time [s]
+    bool operator==(const PauseAhead& o) const { return line == o.line && t == o.t; }
+  };
+  std::optional<PauseAhead> nextPause() const;
   /// The GLFW key code of a key name (A-Z, 0-9, SPACE, PERIOD, ESCAPE, UP, DOWN, LEFT, RIGHT,
   /// ENTER, TAB), or -1.
   static int keyCode(const std::string& name);
@@ -81,6 +92,7 @@ class ScriptRunner {
   bool seen_generation_ = false;
   double offset_ = 0.0;         // the simulated time of the sessions before this one [s]
   double last_sim_time_ = 0.0;  // this session's time at the last frame [s]
+  bool new_session_pending_ = false;  // a Reset or Open has been asked, its generation not seen
 };
 
 }  // namespace pushsim::app

@@ -332,7 +332,7 @@ void SimLoop::tick() {
     faults_->applyToWorld(t0, *world_);
   }
   world_->setJointTorques(record_.tau_applied);
-  applyPushes(t0, t0 + dt);
+  applyPushes(t0, world_->timeAfterStep());
   world_->step();
   ++ticks_;
   measure();

@@ -60,6 +60,10 @@ class PhysicsWorld {
 
   /// Simulated time: the number of periods stepped times dt [s].
   double time() const { return static_cast<double>(steps_) * def_.dt; }
+  /// What time() will read after the next step() [s]. Not time() + dt, which can be an ulp
+  /// later (0.175 + 0.001 > 0.176): a push that starts at a tick's time would then act on a
+  /// sliver of the tick before it, in a replay of a push made at that tick and not in the run.
+  double timeAfterStep() const { return static_cast<double>(steps_ + 1) * def_.dt; }
   const ContactReport& contacts() const { return contacts_; }
 
   /// World pose of a Model body frame (the URDF link frame of the body).

@@ -146,26 +146,26 @@ TEST(GuiSmoke, AScriptedSessionDrawsTheRobotAndPanelsAndReplaysExactly) {
   // a neutral place for the mouse: on the ground below the robot, between the panels
   const std::string park = std::to_string(cx) + " " + std::to_string(kHeight - 15);
   std::ostringstream script;
-  // Paused from 0.15 s until the push is aimed and released: the script's times are the
-  // earliest simulated times a command runs at, and frames take wall time (more on a loaded
-  // machine). Aimed while paused, the robot stays where the test computed it and the push
-  // starts at the paused time whatever the frame rate.
+  // Paused from 0.176 s until the push is aimed and released: the physics thread pauses at
+  // exactly that tick, however late the frames are on a loaded machine, so the push starts at
+  // the paused time. 0.176 s is a tick where 0.175 + 0.001 is an ulp past 0.176: a replay once
+  // let such a push act on a sliver of the tick before it (PhysicsWorld::timeAfterStep).
   script << "0.1 move " << park << "\n"
-         << "0.15 pause\n"
-         << "0.15 wait-idle\n"
-         << "0.15 screenshot " << (d / "start.png").string() << "\n"
-         << "0.15 overlay robot off\n"
-         << "0.15 wait-idle\n"
-         << "0.15 screenshot " << (d / "no_robot.png").string() << "\n"
-         << "0.15 overlay robot on\n"
+         << "0.176 pause\n"
+         << "0.176 wait-idle\n"
+         << "0.176 screenshot " << (d / "start.png").string() << "\n"
+         << "0.176 overlay robot off\n"
+         << "0.176 wait-idle\n"
+         << "0.176 screenshot " << (d / "no_robot.png").string() << "\n"
+         << "0.176 overlay robot on\n"
          // press on the chest and pull 110 px to the right and a little down: a push of about
          // 8 N s to the left and away from the camera, which lqr_momentum recovers; released
          // after 12 frames
-         << "0.15 drag " << cx << " " << cy << " " << cx + 110 << " " << cy + 15 << " 12\n"
-         << "0.15 move " << park << "\n"
-         << "0.15 joint l_knee\n"
-         << "0.15 wait-idle\n"
-         << "0.15 play\n"
+         << "0.176 drag " << cx << " " << cy << " " << cx + 110 << " " << cy + 15 << " 12\n"
+         << "0.176 move " << park << "\n"
+         << "0.176 joint l_knee\n"
+         << "0.176 wait-idle\n"
+         << "0.176 play\n"
          << "1.3 speed 0.05\n"
          << "1.35 key S\n"  // the preset push backwards, at the dragged push's magnitude
          << "1.37 screenshot " << (d / "gui.png").string() << "\n"

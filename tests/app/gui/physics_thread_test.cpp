@@ -106,5 +106,34 @@ TEST(PhysicsThread, RunsAtTheRequestedSpeedAndAppliesTunedParameters) {
   EXPECT_TRUE(reported);
 }
 
+TEST(PhysicsThread, PausesAtExactlyTheTickOfAPauseAtWhateverTheSpeed) {
+  PhysicsThreadDef def;
+  def.speed = 0.0;  // as fast as possible: frames could never catch a pause in time
+  def.pause_at = 0.137;
+  PhysicsThread physics(engine::loadScenario(sourcePath("scenarios/stand.yaml")), def);
+  const auto paused = waitSnapshot(physics, [](const SimSnapshot& s) { return !s.running; });
+  EXPECT_EQ(paused->ticks, 137);
+  EXPECT_NEAR(paused->t, 0.137, 1e-12);
+
+  // a later one, set while running; a time already past pauses at once
+  physics.pauseAt(0.3);
+  physics.play();
+  const auto second = waitSnapshot(physics, [](const SimSnapshot& s) { return !s.running && s.ticks > 137; });
+  EXPECT_EQ(second->ticks, 300);
+  physics.pauseAt(0.1);
+  physics.play();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // unpaused, 100 ms is 1e4 ticks here
+  EXPECT_EQ(onPhysics<long>(physics, [](SimSession& s) { return s.loop().ticks(); }), 300);
+
+  // a reset cancels it: the new session's clock starts again at 0
+  physics.pauseAt(0.05);
+  physics.reset();
+  physics.play();
+  const auto fresh = waitSnapshot(physics, [&](const SimSnapshot& s) {
+    return s.generation == second->generation + 1 && s.ticks > 100;
+  });
+  EXPECT_TRUE(fresh->running);
+}
+
 }  // namespace
 }  // namespace pushsim::app

@@ -54,5 +54,29 @@ TEST(ScriptRunner, TheScriptsClockGoesOnAcrossAReset) {
   EXPECT_TRUE(runner.done());
 }
 
+TEST(ScriptRunner, TellsTheNextPauseAheadInItsSessionsTime) {
+  testing::HeadlessImGui imgui(1280, 720);
+  ImGuiIO& io = ImGui::GetIO();
+  ScriptRunner runner(
+      parseGuiScript("0.1 speed 2\n0.15 pause\n0.15 play\n0.3 reset\n0.4 pause\n0.5 step 3\n0.6 pause\n", "s.txt"),
+      "s.txt");
+  Host host;
+  ASSERT_TRUE(runner.nextPause());
+  EXPECT_EQ(runner.nextPause()->line, 2u);
+  EXPECT_DOUBLE_EQ(runner.nextPause()->t, 0.15);
+  runner.beforeNewFrame(io, 0.15, false, host, 1);  // the pause and the play run
+  // the next pause comes after a reset: its session time is not known until the reset is seen
+  EXPECT_FALSE(runner.nextPause());
+  runner.beforeNewFrame(io, 0.3, false, host, 1);  // the reset is asked
+  EXPECT_FALSE(runner.nextPause());
+  runner.beforeNewFrame(io, 0.0, false, host, 2);  // the new session, 0.3 s into the script
+  ASSERT_TRUE(runner.nextPause());
+  EXPECT_EQ(runner.nextPause()->line, 5u);
+  EXPECT_NEAR(runner.nextPause()->t, 0.1, 1e-12);
+  runner.beforeNewFrame(io, 0.1, false, host, 2);
+  // a step pauses by itself: nothing is looked for beyond it
+  EXPECT_FALSE(runner.nextPause());
+}
+
 }  // namespace
 }  // namespace pushsim::app

@@ -45,7 +45,9 @@ TEST(SimLoop, LivePushesAndParameterChangesReplayExactlyFromTheScenario) {
   s.duration = 1.5;
   SimLoop live(s);
   const std::string live_log = runToText(live, [](SimLoop& loop) {
-    if (loop.ticks() == 300) loop.addPush(sidePush(loop.time()));
+    // at tick 176, where 0.175 + 0.001 is an ulp past 0.176: the replay's push must not act on
+    // a sliver of the tick before it
+    if (loop.ticks() == 176) loop.addPush(sidePush(loop.time()));
     if (loop.ticks() == 700) {
       control::ParamValues p = loop.controllerParams();
       p["kd"] *= 1.5;

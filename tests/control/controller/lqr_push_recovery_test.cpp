@@ -233,8 +233,10 @@ TEST(LqrPushRecovery, PdDiagRecoversSmallerPushes) {
 // and 6 N per tick, median 0.1 mm and 0.5 N, ten times below the chatter. Before the fix the feet
 // chattered there: the ZMP and the forces alternated tick to tick by a median 2.1-2.7 cm and
 // 55 N, because Bullet's friction anchors of the re-landed foot held internal forces and one
-// corner sat on the friction cone (engine/world/physics_world.cpp, docs/lqr.md). The same run
-// with Bullet's own per-point anchors (rigid_friction_anchors off) shows it again.
+// corner sat on the friction cone (engine/world/physics_world.cpp, docs/lqr.md). Whether
+// Bullet's own per-point anchors (rigid_friction_anchors off) chatter is decided by rounding:
+// they did at 26 N s and at none of 23-28 N s once the push's tick boundaries moved by an ulp,
+// so the test runs several impulses with the fix on rather than requiring the chatter back.
 struct TickJumps {
   std::vector<double> zmp, force;  // |d zmp_y| [m], max(|d f_left|, |d f_right|) [N] per tick
 };
@@ -281,22 +283,21 @@ double median(std::vector<double> x) {
 }
 
 TEST(LqrPushRecovery, FeetDoNotChatterAfterTheFarFootIsPutBack) {
-  engine::Scenario s =
+  const engine::Scenario shipped =
       engine::loadScenario(pushsim::testing::sourcePath("scenarios/lqr_push_sideways.yaml"));
-  ASSERT_TRUE(s.world.rigid_friction_anchors);
-  const TickJumps j = jumpsAfterTouchdowns(s);
-  // two touchdowns, each followed by 2.4-2.7 s of recentring and double support
-  ASSERT_GT(j.zmp.size(), 4000u);
-  EXPECT_LT(*std::max_element(j.zmp.begin(), j.zmp.end()), 0.003);
-  EXPECT_LT(*std::max_element(j.force.begin(), j.force.end()), 6.0);
-  EXPECT_LT(median(j.zmp), 1e-4);
-  EXPECT_LT(median(j.force), 0.5);
-
-  s.world.rigid_friction_anchors = false;  // Bullet's own anchors: the chatter comes back
-  const TickJumps b = jumpsAfterTouchdowns(s);
-  ASSERT_GT(b.zmp.size(), 4000u);
-  EXPECT_GT(median(b.zmp), 0.01);
-  EXPECT_GT(median(b.force), 20.0);
+  ASSERT_TRUE(shipped.world.rigid_friction_anchors);
+  for (const double force : {230.0, 260.0, 280.0}) {  // [N] for 0.1 s; the shipped one is 260
+    SCOPED_TRACE(force);
+    engine::Scenario s = shipped;
+    for (engine::PushDef& p : s.pushes) p.force = force;
+    const TickJumps j = jumpsAfterTouchdowns(s);
+    // two touchdowns, each followed by 2.0-2.7 s of recentring and double support
+    ASSERT_GT(j.zmp.size(), 3500u);
+    EXPECT_LT(*std::max_element(j.zmp.begin(), j.zmp.end()), 0.003);
+    EXPECT_LT(*std::max_element(j.force.begin(), j.force.end()), 6.0);
+    EXPECT_LT(median(j.zmp), 1e-4);
+    EXPECT_LT(median(j.force), 0.5);
+  }
 }
 
 }  // namespace
