@@ -6,11 +6,14 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/cli/video_options.hpp"
 #include "app/runner/frame_recorder.hpp"
 #include "app/runner/headless_run.hpp"
 #include "app/runner/interrupt.hpp"
+#include "app/runner/output_budget.hpp"
+#include "app/runner/tick_log.hpp"
 #include "engine/log/output_path.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
@@ -21,6 +24,7 @@ struct RunArgs {
   std::string scenario;
   std::string out = "out";
   bool quiet = false;
+  bool allow_large = false;
   VideoArgs video;
 };
 
@@ -33,6 +37,12 @@ int runCommand(const RunArgs& args) {
   if (!args.video.video.empty()) engine::prepareOutputFile(args.video.video, "--video");
   if (!args.video.frames.empty()) engine::prepareOutputFolder(args.video.frames, "--frames");
   SimLoop loop(scenario);
+  std::optional<VideoPlan> plan;
+  if (!args.video.video.empty() || !args.video.frames.empty()) {
+    plan = VideoPlan{args.video.fps, args.video.width, args.video.height, !args.video.frames.empty()};
+  }
+  checkOutputBudget(scenario, estimateOutputs(scenario, static_cast<long>(logColumns(loop).size()), plan), out,
+                    args.video.frames, args.allow_large);
   RunOptions options;
   options.out_dir = args.out;
   options.progress = !args.quiet;
@@ -90,6 +100,9 @@ void registerRunCommand(CLI::App& app) {
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", args->out, "output folder")->capture_default_str();
   cmd->add_flag("--quiet,-q", args->quiet, "no progress bar and no report");
+  cmd->add_flag("--allow-large", args->allow_large,
+                "run even when the log or the video is estimated beyond its limit (4 GB of log.csv, "
+                "1e11 pixels of video) or beyond the free disk space");
   addVideoOptions(*cmd, args->video, true);
   cmd->callback([args] {
     const int code = runCommand(*args);

@@ -7,6 +7,7 @@
 
 #include "app/cli/video_options.hpp"
 #include "app/runner/frame_recorder.hpp"
+#include "app/runner/interrupt.hpp"
 #include "engine/log/output_path.hpp"
 #include "engine/render/image.hpp"
 #include "engine/scenario/scenario_loader.hpp"
@@ -21,7 +22,7 @@ struct ScreenshotArgs {
   VideoArgs video;
 };
 
-void screenshot(const ScreenshotArgs& args) {
+int screenshot(const ScreenshotArgs& args) {
   // NaN passes CLI11's NonNegativeNumber and would render t = 0
   if (!std::isfinite(args.at)) throw std::invalid_argument("--at: must be a finite time [s]");
   const engine::Scenario scenario = engine::loadScenario(args.scenario);
@@ -34,11 +35,21 @@ void screenshot(const ScreenshotArgs& args) {
   SimLoop loop(scenario);
   loop.enableContactReach();
   const long ticks = std::lround(args.at / scenario.world.dt);
-  while (loop.ticks() < ticks && !loop.finished()) loop.tick();
+  // reaching --at may take minutes: a signal stops there, and no image is written
+  installInterruptHandlers();
+  while (loop.ticks() < ticks && !loop.finished()) {
+    if (const int signal = interruptSignal(); signal != 0) {
+      std::cerr << "pushsim screenshot: interrupted by signal " << signal << " at t = " << loop.time()
+                << " s; " << args.out << " is not written\n";
+      return interruptExitCode(signal);
+    }
+    loop.tick();
+  }
   const engine::ImageRgb8 image = renderSnapshot(
       loop, chooseCamera(args.video, scenario.camera), args.video.width, args.video.height);
   engine::writePng(args.out, image);
   std::cout << "wrote " << args.out << " (t = " << loop.record().t << " s)\n";
+  return 0;
 }
 
 }  // namespace
@@ -50,7 +61,10 @@ void registerScreenshotCommand(CLI::App& app) {
   cmd->add_option("--at", args->at, "simulated time of the frame [s]")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--out,-o", args->out, "PNG file")->capture_default_str();
   addVideoOptions(*cmd, args->video, false);
-  cmd->callback([args] { screenshot(*args); });
+  cmd->callback([args] {
+    const int code = screenshot(*args);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
 }
 
 }  // namespace pushsim::app

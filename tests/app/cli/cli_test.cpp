@@ -455,8 +455,9 @@ TEST(Cli, ASignalEndsTheRunWithItsOutputsAndTheShellsExitCode) {
   for (const auto& [signal, code] : {std::pair<std::string, int>{"INT", 130}, {"TERM", 143}}) {
     const std::filesystem::path out = dir.path() / signal;
     const std::string video = signal == "INT" ? " --video " + (out / "v.mp4").string() : "";
+    // 600 s at 1 kHz is a log of 2.3 GB: allowed, as the run is stopped long before
     const std::string cmd = "timeout --preserve-status -s " + signal + " 3 " + std::string(PUSHSIM_BINARY) + " run " + yaml +
-                            " --out " + out.string() + video + " 2>&1";
+                            " --allow-large --out " + out.string() + video + " 2>&1";
     const Outcome o = runCommand(cmd);
     const std::string& output = o.output;
     EXPECT_EQ(o.exit_code, code) << output;
@@ -500,6 +501,56 @@ TEST(Cli, ASignalEndsAMaxpushSearchWithTheDirectionsDone) {
   EXPECT_EQ(csv.rfind("scenario,controller,direction,", 0), 0u) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1) << csv;  // the header alone
   EXPECT_LT(seconds, 60.0) << "the 600 s trials did not stop";
+}
+
+// a screenshot far into a scenario runs the simulation there first: a signal stops it, and no
+// image is left, whole or partial
+TEST(Cli, ASignalEndsAScreenshotWithoutAnImage) {
+  TempDir dir;
+  const std::string yaml = dir.write("long.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                                                      "\n  posture: stand\nduration: 600.0\ncontroller:\n  type: lqr_momentum\n");
+  const std::filesystem::path png = dir.path() / "late.png";
+  const Outcome o = runCommand("timeout --preserve-status -s INT 3 " + std::string(PUSHSIM_BINARY) + " screenshot " +
+                               yaml + " --at 590 --out " + png.string() + " 2>&1");
+  EXPECT_EQ(o.exit_code, 130) << o.output;
+  EXPECT_NE(o.output.find("interrupted by signal 2 at t = "), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("late.png is not written"), std::string::npos) << o.output;
+  for (const auto& f : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(f.path().extension(), ".yaml") << "left behind: " << f.path();
+  }
+}
+
+// a run that would write tens of GB of log or render for hours is refused before it starts,
+// with the estimate and the keys; --allow-large lets it go
+TEST(Cli, ARunBeyondTheOutputLimitsIsRefusedUpFront) {
+  TempDir dir;
+  // standing for hours: a robot that fell would end the run long before
+  const std::string robot = "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                            "\n  posture: stand\ncontroller:\n  type: lqr_momentum\n";
+  const std::string hours = dir.write("hours.yaml", robot + "duration: 36000.0\n");
+  const auto t0 = std::chrono::steady_clock::now();
+  Outcome o = runPushsim("run " + hours + " --out " + (dir.path() / "a").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("hours.yaml: duration 3.6e+04 s at world.dt 0.001 s and output.log_every 1: 36000000 log rows"),
+            std::string::npos)
+      << o.output;
+  EXPECT_NE(o.output.find("raise output.log_every, shorten duration or set output.log: false"), std::string::npos)
+      << o.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "a" / "log.csv"));
+
+  const std::string film = dir.write("film.yaml", robot + "duration: 3600.0\noutput: {log: false}\n");
+  o = runPushsim("run " + film + " --out " + (dir.path() / "b").string() + " --video " +
+                 (dir.path() / "b" / "v.mp4").string() + " --width 3840 --height 2160");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("--fps, --width, --height: 3.6e+03 s of video is 108001 frames"), std::string::npos)
+      << o.output;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 60.0)
+      << "refused only after simulating";
+
+  // allowed: it starts (and is stopped here)
+  o = runCommand("timeout --preserve-status -s INT 2 " + std::string(PUSHSIM_BINARY) + " run " + hours +
+                 " --allow-large -q --out " + (dir.path() / "c").string() + " 2>&1");
+  EXPECT_EQ(o.exit_code, 130) << o.output;
 }
 
 }  // namespace
