@@ -33,6 +33,7 @@ add_library(pushsim_gui_core STATIC
   plot_history.cpp
   plot_signals.cpp
   push_gesture.cpp
+  session_timeline.cpp
   sim_session.cpp
   view_camera.cpp
   window_fit.cpp)

@@ -25,6 +25,7 @@
 #include "app/gui/physics_thread.hpp"
 #include "app/gui/picking.hpp"
 #include "app/gui/script_runner.hpp"
+#include "app/gui/session_timeline.hpp"
 #include "app/gui/window_fit.hpp"
 #include "engine/render/gl_renderer.hpp"
 #include "engine/render/image.hpp"
@@ -125,7 +126,12 @@ class GuiApp final : public GuiActions, public ScriptHost {
     const Clock::time_point begin = last;
     while (!st_.quit && !glfwWindowShouldClose(window_)) {
       const Clock::time_point start = Clock::now();
-      if (frames_ > 0) stats_.frame_s.push_back(std::chrono::duration<double>(start - last).count());
+      if (frames_ > 0) {
+        const double frame_s = std::chrono::duration<double>(start - last).count();
+        stats_.frame_s.push_back(frame_s);
+        timeline_.addFrame(std::chrono::duration<double>(last - begin).count(), frame_s,
+                           st_.snapshot ? st_.snapshot->t : 0.0);
+      }
       last = start;
       frame();
       ++frames_;
@@ -608,9 +614,24 @@ class GuiApp final : public GuiActions, public ScriptHost {
                   1e3 * median(stats_.render_s), 1e3 * median(stats_.swap_s),
                   window_w_, window_h_, options_.render_scale, median(stats_.rtf),
                   stats_.rtf.size(), median(stats_.load), st_.snapshot ? st_.snapshot->t : 0.0);
+    // the session minute by minute: a soak's memory and frame time over the hours
+    std::string json = text;
+    json.erase(json.rfind('}'));
+    json.erase(json.find_last_not_of(" \n") + 1);
+    json += ",\n  \"timeline\": [";
+    for (std::size_t i = 0; i < timeline_.samples().size(); ++i) {
+      const TimelineSample& m = timeline_.samples()[i];
+      char row[200];
+      std::snprintf(row, sizeof(row),
+                    "%s\n    {\"wall_s\": %.0f, \"frames\": %d, \"frame_ms_median\": %.2f, "
+                    "\"frame_ms_p95\": %.2f, \"rss_mb\": %.1f, \"sim_time\": %.3f}",
+                    i == 0 ? "" : ",", m.wall_s, m.frames, m.frame_ms_median, m.frame_ms_p95, m.rss_mb, m.sim_time);
+      json += row;
+    }
+    json += timeline_.samples().empty() ? "]\n}\n" : "\n  ]\n}\n";
     if (!options_.stats.empty()) {
       std::ofstream out(options_.stats);
-      out << text;
+      out << json;
       if (!out) std::cerr << "pushsim-gui: cannot write " << options_.stats << "\n";
     }
   }
@@ -633,6 +654,7 @@ class GuiApp final : public GuiActions, public ScriptHost {
   int window_h_ = 0;
   double wall_ = 0.0;
   Stats stats_;
+  SessionTimeline timeline_;
   int exit_code_ = 0;
 };
 

@@ -7,7 +7,7 @@ pushsim_add_test(gui_tests PREFIX gui/
           picking_test.cpp plot_history_test.cpp push_gesture_test.cpp sim_session_test.cpp
           view_camera_test.cpp number_format_test.cpp window_fit_test.cpp plot_widget_test.cpp
           gui_panels_test.cpp gain_matrix_test.cpp gait_edit_test.cpp decision_status_test.cpp
-          script_runner_test.cpp
+          script_runner_test.cpp session_timeline_test.cpp
   LIBS pushsim_gui_app)
 
 # the app under Xvfb (skips with a message when xvfb-run is missing)
