@@ -8,6 +8,8 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <initializer_list>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -34,6 +36,34 @@ std::string where(const std::string& source, const std::map<std::string, int>& l
   return it == lines.end() ? source : source + ":" + std::to_string(it->second);
 }
 
+// the whole text is one finite number (leading and trailing blanks allowed)
+bool finiteNumber(const char* text) {
+  char* end = nullptr;
+  const double x = std::strtod(text, &end);
+  if (end == text) return false;
+  while (*end == ' ' || *end == '\t' || *end == '\n' || *end == '\r') ++end;
+  return *end == '\0' && std::isfinite(x);
+}
+
+// urdfdom 3.0.1 loads an unreadable <inertia> number (ixx="1e400", "abc") as 0 and drops a
+// whole <inertial> whose <mass> it cannot read, without a word: a link then weighs nothing
+// or spins freely. Checked here, where the line is known.
+void requireReadableInertial(const TiXmlElement& link, const std::string& source) {
+  const TiXmlElement* inertial = link.FirstChildElement("inertial");
+  if (inertial == nullptr) return;
+  const auto check = [&](const TiXmlElement* e, std::initializer_list<const char*> keys) {
+    if (e == nullptr) return;
+    for (const char* key : keys) {
+      const char* text = e->Attribute(key);
+      if (text == nullptr || finiteNumber(text)) continue;
+      throw UrdfError(source + ":" + std::to_string(e->Row()) + ": link '" + link.Attribute("name") + "': <" +
+                      e->ValueStr() + " " + key + "=\"" + text + "\">: not a finite number");
+    }
+  };
+  check(inertial->FirstChildElement("mass"), {"value"});
+  check(inertial->FirstChildElement("inertia"), {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
+}
+
 XmlIndex indexXml(const std::string& xml, const std::string& source) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
@@ -57,6 +87,7 @@ XmlIndex indexXml(const std::string& xml, const std::string& source) {
       index.joint_line[name] = e->Row();
     } else if (e->ValueStr() == "link") {
       index.link_line[name] = e->Row();
+      requireReadableInertial(*e, source);
     }
   }
   return index;

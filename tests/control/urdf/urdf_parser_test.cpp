@@ -136,6 +136,24 @@ TEST(UrdfParser, ErrorsNameTheFileAndTheElement) {
             std::string::npos);
 }
 
+// urdfdom loads an unreadable <inertia> number as 0 and drops an <inertial> whose <mass> it
+// cannot read; both are refused at their line (issue 18, found by fuzzing)
+TEST(UrdfParser, UnreadableInertialNumbersAreErrorsAtTheirLine) {
+  const auto link = [](const std::string& mass, const std::string& ixx) {
+    return "<robot name=\"r\">\n<link name=\"pelvis\"><inertial>\n<mass value=\"" + mass + "\"/>\n<inertia ixx=\"" +
+           ixx + "\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link></robot>";
+  };
+  std::string msg = errorOf(link("8", "1e400"));
+  EXPECT_NE(msg.find("bad.urdf:4: link 'pelvis': <inertia ixx=\"1e400\">: not a finite number"), std::string::npos)
+      << msg;
+  msg = errorOf(link("8", "abc"));
+  EXPECT_NE(msg.find("<inertia ixx=\"abc\">"), std::string::npos) << msg;
+  msg = errorOf(link("8kg", "0.1"));
+  EXPECT_NE(msg.find("bad.urdf:3: link 'pelvis': <mass value=\"8kg\">: not a finite number"), std::string::npos)
+      << msg;
+  EXPECT_NO_THROW(parseUrdfString(link("8", "0.1"), "good.urdf"));
+}
+
 // issue 17: package:// URIs resolve through the description's package paths and through
 // ROS_PACKAGE_PATH's lists, by package.xml's <name> or the folder's name
 TEST(UrdfParser, PackageUrisResolveThroughThePackagePathLists) {
