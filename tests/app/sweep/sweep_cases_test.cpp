@@ -10,6 +10,7 @@
 #include <set>
 
 #include "engine/scenario/scenario_error.hpp"
+#include "engine/scenario/scenario_loader.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace pushsim::app {
@@ -128,15 +129,38 @@ TEST(SweepCases, ShippedSweepsLoadEveryAxisValue) {
   EXPECT_GE(n, 2u);
 }
 
-// fig5_6.yaml's times run through one gait cycle in order
-TEST(SweepCases, TheGaitTimesOfFig56Ascend) {
-  const SweepSpec spec = loadSweepSpec(sourcePath("sweeps/fig5_6.yaml"));
+// gait_time_planners.yaml's times run through one gait cycle in order
+TEST(SweepCases, TheGaitTimesOfThePlannerSweepAscend) {
+  const SweepSpec spec = loadSweepSpec(sourcePath("sweeps/gait_time_planners.yaml"));
   ASSERT_EQ(spec.axes.size(), 2u);
   double last = -1.0;
   for (std::size_t k = 0; k < spec.axes[1].values.size(); ++k) {
     const double t = loadCaseScenario(spec, k).pushes.at(0).start;
     EXPECT_GT(t, last) << "case " << k;
     last = t;
+  }
+}
+
+// fig5_6.yaml is the thesis' experiment: 3 distances x hand off / on x 9 times, each case the
+// shipped scenario of its distance with the searched push
+TEST(SweepCases, Fig56IsTheThesisThreeDistancesWithAndWithoutTheHand) {
+  const SweepSpec spec = loadSweepSpec(sourcePath("sweeps/fig5_6.yaml"));
+  ASSERT_EQ(spec.case_count, 54u);
+  const std::vector<double> face_y = {0.60, 0.72, 0.88};  // [m]
+  for (std::size_t d = 0; d < 3; ++d) {
+    const engine::Scenario shipped = engine::loadScenario(
+        sourcePath("scenarios/wall_recovery_" + std::to_string(d) + "step.yaml"));
+    for (std::size_t hand = 0; hand < 2; ++hand) {
+      const std::size_t k = (d * 2 + hand) * 9 + 4;  // the double support's start
+      const engine::Scenario c = loadCaseScenario(spec, k);
+      EXPECT_NEAR(c.world.wall.p_WCenter.y() - 0.5 * c.world.wall.size.y(), face_y[d], 1e-12) << k;
+      EXPECT_EQ(c.world.wall.p_WCenter, shipped.world.wall.p_WCenter) << k;
+      EXPECT_EQ(c.controller.params.at("hand_contact")[0], static_cast<double>(hand)) << k;
+      ASSERT_EQ(c.pushes.size(), 1u);
+      EXPECT_NEAR(c.pushes[0].start, 5.8, 1e-12);
+      EXPECT_EQ(c.world.contact_points.size(), shipped.world.contact_points.size());
+      EXPECT_NEAR(c.world.contact_points[0].p_W.y(), shipped.world.contact_points[0].p_W.y(), 1e-12);
+    }
   }
 }
 
