@@ -4,6 +4,7 @@
 #include "app/cli/gains_command.hpp"
 #include "app/cli/maxpush_command.hpp"
 #include "app/cli/plot_command.hpp"
+#include "app/cli/pose_command.hpp"
 #include "app/cli/run_command.hpp"
 #include "app/cli/screenshot_command.hpp"
 #include "app/cli/sweep_command.hpp"
@@ -21,6 +22,7 @@ void registerCommands(CLI::App& app) {
   registerMaxPushCommand(app);
   registerGainsCommand(app);
   registerPlotCommand(app);
+  registerPoseCommand(app);
   registerSweepCommand(app);
   registerSweepMergeCommand(app);
   registerSweepPlotCommand(app);

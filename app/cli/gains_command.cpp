@@ -18,6 +18,7 @@
 #include "engine/log/output_path.hpp"
 #include "engine/log/plot_png.hpp"
 #include "engine/scenario/controller_context.hpp"
+#include "engine/scenario/robot_description.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 
 namespace pushsim::app {
@@ -34,11 +35,12 @@ enum Group { kLeftLeg, kRightLeg, kTorso, kArms, kBase, kGroups };
 const char* kGroupNames[kGroups] = {"left leg", "right leg", "torso", "arms", "base"};
 
 // which limb a joint drives: the legs are the joints on the path to each sole, the torso
-// joints are named so, everything else hangs off the torso (arms, head)
+// the robot description's joint group `torso`, everything else hangs off the torso (arms, head)
 std::vector<int> jointGroups(const control::Model& model, const engine::Scenario& s) {
   std::vector<int> group(model.nj, kArms);
+  const std::vector<std::string> described = engine::jointGroupOf(s.joint_groups, model);
   for (int j = 0; j < model.nj; ++j) {
-    if (model.joint_names[j].rfind("torso", 0) == 0) group[j] = kTorso;
+    if (described[static_cast<std::size_t>(j)] == "torso") group[j] = kTorso;
   }
   const std::pair<const std::string*, int> soles[] = {{&s.world.left_sole_frame, kLeftLeg},
                                                       {&s.world.right_sole_frame, kRightLeg}};

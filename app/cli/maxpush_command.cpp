@@ -75,6 +75,7 @@ void runMaxPushCommand(const MaxPushArgs& args) {
   if (!args.out.empty()) engine::prepareOutputFile(args.out, "--out");
   if (!args.trials_out.empty()) engine::prepareOutputFile(args.trials_out, "--trials");
   MaxPushDef def = args.def;
+  if (def.link.empty()) def.link = scenario.world.trunk_frame;
   def.point_L = Eigen::Vector3d(args.point[0], args.point[1], args.point[2]);
   installInterruptHandlers();
   def.stop_on_interrupt = true;
@@ -164,7 +165,7 @@ void registerMaxPushCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--com-tolerance", args->def.com_tolerance, "recovered CoM distance [m]")
       ->capture_default_str();
-  cmd->add_option("--link", args->def.link, "pushed link")->capture_default_str();
+  cmd->add_option("--link", args->def.link, "pushed link (default: the robot's trunk, robot.yaml `trunk`: chest for our humanoid)");
   cmd->add_option("--point", args->point, "application point in the link frame [m]")
       ->expected(3)->delimiter(',');
   cmd->add_option("--max-impulse", args->def.max_impulse, "upper end of the search [N s]")

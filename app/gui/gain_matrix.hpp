@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "control/controller/controller.hpp"
+#include "engine/scenario/scenario_def.hpp"
 
 namespace pushsim::app {
 
@@ -17,20 +18,28 @@ struct GainMatrix {
   std::vector<std::string> rows;  // joint names
   std::vector<std::string> cols;  // base_x ... base_rz, joints; then the same as rates
   std::vector<int> col_breaks;    // columns where a new group starts (for separators)
-  std::vector<int> row_breaks;    // rows where a new limb starts
+  std::vector<int> row_breaks;    // rows where a new limb starts (jointLimbs)
 };
+
+/// Per joint, the limb its heatmap row is grouped by: the robot description's joint group
+/// (robot.yaml `joint_groups`, "" for none) and the side of the chain it is on ("left legs",
+/// "right arms", "torso"); a new group of rows starts where the limb changes.
+std::vector<std::string> jointLimbs(const engine::Scenario& scenario);
 
 /// The gains `controller` uses now (Controller::gainsInUse: the LQR's, the one-foot law's,
 /// the walking controller's current gain set, PD-diag's diagonal, pd_posture's joint PD as
 /// K = [0 diag(kp) 0 diag(kd)]), or nullptr if it has none or its K is not nj x 2 nv.
+/// `limbs` from jointLimbs().
 std::shared_ptr<const GainMatrix> controllerGains(const control::Controller& controller,
-                                                  const control::Model& model);
+                                                  const control::Model& model,
+                                                  const std::vector<std::string>& limbs);
 
 /// Something that changes when the controller's gains change other than through its
 /// parameters (the gain matrix in use); null if nothing does.
 const void* gainsIdentity(const control::Controller& controller);
 
-/// Column and row labels and group breaks for a model (used by controllerGains()).
-void labelGains(const control::Model& model, GainMatrix& gains);
+/// Column and row labels and group breaks for a model and its jointLimbs() (used by
+/// controllerGains()).
+void labelGains(const control::Model& model, const std::vector<std::string>& limbs, GainMatrix& gains);
 
 }  // namespace pushsim::app

@@ -89,6 +89,7 @@ class GuiApp final : public GuiActions, public ScriptHost {
     st_.speed = options.speed;
     st_.overlays.text = false;  // the panels show what the text overlay would
     st_.view = viewFromPreset(scenario.camera);
+    st_.push.preset_link = scenario.world.trunk_frame;
     physics_ = std::make_unique<PhysicsThread>(scenario, def);
     physics_->setOverlays(st_.overlays);
     // the references of a walking controller join once the first snapshot names the channels

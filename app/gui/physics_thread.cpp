@@ -384,7 +384,7 @@ void PhysicsThread::publish() {
   const void* identity = gainsIdentity(loop.controller());
   if (!gains_ || gains_generation_ != s.generation() || identity != gains_identity_ ||
       snap.controller_params != gains_params_) {
-    gains_ = controllerGains(loop.controller(), model);
+    gains_ = controllerGains(loop.controller(), model, jointLimbs(loop.scenario()));
     gains_identity_ = identity;
     gains_params_ = snap.controller_params;
     gains_generation_ = s.generation();

@@ -35,10 +35,10 @@ int appliedTorqueChannel(const control::Model& model, int j);
 
 class PlotSampler {
  public:
-  /// The hands are the bodies of frames `left_hand` and `right_hand`; a missing frame
-  /// gives a channel of zeros.
-  explicit PlotSampler(const control::Model& model, const control::Telemetry& telemetry,
-                       const std::string& left_hand = "l_hand", const std::string& right_hand = "r_hand");
+  /// The hands are the bodies of frames `left_hand` and `right_hand` (the robot
+  /// description's hands); a missing frame gives a channel of zeros.
+  PlotSampler(const control::Model& model, const control::Telemetry& telemetry, const std::string& left_hand,
+              const std::string& right_hand);
   /// Appends the loop's current tick to `history` (made with plotChannels()). No allocation.
   void sample(const SimLoop& loop, PlotHistory& history);
 

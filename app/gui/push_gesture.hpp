@@ -18,7 +18,7 @@ struct PushSettings {
   double max_force = 1500.0;     // drags saturate here [N]
   double arrow_scale = 0.004;    // drawn arrow length per force [m/N] (SceneStyle)
   double dead_zone = 6.0;        // drags shorter than this cancel [px]
-  std::string preset_link = "chest";                    // where preset pushes act
+  std::string preset_link = "chest";  // where preset pushes act: the scenario's trunk (robot.yaml `trunk`)
   Eigen::Vector3d preset_point = Eigen::Vector3d::Zero();  // in that link's frame [m]
 };
 

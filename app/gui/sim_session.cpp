@@ -37,7 +37,7 @@ void SimSession::start() {
       std::ceil(options_.plot_window / (dt * options_.plot_every))) + 1;
   const control::Telemetry& telemetry = loop_->controller().telemetry();
   plots_ = std::make_unique<PlotHistory>(plotChannels(model, telemetry), capacity);
-  sampler_ = std::make_unique<PlotSampler>(model, telemetry);
+  sampler_ = std::make_unique<PlotSampler>(model, telemetry, live.world.left_hand_frame, live.world.right_hand_frame);
   if (!options_.log_dir.empty() && base_.output.log) {
     std::filesystem::create_directories(options_.log_dir);
     const std::vector<std::string> columns = logColumns(*loop_);

@@ -104,15 +104,16 @@ std::vector<PushTrial> runTrials(const engine::Scenario& base, const MaxPushDef&
 engine::Scenario pushTrialScenario(const engine::Scenario& base, const MaxPushDef& def,
                                    double impulse) {
   engine::Scenario s = base;
-  if (s.model->findFrame(def.link) < 0) {
-    throw std::invalid_argument("maxpush: the robot has no link '" + def.link + "'");
+  const std::string link = def.link.empty() ? base.world.trunk_frame : def.link;
+  if (s.model->findFrame(link) < 0) {
+    throw std::invalid_argument("maxpush: the robot has no link '" + link + "'");
   }
   if (!(def.duration > 0.0) || def.start < 0.0 || !(def.settle > 0.0)) {
     throw std::invalid_argument("maxpush: duration and settle must be > 0 and start >= 0");
   }
   engine::PushDef push;
   push.name = "maxpush";
-  push.link = def.link;
+  push.link = link;
   push.p_L = def.point_L;
   push.direction_W = def.direction_W.normalized();
   push.start = def.start;

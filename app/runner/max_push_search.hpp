@@ -29,7 +29,7 @@ struct MaxPushDef {
   double start = 1.0;           // push start [s]
   double settle = 3.0;          // simulated time after the push [s]
   double com_tolerance = 0.02;  // recovered: CoM back within this of its start [m]
-  std::string link = "chest";   // pushed link
+  std::string link;             // pushed link; empty: the robot's trunk (robot.yaml `trunk`)
   Eigen::Vector3d point_L = Eigen::Vector3d(0.0, 0.0, 0.2);  // application point [m]
   double max_impulse = 60.0;    // upper end of the search [N s]
   double tolerance = 0.25;      // stop when the bracket is this narrow [N s]

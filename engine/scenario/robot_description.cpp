@@ -14,9 +14,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string frameOf(const YamlNode& node) {
-  node.expectMap({"frame"});
-  return node.child("frame").asString();
+HandDescription handOf(const YamlNode& node) {
+  node.expectMap({"frame", "link", "position"});
+  HandDescription h;
+  h.frame = node.child("frame").asString();
+  if (node.has("link")) h.link = node.child("link").asString();
+  if (node.has("position")) {
+    if (h.link.empty()) node.child("position").fail("a contact point needs the link it is on (hands.<side>.link)");
+    h.position = node.child("position").asVector3();
+  }
+  return h;
 }
 
 FootDescription footOf(const YamlNode& node) {
@@ -40,6 +47,18 @@ FootDescription footOf(const YamlNode& node) {
 }
 
 }  // namespace
+
+std::vector<std::string> jointGroupOf(const JointGroups& groups, const control::Model& model) {
+  std::vector<std::string> out(static_cast<std::size_t>(model.nj));
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    for (const auto& [name, globs] : groups) {
+      for (const std::string& g : globs) {
+        if (out[j].empty() && fnmatch(g.c_str(), model.joint_names[j].c_str(), 0) == 0) out[j] = name;
+      }
+    }
+  }
+  return out;
+}
 
 RobotDescription loadRobotDescription(const std::string& urdf_path) {
   RobotDescription d;
@@ -79,8 +98,8 @@ RobotDescription loadRobotDescription(const std::string& urdf_path) {
   if (root.has("hands")) {
     const YamlNode hands = root.child("hands");
     hands.expectMap({"left", "right"});
-    if (hands.has("left")) d.left_hand_frame = frameOf(hands.child("left"));
-    if (hands.has("right")) d.right_hand_frame = frameOf(hands.child("right"));
+    if (hands.has("left")) d.hands[0] = handOf(hands.child("left"));
+    if (hands.has("right")) d.hands[1] = handOf(hands.child("right"));
   }
   d.trunk_frame = root.getString("trunk", d.trunk_frame);
   d.ignore_collision_meshes = root.getBool("ignore_collision_meshes", false);
@@ -147,10 +166,19 @@ control::Model applyRobotDescription(const RobotDescription& d, control::Model m
   }
   if (root.has("hands")) {
     const YamlNode hands = root.child("hands");
-    const std::string* frames[2] = {&d.left_hand_frame, &d.right_hand_frame};
     for (int i = 0; i < 2; ++i) {
-      if (hands.has(sides[i]) && model.findFrame(*frames[i]) < 0) {
-        hands.child(sides[i]).child("frame").fail("the robot has no frame '" + *frames[i] + "'");
+      if (!hands.has(sides[i])) continue;
+      const HandDescription& h = d.hands[i];
+      const YamlNode node = hands.child(sides[i]);
+      if (!h.link.empty()) {
+        const int link = model.findFrame(h.link);
+        if (link < 0) node.child("link").fail("the robot has no link '" + h.link + "'");
+        if (model.findFrame(h.frame) >= 0) {
+          node.child("frame").fail("the robot has a frame '" + h.frame + "' already; leave out link and position to use it");
+        }
+        model = control::addFrame(model, h.frame, link, Eigen::Isometry3d(Eigen::Translation3d(h.position)));
+      } else if (model.findFrame(h.frame) < 0) {
+        node.child("frame").fail("the robot has no frame '" + h.frame + "' (give link and position to make one)");
       }
     }
   }

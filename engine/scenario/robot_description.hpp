@@ -15,9 +15,11 @@
 //     # left: {frame: l_sole, link: L_ANKLE_P_S, position: [0.031, 0, -0.1077], sole: [0.25, 0.1]}
 //   ignore_collision_meshes: false   # true: drop the URDF's mesh collision elements, which
 //                                    # the physics cannot take (the soles above still collide)
-//   hands:                           # the frames that reach for wall contacts
-//     left: {frame: l_palm}
+//   hands:                           # the frames that reach for wall contacts: the palm's
+//     left: {frame: l_palm}          # contact point, the hand-contact code's only hand name
 //     right: {frame: r_palm}
+//     # a frame the URDF lacks is made on a link, at the contact point in the link frame [m]:
+//     # left: {frame: l_palm, link: L_WRIST_Y_S, position: [0, 0, -0.1]}
 //   trunk: chest                     # the frame the arms start from
 //   joint_groups:                    # named globs of joints; "@legs" in a per-joint
 //     legs: ["*_hip_*", "*_knee", "*_ankle_*"]   # parameter map sets all of them
@@ -39,6 +41,13 @@ struct FootDescription {
   Eigen::Vector2d sole = Eigen::Vector2d::Zero();         // [length, width] [m]; 0: none
 };
 
+/// A hand's contact frame (the palm), and how to make it when the URDF lacks it.
+struct HandDescription {
+  std::string frame;
+  std::string link;                                    // empty: the URDF has the frame
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // the contact point in the link frame [m]
+};
+
 struct RobotDescription {
   std::string path;  // the robot.yaml read, or empty when the URDF has none beside it
   std::vector<std::string> package_paths;  // absolute
@@ -48,11 +57,17 @@ struct RobotDescription {
   FootDescription feet[2] = {{"l_sole", "", Eigen::Vector3d::Zero(), Eigen::Vector2d::Zero()},
                              {"r_sole", "", Eigen::Vector3d::Zero(), Eigen::Vector2d::Zero()}};
   bool ignore_collision_meshes = false;
-  std::string left_hand_frame = "l_palm";
-  std::string right_hand_frame = "r_palm";
+  HandDescription hands[2] = {{"l_palm", "", Eigen::Vector3d::Zero()}, {"r_palm", "", Eigen::Vector3d::Zero()}};
   std::string trunk_frame = "chest";
-  std::vector<std::pair<std::string, std::vector<std::string>>> joint_groups;  // in file order
+  JointGroups joint_groups;  // in file order
 };
+
+/// A description's joint groups: names and their globs, in file order.
+using JointGroups = std::vector<std::pair<std::string, std::vector<std::string>>>;
+
+/// Per joint (size model.nj), the name of the first group whose globs match it, or "" for
+/// a joint in no group: how code that sorts joints by limb sees them, instead of by name.
+std::vector<std::string> jointGroupOf(const JointGroups& groups, const control::Model& model);
 
 /// The description beside `urdf_path` (its folder's robot.yaml), or the defaults when there
 /// is none. @throws ScenarioError naming file:line:col and the key.

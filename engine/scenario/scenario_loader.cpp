@@ -167,8 +167,8 @@ class Loader {
     s.joint_groups = description.joint_groups;
     s.world.left_sole_frame = description.feet[0].frame;
     s.world.right_sole_frame = description.feet[1].frame;
-    s.world.left_hand_frame = description.left_hand_frame;
-    s.world.right_hand_frame = description.right_hand_frame;
+    s.world.left_hand_frame = description.hands[0].frame;
+    s.world.right_hand_frame = description.hands[1].frame;
     s.world.trunk_frame = description.trunk_frame;
     if (robot.has("payloads")) {
       for (const YamlNode& p : robot.child("payloads").items()) {
@@ -445,8 +445,11 @@ class Loader {
       }
       if (def.links.empty()) r.child("links").fail("at least one link");
     } else {
-      if (s.model->findFrame("chest") < 0) r.fail("links: the robot has no link 'chest' (the default): name the links");
-      def.links = {"chest"};
+      // the robot's trunk (robot.yaml `trunk`; our humanoid's chest)
+      if (s.model->findFrame(s.world.trunk_frame) < 0) {
+        r.fail("links: the robot has no link '" + s.world.trunk_frame + "' (its trunk, the default): name the links");
+      }
+      def.links = {s.world.trunk_frame};
     }
     def.p_L = r.getVector3("point", def.p_L);
     std::vector<PushDef> pushes;

@@ -504,3 +504,42 @@ TEST(Cli, ASignalEndsAMaxpushSearchWithTheDirectionsDone) {
 
 }  // namespace
 }  // namespace pushsim
+
+namespace pushsim {
+namespace {
+
+// `pushsim pose`: writes the posture, refuses the same name without --force, and bad input
+// is exit 2 with the file or option named
+TEST(Cli, PoseWritesANamedPostureAndRefusesToOverwriteItWithoutForce) {
+  TempDir dir;
+  const std::string postures = dir.write("postures.yaml", readFile(sourcePath("assets/jvrc1/urdf/postures.yaml")));
+  const std::string urdf = sourcePath("assets/jvrc1/urdf/jvrc1.urdf");
+  const std::string args = "pose " + urdf + " --postures " + postures + " --name low --height 0.7";
+  Outcome o = runPushsim(args);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("wrote posture 'low' into " + postures), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find(", 0.700000]"), std::string::npos) << o.output;  // the CoM height
+  const std::string written = readFile(postures);
+  EXPECT_NE(written.find("\n  low:\n"), std::string::npos);
+  EXPECT_NE(written.find("\n  stand:\n"), std::string::npos);
+
+  o = runPushsim(args);
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find(postures + ":"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("postures.low: a posture of this name exists already"), std::string::npos) << o.output;
+  EXPECT_EQ(readFile(postures), written);
+
+  o = runPushsim("pose " + urdf + " --postures " + postures + " --name low --height 0.72 --force");
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(readFile(postures), written);
+
+  o = runPushsim("pose " + urdf + " --postures " + postures + " --name other");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("exactly one of --height"), std::string::npos) << o.output;
+  o = runPushsim("pose " + urdf + " --postures " + postures + " --name other --knee 0.5 --from nowhere");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("no posture named 'nowhere'"), std::string::npos) << o.output;
+}
+
+}  // namespace
+}  // namespace pushsim

@@ -35,7 +35,7 @@ TEST(GainMatrix, EveryControllerShowsTheGainsItUses) {
     loop.tick();  // the walking controller picks its gain set in its first tick
     const control::GainsInUse in_use = loop.controller().gainsInUse();
     ASSERT_NE(in_use.K, nullptr);
-    const std::shared_ptr<const GainMatrix> g = controllerGains(loop.controller(), loop.model());
+    const std::shared_ptr<const GainMatrix> g = controllerGains(loop.controller(), loop.model(), jointLimbs(s));
     ASSERT_TRUE(g);
     EXPECT_EQ(g->K, *in_use.K);
     EXPECT_EQ(g->K.rows(), loop.model().nj);
@@ -57,6 +57,31 @@ TEST(GainMatrix, EveryControllerShowsTheGainsItUses) {
                   1e-9);
     }
   }
+}
+
+// rows group by the robot description's joint groups and the chains' sides, not by joint
+// names: our humanoid's limbs as before, JVRC-1's upper-case joints the same way
+TEST(GainMatrix, RowsGroupByTheRobotDescriptionsJointGroups) {
+  const engine::Scenario ours = engine::loadScenario(sourcePath("scenarios/lqr_stand.yaml"));
+  const std::vector<std::string> limbs = jointLimbs(ours);
+  ASSERT_EQ(limbs.size(), 31u);
+  EXPECT_EQ(limbs[0], "left legs");    // l_hip_fe
+  EXPECT_EQ(limbs[7], "right legs");   // r_hip_fe
+  EXPECT_EQ(limbs[14], "torso");       // torso_fe: on both arms' chains, so no side
+  EXPECT_EQ(limbs[17], "left arms");   // l_shoulder_fe
+  EXPECT_EQ(limbs[30], "right arms");  // r_wrist_aa
+  GainMatrix g;
+  labelGains(*ours.model, limbs, g);
+  EXPECT_EQ(g.row_breaks, (std::vector<int>{0, 7, 14, 17, 24}));
+
+  const engine::Scenario jvrc1 = engine::loadScenario(sourcePath("scenarios/jvrc1_stand.yaml"));
+  SimLoop loop(jvrc1);
+  const std::shared_ptr<const GainMatrix> k = controllerGains(loop.controller(), loop.model(), jointLimbs(jvrc1));
+  ASSERT_TRUE(k);
+  // R leg, L leg, WAIST (torso), NECK (head, on no chain), R arm, L arm
+  EXPECT_EQ(k->row_breaks, (std::vector<int>{0, 6, 12, 15, 18, 25}));
+  EXPECT_EQ(jointLimbs(jvrc1)[15], "head");
+  EXPECT_EQ(jointLimbs(jvrc1)[25], "left arms");
 }
 
 }  // namespace

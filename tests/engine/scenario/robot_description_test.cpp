@@ -52,8 +52,10 @@ TEST(RobotDescription, OurHumanoidsFileSpellsOutTheDefaults) {
   EXPECT_EQ(d.feet[1].frame, defaults.feet[1].frame);
   EXPECT_TRUE(d.feet[0].link.empty());
   EXPECT_FALSE(d.ignore_collision_meshes);
-  EXPECT_EQ(d.left_hand_frame, defaults.left_hand_frame);
-  EXPECT_EQ(d.right_hand_frame, defaults.right_hand_frame);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(d.hands[i].frame, defaults.hands[i].frame);
+    EXPECT_EQ(d.hands[i].link, defaults.hands[i].link);
+  }
   EXPECT_EQ(d.trunk_frame, defaults.trunk_frame);
   EXPECT_EQ(d.postures, sourcePath("assets/humanoid/postures.yaml"));
   EXPECT_TRUE(d.locked_joints.empty());
@@ -196,6 +198,34 @@ TEST(RobotDescription, MissingPosturesFileSaysWhatItIsAndWhatItHolds) {
   EXPECT_NE(msg.find("postures.yaml beside the URDF"), std::string::npos) << msg;
   EXPECT_NE(msg.find("support, base_position, base_orientation [w, x, y, z] and joints"), std::string::npos) << msg;
   EXPECT_NE(msg.find("robot.yaml"), std::string::npos) << msg;
+}
+
+// a hand's contact point on a link (robot.yaml hands: link and position), the frame the
+// hand-contact code reaches with; the biped has no hands, so the points go on its pelvis
+TEST(RobotDescription, MakesAHandContactFrameOnALink) {
+  TempDir dir;
+  const std::string urdf = bipedCopy(dir,
+      "postures: postures.yaml\nfeet:\n  left: {frame: left_sole}\n  right: {frame: right_sole}\n"
+      "trunk: pelvis\nhands:\n  left: {frame: l_touch, link: pelvis, position: [0.1, 0.2, 0.3]}\n"
+      "  right: {frame: right_sole}\n");
+  const Scenario s = loadScenario(dir.write("s.yaml", "robot:\n  urdf: " + urdf + "\n"));
+  const control::Model& m = *s.model;
+  EXPECT_EQ(s.world.left_hand_frame, "l_touch");
+  EXPECT_EQ(s.world.right_hand_frame, "right_sole");
+  const control::Frame& touch = m.frames[m.frameIndex("l_touch")];
+  EXPECT_EQ(touch.body, m.bodyIndex("pelvis"));
+  EXPECT_LT((touch.X_BF.translation() - Eigen::Vector3d(0.1, 0.2, 0.3)).norm(), 1e-12);
+
+  dir.write("biped/robot.yaml", "hands:\n  left: {frame: l_touch, position: [0, 0, 0]}\n");
+  EXPECT_NE(errorOf(dir.write("s.yaml", "robot:\n  urdf: " + urdf + "\n")).find(
+                "robot.yaml:2:36: hands.left.position: a contact point needs the link it is on"),
+            std::string::npos)
+      << errorOf((dir.path() / "s.yaml").string());
+  dir.write("biped/robot.yaml", "feet:\n  left: {frame: left_sole}\n  right: {frame: right_sole}\n"
+                                "hands:\n  left: {frame: l_touch, link: no_link, position: [0, 0, 0]}\n");
+  EXPECT_NE(errorOf((dir.path() / "s.yaml").string()).find("hands.left.link: the robot has no link 'no_link'"),
+            std::string::npos)
+      << errorOf((dir.path() / "s.yaml").string());
 }
 
 }  // namespace
