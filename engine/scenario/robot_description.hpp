@@ -33,6 +33,9 @@
 
 namespace pushsim::engine {
 
+/// A description's joint groups: names and their globs, in file order.
+using JointGroups = std::vector<std::pair<std::string, std::vector<std::string>>>;
+
 /// A foot's sole frame, and how to make it when the URDF lacks it.
 struct FootDescription {
   std::string frame;
@@ -61,9 +64,6 @@ struct RobotDescription {
   std::string trunk_frame = "chest";
   JointGroups joint_groups;  // in file order
 };
-
-/// A description's joint groups: names and their globs, in file order.
-using JointGroups = std::vector<std::pair<std::string, std::vector<std::string>>>;
 
 /// Per joint (size model.nj), the name of the first group whose globs match it, or "" for
 /// a joint in no group: how code that sorts joints by limb sees them, instead of by name.

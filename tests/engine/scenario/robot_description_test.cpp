@@ -228,5 +228,22 @@ TEST(RobotDescription, MakesAHandContactFrameOnALink) {
       << errorOf((dir.path() / "s.yaml").string());
 }
 
+// the joints' groups by the description, first matching group first (the gains command and
+// the GUI's heatmap sort rows by them); a joint in no group has ""
+TEST(RobotDescription, JointGroupOfNamesEachJointsFirstGroup) {
+  const Scenario s = loadScenario(sourcePath("scenarios/jvrc1_stand.yaml"));
+  const std::vector<std::string> g = jointGroupOf(s.joint_groups, *s.model);
+  ASSERT_EQ(g.size(), 32u);
+  EXPECT_EQ(g[static_cast<std::size_t>(s.model->jointIndex("R_KNEE"))], "legs");
+  EXPECT_EQ(g[static_cast<std::size_t>(s.model->jointIndex("WAIST_P"))], "torso");
+  EXPECT_EQ(g[static_cast<std::size_t>(s.model->jointIndex("NECK_Y"))], "head");
+  EXPECT_EQ(g[static_cast<std::size_t>(s.model->jointIndex("L_ELBOW_P"))], "arms");
+  const JointGroups overlapping = {{"knees", {"*_KNEE"}}, {"legs", {"*_KNEE", "*_HIP_*"}}};
+  const std::vector<std::string> o = jointGroupOf(overlapping, *s.model);
+  EXPECT_EQ(o[static_cast<std::size_t>(s.model->jointIndex("L_KNEE"))], "knees");
+  EXPECT_EQ(o[static_cast<std::size_t>(s.model->jointIndex("L_HIP_P"))], "legs");
+  EXPECT_EQ(o[static_cast<std::size_t>(s.model->jointIndex("NECK_Y"))], "");
+}
+
 }  // namespace
 }  // namespace pushsim::engine
