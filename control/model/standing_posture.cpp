@@ -153,6 +153,9 @@ StandingPostureResult standingPosture(const Model& model, const Eigen::VectorXd&
     if (largest > kMaxStep) dv *= kMaxStep / largest;
     integrate(model, out.q, dv, 1.0, out.q);
   }
+  // the held joints are the seed's exactly, not to the solve's round-off (a seed at a limit,
+  // such as an elbow at its 0 rad stop, would else end 1e-17 rad outside it)
+  for (const int j : held) out.q[7 + j] = q0[7 + j];
   for (int j = 0; j < model.nj; ++j) {
     const JointLimits& lim = model.bodies[static_cast<size_t>(j) + 1].limits;
     if (out.q[7 + j] < lim.lower || out.q[7 + j] > lim.upper) out.outside_limits.push_back(j);

@@ -1,5 +1,6 @@
 #include "engine/scenario/standing_pose.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,8 +22,20 @@ namespace fs = std::filesystem;
 
 std::string fixed(double x, int digits) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  // a value that prints as zero prints as 0, not -0
+  std::snprintf(buf, sizeof buf, "%.*f", digits, std::abs(x) < 0.5 * std::pow(10.0, -digits) ? 0.0 : x);
   return buf;
+}
+
+// the solve's round-off (1e-17 m of a base that is exactly centred, 1e-27 of a quaternion
+// that is exactly upright) is written as 0, so the file reads as what it is: 1e-12 m or rad
+// is far below anything the simulation resolves
+void snapRoundOff(Eigen::VectorXd& q) {
+  constexpr double kRoundOff = 1e-12;
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    if (std::abs(q[i]) < kRoundOff) q[i] = 0.0;
+  }
+  q.segment<4>(3).normalize();
 }
 
 bool fileHasPosture(const std::string& path, const std::string& name) {
@@ -32,9 +45,14 @@ bool fileHasPosture(const std::string& path, const std::string& name) {
          file.child("postures").has(name);
 }
 
-// the zero configuration, its soles' midpoint moved to the world origin
+// the zero configuration (a joint whose limits exclude 0 rad at its nearer limit), its soles'
+// midpoint moved to the world origin
 Eigen::VectorXd zeroSeed(const control::Model& model, const int soles[2]) {
   Eigen::VectorXd q = control::neutral(model);
+  for (int j = 0; j < model.nj; ++j) {
+    const control::JointLimits& lim = model.bodies[static_cast<std::size_t>(j) + 1].limits;
+    if (lim.lower <= lim.upper) q[7 + j] = std::clamp(0.0, lim.lower, lim.upper);
+  }
   control::Data data(model);
   control::forwardKinematics(model, data, q);
   const Eigen::Vector3d mid = 0.5 * (control::framePlacement(model, data, soles[0]).translation() +
@@ -120,6 +138,7 @@ StandingPose computeStandingPose(const StandingPoseRequest& request) {
 
   out.posture.name = request.name;
   out.posture.q = out.solve.q;
+  snapRoundOff(out.posture.q);
   control::forwardKinematics(model, data, out.posture.q);
   const Eigen::Vector3d com = control::centerOfMass(model, data, out.posture.q);
   out.comments.push_back("written by pushsim pose (" + target + ", width " + fixed(out.width, 4) +
