@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "app/runner/headless_run.hpp"
+#include "app/runner/walking_metrics.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -58,6 +59,25 @@ TEST(RobotsRun, Jvrc1RecoversChestPushesUnderLqrMomentum) {
   // the pushes moved it, and it came back
   EXPECT_GT(r.max_com_deviation, 0.005);
   EXPECT_LT(r.final_com_deviation, 0.002);
+}
+
+// JVRC-1 walks in place under our walking stack, from the posture `pushsim pose` wrote
+// (stand_centered): 8 steps in the 10 s, every one landed, no fall, the soles held
+TEST(RobotsRun, Jvrc1WalksInPlaceTenSecondsWithoutFalling) {
+  const engine::Scenario s = engine::loadScenario(sourcePath("scenarios/jvrc1_walk.yaml"));
+  ASSERT_DOUBLE_EQ(s.duration, 10.0);
+  ASSERT_EQ(s.walking_plan->steps.size(), 8u);
+  SimLoop loop(s);
+  while (!loop.finished()) loop.tick();
+  EXPECT_FALSE(loop.fall().fell);
+  const std::optional<WalkingFigures> f = loop.walkingFigures();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->steps_planned, 8);
+  EXPECT_EQ(f->steps_landed, 8);
+  EXPECT_EQ(f->missing_touchdowns, 0);
+  EXPECT_LT(f->max_landing_error, 0.01);
+  EXPECT_LT(f->zmp_rmse_norm, 0.025);
+  EXPECT_LT(loop.maxSoleSlide().maxCoeff(), 0.002);
 }
 
 // rank 11 of 12 in double support: the design (rank-revealing null space) and the guards
