@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "app/runner/headless_run.hpp"
+#include "app/runner/max_push_search.hpp"
 #include "app/runner/walking_metrics.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -78,6 +79,21 @@ TEST(RobotsRun, Jvrc1WalksInPlaceTenSecondsWithoutFalling) {
   EXPECT_LT(f->max_landing_error, 0.01);
   EXPECT_LT(f->zmp_rmse_norm, 0.025);
   EXPECT_LT(loop.maxSoleSlide().maxCoeff(), 0.002);
+}
+
+// a push that names no link acts on the robot's trunk (robot.yaml `trunk`), not on our
+// humanoid's `chest`, which JVRC-1 lacks: maxpush's trials and the seeded random pushes
+TEST(RobotsRun, Jvrc1PushesDefaultToItsTrunk) {
+  const std::string path = sourcePath("scenarios/jvrc1_stand.yaml");
+  const engine::Scenario s = engine::loadScenario(path);
+  EXPECT_EQ(s.world.trunk_frame, "WAIST_R_S");
+  const MaxPushDef def;  // no link given
+  EXPECT_EQ(pushTrialScenario(s, def, 10.0).pushes.back().link, "WAIST_R_S");
+  YAML::Node tree = YAML::LoadFile(path);
+  tree["random_pushes"] = YAML::Load("{force: 30}");
+  const engine::Scenario r = engine::loadScenarioTree(tree, path);
+  ASSERT_FALSE(r.pushes.empty());
+  for (const engine::PushDef& p : r.pushes) EXPECT_EQ(p.link, "WAIST_R_S") << p.name;
 }
 
 // rank 11 of 12 in double support: the design (rank-revealing null space) and the guards
