@@ -28,6 +28,7 @@ shot wall_push_hand 7.8 wall_push_hand.png
 shot wall_recovery_0step 7.35 hand_catch.png
 shot jvrc1_stand 2.0 jvrc1_stand_front.png --camera front
 shot jvrc1_lqr_push 1.05 jvrc1_lqr_push.png
+shot jvrc1_walk 5.2 jvrc1_walk_front.png --camera front
 # the MPC walk's video for the README (12 s, side camera)
 "$pushsim" run "$root/scenarios/walk_push_step.yaml" --out "$(mktemp -d)" -q \
   --video "$out/walk_push_step.mp4" --camera side --width 960 --height 540
