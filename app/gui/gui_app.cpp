@@ -392,6 +392,8 @@ class GuiApp final : public GuiActions, public ScriptHost {
       st_.aim.reset();
       st_.edit_gait = s.gait.value_or(control::defaultGaitDef());
       st_.gait_edited = false;
+      // another robot opened: its preset pushes go to its trunk (a link the robot has stays)
+      if (s.model && s.model->findFrame(st_.push.preset_link) < 0) st_.push.preset_link = s.trunk_frame;
       const std::string stem = fs::path(s.scenario_path).stem().string();
       st_.session_path = (fs::path("out") / stem / "session.yaml").string();
       st_.params_path = (fs::path("out") / stem / "tuned.yaml").string();

@@ -333,6 +333,7 @@ void PhysicsThread::publish() {
   snap.scenario_duration = s.scenario().duration;
   snap.camera = s.scenario().camera;
   snap.model = s.scenario().model;
+  snap.trunk_frame = s.scenario().world.trunk_frame;
   snap.dt = s.scenario().world.dt;
   snap.controller_type = s.scenario().controller.type;
   if (const control::ControllerType* type = control::findControllerType(snap.controller_type)) {

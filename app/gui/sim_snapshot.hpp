@@ -27,6 +27,7 @@ struct SimSnapshot {
   double scenario_duration = 0.0;  // the scenario's own duration [s]
   engine::CameraPresetDef camera;  // the scenario's camera
   std::shared_ptr<const control::Model> model;  // immutable, safe to read anywhere
+  std::string trunk_frame;                       // the robot's trunk (robot.yaml `trunk`)
   double dt = 1e-3;                              // control period [s]
   std::string controller_type;
   std::vector<control::ParamSpec> controller_specs;
