@@ -105,6 +105,7 @@ StandingPostureResult standingPosture(const Model& model, const Eigen::VectorXd&
     if (!leg[static_cast<size_t>(j)]) held.push_back(j);
   }
   const Eigen::Quaterniond q_WB0 = baseQuaternion(q0);
+  const Eigen::VectorXd q_seed = out.q;  // q0 with its knees bent where needed
 
   const int rows = 12 + 3 + 3 + static_cast<int>(held.size());
   Eigen::MatrixXd J(rows, model.nv);
@@ -147,8 +148,16 @@ StandingPostureResult standingPosture(const Model& model, const Eigen::VectorXd&
     }
     out.residual = r.norm();
     out.converged = out.residual <= def.tolerance;
-    if (out.converged || out.iterations >= def.max_iterations || !std::isfinite(out.residual)) break;
-    Eigen::VectorXd dv = J.completeOrthogonalDecomposition().solve(-r);
+    if (!std::isfinite(out.residual)) break;
+    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(J);
+    // towards the seed inside the null space of the targets, (I - J+ J) (q_seed [-] q): a
+    // leg with more than six joints (our humanoid's hip and ankle rotation) ends where the
+    // seed had its redundant joints, not wherever the first steps left them
+    Eigen::VectorXd e = difference(model, out.q, q_seed);
+    e.head<6>().setZero();  // the joints' angles only: the seed's base pose is arbitrary
+    const Eigen::VectorXd toward_seed = e - cod.solve(J * e);
+    if ((out.converged && toward_seed.norm() <= def.tolerance) || out.iterations >= def.max_iterations) break;
+    Eigen::VectorXd dv = cod.solve(-r) + toward_seed;
     const double largest = dv.cwiseAbs().maxCoeff();
     if (largest > kMaxStep) dv *= kMaxStep / largest;
     integrate(model, out.q, dv, 1.0, out.q);

@@ -11,8 +11,10 @@
 //           p_WCom,z - height  |  mean knee - bend  1                      [m | rad]
 //           log(R_WB0^T R_WB)                     3, base axes             [rad]
 //           q_j - q0_j                            one per held joint       [rad] ]
-// Each step is the minimum-norm least-squares solution of J dv = -r, so a leg with more than
-// six joints (our humanoid's ankle rotation) stays as near the seed as the targets allow.
+// Each step is the minimum-norm least-squares solution of J dv = -r plus the move towards the
+// seed in the null space of J, (I - J+ J) (q_seed [-] q), so a leg with more than six joints
+// (our humanoid's hip and ankle rotation) ends as near the seed as the targets allow; the
+// iteration stops when |r| and that move are both below the tolerance.
 //
 // The knee of a leg is the middle one of the leg's three joints whose axes are along the
 // world y axis at the seed (hip, knee and ankle pitch); a leg without exactly three has no

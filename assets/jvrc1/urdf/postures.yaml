@@ -47,15 +47,15 @@ postures:
     # l_sole in world [m]: [0.000000, 0.096000, 0.000000]
     # r_sole in world [m]: [0.000000, -0.096000, 0.000000]
     support: [left, right]
-    base_position: [-0.025561400608741024, 0, 0.8296390661871091]
+    base_position: [-0.025561400608741038, 0, 0.8296390661871091]
     base_orientation: [1, 0, 0, 0]  # [w, x, y, z]
     joints:
-      R_HIP_P: -0.30123373682184085
+      R_HIP_P: -0.3012337368218409
       R_HIP_R: 0
       R_HIP_Y: 0
       R_KNEE: 0.6999999999999995
       R_ANKLE_R: 0
-      R_ANKLE_P: -0.39876626317815866
+      R_ANKLE_P: -0.3987662631781586
       L_HIP_P: -0.30123373682184135
       L_HIP_R: 0
       L_HIP_Y: 0

@@ -11,6 +11,7 @@ pushsim_add_test(control_model_tests
     contact_test.cpp
     gravity_compensation_test.cpp
     weight_shift_posture_test.cpp
+    standing_posture_test.cpp
   LIBS pushsim_control yaml-cpp)
 
 # replaces the global allocation functions, so it is a program of its own
