@@ -349,6 +349,7 @@ void PhysicsThread::publish() {
   snap.scenario_duration = s.scenario().duration;
   snap.camera = s.scenario().camera;
   snap.model = s.scenario().model;
+  snap.trunk_frame = s.scenario().world.trunk_frame;
   snap.dt = s.scenario().world.dt;
   snap.controller_type = s.scenario().controller.type;
   if (const control::ControllerType* type = control::findControllerType(snap.controller_type)) {
@@ -400,7 +401,7 @@ void PhysicsThread::publish() {
   const void* identity = gainsIdentity(loop.controller());
   if (!gains_ || gains_generation_ != s.generation() || identity != gains_identity_ ||
       snap.controller_params != gains_params_) {
-    gains_ = controllerGains(loop.controller(), model);
+    gains_ = controllerGains(loop.controller(), model, jointLimbs(loop.scenario()));
     gains_identity_ = identity;
     gains_params_ = snap.controller_params;
     gains_generation_ = s.generation();

@@ -5,6 +5,8 @@
 #include <fstream>
 
 #include "app/runner/headless_run.hpp"
+#include "app/runner/max_push_search.hpp"
+#include "app/runner/walking_metrics.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -58,6 +60,40 @@ TEST(RobotsRun, Jvrc1RecoversChestPushesUnderLqrMomentum) {
   // the pushes moved it, and it came back
   EXPECT_GT(r.max_com_deviation, 0.005);
   EXPECT_LT(r.final_com_deviation, 0.002);
+}
+
+// JVRC-1 walks in place under our walking stack, from the posture `pushsim pose` wrote
+// (stand_centered): 8 steps in the 10 s, every one landed, no fall, the soles held
+TEST(RobotsRun, Jvrc1WalksInPlaceTenSecondsWithoutFalling) {
+  const engine::Scenario s = engine::loadScenario(sourcePath("scenarios/jvrc1_walk.yaml"));
+  ASSERT_DOUBLE_EQ(s.duration, 10.0);
+  ASSERT_EQ(s.walking_plan->steps.size(), 8u);
+  SimLoop loop(s);
+  while (!loop.finished()) loop.tick();
+  EXPECT_FALSE(loop.fall().fell);
+  const std::optional<WalkingFigures> f = loop.walkingFigures();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->steps_planned, 8);
+  EXPECT_EQ(f->steps_landed, 8);
+  EXPECT_EQ(f->missing_touchdowns, 0);
+  EXPECT_LT(f->max_landing_error, 0.01);
+  EXPECT_LT(f->zmp_rmse_norm, 0.025);
+  EXPECT_LT(loop.maxSoleSlide().maxCoeff(), 0.002);
+}
+
+// a push that names no link acts on the robot's trunk (robot.yaml `trunk`), not on our
+// humanoid's `chest`, which JVRC-1 lacks: maxpush's trials and the seeded random pushes
+TEST(RobotsRun, Jvrc1PushesDefaultToItsTrunk) {
+  const std::string path = sourcePath("scenarios/jvrc1_stand.yaml");
+  const engine::Scenario s = engine::loadScenario(path);
+  EXPECT_EQ(s.world.trunk_frame, "WAIST_R_S");
+  const MaxPushDef def;  // no link given
+  EXPECT_EQ(pushTrialScenario(s, def, 10.0).pushes.back().link, "WAIST_R_S");
+  YAML::Node tree = YAML::LoadFile(path);
+  tree["random_pushes"] = YAML::Load("{force: 30}");
+  const engine::Scenario r = engine::loadScenarioTree(tree, path);
+  ASSERT_FALSE(r.pushes.empty());
+  for (const engine::PushDef& p : r.pushes) EXPECT_EQ(p.link, "WAIST_R_S") << p.name;
 }
 
 // rank 11 of 12 in double support: the design (rank-revealing null space) and the guards
