@@ -32,14 +32,17 @@ void ContactReach::update(const Eigen::VectorXd& q, double t) {
   state_.t_checked = t;
   state_.reachable = 0;
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    // the left arm wins a tie (ReachingArm), so the right is asked only where the left fails
     const engine::CandidateReach l = arms_[0].check(q, candidates_[i]);
-    const engine::CandidateReach r = arms_[1].check(q, candidates_[i]);
-    state_.arm[i] = l.verdict == engine::ReachVerdict::Reachable   ? ReachingArm::Left
-                    : r.verdict == engine::ReachVerdict::Reachable ? ReachingArm::Right
-                                                                   : ReachingArm::None;
-    state_.distance[i] = state_.arm[i] == ReachingArm::Left    ? l.distance
-                         : state_.arm[i] == ReachingArm::Right ? r.distance
-                                                               : 0.0;
+    if (l.verdict == engine::ReachVerdict::Reachable) {
+      state_.arm[i] = ReachingArm::Left;
+      state_.distance[i] = l.distance;
+    } else {
+      const engine::CandidateReach r = arms_[1].check(q, candidates_[i]);
+      const bool right = r.verdict == engine::ReachVerdict::Reachable;
+      state_.arm[i] = right ? ReachingArm::Right : ReachingArm::None;
+      state_.distance[i] = right ? r.distance : 0.0;
+    }
     if (state_.arm[i] != ReachingArm::None) ++state_.reachable;
   }
 }

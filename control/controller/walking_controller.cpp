@@ -12,6 +12,7 @@
 #include "control/hand/force_qp1.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
+#include "control/model/so3.hpp"
 #include "control/walking/footstep_checks.hpp"
 #include "control/walking/stance_box.hpp"
 
@@ -311,6 +312,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     // the palm and its task's reference (while the task is on; NaN otherwise), world [m]
     g.hand_y = telemetry_.add("hand_y");
     g.hand_ref_y = telemetry_.add("hand_ref_y");
+    g.hand_palm_tilt = telemetry_.add("hand_palm_tilt");
     g.mpc_slack_free_fallbacks = telemetry_.add("mpc_slack_free_fallbacks");
   }
   if (idqp_model_) {
@@ -602,7 +604,11 @@ GainsInUse WalkingController::gainsInUse() const {
 void WalkingController::measureSoles(const Sensors& s) {
   forwardKinematics(model_, data_, s.q);
   for (int i = 0; i < 2; ++i) measured_[i] = flatPose(framePlacement(model_, data_, ff_.sole_frame[i]));
-  if (hand_frame_ >= 0) hand_p_W_ = framePlacement(model_, data_, hand_frame_).translation();  // telemetry
+  if (hand_frame_ >= 0) {  // telemetry
+    const Eigen::Isometry3d X_WPalm = framePlacement(model_, data_, hand_frame_);
+    hand_p_W_ = X_WPalm.translation();
+    hand_normal_P_W_ = X_WPalm.linear().col(2);
+  }
 }
 
 void WalkingController::landed(Side side) {
@@ -1000,6 +1006,15 @@ void WalkingController::stepHand(const Sensors& s) {
     // impact of up to 3 kN for a millisecond (docs/hand.md sec. 11)
     hand_goal_ = c.p_W + d.def.hand_approach_gap * c.normal_W;
     hand_normal_W_ = c.normal_W;
+    // the palm turned to face the wall: the smallest rotation that takes its normal (the hand
+    // frame's z, robot.yaml's convention) from where it points now to within hand_palm_tilt of
+    // -n, so that the palm and not an edge of the 8 x 3.5 x 10 cm hand meets the wall; the
+    // wrist's stops (l_wrist_fe 1.2 rad) leave a palm flat on the wall only with the forearm
+    // beside it (docs/hand.md sec. 12)
+    const Eigen::Matrix3d R_W0 = framePlacement(model_, data_, hand_frame_).linear();
+    hand_quat_W0_ = Eigen::Quaterniond(R_W0);
+    const Eigen::AngleAxisd turn(Eigen::Quaterniond::FromTwoVectors(R_W0.col(2), -c.normal_W.normalized()));
+    hand_turn_W_ = std::max(turn.angle() - d.def.hand_palm_tilt, 0.0) * turn.axis();
     hand_approach_ = d.def.hand_approach_gap + d.def.hand_press;
     hand_t0_ = s.t;
     hand_T_ = hand_.t_reach;
@@ -1030,6 +1045,9 @@ void WalkingController::handReference(const Sensors& sensors) {
   idqp_refs_.torso_weight = active && design_->def.hand_torso_weight > 0.0 ? design_->def.hand_torso_weight
                                                                             : std::numeric_limits<double>::quiet_NaN();
   idqp_refs_.f_WHand.setZero();  // no force once the hand lets go
+  // the palm's attitude is held while it goes to the wall and on it; on the way back it is free
+  idqp_refs_.hand_rotation_active =
+      active && hand_.phase != HandPhase::Releasing && design_->def.idqp.hand_rotation.weight > 0.0;
   if (!active) return;
   const double T = std::max(hand_T_, 1e-3);
   const double u = std::clamp((t - hand_t0_) / T, 0.0, 1.0);
@@ -1041,6 +1059,14 @@ void WalkingController::handReference(const Sensors& sensors) {
   idqp_refs_.p_WHand = hand_p0_ + s * e;
   idqp_refs_.v_WHand = ds * e;
   idqp_refs_.a_WHand = dds * e;
+  if (idqp_refs_.hand_rotation_active) {
+    // R(t) = exp(s(t) r) R_0 about the fixed world axis of r: w = ds r, dw = dds r; after the
+    // quintic s = 1 and the attitude is held through the approach and the contact
+    idqp_refs_.quat_WHand = quatExp(s * hand_turn_W_) * hand_quat_W0_;
+    idqp_refs_.hand_normal_only = design_->def.hand_palm_normal_only;
+    idqp_refs_.w_WHand = ds * hand_turn_W_;
+    idqp_refs_.dw_WHand = dds * hand_turn_W_;
+  }
   if (hand_approach_ > 0.0 && hand_.phase != HandPhase::Releasing && t > hand_t0_ + T) {
     // the approach: straight in along the normal at a constant speed, to hand_press inside
     const double v = design_->def.hand_approach_speed;
@@ -1125,6 +1151,10 @@ void WalkingController::publish(const Sensors& s) {
     v[g.hand_slack] = handPlan().max_slack;
     v[g.hand_y] = hand_p_W_.y();
     v[g.hand_ref_y] = idqp_refs_.hand_active ? idqp_refs_.p_WHand.y() : nan;
+    // the angle between the palm's normal and the reached point's -n, while reaching or on it
+    const bool at_wall = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact;
+    v[g.hand_palm_tilt] =
+        at_wall ? std::acos(std::clamp(-hand_normal_P_W_.dot(hand_normal_W_.normalized()), -1.0, 1.0)) : nan;
     v[g.mpc_slack_free_fallbacks] = planner_->slack_free_fallbacks;
   }
   if (idqp_model_) {

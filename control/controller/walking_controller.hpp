@@ -198,7 +198,13 @@ class WalkingController final : public Controller {
   double hand_t0_ = 0.0, hand_T_ = 0.2;
   Eigen::Vector3d hand_normal_W_ = Eigen::Vector3d::UnitY();  // the reached point's, out of the wall
   double hand_approach_ = 0.0;  // the straight approach after the quintic [m], 0: none
+  // the palm's attitude over the reach: from hand_quat_W0_ (at the reach's start) by the
+  // rotation vector hand_turn_W_ (world axes [rad]) along the reach's quintic, to the attitude
+  // whose palm normal (the hand frame's z) points into the wall
+  Eigen::Quaterniond hand_quat_W0_ = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d hand_turn_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d hand_p_W_ = Eigen::Vector3d::Zero();  // the palm, measured with the soles [m]
+  Eigen::Vector3d hand_normal_P_W_ = Eigen::Vector3d::UnitZ();  // the palm's normal, world axes
   int hand_contacts_ = 0;    // contacts made
   Eigen::Vector3d hand_f_W_ = Eigen::Vector3d::Zero();  // QP1's force for the slack [N]
   Eigen::Quaterniond q_BaseTorso_ = Eigen::Quaterniond::Identity();  // the chest in the pelvis, standing
@@ -238,7 +244,7 @@ class WalkingController final : public Controller {
         ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates, mpc_status, mpc_slack,
         mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, hand_phase,
         hand_contact, hand_force, hand_force_ref, hand_contacts, hand_force_x, hand_force_y,
-        hand_force_z, hand_force_ref_x, hand_force_ref_y, hand_force_ref_z, hand_slack_free, hand_slack, hand_y, hand_ref_y,
+        hand_force_z, hand_force_ref_x, hand_force_ref_y, hand_force_ref_z, hand_slack_free, hand_slack, hand_y, hand_ref_y, hand_palm_tilt,
         mpc_slack_free_fallbacks, idqp_status, idqp_iterations, idqp_fallbacks, step_timing,
         step_timing_slack, retimed_steps;
   } sig_{};

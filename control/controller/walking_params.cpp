@@ -144,6 +144,18 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"idqp_hand_weight", PShape::Scalar, 1, 0.1, 0.0, 1e6, "-",
        "ID-QP: weight of the hand position task (1 rolled the pelvis while reaching, docs/hand.md)"},
       {"idqp_hand_kp", PShape::Scalar, 1, 100.0, 0.0, 1e5, "1/s^2", "ID-QP: hand position stiffness"},
+      {"hand_palm_weight", PShape::Scalar, 1, 0.1, 0.0, 1e6, "-",
+       "hand: weight of the palm's attitude task while the hand reaches and pushes, turning the "
+       "palm to face the wall over the reach (0: off, the attitude free; docs/hand.md sec. 12)"},
+      {"hand_palm_kp", PShape::Scalar, 1, 100.0, 0.0, 1e5, "1/s^2",
+       "hand: stiffness of the palm's attitude task (kd = 2 sqrt(kp))"},
+      {"hand_palm_task", PShape::Scalar, 1, 0.0, 0.0, 1.0, "",
+       "hand: normal: the attitude task turns only the palm's normal (its twist about the normal "
+       "free, so that the fingers may point where the arm's reach takes them); attitude: the "
+       "whole attitude, the twist kept from the reach's start"},
+      {"hand_palm_tilt", PShape::Scalar, 1, 0.0, 0.0, 1.5, "rad",
+       "hand: the palm's normal is turned to within this angle of the wall's (0: flat on it); "
+       "a palm already within it keeps its attitude"},
       {"hand_slack_threshold", PShape::Scalar, 1, 0.01, 1e-6, 1.0, "m",
        "hand: the MPC's largest ZMP slack that sends the hand to the wall"},
       {"hand_reach_speed", PShape::Scalar, 1, 1.0, 0.05, 10.0, "m/s", "hand: the palm's mean speed to the wall"},
@@ -183,6 +195,7 @@ std::vector<ParamSpec> walkingParamSpecs() {
     if (s.key == "hand_force" || s.key == "hand_slack_delay") s.choices = {"off", "on"};
     if (s.key == "hand_slack_from") s.choices = {"plan", "measured"};
     if (s.key == "hand_return") s.choices = {"posture", "path"};
+    if (s.key == "hand_palm_task") s.choices = {"normal", "attitude"};
     specs.push_back(s);
   }
   const std::vector<ParamSpec> mpc = {
@@ -306,6 +319,7 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.arm_posture_weight = get(p, "idqp_arm_posture_weight");
   d.hand_torso_weight = get(p, "hand_torso_weight");
   d.idqp.hand = task("idqp_hand_weight", "idqp_hand_kp");
+  d.idqp.hand_rotation = task("hand_palm_weight", "hand_palm_kp");
   d.hand_contact = get(p, "hand_contact") >= 0.5;
   d.hand.slack_threshold = get(p, "hand_slack_threshold");
   d.hand.reach_speed = get(p, "hand_reach_speed");
@@ -313,6 +327,8 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand_press = get(p, "hand_press");
   d.hand_approach_gap = get(p, "hand_approach_gap");
   d.hand_approach_speed = get(p, "hand_approach_speed");
+  d.hand_palm_tilt = get(p, "hand_palm_tilt");
+  d.hand_palm_normal_only = get(p, "hand_palm_task") < 0.5;
   d.hand_force = get(p, "hand_force") >= 0.5;
   d.hand_slack_delay = get(p, "hand_slack_delay") >= 0.5;
   d.hand.return_time = get(p, "hand_return_time");

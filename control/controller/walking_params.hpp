@@ -86,6 +86,8 @@ struct WalkingControlDef {
   double hand_press = 0.02;  // [m]
   double hand_approach_gap = 0.04;   // [m]
   double hand_approach_speed = 0.3;  // [m/s]
+  double hand_palm_tilt = 0.0;       // the palm's normal aimed this close to -n [rad]
+  bool hand_palm_normal_only = true;  // the attitude task leaves the twist about the normal free
   bool hand_force = true;
   bool hand_slack_delay = false;  // N_D of Alg. 1 step 2 in the MPC
   bool hand_return_path = true;  // the arm back along a path (false: the posture alone)

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "control/model/kinematics.hpp"
@@ -58,6 +59,10 @@ void validateArmReachDef(const ArmReachDef& def) {
     }
   };
   if (def.max_iterations < 1) throw std::invalid_argument("ArmReachDef.max_iterations must be >= 1");
+  if (def.stall_iterations < 1) throw std::invalid_argument("ArmReachDef.stall_iterations must be >= 1");
+  if (!(std::isfinite(def.stall_progress) && def.stall_progress >= 0.0)) {
+    throw std::invalid_argument("ArmReachDef.stall_progress must be finite and >= 0");
+  }
   positive(def.tolerance, "tolerance");
   positive(def.damping, "damping");
   positive(def.max_step, "max_step");
@@ -68,7 +73,7 @@ namespace {
 // the hand's position and its 3 x n Jacobian over the arm's joints, from the trunk's pose
 // (which the arm does not move): n body transforms instead of the whole tree's
 Eigen::Vector3d armForward(const Model& model, const ArmChain& arm, const Eigen::Isometry3d& X_WTrunk,
-                           const Eigen::VectorXd& q, Eigen::MatrixXd& J, Eigen::Matrix3Xd& p_W,
+                           const Eigen::VectorXd& q, Eigen::Matrix3Xd& J, Eigen::Matrix3Xd& p_W,
                            Eigen::Matrix3Xd& axis_W) {
   const int n = static_cast<int>(arm.joints.size());
   Eigen::Isometry3d X = X_WTrunk;
@@ -86,19 +91,21 @@ Eigen::Vector3d armForward(const Model& model, const ArmChain& arm, const Eigen:
 
 // damped least squares from one start; joints at a limit that the step would push further
 // out leave the Jacobian for that step (else the clamp wastes it and the solve stalls)
-ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
-                         const Eigen::VectorXd& q_start, const Eigen::Vector3d& p_WTarget) {
+// X_WTrunk: the pose of the body the arm hangs from (the arm's angles do not move it)
+ArmReachResult reachFrom(const Model& model, const ArmChain& arm, const ArmReachDef& def,
+                         const Eigen::Isometry3d& X_WTrunk, const Eigen::VectorXd& q_start,
+                         const Eigen::Vector3d& p_WTarget) {
   const int n = static_cast<int>(arm.joints.size());
   const int q0 = model.nq - model.nj;  // joint j is q[q0 + j]
   ArmReachResult out;
   out.q = q_start;
-  Eigen::MatrixXd J(3, n);
+  Eigen::Matrix3Xd J(3, n);  // 3 rows known at compile time: the small products unroll
   Eigen::Matrix3Xd p_W(3, n), axis_W(3, n);
   const Eigen::VectorXd& lo = arm.lower;
   const Eigen::VectorXd& hi = arm.upper;
-  forwardKinematics(model, data, q_start);
-  const Eigen::Isometry3d X_WTrunk = data.X_WB[static_cast<std::size_t>(
-      model.bodies[static_cast<std::size_t>(arm.bodies.front())].parent)];
+  Eigen::VectorXd dq(n);  // allocated once per solve, not per iteration
+  double best = std::numeric_limits<double>::infinity();  // the best residual so far [m]
+  int best_it = 0;                                         // where it last improved enough
   for (int it = 0;; ++it) {
     const Eigen::Vector3d e = p_WTarget - armForward(model, arm, X_WTrunk, out.q, J, p_W, axis_W);
     out.residual = e.norm();
@@ -108,10 +115,18 @@ ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, co
       return out;
     }
     if (it == def.max_iterations) return out;
-    Eigen::VectorXd dq;
+    // stuck: the best residual has not dropped by stall_progress for stall_iterations (the arm
+    // on a limit, or its clamped step bouncing between two poses, docs/hand.md sec. 8); the
+    // rest of the budget would be spent where it is, so the restart gets its turn now
+    if (out.residual < best - def.stall_progress) {
+      best = out.residual;
+      best_it = it;
+    } else if (it - best_it >= def.stall_iterations) {
+      return out;
+    }
     for (int pass = 0; pass < 2; ++pass) {
       const Eigen::Matrix3d A = J * J.transpose() + def.damping * def.damping * Eigen::Matrix3d::Identity();
-      dq = J.transpose() * A.ldlt().solve(e);
+      dq.noalias() = J.transpose() * A.llt().solve(e);  // A is positive definite (lambda > 0)
       bool blocked = false;
       for (int k = 0; k < n; ++k) {
         const double qj = out.q[q0 + arm.joints[static_cast<std::size_t>(k)]];
@@ -138,6 +153,15 @@ ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, co
 ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
                              const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
   forwardKinematics(model, data, q);
+  return solveArmReachPosed(model, data, arm, def, q, p_WTarget);
+}
+
+ArmReachResult solveArmReachPosed(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
+                                  const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
+  // the arm's bodies at q from the trunk's pose in data: the bits the whole tree's pass gives
+  forwardKinematicsBodies(model, data, q, arm.bodies);
+  const Eigen::Isometry3d X_WTrunk =
+      data.X_WB[static_cast<std::size_t>(model.bodies[static_cast<std::size_t>(arm.bodies.front())].parent)];
   const Eigen::Vector3d shoulder = data.X_WB[static_cast<std::size_t>(arm.bodies.front())].translation();
   if ((p_WTarget - shoulder).norm() > arm.length + def.tolerance) {
     ArmReachResult far;
@@ -145,7 +169,7 @@ ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm
     far.residual = (p_WTarget - framePlacement(model, data, arm.hand_frame).translation()).norm();
     return far;
   }
-  ArmReachResult best = reachFrom(model, data, arm, def, q, p_WTarget);
+  ArmReachResult best = reachFrom(model, arm, def, X_WTrunk, q, p_WTarget);
   if (best.reached || !def.restart_mid_range) return best;
   // a local method stalls where the arm must swing through: once more from the middle of
   // every arm joint's range, and the better of the two
@@ -154,7 +178,7 @@ ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm
     const Eigen::Index i = static_cast<Eigen::Index>(k);
     if (arm.lower[i] < arm.upper[i]) q_mid[model.nq - model.nj + arm.joints[k]] = 0.5 * (arm.lower[i] + arm.upper[i]);
   }
-  ArmReachResult second = reachFrom(model, data, arm, def, q_mid, p_WTarget);
+  ArmReachResult second = reachFrom(model, arm, def, X_WTrunk, q_mid, p_WTarget);
   second.iterations += best.iterations;
   if (second.reached || second.residual < best.residual) return second;
   best.iterations = second.iterations;

@@ -43,6 +43,11 @@ struct ArmReachDef {
   double damping = 0.05;     // lambda of the damped least squares [m]
   double max_step = 0.25;    // per joint and iteration [rad]
   bool restart_mid_range = true;  // a failed solve tries again from the middle of the ranges
+  // a solve whose best residual has not dropped by stall_progress in stall_iterations
+  // iterations ends there, unreached: stuck solves bounced between two poses or crept at a
+  // limit for the rest of max_iterations (stall_iterations > max_iterations: never)
+  int stall_iterations = 8;
+  double stall_progress = 1e-4;  // [m]
 };
 
 /// @throws std::invalid_argument naming the field if a value is not finite and > 0.
@@ -60,5 +65,13 @@ struct ArmReachResult {
 /// Allocates the result's q (an MPC-period query, not a control tick).
 ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
                              const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget);
+
+/// The same solve, bit for bit, for a caller that keeps `data` posed instead of paying for the
+/// whole tree's forward kinematics on every call (a reach check solves seven per candidate).
+/// @pre data holds forwardKinematics of a configuration that agrees with q on every joint
+///   inwards of the arm (the arm's own angles may differ). On return the arm's bodies in data
+///   are posed at q and the rest is untouched, so the precondition still holds.
+ArmReachResult solveArmReachPosed(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
+                                  const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget);
 
 }  // namespace pushsim::control

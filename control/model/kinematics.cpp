@@ -1,6 +1,9 @@
 #include "control/model/kinematics.hpp"
 
 #include <cmath>
+#include <span>
+#include <stdexcept>
+#include <string>
 
 #include "control/model/checks.hpp"
 #include "control/model/configuration.hpp"
@@ -22,6 +25,44 @@ Eigen::Vector3d pointAccelerationAt(const Vector6d& V, const Vector6d& A, const 
   return A.head<3>() + A.tail<3>().cross(r) + V.tail<3>().cross(pointVelocityAt(V, r));
 }
 
+// X_WB and the J_W column of body b from its parent's pose: the one body step of the tree's
+// pass, shared by forwardKinematics and forwardKinematicsBodies so that both give the same bits
+void updateBody(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q, int b) {
+  const Body& body = model.bodies[b];
+  const Eigen::Isometry3d& X_WP = data.X_WB[body.parent];
+  // joint frame at zero angle
+  Eigen::Matrix3d R_WJ;
+  if (data.origin_rotated[b]) {
+    R_WJ.noalias() = X_WP.linear() * body.X_PB.linear();
+  } else {
+    R_WJ = X_WP.linear();
+  }
+  Eigen::Isometry3d& X_WBody = data.X_WB[b];
+  X_WBody.translation() = X_WP.translation() + X_WP.linear() * body.X_PB.translation();
+  const double angle = q[body.idx_q];
+  Eigen::Vector3d axis_W;
+  const int i = data.axis_index[b];
+  if (i >= 0) {
+    // rotation about +-e_i mixes the two other columns of R_WJ
+    const int j = (i + 1) % 3;
+    const int k = (i + 2) % 3;
+    const double c = std::cos(angle);
+    const double s = data.axis_sign[b] * std::sin(angle);
+    auto R = X_WBody.linear();
+    R.col(i) = R_WJ.col(i);
+    R.col(j) = c * R_WJ.col(j) + s * R_WJ.col(k);
+    R.col(k) = c * R_WJ.col(k) - s * R_WJ.col(j);
+    axis_W = data.axis_sign[b] * R_WJ.col(i);
+  } else {
+    X_WBody.linear().noalias() = R_WJ * axisAngleRotation(body.axis_B, angle);
+    axis_W = R_WJ * body.axis_B;
+  }
+  // a revolute joint: rotation about axis_W through the body origin
+  auto col = data.J_W.col(body.idx_v);
+  col.head<3>() = relative(data, X_WBody.translation()).cross(axis_W);
+  col.tail<3>() = axis_W;
+}
+
 }  // namespace
 
 void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
@@ -38,40 +79,16 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Ei
   data.J_W.block<3, 3>(0, 0) = R_WB;
   data.J_W.block<3, 3>(3, 3) = R_WB;
 
-  for (int b = 1; b < data.nb; ++b) {
-    const Body& body = model.bodies[b];
-    const Eigen::Isometry3d& X_WP = data.X_WB[body.parent];
-    // joint frame at zero angle
-    Eigen::Matrix3d R_WJ;
-    if (data.origin_rotated[b]) {
-      R_WJ.noalias() = X_WP.linear() * body.X_PB.linear();
-    } else {
-      R_WJ = X_WP.linear();
-    }
-    Eigen::Isometry3d& X_WBody = data.X_WB[b];
-    X_WBody.translation() = X_WP.translation() + X_WP.linear() * body.X_PB.translation();
-    const double angle = q[body.idx_q];
-    Eigen::Vector3d axis_W;
-    const int i = data.axis_index[b];
-    if (i >= 0) {
-      // rotation about +-e_i mixes the two other columns of R_WJ
-      const int j = (i + 1) % 3;
-      const int k = (i + 2) % 3;
-      const double c = std::cos(angle);
-      const double s = data.axis_sign[b] * std::sin(angle);
-      auto R = X_WBody.linear();
-      R.col(i) = R_WJ.col(i);
-      R.col(j) = c * R_WJ.col(j) + s * R_WJ.col(k);
-      R.col(k) = c * R_WJ.col(k) - s * R_WJ.col(j);
-      axis_W = data.axis_sign[b] * R_WJ.col(i);
-    } else {
-      X_WBody.linear().noalias() = R_WJ * axisAngleRotation(body.axis_B, angle);
-      axis_W = R_WJ * body.axis_B;
-    }
-    // a revolute joint: rotation about axis_W through the body origin
-    auto col = data.J_W.col(body.idx_v);
-    col.head<3>() = relative(data, X_WBody.translation()).cross(axis_W);
-    col.tail<3>() = axis_W;
+  for (int b = 1; b < data.nb; ++b) updateBody(model, data, q, b);
+}
+
+void forwardKinematicsBodies(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                             std::span<const int> bodies) {
+  detail::checkData("forwardKinematicsBodies", model, data);
+  detail::checkSize("forwardKinematicsBodies", "q", q.size(), model.nq);
+  for (const int b : bodies) {
+    if (b < 1 || b >= data.nb) throw std::invalid_argument("forwardKinematicsBodies: no body " + std::to_string(b));
+    updateBody(model, data, q, b);
   }
 }
 

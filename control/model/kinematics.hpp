@@ -9,6 +9,7 @@
 //   d/dt of that at qdd = 0 (the spatial acceleration in frame axes).
 // Jacobian rows are (linear; angular); columns follow v (model.hpp).
 #include <Eigen/Core>
+#include <span>
 #include <Eigen/Geometry>
 
 #include "control/model/data.hpp"
@@ -21,6 +22,15 @@ enum class ReferenceFrame { LocalWorldAligned, Local };
 /// Body poses data.X_WB and motion subspaces data.J_W for configuration q.
 /// @throws std::invalid_argument on wrong sizes or a Data built for another model.
 void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// Only the listed bodies' X_WB and J_W columns, in the order given, each from its parent's
+/// pose in data: the same numbers forwardKinematics gives them, for a caller that changes the
+/// joints of a chain (an arm's IK and its collision poses) and keeps the rest of the tree.
+/// @pre every listed body's parent is listed before it or already posed in data for q (the
+///   joints inwards of the chain are those data was posed with).
+/// @throws std::invalid_argument on wrong sizes or a body index out of range.
+void forwardKinematicsBodies(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                             std::span<const int> bodies);
 
 /// As above, plus body velocities data.V_W, data.dJ_W and the drift accelerations data.A_W.
 void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -16,7 +16,7 @@ namespace {
 
 constexpr int kRowsPerSole = kSoleWrenchRows + kSoleTorsionRows;  // 11
 // the blocks of the stacked task rows (kIdQpTaskRows)
-constexpr int kComRow = 0, kSwingRow = 3, kBaseRow = 9, kTorsoRow = 12, kHandRow = 15;
+constexpr int kComRow = 0, kSwingRow = 3, kBaseRow = 9, kTorsoRow = 12, kHandRow = 15, kHandRotationRow = 18;
 
 int standingCount(SupportState s) { return s == SupportState::Double ? 2 : 1; }
 
@@ -86,6 +86,7 @@ void validateIdQpDef(const IdQpDef& def) {
   validateTask(def.base, "base");
   validateTask(def.torso, "torso");
   validateTask(def.hand, "hand");
+  validateTask(def.hand_rotation, "hand_rotation");
   validateTask(def.posture, "posture");
   finitePositive(def.qdd_regularization, "qdd_regularization");
   finitePositive(def.wrench_regularization, "wrench_regularization");
@@ -174,7 +175,11 @@ IdQpReferences holdReferences(const Model& model, const IdQpModel& idm, const Ei
   if (idm.torso_frame >= 0) {
     r.quat_WTorso = Eigen::Quaterniond(framePlacement(model, d, idm.torso_frame).linear());
   }
-  if (idm.hand_frame >= 0) r.p_WHand = framePlacement(model, d, idm.hand_frame).translation();
+  if (idm.hand_frame >= 0) {
+    const Eigen::Isometry3d X = framePlacement(model, d, idm.hand_frame);
+    r.p_WHand = X.translation();
+    r.quat_WHand = Eigen::Quaterniond(X.linear());
+  }
   r.q_posture = q.tail(model.nj);
   r.v_posture = Eigen::VectorXd::Zero(model.nj);
   r.a_posture = Eigen::VectorXd::Zero(model.nj);
@@ -238,9 +243,12 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
   const bool sizes_ok = q.size() == model.nq && v.size() == nv && refs.q_posture.size() == nj &&
                         refs.v_posture.size() == nj && refs.a_posture.size() == nj &&
                         result.tau.size() == nj && result.qdd.size() == nv && idm.nv == nv;
+  const bool hand_rotation_ok = refs.quat_WHand.coeffs().allFinite() && refs.w_WHand.allFinite() &&
+                                refs.dw_WHand.allFinite();
   const bool torso_weight_ok =
       std::isnan(refs.torso_weight) || (std::isfinite(refs.torso_weight) && refs.torso_weight >= 0.0);
-  if (!sizes_ok || !q.allFinite() || !v.allFinite() || !refs.f_WHand.allFinite() || !torso_weight_ok) {
+  if (!sizes_ok || !q.allFinite() || !v.allFinite() || !refs.f_WHand.allFinite() || !torso_weight_ok ||
+      !hand_rotation_ok) {
     zeroOutputs(result);
     result.status = IdQpStatus::InvalidInput;
     result.qp_status = QpStatus::InvalidInput;
@@ -318,6 +326,30 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
     T.middleRows(kHandRow, 3) = ws.J_frame.topRows(3);
     ws.task_rhs.segment<3>(kHandRow) = pd3(def.hand, refs.a_WHand, refs.v_WHand, vh, refs.p_WHand - p) - drift;
     ws.task_weight.segment<3>(kHandRow).setConstant(def.hand.weight);
+  }
+  if (idm.hand_frame >= 0 && refs.hand_rotation_active && def.hand_rotation.weight > 0.0) {
+    // the palm's attitude: the angular rows of its frame, as the torso's (CONTROL_NOTES
+    // sec. 5.3's a* on a rotation vector in world axes)
+    frameJacobian(model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned, ws.J_frame);
+    const Eigen::Matrix3d R = framePlacement(model, d, idm.hand_frame).linear();
+    Eigen::Vector3d w;
+    w.noalias() = ws.J_frame.bottomRows(3) * v;
+    const Eigen::Vector3d drift =
+        frameJdotV(model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned).tail<3>();
+    const Eigen::Matrix3d R_ref = refs.quat_WHand.normalized().toRotationMatrix();
+    Eigen::Vector3d e = logSO3(R_ref * R.transpose());
+    Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
+    if (refs.hand_normal_only) {
+      // the rotation that takes the frame's z to the reference's, about an axis off z; rows and
+      // right-hand side projected off z (the twist about it left to the other tasks)
+      const Eigen::Vector3d z = R.col(2);
+      e = quatLog(Eigen::Quaterniond::FromTwoVectors(z, R_ref.col(2)));
+      P -= z * z.transpose();
+    }
+    T.middleRows(kHandRotationRow, 3).noalias() = P * ws.J_frame.bottomRows(3);
+    ws.task_rhs.segment<3>(kHandRotationRow).noalias() =
+        P * (pd3(def.hand_rotation, refs.dw_WHand, refs.w_WHand, w, e) - drift);
+    ws.task_weight.segment<3>(kHandRotationRow).setConstant(def.hand_rotation.weight);
   }
   // the known hand force moves into the bias: M qdd + (h - J_h^T f) = S' tau + J_c^T f_c
   ws.h = d.h;
@@ -436,6 +468,7 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
   result.residual.base = ws.task_residual.segment<3>(kBaseRow).norm();
   result.residual.torso = ws.task_residual.segment<3>(kTorsoRow).norm();
   result.residual.hand = ws.task_residual.segment<3>(kHandRow).norm();
+  result.residual.hand_rotation = ws.task_residual.segment<3>(kHandRotationRow).norm();
   result.residual.posture =
       def.posture.weight > 0.0 ? (result.qdd.tail(nj) - ws.a_posture).norm() : 0.0;
   result.iterations = qr.iterations;

@@ -29,6 +29,10 @@
 //   - torso orientation (3): optional (IdQpFrames::torso), angular rows of its frame
 //   - hand position (3):  optional (IdQpFrames::hand, switched on per tick by
 //                         IdQpReferences::hand_active), linear rows of its frame
+//   - hand attitude (3):  optional, the same frame's angular rows (switched on by
+//                         IdQpReferences::hand_rotation_active), error log(R_ref R^T): the
+//                         palm turned to face the wall, so that it and not an edge of the
+//                         hand touches it (docs/hand.md sec. 12)
 //   - posture (nj):       joint accelerations towards q_posture
 //   - regularization:     qdd_regularization |qdd|^2 + wrench_regularization * the
 //                         contact-force distribution cost of each sole (sole_wrench.hpp) in
@@ -71,6 +75,8 @@ struct IdQpDef {
   IdQpTask base{1.0, 100.0, 20.0};      // pelvis orientation, omega 10 rad/s
   IdQpTask torso{1.0, 100.0, 20.0};     // only with a torso frame
   IdQpTask hand{1.0, 100.0, 20.0};      // only with a hand frame and hand_active
+  IdQpTask hand_rotation{1.0, 100.0, 20.0};  // the hand frame's attitude, only with
+                                             // hand_rotation_active
   IdQpTask posture{1e-4, 25.0, 10.0};   // joints, omega 5 rad/s; weak: it only fills the
                                         // redundancy the other tasks leave (its 31 rows at
                                         // 0.01 cost 13 % of a CoM command on one foot, at
@@ -145,6 +151,14 @@ struct IdQpReferences {
   Eigen::Vector3d p_WHand = Eigen::Vector3d::Zero();    // [m]
   Eigen::Vector3d v_WHand = Eigen::Vector3d::Zero();    // [m/s]
   Eigen::Vector3d a_WHand = Eigen::Vector3d::Zero();    // [m/s^2]
+  // the hand frame's attitude task, off by default (with a hand frame only)
+  bool hand_rotation_active = false;
+  // only the hand frame's z axis (a palm's normal) towards quat_WHand's: the rows are those of
+  // the angular acceleration off that axis, so the twist about it is free [-]
+  bool hand_normal_only = false;
+  Eigen::Quaterniond quat_WHand = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d w_WHand = Eigen::Vector3d::Zero();   // world axes [rad/s]
+  Eigen::Vector3d dw_WHand = Eigen::Vector3d::Zero();  // [rad/s^2]
   // a force the wall exerts on the hand (IdQpFrames::hand), known and in the dynamics: every
   // h below is h - J_hand^T f, so the torques are those that make the wall push with f while
   // the tasks are met (the thesis' stated future work; eq. 5.21 adds J^T f outside) [N]
@@ -184,8 +198,9 @@ struct IdQpWorkspace {
   long failures = 0;           // solves whose status was not Ok
 };
 
-/// Rows of IdQpWorkspace::T: CoM 0-2, swing sole 3-8, base 9-11, torso 12-14, hand 15-17.
-constexpr int kIdQpTaskRows = 18;
+/// Rows of IdQpWorkspace::T: CoM 0-2, swing sole 3-8, base 9-11, torso 12-14, hand 15-17,
+/// hand attitude 18-20.
+constexpr int kIdQpTaskRows = 21;
 
 /// The next solve starts cold (no active set).
 void resetIdQpWarmStart(IdQpWorkspace& ws);
@@ -207,6 +222,7 @@ struct IdQpResiduals {
   double base = 0.0;     // [rad/s^2]
   double torso = 0.0;    // [rad/s^2]
   double hand = 0.0;     // [m/s^2]
+  double hand_rotation = 0.0;  // [rad/s^2]
   double posture = 0.0;  // [rad/s^2] (nj norm)
 };
 

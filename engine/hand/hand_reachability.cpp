@@ -94,14 +94,31 @@ struct HandReachability::Impl {
     s.object->computeAABB();
   }
 
+  Eigen::VectorXd posed_q;  // the configuration the tree and the shapes off the arm are posed at
+
   void pose(const Eigen::VectorXd& q) {
     control::forwardKinematics(*model, data, q);
     for (BodyShape& s : shapes) place(s);
+    posed_q = q;
   }
 
-  // along a path only the arm moves: the rest of the robot keeps its pose from pose()
+  // the robot at q for a check: a period checks every candidate from the same q, so the tree's
+  // pass and the shapes off the arm are redone only when q changed (compared exactly); the
+  // arm's bodies always, from the trunk's pose (the same bits as the tree's pass)
+  void poseForCheck(const Eigen::VectorXd& q) {
+    if (posed_q.size() != q.size() || posed_q != q) {
+      control::forwardKinematics(*model, data, q);
+      for (int o : other_shapes) place(shapes[static_cast<std::size_t>(o)]);
+      posed_q = q;
+    } else {
+      control::forwardKinematicsBodies(*model, data, q, arm.bodies);
+    }
+  }
+
+  // along a path only the arm moves: the rest of the robot keeps its pose from pose(), and the
+  // arm's bodies are posed from the trunk's (the same bits as the whole tree's pass)
   void poseArm(const Eigen::VectorXd& q) {
-    control::forwardKinematics(*model, data, q);
+    control::forwardKinematicsBodies(*model, data, q, arm.bodies);
     for (int a : arm_shapes) place(shapes[static_cast<std::size_t>(a)]);
   }
 
@@ -187,11 +204,14 @@ CandidateReach HandReachability::check(const Eigen::VectorXd& q, const ContactPo
   const control::Model& model = *im.model;
   CandidateReach out;
   const Eigen::Vector3d goal = contact.p_W + im.def.standoff * contact.normal_W.normalized();
-  control::forwardKinematics(model, im.data, q);
+  // the robot at q: every IK below changes only the arm, posed from the trunk
+  // (solveArmReachPosed, poseArm), so the tree's pass is not repeated per solve
+  im.poseForCheck(q);
   const Eigen::Vector3d start = control::framePlacement(model, im.data, im.arm.hand_frame).translation();
   out.distance = (goal - start).norm();
   // 1. can the palm get there at all
-  const control::ArmReachResult at_goal = control::solveArmReach(model, im.data, im.arm, im.def.ik, q, goal);
+  const control::ArmReachResult at_goal =
+      control::solveArmReachPosed(model, im.data, im.arm, im.def.ik, q, goal);
   out.residual = at_goal.residual;
   out.q_goal = at_goal.q;
   out.goal_reachable = at_goal.reached;
@@ -199,13 +219,12 @@ CandidateReach HandReachability::check(const Eigen::VectorXd& q, const ContactPo
     out.verdict = ReachVerdict::OutOfReach;
     return out;
   }
-  // 2. the straight path, posed point by point
-  im.pose(q);
+  // 2. the straight path, posed point by point (the solve above left the arm's bodies at q)
   Eigen::VectorXd q_k = q;
   for (int k = 1; k <= im.def.path_samples; ++k) {
     const double s = static_cast<double>(k) / im.def.path_samples;
     const control::ArmReachResult step =
-        control::solveArmReach(model, im.data, im.arm, im.def.ik, q_k, start + s * (goal - start));
+        control::solveArmReachPosed(model, im.data, im.arm, im.def.ik, q_k, start + s * (goal - start));
     if (!step.reached) {
       out.verdict = ReachVerdict::OutOfReach;  // the straight path leaves the arm's workspace
       out.residual = step.residual;

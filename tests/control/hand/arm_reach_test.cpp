@@ -99,7 +99,91 @@ TEST(ArmReach, APointBeyondTheArmsLengthIsNotReached) {
   const ArmReachResult behind =
       solveArmReach(model, data, arm, ArmReachDef{}, q0, shoulder + Eigen::Vector3d(-0.3 * arm.length, 0.0, -0.95 * arm.length));
   if (!behind.reached) {
-    EXPECT_EQ(behind.iterations, 2 * ArmReachDef{}.max_iterations);
+    // both starts ran: with the stall exit off each spends the whole budget, with it on less
+    ArmReachDef no_stall;
+    no_stall.stall_iterations = no_stall.max_iterations + 1;
+    const ArmReachResult full =
+        solveArmReach(model, data, arm, no_stall, q0, shoulder + Eigen::Vector3d(-0.3 * arm.length, 0.0, -0.95 * arm.length));
+    EXPECT_FALSE(full.reached);
+    EXPECT_EQ(full.iterations, 2 * no_stall.max_iterations);
+    EXPECT_LT(behind.iterations, full.iterations);
+  }
+}
+
+// the solve for a caller that keeps data posed (the reach check's) gives the bits of the
+// plain one: from random arm angles, with data posed at other arm angles, to random targets
+// around the shoulder (reachable or not)
+TEST(ArmReach, ThePosedSolveGivesThePlainSolvesBits) {
+  const Model model = parseUrdfFile(humanoidUrdfPath());
+  const Eigen::VectorXd q0 = loadHumanoidPostures(model).at("stand_centered").q;
+  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
+  const int j0 = model.nq - model.nj;
+  Data plain(model), posed(model);
+  const ArmReachDef def;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const ArmChain arm = makeArmChain(model, "l_palm", "chest");
+  forwardKinematics(model, plain, q0);
+  const Eigen::Vector3d shoulder = plain.X_WB[static_cast<size_t>(arm.bodies.front())].translation();
+  int reached = 0;
+  for (int t = 0; t < 60; ++t) {
+    Eigen::VectorXd q = q0, q_other = q0;
+    for (int j : arm.joints) {
+      q[j0 + j] = 0.5 * (lo[j] + hi[j]) + 0.5 * (hi[j] - lo[j]) * 0.9 * u(rng);
+      q_other[j0 + j] = 0.5 * (lo[j] + hi[j]) + 0.5 * (hi[j] - lo[j]) * 0.9 * u(rng);
+    }
+    const Eigen::Vector3d target = shoulder + 0.7 * arm.length * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    forwardKinematics(model, posed, q_other);  // the arm elsewhere, the rest as at q
+    const ArmReachResult a = solveArmReach(model, plain, arm, def, q, target);
+    const ArmReachResult b = solveArmReachPosed(model, posed, arm, def, q, target);
+    EXPECT_EQ(a.reached, b.reached) << t;
+    EXPECT_EQ(a.residual, b.residual) << t;
+    EXPECT_EQ(a.iterations, b.iterations) << t;
+    EXPECT_EQ(a.q, b.q) << t;
+    reached += a.reached ? 1 : 0;
+  }
+  EXPECT_GT(reached, 10);  // both kinds of outcome were compared
+  EXPECT_LT(reached, 55);
+}
+
+// the stall exit changes no verdict: from the standing arm to a grid of targets around the
+// shoulder, inside the arm's length, the solve reaches exactly the targets it reaches with the
+// whole budget (and, where the first start reaches in both, the same angles), in fewer
+// iterations overall
+TEST(ArmReach, TheStallExitKeepsEveryVerdict) {
+  const Model model = parseUrdfFile(humanoidUrdfPath());
+  const Eigen::VectorXd q0 = loadHumanoidPostures(model).at("stand_centered").q;
+  Data data(model);
+  for (const char* hand : {"l_palm", "r_palm"}) {
+    const ArmChain arm = makeArmChain(model, hand, "chest");
+    forwardKinematics(model, data, q0);
+    const Eigen::Vector3d shoulder = data.X_WB[static_cast<size_t>(arm.bodies.front())].translation();
+    const ArmReachDef def;
+    ArmReachDef no_stall;
+    no_stall.stall_iterations = no_stall.max_iterations + 1;
+    int targets = 0, reached = 0, same = 0;
+    long it_stall = 0, it_full = 0;
+    for (int a = 0; a < 7; ++a) {
+      for (int b = 0; b < 7; ++b) {
+        for (int c = 0; c < 7; ++c) {
+          const Eigen::Vector3d d(-0.9 + 0.3 * a, -0.9 + 0.3 * b, -0.9 + 0.3 * c);
+          if (d.norm() > 0.95) continue;
+          ++targets;
+          const Eigen::Vector3d target = shoulder + arm.length * d;
+          const ArmReachResult x = solveArmReach(model, data, arm, def, q0, target);
+          const ArmReachResult y = solveArmReach(model, data, arm, no_stall, q0, target);
+          EXPECT_EQ(x.reached, y.reached) << hand << " target " << d.transpose();
+          reached += y.reached ? 1 : 0;
+          same += x.q == y.q ? 1 : 0;
+          it_stall += x.iterations;
+          it_full += y.iterations;
+        }
+      }
+    }
+    EXPECT_GT(reached, targets / 4) << hand;
+    EXPECT_LT(reached, targets) << hand;  // some targets stall from both starts
+    EXPECT_GE(same, reached) << hand;
+    EXPECT_LT(it_stall, it_full) << hand;
   }
 }
 
@@ -115,6 +199,17 @@ TEST(ArmReach, BadDefsNameTheirField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("max_iterations"), std::string::npos);
   }
+  def = ArmReachDef{};
+  def.stall_iterations = 0;
+  try {
+    validateArmReachDef(def);
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("stall_iterations"), std::string::npos);
+  }
+  def = ArmReachDef{};
+  def.stall_progress = -1e-3;
+  EXPECT_THROW(validateArmReachDef(def), std::invalid_argument);
 }
 
 }  // namespace

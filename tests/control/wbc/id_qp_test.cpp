@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "control/model/so3.hpp"
 #include "control/walking/feedforward_torque.hpp"
 #include "tests/control/wbc/id_qp_test_support.hpp"
 
@@ -288,6 +289,78 @@ TEST(IdQp, TorsoAndHandTasksFollowTheirCommands) {
   EXPECT_LT((comAcceleration(f.model, q, v, f.out.qdd) - refs.targets.a_WCom).norm(), 1e-6);
 }
 
+// the palm's attitude task: off unless the references switch it on; on, the hand frame's
+// angular acceleration is the commanded one while the position task holds its own
+TEST(IdQp, TheHandAttitudeTaskFollowsItsCommand) {
+  IdQpFixture f;
+  IdQpDef def = dominantTasks();
+  const Eigen::VectorXd q = f.posture("stand_centered");
+  const Eigen::VectorXd v = restingSoleVelocity(f.model, f.idm, q, SupportState::Double, 5, 0.3);
+  IdQpReferences refs = movingReferences(f, q, v);
+  Data d(f.model);
+  forwardKinematics(f.model, d, q, v);
+  Eigen::MatrixXd J(6, f.model.nv);
+  frameJacobian(f.model, d, f.idm.hand_frame, ReferenceFrame::LocalWorldAligned, J);
+  refs.w_WHand = (J * v).tail<3>();
+  refs.hand_active = true;
+  refs.a_WHand = Eigen::Vector3d(0.2, -0.4, 0.1);
+  refs.dw_WHand = Eigen::Vector3d(1.5, -0.7, 2.0);
+  ASSERT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  EXPECT_EQ(f.out.residual.hand_rotation, 0.0);  // off
+  const Vector6d a_free = frameAcceleration(f.model, f.idm.hand_frame, q, v, f.out.qdd);
+  EXPECT_GT((a_free.tail<3>() - refs.dw_WHand).norm(), 0.5);
+  refs.hand_rotation_active = true;
+  ASSERT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  expectPhysical(f, def, SupportState::Double, q, v);
+  const Vector6d a_hand = frameAcceleration(f.model, f.idm.hand_frame, q, v, f.out.qdd);
+  EXPECT_LT((a_hand.tail<3>() - refs.dw_WHand).norm(), 1e-6);
+  EXPECT_LT((a_hand.head<3>() - refs.a_WHand).norm(), 1e-6);
+  EXPECT_LT(f.out.residual.hand_rotation, 1e-6);
+  // a non-finite attitude reference is bad input, not a solve
+  refs.quat_WHand.coeffs()[0] = std::nan("");
+  EXPECT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::InvalidInput);
+}
+
+// the attitude error converges: the robot's accelerations integrated kinematically from the
+// standing posture (no physics, the soles held by the QP's rows), the palm asked to turn 0.6 rad
+// about a tilted axis and hold there, with the position task holding the palm where it is; the
+// error falls below 2 % of its start in 1.5 s (the PD's 10 rad/s decays it to 1e-5 ideally;
+// the rest is what the other tasks take), and never grows on the way
+TEST(IdQp, TheHandAttitudeErrorConverges) {
+  IdQpFixture f;
+  IdQpDef def = f.def;
+  def.hand.weight = 0.1;  // the walking controller's defaults (idqp_hand_weight, hand_palm_*)
+  def.hand_rotation = {0.1, 100.0, 20.0};
+  Eigen::VectorXd q = f.posture("stand_centered");
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(f.model.nv);
+  IdQpReferences refs = holdReferences(f.model, f.idm, q);
+  refs.hand_active = true;
+  refs.hand_rotation_active = true;
+  const Eigen::Quaterniond start = refs.quat_WHand;
+  refs.quat_WHand = quatExp(0.6 * Eigen::Vector3d(0.3, 1.0, -0.5).normalized()) * start;
+  Data d(f.model);
+  const auto error = [&]() {
+    forwardKinematics(f.model, d, q);
+    const Eigen::Matrix3d R = framePlacement(f.model, d, f.idm.hand_frame).linear();
+    return logSO3(refs.quat_WHand.toRotationMatrix() * R.transpose()).norm();
+  };
+  const double e0 = error();
+  ASSERT_NEAR(e0, 0.6, 1e-9);
+  const double dt = 1e-3;  // [s]
+  double previous = e0;
+  bool grew = false;
+  for (int k = 0; k < 1500; ++k) {
+    ASSERT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok) << k;
+    v += dt * f.out.qdd;
+    integrate(f.model, q, v, dt, q);
+    const double e = error();
+    grew |= e > previous + 1e-6;
+    previous = e;
+  }
+  EXPECT_FALSE(grew);
+  EXPECT_LT(previous, 0.02 * e0) << "from " << e0 << " rad";
+}
+
 // with stance damping the soles' measured velocity is damped out: J qdd + Jdot v = -k J v
 TEST(IdQp, StanceDampingDeceleratesASlidingSole) {
   IdQpFixture f;
@@ -462,6 +535,7 @@ TEST(IdQp, BadDefValuesThrowNamingTheField) {
       {"base.weight", [](IdQpDef& d) { d.base.weight = INFINITY; }},
       {"torso.kp", [](IdQpDef& d) { d.torso.kp = -1.0; }},
       {"hand.weight", [](IdQpDef& d) { d.hand.weight = -1.0; }},
+      {"hand_rotation.kp", [](IdQpDef& d) { d.hand_rotation.kp = std::nan(""); }},
       {"posture.kd", [](IdQpDef& d) { d.posture.kd = -1.0; }},
       {"qdd_regularization", [](IdQpDef& d) { d.qdd_regularization = 0.0; }},
       {"wrench_regularization", [](IdQpDef& d) { d.wrench_regularization = -1e-3; }},
