@@ -218,6 +218,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
       mean /= static_cast<double>(ctx.contacts.size());
       hand_side_ = (Eigen::Rotation2Dd(-M.yaw) * (mean - M.p_W)).y() >= 0.0 ? 0 : 1;
       frames.hand = hand_side_ == 0 ? ctx.left_hand_frame : ctx.right_hand_frame;
+      if (model_.findFrame(ctx.trunk_frame) >= 0) frames.hand_trunk = ctx.trunk_frame;
       hand_frame_ = model_.frameIndex(frames.hand);
       hand_trunk_frame_ = model_.findFrame(ctx.trunk_frame);
       hand_candidates_.resize(ctx.contacts.size());

@@ -144,7 +144,7 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"idqp_hand_weight", PShape::Scalar, 1, 0.1, 0.0, 1e6, "-",
        "ID-QP: weight of the hand position task (1 rolled the pelvis while reaching, docs/hand.md)"},
       {"idqp_hand_kp", PShape::Scalar, 1, 100.0, 0.0, 1e5, "1/s^2", "ID-QP: hand position stiffness"},
-      {"hand_palm_weight", PShape::Scalar, 1, 0.1, 0.0, 1e6, "-",
+      {"hand_palm_weight", PShape::Scalar, 1, 0.0, 0.0, 1e6, "-",
        "hand: weight of the palm's attitude task while the hand reaches and pushes, turning the "
        "palm to face the wall over the reach (0: off, the attitude free; docs/hand.md sec. 12)"},
       {"hand_palm_kp", PShape::Scalar, 1, 100.0, 0.0, 1e5, "1/s^2",

@@ -151,7 +151,22 @@ IdQpModel makeIdQpModel(const Model& model, const IdQpFrames& frames, const Sole
     idm.feet.p_SCentre[s] = r.center();
   }
   if (!frames.torso.empty()) idm.torso_frame = requireFrame(model, frames.torso, "torso");
-  if (!frames.hand.empty()) idm.hand_frame = requireFrame(model, frames.hand, "hand");
+  if (!frames.hand.empty()) {
+    idm.hand_frame = requireFrame(model, frames.hand, "hand");
+    idm.hand_attitude_dofs = Eigen::VectorXd::Ones(model.nv);
+    if (!frames.hand_trunk.empty()) {
+      // the joints from the hand's body inwards to the trunk frame's body
+      const int trunk_body = model.frames[static_cast<std::size_t>(requireFrame(model, frames.hand_trunk, "hand_trunk"))].body;
+      idm.hand_attitude_dofs.setZero();
+      int b = model.frames[static_cast<std::size_t>(idm.hand_frame)].body;
+      for (; b > 0 && b != trunk_body; b = model.bodies[static_cast<std::size_t>(b)].parent) {
+        idm.hand_attitude_dofs[model.bodies[static_cast<std::size_t>(b)].idx_v] = 1.0;
+      }
+      if (b != trunk_body) {
+        throw std::invalid_argument("id_qp: the hand frame '" + frames.hand + "' is not outwards of '" + frames.hand_trunk + "'");
+      }
+    }
+  }
   idm.effort = model.effortLimits();
   for (int j = 0; j < model.nj; ++j) {
     if (!(std::isfinite(idm.effort[j]) && idm.effort[j] > 0.0)) {
@@ -346,7 +361,10 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
       e = quatLog(Eigen::Quaterniond::FromTwoVectors(z, R_ref.col(2)));
       P -= z * z.transpose();
     }
-    T.middleRows(kHandRotationRow, 3).noalias() = P * ws.J_frame.bottomRows(3);
+    for (int c = 0; c < nv; ++c) {  // column by column: fixed-size products, no allocation
+      const Eigen::Vector3d col = ws.J_frame.block<3, 1>(3, c);
+      T.block<3, 1>(kHandRotationRow, c) = idm.hand_attitude_dofs[c] * (P * col);
+    }
     ws.task_rhs.segment<3>(kHandRotationRow).noalias() =
         P * (pd3(def.hand_rotation, refs.dw_WHand, refs.w_WHand, w, e) - drift);
     ws.task_weight.segment<3>(kHandRotationRow).setConstant(def.hand_rotation.weight);

@@ -30,7 +30,9 @@
 //   - hand position (3):  optional (IdQpFrames::hand, switched on per tick by
 //                         IdQpReferences::hand_active), linear rows of its frame
 //   - hand attitude (3):  optional, the same frame's angular rows (switched on by
-//                         IdQpReferences::hand_rotation_active), error log(R_ref R^T): the
+//                         IdQpReferences::hand_rotation_active) on the arm's joints only
+//                         (IdQpFrames::hand_trunk: the palm is turned by the wrist and the
+//                         arm, never by rolling the trunk), error log(R_ref R^T): the
 //                         palm turned to face the wall, so that it and not an edge of the
 //                         hand touches it (docs/hand.md sec. 12)
 //   - posture (nj):       joint accelerations towards q_posture
@@ -114,6 +116,9 @@ struct IdQpFrames {
   std::string right_sole = "r_sole";
   std::string torso;  // the humanoid's is "chest"
   std::string hand;   // e.g. "l_palm" for the hand-contact reach
+  // the frame the hand's arm hangs from (the humanoid's "chest"); with it, the hand's attitude
+  // task moves only the arm's joints between it and the hand. Empty: every joint
+  std::string hand_trunk;
 };
 
 /// The immutable part: frames, sole rectangles, effort limits. Build once per robot.
@@ -121,6 +126,9 @@ struct IdQpModel {
   FeedforwardModel feet;      // sole frames (left, right), rectangles and centres
   int torso_frame = -1;       // Model::frames index, -1: no torso task
   int hand_frame = -1;        // -1: no hand task
+  // per v index, 1 if the hand's attitude task may move it (the arm's joints with a hand
+  // trunk frame; all with none); empty without a hand frame
+  Eigen::VectorXd hand_attitude_dofs;
   Eigen::VectorXd effort;     // URDF effort limits, nj [N m]
   double weight = 0.0;        // m g, the unit of the wrench variables [N]
   int nq = 0, nv = 0, nj = 0;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "app/runner/walking_metrics.hpp"
 #include "control/controller/walking_controller.hpp"
 #include "control/walking/footstep_checks.hpp"
+#include "engine/scenario/scenario_error.hpp"
 #include "engine/scenario/scenario_loader.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -242,6 +244,37 @@ TEST(WalkingMpcRun, APushThatFallsWithoutTheHandIsRecoveredWithIt) {
   EXPECT_LE(std::abs(p.p_W.x()), 2.0);
 }
 
+// the palm attitude task (docs/hand.md sec. 12) on the same 0-step push: over the reach the
+// palm's normal turns from 1.5 rad off the wall's to 0.37 rad (what the wrist's stops leave),
+// and the wall's largest force, the 1 ms impact of an edge of the hand of 699 N without the
+// task, stays far below it (29 N measured, bound 150 N); the walk recovers and lands every step
+TEST(WalkingMpcRun, ThePalmAttitudeTaskSoftensTheTouch) {
+  engine::Scenario s = engine::loadScenario(sourcePath("scenarios/wall_recovery_0step.yaml"));
+  s.output.log = false;
+  s.controller.params["hand_palm_weight"] = Eigen::VectorXd::Constant(1, 0.3);
+  SimLoop loop(s);
+  const control::Telemetry& tm = loop.controller().telemetry();
+  const int tilt = signal(tm, "hand_palm_tilt"), phase = signal(tm, "hand_phase");
+  double first_tilt = std::nan(""), last_tilt = std::nan("");
+  int reaching_ticks = 0;
+  while (!loop.finished()) {
+    loop.tick();
+    if (tm.values[phase] == 1.0) {
+      if (reaching_ticks++ == 0) first_tilt = tm.values[tilt];
+      last_tilt = tm.values[tilt];
+    }
+  }
+  EXPECT_FALSE(loop.fall().fell) << loop.fall().reason;
+  const std::optional<WalkingFigures> w = loop.walkingFigures();
+  ASSERT_TRUE(w.has_value());
+  EXPECT_EQ(w->steps_landed, w->steps_planned);
+  EXPECT_GE(w->hand_reaches, 1);
+  EXPECT_GT(reaching_ticks, 100);  // it reached
+  EXPECT_GT(first_tilt, 1.0);
+  EXPECT_LT(last_tilt, 0.45);
+  EXPECT_LT(loop.maxWallForce(), 150.0);
+}
+
 // mpc_step_timing adapt: a forward push of 21.5 N s just before the double support after the
 // fourth step shows up in the measured CoM 0.5 s later (the ID-QP takes it with the trunk first)
 // and quickens the step after the one in flight. The quickened step really swings for its new
@@ -322,6 +355,14 @@ TEST(WalkingMpcRun, BadMpcParametersAreScenarioErrorsNamingTheKey) {
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("mpc_width_max"), std::string::npos) << e.what();
+  }
+  // the palm task's parameters are checked like the others
+  const std::string palm = walkYaml(2, 3.0, "mpc") + "  hand_palm_tilt: 2.0\n";
+  try {
+    const engine::Scenario s = engine::loadScenario(dir.write("palm.yaml", palm));
+    FAIL() << "accepted";
+  } catch (const engine::ScenarioError& e) {  // the loader checks the spec's bounds, naming the line
+    EXPECT_NE(std::string(e.what()).find("hand_palm_tilt"), std::string::npos) << e.what();
   }
   // the hand needs the MPC's slack and the ID-QP's hand task
   const std::string preview = walkYaml(2, 3.0, "preview") + "  hand_contact: on\n";
