@@ -10,7 +10,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(PUSHSIM_WERROR "Treat warnings as errors (on in CI)" OFF)
-option(PUSHSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# OFF; address: AddressSanitizer + UndefinedBehaviorSanitizer (ON means this too); thread:
+# ThreadSanitizer. scripts/sanitize.sh builds and runs both.
+set(PUSHSIM_SANITIZE OFF CACHE STRING "OFF, address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE PUSHSIM_SANITIZE PROPERTY STRINGS OFF address thread)
 option(PUSHSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PUSHSIM_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(PUSHSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz.sh)" OFF)

@@ -13,10 +13,16 @@ endif()
 if(PUSHSIM_WERROR)
   target_compile_options(pushsim_options INTERFACE -Werror)
 endif()
-if(PUSHSIM_SANITIZE)
+string(TOLOWER "${PUSHSIM_SANITIZE}" pushsim_sanitize)
+if(pushsim_sanitize STREQUAL "address" OR pushsim_sanitize STREQUAL "on")
   target_compile_options(pushsim_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(pushsim_options INTERFACE -fsanitize=address,undefined)
+elseif(pushsim_sanitize STREQUAL "thread")
+  target_compile_options(pushsim_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(pushsim_options INTERFACE -fsanitize=thread)
+elseif(NOT pushsim_sanitize STREQUAL "off")
+  message(FATAL_ERROR "PUSHSIM_SANITIZE: '${PUSHSIM_SANITIZE}' is none of OFF, address, thread")
 endif()
 target_compile_definitions(pushsim_options INTERFACE
   PUSHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

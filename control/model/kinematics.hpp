@@ -9,8 +9,8 @@
 //   d/dt of that at qdd = 0 (the spatial acceleration in frame axes).
 // Jacobian rows are (linear; angular); columns follow v (model.hpp).
 #include <Eigen/Core>
-#include <span>
 #include <Eigen/Geometry>
+#include <span>
 
 #include "control/model/data.hpp"
 #include "control/model/model.hpp"
