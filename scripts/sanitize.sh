@@ -66,7 +66,7 @@ thread_stage() {
   trap 'rm -rf "$tmp"' RETURN
   # parallel bisection trials, and a sweep's cases on two threads (the LQR scenario also designs
   # its gain library on a pool)
-  "$dir/bin/pushsim" maxpush "$root/scenarios/lqr_push_double_support.yaml" --dir x -y --threads 2 \
+  "$dir/bin/pushsim" maxpush "$root/scenarios/lqr_push_double_support.yaml" --dir x y --threads 2 \
     --start 0.3 --settle 0.6 --tolerance 4 --max-impulse 24 --out "$tmp/maxpush.csv" -q
   cat >"$tmp/spec.yaml" <<EOF
 scenario: $root/scenarios/lqr_push_double_support.yaml
