@@ -331,50 +331,54 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
     ws.task_rhs.segment<3>(kTorsoRow) = pd3(def.torso, refs.dw_WTorso, refs.w_WTorso, w, e) - drift;
     ws.task_weight.segment<3>(kTorsoRow).setConstant(torso_weight);
   }
-  if (idm.hand_frame >= 0 && refs.hand_active && def.hand.weight > 0.0) {
+  // the hand's frame Jacobian, placement and drift, once for the position and attitude tasks
+  // and the known force
+  const bool hand_position = idm.hand_frame >= 0 && refs.hand_active && def.hand.weight > 0.0;
+  const bool hand_attitude =
+      idm.hand_frame >= 0 && refs.hand_rotation_active && def.hand_rotation.weight > 0.0;
+  const bool hand_force = idm.hand_frame >= 0 && !refs.f_WHand.isZero(0.0);
+  if (hand_position || hand_attitude || hand_force) {
     frameJacobian(model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned, ws.J_frame);
-    const Eigen::Vector3d p = framePlacement(model, d, idm.hand_frame).translation();
-    Eigen::Vector3d vh;
-    vh.noalias() = ws.J_frame.topRows(3) * v;
-    const Eigen::Vector3d drift =
-        frameJdotV(model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned).head<3>();
-    T.middleRows(kHandRow, 3) = ws.J_frame.topRows(3);
-    ws.task_rhs.segment<3>(kHandRow) = pd3(def.hand, refs.a_WHand, refs.v_WHand, vh, refs.p_WHand - p) - drift;
-    ws.task_weight.segment<3>(kHandRow).setConstant(def.hand.weight);
   }
-  if (idm.hand_frame >= 0 && refs.hand_rotation_active && def.hand_rotation.weight > 0.0) {
-    // the palm's attitude: the angular rows of its frame, as the torso's (CONTROL_NOTES
-    // sec. 5.3's a* on a rotation vector in world axes)
-    frameJacobian(model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned, ws.J_frame);
-    const Eigen::Matrix3d R = framePlacement(model, d, idm.hand_frame).linear();
-    Eigen::Vector3d w;
-    w.noalias() = ws.J_frame.bottomRows(3) * v;
-    const Eigen::Vector3d drift =
-        frameJdotV(model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned).tail<3>();
-    const Eigen::Matrix3d R_ref = refs.quat_WHand.normalized().toRotationMatrix();
-    Eigen::Vector3d e = logSO3(R_ref * R.transpose());
-    Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
-    if (refs.hand_normal_only) {
-      // the rotation that takes the frame's z to the reference's, about an axis off z; rows and
-      // right-hand side projected off z (the twist about it left to the other tasks)
-      const Eigen::Vector3d z = R.col(2);
-      e = quatLog(Eigen::Quaterniond::FromTwoVectors(z, R_ref.col(2)));
-      P -= z * z.transpose();
+  if (hand_position || hand_attitude) {
+    const Eigen::Isometry3d X_WHand = framePlacement(model, d, idm.hand_frame);
+    const Vector6d drift = frameJdotV(model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned);
+    if (hand_position) {
+      Eigen::Vector3d vh;
+      vh.noalias() = ws.J_frame.topRows(3) * v;
+      T.middleRows(kHandRow, 3) = ws.J_frame.topRows(3);
+      ws.task_rhs.segment<3>(kHandRow) =
+          pd3(def.hand, refs.a_WHand, refs.v_WHand, vh, refs.p_WHand - X_WHand.translation()) - drift.head<3>();
+      ws.task_weight.segment<3>(kHandRow).setConstant(def.hand.weight);
     }
-    for (int c = 0; c < nv; ++c) {  // column by column: fixed-size products, no allocation
-      const Eigen::Vector3d col = ws.J_frame.block<3, 1>(3, c);
-      T.block<3, 1>(kHandRotationRow, c) = idm.hand_attitude_dofs[c] * (P * col);
+    if (hand_attitude) {
+      // the palm's attitude: the angular rows of its frame, as the torso's (CONTROL_NOTES
+      // sec. 5.3's a* on a rotation vector in world axes)
+      const Eigen::Matrix3d R = X_WHand.linear();
+      Eigen::Vector3d w;
+      w.noalias() = ws.J_frame.bottomRows(3) * v;
+      const Eigen::Matrix3d R_ref = refs.quat_WHand.normalized().toRotationMatrix();
+      Eigen::Vector3d e = logSO3(R_ref * R.transpose());
+      Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
+      if (refs.hand_normal_only) {
+        // the rotation that takes the frame's z to the reference's, about an axis off z; rows and
+        // right-hand side projected off z (the twist about it left to the other tasks)
+        const Eigen::Vector3d z = R.col(2);
+        e = quatLog(Eigen::Quaterniond::FromTwoVectors(z, R_ref.col(2)));
+        P -= z * z.transpose();
+      }
+      for (int c = 0; c < nv; ++c) {  // column by column: fixed-size products, no allocation
+        const Eigen::Vector3d col = ws.J_frame.block<3, 1>(3, c);
+        T.block<3, 1>(kHandRotationRow, c) = idm.hand_attitude_dofs[c] * (P * col);
+      }
+      ws.task_rhs.segment<3>(kHandRotationRow).noalias() =
+          P * (pd3(def.hand_rotation, refs.dw_WHand, refs.w_WHand, w, e) - drift.tail<3>());
+      ws.task_weight.segment<3>(kHandRotationRow).setConstant(def.hand_rotation.weight);
     }
-    ws.task_rhs.segment<3>(kHandRotationRow).noalias() =
-        P * (pd3(def.hand_rotation, refs.dw_WHand, refs.w_WHand, w, e) - drift);
-    ws.task_weight.segment<3>(kHandRotationRow).setConstant(def.hand_rotation.weight);
   }
   // the known hand force moves into the bias: M qdd + (h - J_h^T f) = S' tau + J_c^T f_c
   ws.h = d.h;
-  if (idm.hand_frame >= 0 && !refs.f_WHand.isZero(0.0)) {
-    frameJacobian(model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned, ws.J_frame);
-    ws.h.noalias() -= ws.J_frame.topRows(3).transpose() * refs.f_WHand;
-  }
+  if (hand_force) ws.h.noalias() -= ws.J_frame.topRows(3).transpose() * refs.f_WHand;
   // posture: the joint rows of qdd themselves
   ws.a_posture = refs.a_posture + def.posture.kd * (refs.v_posture - v.tail(nj)) +
                  def.posture.kp * (refs.q_posture - q.tail(nj));
