@@ -14,6 +14,13 @@ Experiments:
   fig57   thesis Fig. 5.7: scenarios/hand_recovery_10Ns.yaml, a 10 N s push caught with the
           hand; fig57.png plots the push, the hand's desired and measured force, the ZMP
           reference, the ZMP and the CoM (one run, seconds).
+  brace   a 2025 study's terms (bracing against walls while walking): the largest force of a
+          0.2 s chest push towards the wall from three directions (y, x+y, -x+y), at four times
+          of a stride, walking in place, at 0.3 and at 0.5 m/s beside the wall
+          (scenarios/wall_recovery_walking.yaml's wall and timing) and in place beside a wall
+          at 30 degrees (scenarios/wall_recovery_angled.yaml); no hand, the hand deciding on
+          all of the slack (hand_slack_axis: any) and on its part along the wall's normal
+          (wall). 144 maxpush searches, about 30 min on 2 cores. Writes brace.csv and a table.
 Standard library only; each maxpush search runs its trials on all cores. PUSHSIM_BIN picks the
 binary (default build/bin/pushsim).
 """
@@ -44,9 +51,10 @@ def without_push(text, hand, keys=()):
     return text.rstrip("\n") + "\n" + "".join(f"  {k}\n" for k in keys)
 
 
-def maxpush(path, start, out_csv):
+def maxpush(path, start, out_csv, direction="y", duration=0.1):
     out_csv.parent.mkdir(parents=True, exist_ok=True)
-    subprocess.run([str(PUSHSIM), "maxpush", str(path), "--dir", "y", "--start", f"{start:.3f}", "--settle", "2",
+    subprocess.run([str(PUSHSIM), "maxpush", str(path), "--dir", direction, "--duration", str(duration),
+                    "--start", f"{start:.3f}", "--settle", "2",
                     "--max-impulse", "50", "--tolerance", "1", "--scan", "4", "--out", str(out_csv), "-q"],
                    check=True, stdout=subprocess.DEVNULL)
     with open(out_csv) as f:
@@ -123,6 +131,72 @@ def fig57(out):
     print(f"fig57: {out / 'fig57.png'}, the run in {run}")
 
 
+# brace: the walks (name -> the scenario and the gait lines that replace its gait's pattern and
+# length), the push directions, the push times (the stride of the 7th and 8th steps: their
+# single supports begin at 4.5 and 5.0 s, the left foot swinging in the first) and the hand
+BRACE_WALKS = {
+    "in place": ("wall_recovery_walking", ["pattern: in_place", "steps: 14"]),
+    "0.3 m/s": ("wall_recovery_walking", ["pattern: forward", "distance: 2.1", "step_length: 0.15"]),
+    "0.5 m/s": ("wall_recovery_walking", None),
+    "30 deg wall, in place": ("wall_recovery_angled", None),
+}
+BRACE_DIRS = ["y", "x+y", "-x+y"]
+BRACE_TIMES = [4.5, 4.75, 5.0, 5.25]
+BRACE_PUSH = 0.2  # [s]
+BRACE_VARIANTS = {"no_hand": ("off", "any"), "hand_any": ("on", "any"), "hand_wall": ("on", "wall")}
+
+
+def brace_scenario(name, gait_lines, hand, axis):
+    text = (ROOT / "scenarios" / f"{name}.yaml").read_text()
+    text = without_push(text, hand)
+    lines = text.split("\n")
+    if gait_lines is not None:
+        # the gait's pattern and length keys replaced, its timing kept
+        keep = ("single_support", "double_support", "start", "wall_clearance")
+        g = lines.index("gait:")
+        end = next(i for i in range(g + 1, len(lines)) if lines[i] and not lines[i].startswith(" "))
+        body = [l for l in lines[g + 1:end] if l.strip().split(":")[0] in keep]
+        lines = lines[:g + 1] + [f"  {l}" for l in gait_lines] + body + lines[end:]
+    text = "\n".join(l for l in lines if not l.strip().startswith("hand_slack_axis:"))
+    return text.rstrip("\n") + f"\n  hand_slack_axis: {axis}\n"
+
+
+def brace(out):
+    paths = {}
+    for walk, (name, gait) in BRACE_WALKS.items():
+        for v, (hand, axis) in BRACE_VARIANTS.items():
+            path = out / "scenarios" / f"brace_{walk.replace(' ', '_').replace('/', '')}_{v}.yaml"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(brace_scenario(name, gait, hand, axis))
+            paths[walk, v] = path
+    results = out / "brace.csv"
+    rows = []
+    for walk in BRACE_WALKS:
+        for d in BRACE_DIRS:
+            for t in BRACE_TIMES:
+                row = {"walk": walk, "direction": d, "start": t}
+                for v in BRACE_VARIANTS:
+                    tag = f"{walk}_{v}_{d}_{t}".replace(" ", "_").replace("/", "")
+                    row[v] = maxpush(paths[walk, v], t, out / "runs" / f"{tag}.csv", direction=d, duration=BRACE_PUSH)
+                rows.append(row)
+                print(f"  {walk}, {d}, {t:.2f} s: " + ", ".join(f"{v} {row[v] / BRACE_PUSH:.0f} N" for v in BRACE_VARIANTS),
+                      file=sys.stderr)
+                write_atomic(results, "walk,direction,start," + ",".join(BRACE_VARIANTS) + "\n" + "".join(
+                    f"{r['walk']},{r['direction']},{r['start']}," + ",".join(str(r[v]) for v in BRACE_VARIANTS) + "\n"
+                    for r in rows))
+    print(f"### Largest force of a {BRACE_PUSH} s push [N]: mean (least) over the push times, "
+          + " / ".join(BRACE_VARIANTS) + "\n")
+    print("| walk | " + " | ".join(BRACE_DIRS) + " |\n|---|" + "---|" * len(BRACE_DIRS))
+    for walk in BRACE_WALKS:
+        cells = []
+        for d in BRACE_DIRS:
+            mine = [r for r in rows if r["walk"] == walk and r["direction"] == d]
+            cells.append(" / ".join(f"{sum(r[v] for r in mine) / len(mine) / BRACE_PUSH:.0f} "
+                                    f"({min(r[v] for r in mine) / BRACE_PUSH:.0f})" for v in BRACE_VARIANTS))
+        print(f"| {walk} | " + " | ".join(cells) + " |")
+    print()
+
+
 # the hand's variants: name -> controller keys added to the scenario ("hand": its defaults)
 VARIANTS = {"hand": []}
 
@@ -146,7 +220,7 @@ def use_arguments(args):
             VARIANTS[name] = [k.replace(":", ": ", 1) for k in keys.split(";") if k]
 
 
-EXPERIMENTS = {"fig56": fig56, "fig57": fig57}
+EXPERIMENTS = {"fig56": fig56, "fig57": fig57, "brace": brace}
 
 
 if __name__ == "__main__":

@@ -124,6 +124,7 @@ std::string summaryJson(const SimLoop& loop, const RunResult& result) {
         }
         j.key("peak_force").value(c.peak_force);
         j.key("peak_force_ref").value(c.peak_force_ref);
+        if (c.ended_by[0] != '\0') j.key("ended_by").value(c.ended_by);
         j.endObject();
       }
       j.endArray();

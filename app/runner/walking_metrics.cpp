@@ -61,6 +61,7 @@ WalkingMetrics::WalkingMetrics(const control::Controller& controller, int nj, do
     sig_hand_contact_ = signalIndex(tm, "hand_contact");
     sig_hand_force_ = signalIndex(tm, "hand_force");
     sig_hand_force_ref_ = signalIndex(tm, "hand_force_ref");
+    sig_hand_let_go_ = optionalSignal(tm, "hand_let_go");
     f_.hand_contacts.reserve(WalkingFigures::kMaxHandContacts);
   }
   tau_last_ = Eigen::VectorXd::Zero(nj);
@@ -160,7 +161,13 @@ void WalkingMetrics::addHand(double t, const Eigen::VectorXd& v) {
     c.peak_force = std::max(c.peak_force, v[sig_hand_force_]);
     c.peak_force_ref = std::max(c.peak_force_ref, v[sig_hand_force_ref_]);
   }
-  if (recording && was_in_contact && !in_contact) f_.hand_contacts.back().end = t;
+  if (recording && was_in_contact && !in_contact) {
+    WalkingFigures::HandContact& c = f_.hand_contacts.back();
+    c.end = t;
+    // the controller's hand_let_go (walking_controller.cpp), set on the tick the phase changes
+    const double why = sig_hand_let_go_ >= 0 ? v[sig_hand_let_go_] : 0.0;
+    c.ended_by = why == 1.0 ? "calm" : why == 2.0 ? "off_the_wall" : why == 3.0 ? "out_of_reach" : "";
+  }
   last_hand_phase_ = phase;
 }
 

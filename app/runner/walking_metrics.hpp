@@ -45,6 +45,10 @@ struct WalkingFigures {
     double end = -1.0;       // when the hand let go, -1: still on the wall at the end [s]
     double peak_force = 0.0; // the wall's largest force on the hand meanwhile [N]
     double peak_force_ref = 0.0;  // the largest force asked of the wall meanwhile [N]
+    // why it let go: "calm" (the slack), "off_the_wall" (the wall's force gone), "out_of_reach"
+    // (the body walked past the point); empty while still on the wall or when the controller
+    // does not say
+    const char* ended_by = "";
   };
   static constexpr int kMaxHandContacts = 64;
   bool hand = false;
@@ -78,7 +82,7 @@ class WalkingMetrics {
   int sig_landed_, sig_landing_, sig_early_, sig_late_, sig_missing_, sig_unexpected_, sig_delay_;
   int sig_mpc_status_ = -1, sig_mpc_slack_ = -1, sig_mpc_failures_ = -1, sig_recoveries_ = -1, sig_retimed_ = -1,
       sig_idqp_fallbacks_ = -1, sig_hand_phase_ = -1, sig_hand_contact_ = -1, sig_hand_force_ = -1,
-      sig_hand_force_ref_ = -1;
+      sig_hand_force_ref_ = -1, sig_hand_let_go_ = -1;
   double last_hand_phase_ = 0.0;
   WalkingFigures f_;
   Eigen::Vector2d zmp_sq_ = Eigen::Vector2d::Zero(), com_sq_ = Eigen::Vector2d::Zero();

@@ -7,6 +7,8 @@
 #   joints           angle [rad] of every one of the 31 revolute joints, listed in
 #                    the URDF's depth-first order
 # Supporting soles are flat on z = 0 to 1e-9 m (forward kinematics of the URDF).
+# walk_low (the fast walks' CoM height, 0.77 m) is not the generator's: `pushsim pose
+# assets/humanoid/humanoid.urdf --name walk_low --height 0.77 --from stand_centered` wrote it.
 postures:
   stand:
     # double support, knees bent, torso upright, CoM over the ankles
@@ -184,3 +186,43 @@ postures:
       r_wrist_rot: 0.0
       r_wrist_fe: 0.0
       r_wrist_aa: 0.0
+  walk_low:
+    # written by pushsim pose (CoM height 0.7700 m, width 0.2000 m, seed stand_centered): soles flat on z = 0, CoM over their midpoint
+    # CoM in world [m]: [0.000000, 0.000000, 0.770000]
+    # l_sole in world [m]: [0.000000, 0.100000, 0.000000]
+    # r_sole in world [m]: [0.000000, -0.100000, 0.000000]
+    support: [left, right]
+    base_position: [-0.022786202681587875, 0, 0.8028746418055192]
+    base_orientation: [1, 0, 0, 0]  # [w, x, y, z]
+    joints:
+      l_hip_fe: -0.3111422581727989
+      l_hip_aa: 0
+      l_hip_rot: 0
+      l_knee: 0.5545824598519093
+      l_ankle_rot: 0
+      l_ankle_fe: -0.24344020167911037
+      l_ankle_aa: 0
+      r_hip_fe: -0.31114225817279895
+      r_hip_aa: 0
+      r_hip_rot: 0
+      r_knee: 0.5545824598519093
+      r_ankle_rot: 0
+      r_ankle_fe: -0.24344020167911037
+      r_ankle_aa: 0
+      torso_fe: 0
+      torso_aa: 0
+      torso_rot: 0
+      l_shoulder_fe: 0
+      l_shoulder_aa: 0.15
+      l_shoulder_rot: 0
+      l_elbow: -0.3
+      l_wrist_rot: 0
+      l_wrist_fe: 0
+      l_wrist_aa: 0
+      r_shoulder_fe: 0
+      r_shoulder_aa: -0.15
+      r_shoulder_rot: 0
+      r_elbow: -0.3
+      r_wrist_rot: 0
+      r_wrist_fe: 0
+      r_wrist_aa: 0

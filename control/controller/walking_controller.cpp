@@ -10,6 +10,7 @@
 #include "control/model/configuration.hpp"
 #include "control/hand/arm_reach.hpp"
 #include "control/hand/force_qp1.hpp"
+#include "control/hand/wall_slack.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
 #include "control/model/so3.hpp"
@@ -221,6 +222,10 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
       if (model_.findFrame(ctx.trunk_frame) >= 0) frames.hand_trunk = ctx.trunk_frame;
       hand_frame_ = model_.frameIndex(frames.hand);
       hand_trunk_frame_ = model_.findFrame(ctx.trunk_frame);
+      if (hand_trunk_frame_ >= 0 && design_->def.hand_release_out_of_reach) {
+        hand_arm_ = makeArmChain(model_, frames.hand, ctx.trunk_frame);
+        hand_reach_data_ = std::make_unique<Data>(model_);
+      }
       hand_candidates_.resize(ctx.contacts.size());
       for (size_t i = 0; i < ctx.contacts.size(); ++i) hand_candidates_[i].p_W = ctx.contacts[i].p_W;
       for (const ControllerContext::HandContactPoint& c : ctx.contacts) {
@@ -309,11 +314,14 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     g.hand_force_ref_y = telemetry_.add("hand_force_ref_y");
     g.hand_force_ref_z = telemetry_.add("hand_force_ref_z");
     g.hand_slack_free = telemetry_.add("hand_slack_free");
-    g.hand_slack = telemetry_.add("hand_slack");  // the largest slack of the solve the hand reads [m]
+    g.hand_slack = telemetry_.add("hand_slack");  // the slack the hand decides on (hand_slack_axis) [m]
     // the palm and its task's reference (while the task is on; NaN otherwise), world [m]
     g.hand_y = telemetry_.add("hand_y");
     g.hand_ref_y = telemetry_.add("hand_ref_y");
     g.hand_palm_tilt = telemetry_.add("hand_palm_tilt");
+    // why the hand last let go the wall: 0 not yet, 1 the slack's calm, 2 the wall's force
+    // gone, 3 the held point out of the arm's reach
+    g.hand_let_go = telemetry_.add("hand_let_go");
     g.mpc_slack_free_fallbacks = telemetry_.add("mpc_slack_free_fallbacks");
   }
   if (idqp_model_) {
@@ -962,13 +970,24 @@ int WalkingController::handSlackDelay(double t) const {
   return handSlackFreeSamples(design_->def.hand, HandPhaseState{}, nearest, T, N);
 }
 
+// the slack Alg. 1 decides on: all of it, or what a push on the wall can give (wall_slack.hpp)
+double WalkingController::handSlack(const FootstepMpcResult& plan) const {
+  if (!design_->def.hand_slack_along_normal) return plan.max_slack;
+  double s = 0.0;
+  for (const ControllerContext::HandContactPoint& c : ctx_.contacts) {
+    s = std::max(s, slackTowardsNormal(plan.slack_W, c.normal_W));
+  }
+  return s;
+}
+
 // thesis Alg. 1 after the MPC: its slack decides, the reach comes from the app's check
 void WalkingController::stepHand(const Sensors& s) {
   const WalkingDesign& d = *design_;
   const FootstepMpcResult& plan = handPlan();
   HandPhaseInput in;
   in.t = s.t;
-  in.max_slack = plan.status == FootstepMpcStatus::Optimal ? plan.max_slack : 0.0;
+  hand_slack_ = plan.status == FootstepMpcStatus::Optimal ? handSlack(plan) : 0.0;
+  in.max_slack = hand_slack_;
   in.candidates = hand_candidates_;
   in.hand_force = hand_force_peak_;  // the largest since the last period: a touch between two
                                      // solves counts
@@ -993,8 +1012,17 @@ void WalkingController::stepHand(const Sensors& s) {
       in.max_slack = 0.0;
     }
   }
+  if (hand_.phase == HandPhase::Contact && hand_reach_data_) {
+    // the arm's own IK from the body's pose now, to the point it holds (arm_reach.hpp): it
+    // starts at the arm's angles, where the palm already is, so a point still in reach takes
+    // an iteration or two
+    in.held_in_reach = solveArmReach(model_, *hand_reach_data_, hand_arm_, ArmReachDef{}, s.q,
+                                     ctx_.contacts[static_cast<size_t>(hand_.contact)].p_W)
+                           .reached;
+  }
   if (hand_.phase == HandPhase::Idle && in.max_slack > d.def.hand.slack_threshold) in.preferred = selectHandContact();
   const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
+  if (ev.release) hand_let_go_ = ev.out_of_reach ? 3 : ev.lost ? 2 : 1;
   if (ev.reach || ev.release) forwardKinematics(model_, data_, s.q);
   if (ev.reach) {
     hand_p0_ = framePlacement(model_, data_, hand_frame_).translation();
@@ -1149,9 +1177,10 @@ void WalkingController::publish(const Sensors& s) {
     v[g.hand_force_ref_y] = idqp_refs_.f_WHand.y();
     v[g.hand_force_ref_z] = idqp_refs_.f_WHand.z();
     v[g.hand_slack_free] = (planner_->has_probe ? planner_->probe_input : planner_->input).fixed_slack_samples;
-    v[g.hand_slack] = handPlan().max_slack;
+    v[g.hand_slack] = hand_slack_;
     v[g.hand_y] = hand_p_W_.y();
     v[g.hand_ref_y] = idqp_refs_.hand_active ? idqp_refs_.p_WHand.y() : nan;
+    v[g.hand_let_go] = hand_let_go_;
     // the angle between the palm's normal and the reached point's -n, while reaching or on it
     const bool at_wall = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact;
     v[g.hand_palm_tilt] =

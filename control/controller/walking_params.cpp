@@ -158,6 +158,10 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "a palm already within it keeps its attitude"},
       {"hand_slack_threshold", PShape::Scalar, 1, 0.01, 1e-6, 1.0, "m",
        "hand: the MPC's largest ZMP slack that sends the hand to the wall"},
+      {"hand_slack_axis", PShape::Scalar, 1, 0.0, 0.0, 1.0, "",
+       "hand: the slack that sends the hand, keeps it on the wall and lets it go: any, the "
+       "largest |S_i| (thesis Alg. 1); wall, the largest component of S_i along the wall's normal, "
+       "the part a push on the wall can give (docs/hand.md sec. 13)"},
       {"hand_reach_speed", PShape::Scalar, 1, 1.0, 0.05, 10.0, "m/s", "hand: the palm's mean speed to the wall"},
       {"hand_release_after", PShape::Scalar, 1, 0.5, 0.0, 10.0, "s",
        "hand: the slack below the threshold this long lets the wall go"},
@@ -180,6 +184,10 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "hand: plan: the hand reads the walk's own MPC solve (which starts from mpc_state_feedback "
        "of the error); measured: a second solve of the period from the measured CoM state, as "
        "the thesis' Alg. 1 plans"},
+      {"hand_release_out_of_reach", PShape::Scalar, 1, 1.0, 0.0, 1.0, "",
+       "hand: on: in contact, the hand lets go as soon as the arm's inverse kinematics no longer "
+       "reaches the held point from the body's pose (walking past it); off: only the slack's "
+       "calm or the wall's force gone let go"},
       {"hand_return_time", PShape::Scalar, 1, 0.6, 0.1, 5.0, "s",
        "hand: after letting go, the arm's way back before another reach"},
       {"hand_return", PShape::Scalar, 1, 1.0, 0.0, 1.0, "",
@@ -192,8 +200,11 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "ID-QP: least normal force of a standing sole (keeps the contact the QP assumes)"},
   };
   for (ParamSpec s : idqp) {
-    if (s.key == "hand_force" || s.key == "hand_slack_delay") s.choices = {"off", "on"};
+    if (s.key == "hand_force" || s.key == "hand_slack_delay" || s.key == "hand_release_out_of_reach") {
+      s.choices = {"off", "on"};
+    }
     if (s.key == "hand_slack_from") s.choices = {"plan", "measured"};
+    if (s.key == "hand_slack_axis") s.choices = {"any", "wall"};
     if (s.key == "hand_return") s.choices = {"posture", "path"};
     if (s.key == "hand_palm_task") s.choices = {"normal", "attitude"};
     specs.push_back(s);
@@ -334,6 +345,8 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand.return_time = get(p, "hand_return_time");
   d.hand_return_path = get(p, "hand_return") >= 0.5;
   d.hand_measured_slack = get(p, "hand_slack_from") >= 0.5;
+  d.hand_slack_along_normal = get(p, "hand_slack_axis") >= 0.5;
+  d.hand_release_out_of_reach = get(p, "hand_release_out_of_reach") >= 0.5;
   d.hand_force_gain = get(p, "hand_force_gain");
   d.hand_max_force = get(p, "hand_max_force");
   if (d.hand_contact && (d.planner != WalkingPlanner::Mpc || d.stabilizer != WalkingStabilizer::IdQp)) {

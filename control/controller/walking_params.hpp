@@ -92,6 +92,8 @@ struct WalkingControlDef {
   bool hand_slack_delay = false;  // N_D of Alg. 1 step 2 in the MPC
   bool hand_return_path = true;  // the arm back along a path (false: the posture alone)
   bool hand_measured_slack = false;  // the hand reads a solve from the measured state
+  bool hand_slack_along_normal = false;  // the hand decides on the slack along the wall's normal
+  bool hand_release_out_of_reach = true;  // in contact, a held point out of the arm's reach lets go
   double hand_force_gain = 0.0;   // [-]
   double hand_max_force = 150.0;  // [N]
   double hand_torso_weight = 0.0;  // the ID-QP's chest task while reaching or pushing, 0: none [-]

@@ -3,6 +3,7 @@ target_sources(pushsim_control PRIVATE
   arm_reach.cpp
   hand_phase.cpp
   zmp_shift.cpp
+  wall_slack.cpp
   friction_pyramid.cpp
   force_qp1.cpp
   force_qp2.cpp

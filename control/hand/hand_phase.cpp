@@ -117,6 +117,12 @@ HandPhaseEvents stepHandPhase(const HandPhaseDef& def, HandPhaseState& s, const 
         enter(s, HandPhase::Releasing, in.t);
         ev.release = true;
         ev.lost = true;
+      } else if (!in.held_in_reach) {
+        // walking on with the palm fixed to the wall drags the arm behind the body, and the
+        // hand task pulls the trunk back towards the point (docs/hand.md sec. 13)
+        enter(s, HandPhase::Releasing, in.t);
+        ev.release = true;
+        ev.out_of_reach = true;
       } else if (s.t_calm >= 0.0 && in.t - s.t_calm >= def.release_after) {
         enter(s, HandPhase::Releasing, in.t);
         ev.release = true;

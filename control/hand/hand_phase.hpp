@@ -7,7 +7,9 @@
 //   Reaching --(the wall pushes on the hand with contact_force)--> Contact
 //   Reaching --(no contact by reach time + reach_timeout, or the slack below the threshold
 //              for release_after: the steps caught the push on the way)--> Releasing (gave up)
-//   Contact --(slack below the threshold for release_after)--> Releasing
+//   Contact --(slack below the threshold for release_after, the wall's force gone for
+//             contact_lost_after, or the held point out of the arm's reach: the body walked
+//             past it)--> Releasing
 //   Releasing --(return_time)--> Idle
 //
 // The reach-time model is the thesis' N_D: the palm travels at reach_speed, so the first
@@ -51,6 +53,8 @@ struct HandPhaseInput {
   int preferred = -1;                    // a choice made outside (the contact selection of
                                          // eqs. 5.19-5.20); -1: the nearest within reach
   double hand_force = 0.0;               // the wall's normal force on the hand (reaching or in contact) [N]
+  bool held_in_reach = true;             // in contact: the arm still reaches the held point
+                                         // from the body's pose now (false: let go)
 };
 
 struct HandPhaseState {
@@ -72,6 +76,7 @@ struct HandPhaseEvents {
   bool gave_up = false;  // the reach timed out
   bool release = false;  // the hand lets go
   bool lost = false;     // ... because it came off the wall
+  bool out_of_reach = false;  // ... because the arm no longer reaches the held point
   bool idle = false;     // the arm is back
 };
 

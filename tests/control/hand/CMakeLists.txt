@@ -2,6 +2,7 @@ pushsim_add_test(hand_test
   SOURCES
     hand_types_test.cpp
     zmp_shift_test.cpp
+    wall_slack_test.cpp
     friction_pyramid_test.cpp
     force_qp1_test.cpp
     mccormick_test.cpp

@@ -103,6 +103,31 @@ TEST(HandPhase, AHandOffTheWallLetsGo) {
   EXPECT_EQ(s.phase, HandPhase::Releasing);
 }
 
+// in contact, a held point the arm no longer reaches (the body walked past it) lets go at once,
+// however much slack is asked and however hard the wall pushes
+TEST(HandPhase, AHeldPointOutOfTheArmsReachLetsGo) {
+  const HandPhaseDef def;
+  HandPhaseState s;
+  const std::vector<HandCandidate> c = wall();
+  stepHandPhase(def, s, at(0.0, 0.02, c));
+  ASSERT_TRUE(stepHandPhase(def, s, at(0.1, 0.02, c, 30.0)).contact);
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.2, 0.05, c, 40.0)).release);
+  HandPhaseInput in = at(0.3, 0.05, c, 40.0);
+  in.held_in_reach = false;
+  const HandPhaseEvents ev = stepHandPhase(def, s, in);
+  EXPECT_TRUE(ev.release);
+  EXPECT_TRUE(ev.out_of_reach);
+  EXPECT_FALSE(ev.lost);
+  EXPECT_EQ(s.phase, HandPhase::Releasing);
+  // only the contact reads it: a reach under way goes on
+  HandPhaseState r;
+  stepHandPhase(def, r, at(0.0, 0.02, c));
+  in = at(0.1, 0.02, c);
+  in.held_in_reach = false;
+  EXPECT_FALSE(stepHandPhase(def, r, in).gave_up);
+  EXPECT_EQ(r.phase, HandPhase::Reaching);
+}
+
 TEST(HandPhase, AReachThatFindsNoWallGivesUp) {
   const HandPhaseDef def;
   HandPhaseState s;
