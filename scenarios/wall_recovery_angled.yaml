@@ -1,9 +1,11 @@
 # Walking in place beside a wall at 30 degrees to the walking direction (its face 0.60 m from
 # the robot's centre, the wall-side sole 0.51 m from it), at the timing of
 # wall_recovery_walking.yaml (0.4 s single, 0.1 s double supports, the walk_low posture),
-# pushed for 0.2 s towards the wall. The candidates lie on the angled face, so the reach
-# check, the contact selection and QP1 see a normal 30 degrees off the robot's y axis.
-# docs/hand.md sec. 13 (tools/hand_experiments.py --only brace).
+# pushed for 0.2 s along +y, 30 degrees off the wall's normal. The candidates lie on the angled
+# face, so the reach check, the contact selection and QP1 see its normal. 130 N at 4.5 s: the
+# hand sets off, and turns back before it touches (the steps caught the push); the walk lands
+# all 14 steps, as it does with hand_contact: off; at 140 N both fall. At this wall the hand adds
+# nothing in any direction measured (docs/hand.md sec. 13, tools/hand_experiments.py --only brace).
 description: Walking in place beside a wall at 30 degrees, pushed 0.2 s towards it
 robot:
   urdf: ../assets/humanoid/humanoid.urdf
@@ -30,7 +32,7 @@ pushes:
     direction: [0.0, 1.0, 0.0]
     start: 4.5
     profile: constant
-    force: 100                   # [N] for 0.2 s: 20 N s
+    force: 130                   # [N] for 0.2 s: 26 N s
     duration: 0.2
 controller:
   type: walking_lqr

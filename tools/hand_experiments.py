@@ -138,7 +138,7 @@ BRACE_WALKS = {
     "in place": ("wall_recovery_walking", ["pattern: in_place", "steps: 14"]),
     "0.3 m/s": ("wall_recovery_walking", ["pattern: forward", "distance: 2.1", "step_length: 0.15"]),
     "0.5 m/s": ("wall_recovery_walking", None),
-    "30 deg wall, in place": ("wall_recovery_angled", None),
+    "30 deg wall in place": ("wall_recovery_angled", None),
 }
 BRACE_DIRS = ["y", "x+y", "-x+y"]
 BRACE_TIMES = [4.5, 4.75, 5.0, 5.25]
@@ -204,6 +204,7 @@ VARIANTS = {"hand": []}
 def add_arguments(parser):
     add_offsets(parser)
     parser.add_argument("--distances", help="comma-separated subset of " + ",".join(DISTANCES))
+    parser.add_argument("--walks", help="brace: comma-separated subset of " + ",".join(BRACE_WALKS))
     parser.add_argument("--variant", action="append", metavar="NAME=KEY:VALUE[;KEY:VALUE]",
                         help="a hand variant with these controller keys (repeatable; replaces the "
                              "default 'hand'), e.g. plan=hand_slack_from:plan")
@@ -213,6 +214,10 @@ def use_arguments(args):
     use_offsets(args)
     if args.distances:
         DISTANCES[:] = args.distances.split(",")
+    if args.walks:
+        for w in list(BRACE_WALKS):
+            if w not in args.walks.split(","):
+                del BRACE_WALKS[w]
     if args.variant:
         VARIANTS.clear()
         for v in args.variant:

@@ -119,7 +119,8 @@ void runMaxPushCommand(const MaxPushArgs& args) {
                   ratio, thesisNote(dir));
       std::fflush(stdout);
     }
-    const std::string prefix = scenario.name + "," + controller + "," + name + ",";
+    // the scenario's name is its file's: any character a file name may hold, a comma too
+    const std::string prefix = engine::csvField(scenario.name) + "," + engine::csvField(controller) + "," + name + ",";
     csv += prefix;
     for (double x : {def.duration, r.recovered, r.failed}) {
       engine::appendNumber(csv, x);

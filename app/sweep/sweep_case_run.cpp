@@ -107,14 +107,4 @@ std::string caseRow(const SweepSpec& spec, const CaseResult& result) {
   return row;
 }
 
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 }  // namespace pushsim::app

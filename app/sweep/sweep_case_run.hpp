@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/sweep/sweep_spec.hpp"
+#include "engine/log/csv_writer.hpp"
 
 namespace pushsim::app {
 
@@ -32,8 +33,6 @@ CaseResult runCase(const SweepSpec& spec, std::size_t id);
 /// quoted.
 std::string caseRow(const SweepSpec& spec, const CaseResult& result);
 
-/// A CSV field: as is, or in double quotes (quotes doubled) if it holds ',', '"' or a line
-/// break.
-std::string csvField(const std::string& text);
+using engine::csvField;  // engine/log/csv_writer.hpp
 
 }  // namespace pushsim::app

@@ -30,4 +30,8 @@ class CsvWriter {
 /// Appends the shortest round-trip text of x ("nan", "inf", "-inf" for non-finite).
 void appendNumber(std::string& out, double x);
 
+/// A CSV field: as is, or in double quotes (quotes doubled) if it holds ',', '"' or a line
+/// break (RFC 4180). Names that come from the user (a scenario's file name) go through it.
+std::string csvField(const std::string& text);
+
 }  // namespace pushsim::engine

@@ -14,6 +14,7 @@
 #include "app/runner/sim_loop.hpp"
 #include "app/runner/walking_metrics.hpp"
 #include "control/controller/walking_controller.hpp"
+#include "control/model/kinematics.hpp"
 #include "control/walking/footstep_checks.hpp"
 #include "engine/scenario/scenario_error.hpp"
 #include "engine/scenario/scenario_loader.hpp"
@@ -242,6 +243,71 @@ TEST(WalkingMpcRun, APushThatFallsWithoutTheHandIsRecoveredWithIt) {
   const engine::ContactPointDef& p = with.world.contact_points.at(static_cast<size_t>(w->hand_contacts[0].point));
   EXPECT_NEAR(p.p_W.y(), 0.60, 1e-9);
   EXPECT_LE(std::abs(p.p_W.x()), 2.0);
+}
+
+// walking at 0.5 m/s (docs/hand.md sec. 13): 100 N for 0.2 s towards the wall at 4.5 s sends the
+// hand, which touches about a second later, when the body has walked 0.2-0.3 m on. The arm's IK
+// no longer reaches the held point from there, and the hand lets go at once: the held point lies
+// behind the chest, the contact ends out_of_reach, and nothing is asked of the wall afterwards.
+// With the rule off, the palm stays on the point while the body walks on, twice as long at least
+struct WalkPastContact {
+  bool made = false;
+  WalkingFigures::HandContact contact;
+  double chest_x_at_end = 0.0, point_x = 0.0;  // [m]
+  double force_ref_after = 0.0;                // the largest force asked after it ended [N]
+};
+
+WalkPastContact walkPastTheWall(bool release_out_of_reach) {
+  engine::Scenario s = engine::loadScenario(sourcePath("scenarios/wall_recovery_walking.yaml"));
+  s.output.log = false;
+  s.pushes.at(0).start = 4.5;
+  s.pushes.at(0).force = 100.0;
+  s.pushes.at(0).duration = 0.2;
+  s.pushes.at(0).direction_W = Eigen::Vector3d::UnitY();
+  s.duration = 7.0;  // the contact and a second after it
+  s.controller.params["hand_release_out_of_reach"] = Eigen::VectorXd::Constant(1, release_out_of_reach ? 1.0 : 0.0);
+  SimLoop loop(s);
+  const control::Telemetry& tm = loop.controller().telemetry();
+  const int phase = signal(tm, "hand_phase"), force_ref = signal(tm, "hand_force_ref");
+  const control::Model& m = loop.model();
+  const int chest = m.frameIndex(s.world.trunk_frame);
+  control::Data data(m);
+  Eigen::VectorXd q(m.nq), v(m.nv);
+  WalkPastContact out;
+  double last_phase = 0.0;
+  while (!loop.finished() && !loop.fall().fell) {
+    loop.tick();
+    const double ph = tm.values[phase];
+    if (last_phase == 2.0 && ph != 2.0 && out.chest_x_at_end == 0.0) {
+      loop.world().getState(q, v);
+      control::forwardKinematics(m, data, q);
+      out.chest_x_at_end = control::framePlacement(m, data, chest).translation().x();
+    }
+    if (out.chest_x_at_end != 0.0) out.force_ref_after = std::max(out.force_ref_after, tm.values[force_ref]);
+    last_phase = ph;
+  }
+  const std::optional<WalkingFigures> w = loop.walkingFigures();
+  if (w && !w->hand_contacts.empty()) {
+    out.made = true;
+    out.contact = w->hand_contacts[0];
+    out.point_x = s.world.contact_points.at(static_cast<size_t>(out.contact.point)).p_W.x();
+  }
+  return out;
+}
+
+TEST(WalkingMpcRun, WalkingPastTheWallTheHandLetsGoWhenTheArmNoLongerReachesThePoint) {
+  const WalkPastContact on = walkPastTheWall(true);
+  ASSERT_TRUE(on.made);
+  ASSERT_GT(on.contact.end, on.contact.start);
+  EXPECT_STREQ(on.contact.ended_by, "out_of_reach");
+  EXPECT_LT(on.point_x, on.chest_x_at_end) << "the body has walked past the point";
+  EXPECT_EQ(on.force_ref_after, 0.0);
+  const WalkPastContact off = walkPastTheWall(false);
+  ASSERT_TRUE(off.made);
+  EXPECT_NE(std::string(off.contact.ended_by), "out_of_reach");
+  const double held_on = on.contact.end - on.contact.start;
+  const double held_off = (off.contact.end < 0.0 ? 7.0 : off.contact.end) - off.contact.start;
+  EXPECT_GE(held_off, 2.0 * held_on) << "on " << held_on << " s, off " << held_off << " s";
 }
 
 // the palm attitude task (docs/hand.md sec. 12) on the same 0-step push: over the reach the

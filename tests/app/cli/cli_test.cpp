@@ -221,6 +221,24 @@ TEST(Cli, MaxPushScanSetsTheFirstRound) {
   EXPECT_EQ(runPushsim("maxpush " + sourcePath("scenarios/stand.yaml") + " --scan -1").exit_code, 2);
 }
 
+// a scenario's name is its file's, which may hold a comma or a quote: its CSV cell is quoted
+// (RFC 4180), so the columns after it stay where the header says
+TEST(Cli, MaxPushQuotesAScenarioNameThatHoldsAComma) {
+  const TempDir dir;
+  std::string yaml = readFile(sourcePath("scenarios/stand.yaml"));
+  for (std::size_t at = yaml.find("../assets/"); at != std::string::npos; at = yaml.find("../assets/", at)) {
+    yaml.replace(at, 10, sourcePath("assets") + "/");
+  }
+  const std::string scenario = dir.write("walk, \"fast\".yaml", yaml);
+  const std::string csv_path = (dir.path() / "mp.csv").string();
+  const Outcome o = runPushsim("maxpush '" + scenario + "' --dir x --max-impulse 30 --tolerance 30 --settle 0.5 "
+                               "--scan 1 --threads 2 -q --out " + csv_path);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const std::string csv = readFile(csv_path);
+  const std::string row = csv.substr(csv.find('\n') + 1);
+  EXPECT_EQ(row.rfind("\"walk, \"\"fast\"\"\",pd_posture,+x,0.1,", 0), 0u) << csv;
+}
+
 // the diagonals are directions of their own, named in the CSV; an unknown one is bad input
 TEST(Cli, MaxPushDiagonalDirectionsUseTheHull) {
   const TempDir dir;
