@@ -652,8 +652,11 @@ class Loader {
         checkParamValue(spec, x, value);
         std::vector<std::string> globs{pattern};
         if (!pattern.empty() && pattern[0] == '@') {
+          // a structured binding named in a lambda is C++20, which clang 14 (the fuzz build)
+          // does not take
+          const std::string& wanted = pattern;
           const auto group = std::find_if(s.joint_groups.begin(), s.joint_groups.end(),
-                                          [&](const auto& g) { return "@" + g.first == pattern; });
+                                          [&](const auto& g) { return "@" + g.first == wanted; });
           if (group == s.joint_groups.end()) {
             std::string names;
             for (const auto& g : s.joint_groups) names += (names.empty() ? "" : ", ") + g.first;
