@@ -21,16 +21,30 @@ std::unique_ptr<ContactReach> ContactReach::make(const engine::Scenario& s) {
 
 ContactReach::ContactReach(const engine::Scenario& scenario, engine::HandReachability left,
                            engine::HandReachability right)
-    : candidates_(scenario.world.contact_points), arms_{std::move(left), std::move(right)} {
+    : candidates_(scenario.world.contact_points),
+      lookahead_(scenario.world.contact_reach_lookahead),
+      t_WWall(Eigen::AngleAxisd(scenario.world.wall.yaw, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitX()),
+      arms_{std::move(left), std::move(right)} {
   const std::size_t n = candidates_.size();
   state_.arm.assign(n, ReachingArm::None);
   state_.distance.assign(n, 0.0);
 }
 
-void ContactReach::update(const Eigen::VectorXd& q, double t) {
+void ContactReach::update(const Eigen::VectorXd& q_now, const Eigen::VectorXd& v, double t) {
   if (state_.t_checked >= 0.0 && t < state_.t_checked + kPeriod - 1e-9) return;
   state_.t_checked = t;
   state_.reachable = 0;
+  const Eigen::VectorXd* pose = &q_now;
+  if (lookahead_ > 0.0) {
+    // only the motion along the wall: the sway towards and away from it is the gait's own,
+    // and the reach's approach takes the rest
+    const Eigen::Quaterniond quat_WB(q_now[6], q_now[3], q_now[4], q_now[5]);
+    const double speed = t_WWall.dot(quat_WB * v.head<3>());
+    q_ahead_ = q_now;
+    q_ahead_.head<3>() += lookahead_ * speed * t_WWall;
+    pose = &q_ahead_;
+  }
+  const Eigen::VectorXd& q = *pose;
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     // the left arm wins a tie (ReachingArm), so the right is asked only where the left fails
     const engine::CandidateReach l = arms_[0].check(q, candidates_[i]);

@@ -31,13 +31,18 @@ class ContactReach {
   /// (world.left_hand_frame, right_hand_frame, trunk_frame).
   static std::unique_ptr<ContactReach> make(const engine::Scenario& scenario);
 
-  /// Checks again if a period has passed since the last check (or none was made).
-  void update(const Eigen::VectorXd& q, double t);
+  /// Checks again if a period has passed since the last check (or none was made). With
+  /// world.contact_points.lookahead, from the body moved that long ahead at v's velocity
+  /// along the wall (v: Model conventions, the base's in the base frame).
+  void update(const Eigen::VectorXd& q, const Eigen::VectorXd& v, double t);
   const ContactReachState& state() const { return state_; }
 
  private:
   ContactReach(const engine::Scenario& scenario, engine::HandReachability left, engine::HandReachability right);
   std::vector<engine::ContactPointDef> candidates_;
+  double lookahead_ = 0.0;                            // [s]
+  Eigen::Vector3d t_WWall = Eigen::Vector3d::UnitX();  // along the wall's face, horizontal
+  Eigen::VectorXd q_ahead_;
   engine::HandReachability arms_[2];
   ContactReachState state_;
 };

@@ -116,7 +116,7 @@ SimLoop::SimLoop(const engine::Scenario& scenario)
 
 void SimLoop::enableContactReach() {
   if (!reach_) reach_ = ContactReach::make(scenario_);
-  if (reach_) reach_->update(record_.q, world_->time());
+  if (reach_) reach_->update(record_.q, record_.v, world_->time());
 }
 
 std::optional<WalkingFigures> SimLoop::walkingFigures() const {
@@ -350,7 +350,7 @@ void SimLoop::measure() {
     numerical_failure_ = "the physics state became non-finite at t = " + number(record_.t) + " s";
     return;
   }
-  if (reach_) reach_->update(record_.q, record_.t);
+  if (reach_) reach_->update(record_.q, record_.v, record_.t);
   const Eigen::Matrix3Xd& J_Com = control::jacobianCenterOfMass(*scenario_.model, data_, record_.q);
   record_.p_WCom = data_.p_WCom;
   record_.v_WCom = J_Com * record_.v;

@@ -28,9 +28,10 @@ engine::Scenario reachScenario(int along) {
 void BM_ContactReach(benchmark::State& state) {
   const engine::Scenario s = reachScenario(static_cast<int>(state.range(0)) / 4);
   std::unique_ptr<ContactReach> reach = ContactReach::make(s);
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(s.model->nv);
   double t = 0.0;
   for (auto _ : state) {
-    reach->update(s.q0, t);
+    reach->update(s.q0, v, t);
     t += ContactReach::kPeriod;
     benchmark::DoNotOptimize(reach->state().reachable);
   }

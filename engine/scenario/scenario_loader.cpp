@@ -319,8 +319,15 @@ class Loader {
   }
 
   void loadContactPoints(const YamlNode& c, Scenario& s) {
-    c.expectMap({"grid", "points"});
+    c.expectMap({"grid", "points", "lookahead"});
     WorldDef& def = s.world;
+    if (c.has("lookahead")) {
+      if (!c.has("grid") && !c.has("points")) c.child("lookahead").fail("needs contact points (grid or points)");
+      def.contact_reach_lookahead = c.getDouble("lookahead", 0.0);
+      if (!(def.contact_reach_lookahead >= 0.0 && def.contact_reach_lookahead <= 2.0)) {
+        c.child("lookahead").fail("must be in [0, 2] [s]");
+      }
+    }
     if (c.has("grid")) {
       const YamlNode g = c.child("grid");
       if (!def.wall.enabled) g.fail("a contact grid needs an enabled wall");

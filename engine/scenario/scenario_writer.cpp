@@ -286,7 +286,11 @@ std::string worldSection(const Scenario& s) {
   out += "    size: " + vector3(w.wall.size, "world.wall.size") + "\n";
   out += "    friction: " + number(w.wall.friction, "world.wall.friction") + "\n";
   if (!w.contact_points.empty()) {
-    out += "  contact_points:\n    points:\n";
+    out += "  contact_points:\n";
+    if (w.contact_reach_lookahead != 0.0) {
+      out += "    lookahead: " + number(w.contact_reach_lookahead, "world.contact_points.lookahead") + "\n";
+    }
+    out += "    points:\n";
     for (const ContactPointDef& c : w.contact_points) {
       const std::string field = "world.contact_points";
       out += "      - {position: " + vector3(c.p_W, field) + ", normal: " +

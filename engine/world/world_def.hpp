@@ -42,6 +42,10 @@ struct WorldDef {
   GroundDef ground;
   WallDef wall;
   std::vector<ContactPointDef> contact_points;
+  // the reach check poses the body this far ahead along the wall at its velocity along it, so
+  // that a walk passing the wall reaches for where its shoulder will be (docs/hand.md sec. 13);
+  // 0: the body where it is [s]
+  double contact_reach_lookahead = 0.0;
   // frames whose bodies are the feet: per-foot CoP, and the only bodies allowed on the ground
   std::string left_sole_frame = "l_sole";
   std::string right_sole_frame = "r_sole";

@@ -286,6 +286,22 @@ TEST(ScenarioLoader, ContactGridLiesOnTheWallFaceTowardsTheRobot) {
   EXPECT_NEAR(s.world.contact_points.back().p_W.z(), 1.2, 1e-12);
 }
 
+// the reach check's lookahead: seconds in [0, 2], and only with contact points to look at
+TEST(ScenarioLoader, TheContactReachLookaheadIsCheckedAtItsKey) {
+  TempDir dir;
+  const std::string wall = "world:\n  wall: {position: [0, 0.65, 1.0], size: [4, 0.1, 2]}\n  contact_points:\n";
+  const std::string grid = "    grid: {along: [-0.2, 0.2, 3], height: [0.8, 1.2, 2]}\n";
+  const Scenario s = loadScenario(dir.write("s.yaml", robotBlock() + wall + grid + "    lookahead: 0.6\n"));
+  EXPECT_DOUBLE_EQ(s.world.contact_reach_lookahead, 0.6);
+  EXPECT_DOUBLE_EQ(loadScenario(dir.write("z.yaml", robotBlock() + wall + grid)).world.contact_reach_lookahead, 0.0);
+  std::string msg = loadError(dir, robotBlock() + wall + grid + "    lookahead: 2.5\n");
+  EXPECT_NE(msg.find("world.contact_points.lookahead: must be in [0, 2] [s]"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + wall + grid + "    lookahead: -0.1\n");
+  EXPECT_NE(msg.find("world.contact_points.lookahead: must be in [0, 2] [s]"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + wall + "    lookahead: 0.5\n");
+  EXPECT_NE(msg.find("world.contact_points.lookahead: needs contact points"), std::string::npos) << msg;
+}
+
 TEST(ScenarioLoader, HashChangesWithAnyReferencedFile) {
   TempDir dir;
   dir.write("p.csv", "t,fx,fy,fz\n0,0,0,0\n0.1,0,100,0\n");

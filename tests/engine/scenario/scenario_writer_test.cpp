@@ -93,6 +93,7 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(w.wall.yaw, v.wall.yaw);
   EXPECT_EQ(w.wall.size, v.wall.size);
   EXPECT_EQ(w.wall.friction, v.wall.friction);
+  EXPECT_EQ(w.contact_reach_lookahead, v.contact_reach_lookahead);
   ASSERT_EQ(w.contact_points.size(), v.contact_points.size());
   for (std::size_t i = 0; i < w.contact_points.size(); ++i) {
     EXPECT_EQ(w.contact_points[i].p_W, v.contact_points[i].p_W) << i;
@@ -220,7 +221,7 @@ std::string richYaml() {
          "world:\n  dt: 0.002\n  substeps: 2\n  solver_iterations: 20\n  gravity: [0, 0, -9.8]\n"
          "  collision_margin: 0.002\n  ground: {friction: 0.9, restitution: 0.1}\n"
          "  wall: {position: [0.1, 0.7, 1.0], yaw: 0.3, size: [3.0, 0.1, 2.0], friction: 0.7}\n"
-         "  contact_points:\n    grid: {along: [-0.4, 0.4, 3], height: [0.7, 1.3, 3]}\n"
+         "  contact_points:\n    grid: {along: [-0.4, 0.4, 3], height: [0.7, 1.3, 3]}\n    lookahead: 0.35\n"
          "    points:\n      - {position: [0.3, 0.5, 1.0], normal: [0.1, -1.0, 0.05]}\n"
          "duration: 2.5\nseed: 18446744073709551615\n"
          "pushes:\n"
