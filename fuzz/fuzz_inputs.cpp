@@ -9,6 +9,7 @@ void loadFuzzInput(FuzzTarget target, std::string_view bytes) {
     case FuzzTarget::Urdf: return loadUrdfInput(bytes);
     case FuzzTarget::PushCsv: return loadPushCsvInput(bytes);
     case FuzzTarget::SweepSpec: return loadSweepSpecInput(bytes);
+    case FuzzTarget::RobotDescription: return loadRobotDescriptionInput(bytes);
   }
 }
 

@@ -32,6 +32,12 @@ class WorkDir {
     for (const fs::directory_entry& e : fs::directory_iterator(kSource / "scenarios")) {
       fs::create_symlink(e.path(), root_ / "scenarios" / e.path().filename());
     }
+    // the robot description's folder: the shipped humanoid's URDF, postures and meshes beside
+    // the input robot.yaml, and the scenario that loads the robot
+    const fs::path robot = root_ / "robot", shipped = kSource / "assets" / "humanoid";
+    fs::create_directory(robot);
+    for (const char* f : {"humanoid.urdf", "postures.yaml", "meshes"}) fs::create_symlink(shipped / f, robot / f);
+    std::ofstream(robot / "scenario.yaml") << "robot:\n  urdf: humanoid.urdf\n  posture: stand\nduration: 1.0\n";
   }
   ~WorkDir() {
     std::error_code ec;
@@ -58,6 +64,7 @@ const char* fuzzTargetName(FuzzTarget target) {
     case FuzzTarget::Urdf: return "urdf";
     case FuzzTarget::PushCsv: return "push_csv";
     case FuzzTarget::SweepSpec: return "sweep_spec";
+    case FuzzTarget::RobotDescription: return "robot_description";
   }
   return "?";
 }
@@ -70,6 +77,7 @@ std::string fuzzInputPath(FuzzTarget target) {
     case FuzzTarget::Scenario: return (root / "scenarios" / "fuzz_input.yaml").string();
     case FuzzTarget::PushCsv: return (root / "fuzz_input.csv").string();
     case FuzzTarget::SweepSpec: return (root / "sweeps" / "fuzz_input.yaml").string();
+    case FuzzTarget::RobotDescription: return (root / "robot" / "robot.yaml").string();
     case FuzzTarget::Urdf: break;
   }
   return "?";

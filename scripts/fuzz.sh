@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fuzzes one input loader with libFuzzer for a while (docs/fuzzing.md).
 #   scripts/fuzz.sh TARGET SECONDS [LIBFUZZER_OPTION...]
-#     TARGET: scenario, urdf, push_csv or sweep_spec; options are passed on (-detect_leaks=0)
+#     TARGET: scenario, urdf, push_csv, sweep_spec or robot_description; options are passed on
+#     (-detect_leaks=0)
 # Configures and builds the clang fuzz build in build-fuzz/ (PUSHSIM_FUZZ_BUILD_DIR overrides
 # it) when needed, seeds the corpus from the shipped files, runs at the lowest priority, and
 # ends with libFuzzer's executions per second and coverage. Findings (crash-*, timeout-*,
@@ -12,11 +13,11 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${PUSHSIM_FUZZ_BUILD_DIR:-$root/build-fuzz}
 
-usage() { echo "usage: scripts/fuzz.sh {scenario|urdf|push_csv|sweep_spec} SECONDS [LIBFUZZER_OPTION...]" >&2; exit 2; }
+usage() { echo "usage: scripts/fuzz.sh {scenario|urdf|push_csv|sweep_spec|robot_description} SECONDS [LIBFUZZER_OPTION...]" >&2; exit 2; }
 [ $# -ge 2 ] || usage
 target=$1 seconds=$2
 shift 2
-case $target in scenario|urdf|push_csv|sweep_spec) ;; *) usage ;; esac
+case $target in scenario|urdf|push_csv|sweep_spec|robot_description) ;; *) usage ;; esac
 [[ $seconds =~ ^[1-9][0-9]*$ ]] || usage
 
 "$root/scripts/install-deps.sh"
@@ -46,12 +47,13 @@ case $target in
   urdf) mapfile -t seeds < <(find "$root/assets" -name '*.urdf') ;;
   push_csv) mapfile -t seeds < <(find "$root/scenarios" "$root/tests/data" -name '*.csv' 2>/dev/null) ;;
   sweep_spec) seeds=("$root"/sweeps/*.yaml) ;;
+  robot_description) mapfile -t seeds < <(find "$root/assets" -name robot.yaml) ;;
 esac
 cp -n "${seeds[@]}" "$corpus/"
 # the inputs found and fixed before are seeds too
 regressions=$root/tests/data/fuzz_regressions/$target
 [ -d "$regressions" ] && cp -n "$regressions"/* "$corpus/" 2>/dev/null || true
-case $target in scenario|sweep_spec) dict=$root/fuzz/dict/yaml.dict ;; *) dict=$root/fuzz/dict/$target.dict ;; esac
+case $target in scenario|sweep_spec|robot_description) dict=$root/fuzz/dict/yaml.dict ;; *) dict=$root/fuzz/dict/$target.dict ;; esac
 # urdfdom leaks on a URDF whose joints form a loop (its open_ regression input, docs/fuzzing.md):
 # not ours to fix, and LeakSanitizer would stop every urdf run on that seed. Pass
 # -detect_leaks=1 after the seconds to see it again

@@ -135,6 +135,7 @@ TEST(FuzzRegressions, ScenarioInputs) { replayAll(FuzzTarget::Scenario); }
 TEST(FuzzRegressions, UrdfInputs) { replayAll(FuzzTarget::Urdf); }
 TEST(FuzzRegressions, PushCsvInputs) { replayAll(FuzzTarget::PushCsv); }
 TEST(FuzzRegressions, SweepSpecInputs) { replayAll(FuzzTarget::SweepSpec); }
+TEST(FuzzRegressions, RobotDescriptionInputs) { replayAll(FuzzTarget::RobotDescription); }
 
 }  // namespace
 }  // namespace pushsim::fuzz

@@ -1,0 +1,2 @@
+joint_groups:
+  legs: ["*_nothing_*"]

@@ -1,0 +1,1 @@
+trunk: no_such_frame

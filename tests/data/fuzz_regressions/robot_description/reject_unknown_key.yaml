@@ -1,0 +1,2 @@
+trunk: chest
+feet_typo: {left: {frame: l_sole}}
