@@ -30,6 +30,13 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
     echo "fuzz: cmake configure failed (log above)" >&2
     exit 1
   }
+else
+  # again, so that a target added since the folder was made is known to make
+  cmake "$build" >"$build/configure.log" 2>&1 || {
+    cat "$build/configure.log" >&2
+    echo "fuzz: cmake configure failed (log above)" >&2
+    exit 1
+  }
 fi
 echo "fuzz: building fuzz_$target in $build (a first build: about a minute; the scenario target" \
   "builds all of control/, half an hour on 2 busy cores)"
