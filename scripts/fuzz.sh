@@ -87,16 +87,17 @@ echo "fuzz: $target: last status: $last"
 grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" | sed 's/^/fuzz: /'
 # libFuzzer's -timeout is wall-clock time, and at nice 19 beside other work an input can wait
 # that long for the CPU: a timeout is a finding only if it hangs again when replayed alone at
-# normal priority. One that does not is moved to starved/ and does not fail the run
+# normal priority. One that does not is moved to starved/ and does not fail the run. So is a
+# slow-unit-* (libFuzzer's note of an input over 10 s, not a failure) that replays in time
 starved=0
 while IFS= read -r unit; do
   if ASAN_OPTIONS=$asan timeout 60 "$build/fuzz/fuzz_$target" "${leaks[@]}" -timeout=10 "$unit" >/dev/null 2>&1; then
     mkdir -p "$findings/starved"
     mv "$unit" "$findings/starved/"
     starved=$((starved + 1))
-    echo "fuzz: $(basename "$unit") replays in time alone: the run was starved of CPU, not hung (moved to $findings/starved/)"
+    echo "fuzz: $(basename "$unit") replays within 10 s alone: the run was starved of CPU, not slow (moved to $findings/starved/)"
   fi
-done < <(find "$findings" -maxdepth 1 -type f -name 'timeout-*' -newer "$started")
+done < <(find "$findings" -maxdepth 1 -type f \( -name 'timeout-*' -o -name 'slow-unit-*' \) -newer "$started")
 findings_n=$(find "$findings" -maxdepth 1 -type f -newer "$started" | wc -l)
 echo "fuzz: $findings_n new finding(s) in $findings (log: $log)"
 if [ "$rc" -ne 0 ] && [ "$findings_n" -eq 0 ] && [ "$starved" -gt 0 ]; then
