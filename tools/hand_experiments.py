@@ -2,7 +2,7 @@
 """The closed-loop hand experiments of docs/hand.md sec. 10, run with the built pushsim.
 
     tools/hand_experiments.py --out /tmp/hand [--only fig56] [--offsets -0.4,0,0.4]
-        [--distances 0step] [--variant NAME=KEY:VALUE;KEY:VALUE ...]
+        [--distances 0step] [--variant NAME=KEY:VALUE;KEY:VALUE ...] [--walks "in place,0.5 m/s"]
 
 Experiments:
   fig56   thesis Fig. 5.6: the largest impulse towards the wall at nine times around the double
