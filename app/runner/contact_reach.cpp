@@ -23,7 +23,7 @@ ContactReach::ContactReach(const engine::Scenario& scenario, engine::HandReachab
                            engine::HandReachability right)
     : candidates_(scenario.world.contact_points),
       lookahead_(scenario.world.contact_reach_lookahead),
-      t_WWall(Eigen::AngleAxisd(scenario.world.wall.yaw, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitX()),
+      t_WWall_(Eigen::AngleAxisd(scenario.world.wall.yaw, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitX()),
       arms_{std::move(left), std::move(right)} {
   const std::size_t n = candidates_.size();
   state_.arm.assign(n, ReachingArm::None);
@@ -39,9 +39,9 @@ void ContactReach::update(const Eigen::VectorXd& q_now, const Eigen::VectorXd& v
     // only the motion along the wall: the sway towards and away from it is the gait's own,
     // and the reach's approach takes the rest
     const Eigen::Quaterniond quat_WB(q_now[6], q_now[3], q_now[4], q_now[5]);
-    const double speed = t_WWall.dot(quat_WB * v.head<3>());
+    const double speed = t_WWall_.dot(quat_WB * v.head<3>());
     q_ahead_ = q_now;
-    q_ahead_.head<3>() += lookahead_ * speed * t_WWall;
+    q_ahead_.head<3>() += lookahead_ * speed * t_WWall_;
     pose = &q_ahead_;
   }
   const Eigen::VectorXd& q = *pose;

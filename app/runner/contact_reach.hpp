@@ -41,7 +41,7 @@ class ContactReach {
   ContactReach(const engine::Scenario& scenario, engine::HandReachability left, engine::HandReachability right);
   std::vector<engine::ContactPointDef> candidates_;
   double lookahead_ = 0.0;                            // [s]
-  Eigen::Vector3d t_WWall = Eigen::Vector3d::UnitX();  // along the wall's face, horizontal
+  Eigen::Vector3d t_WWall_ = Eigen::Vector3d::UnitX();  // along the wall's face, horizontal
   Eigen::VectorXd q_ahead_;
   engine::HandReachability arms_[2];
   ContactReachState state_;

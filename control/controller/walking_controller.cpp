@@ -222,7 +222,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
       if (model_.findFrame(ctx.trunk_frame) >= 0) frames.hand_trunk = ctx.trunk_frame;
       hand_frame_ = model_.frameIndex(frames.hand);
       hand_trunk_frame_ = model_.findFrame(ctx.trunk_frame);
-      if (hand_trunk_frame_ >= 0 && design_->def.hand_release_out_of_reach) {
+      if (hand_trunk_frame_ >= 0) {  // built whatever the parameter: it may be turned on live
         hand_arm_ = makeArmChain(model_, frames.hand, ctx.trunk_frame);
         hand_reach_data_ = std::make_unique<Data>(model_);
       }
@@ -1012,7 +1012,7 @@ void WalkingController::stepHand(const Sensors& s) {
       in.max_slack = 0.0;
     }
   }
-  if (hand_.phase == HandPhase::Contact && hand_reach_data_) {
+  if (hand_.phase == HandPhase::Contact && hand_reach_data_ && d.def.hand_release_out_of_reach) {
     // the arm's own IK from the body's pose now, to the point it holds (arm_reach.hpp): it
     // starts at the arm's angles, where the palm already is, so a point still in reach takes
     // an iteration or two

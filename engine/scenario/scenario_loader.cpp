@@ -322,7 +322,6 @@ class Loader {
     c.expectMap({"grid", "points", "lookahead"});
     WorldDef& def = s.world;
     if (c.has("lookahead")) {
-      if (!c.has("grid") && !c.has("points")) c.child("lookahead").fail("needs contact points (grid or points)");
       def.contact_reach_lookahead = c.getDouble("lookahead", 0.0);
       if (!(def.contact_reach_lookahead >= 0.0 && def.contact_reach_lookahead <= 2.0)) {
         c.child("lookahead").fail("must be in [0, 2] [s]");
@@ -395,6 +394,10 @@ class Loader {
         if (point.friction < 0.0) p.child("friction").fail("must be >= 0");
         def.contact_points.push_back(point);
       }
+    }
+    // checked after the points, on what they gave: an empty list has nothing to look at either
+    if (c.has("lookahead") && def.contact_points.empty()) {
+      c.child("lookahead").fail("needs contact points (grid or points)");
     }
   }
 

@@ -300,6 +300,8 @@ TEST(ScenarioLoader, TheContactReachLookaheadIsCheckedAtItsKey) {
   EXPECT_NE(msg.find("world.contact_points.lookahead: must be in [0, 2] [s]"), std::string::npos) << msg;
   msg = loadError(dir, robotBlock() + wall + "    lookahead: 0.5\n");
   EXPECT_NE(msg.find("world.contact_points.lookahead: needs contact points"), std::string::npos) << msg;
+  msg = loadError(dir, robotBlock() + wall + "    points: []\n    lookahead: 0.5\n");
+  EXPECT_NE(msg.find("world.contact_points.lookahead: needs contact points"), std::string::npos) << msg;
 }
 
 TEST(ScenarioLoader, HashChangesWithAnyReferencedFile) {
