@@ -1,6 +1,6 @@
 #include "control/hand/arm_reach.hpp"
 
-#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -70,44 +70,44 @@ void validateArmReachDef(const ArmReachDef& def) {
 
 namespace {
 
-// the hand's position and its 3 x n Jacobian over the arm's joints, from the trunk's pose
-// (which the arm does not move): n body transforms instead of the whole tree's
-Eigen::Vector3d armForward(const Model& model, const ArmChain& arm, const Eigen::Isometry3d& X_WTrunk,
-                           const Eigen::VectorXd& q, Eigen::Matrix3Xd& J, Eigen::Matrix3Xd& p_W,
-                           Eigen::Matrix3Xd& axis_W) {
+// the hand's position and its 3 x n Jacobian over the arm's joints at q: the arm's bodies posed
+// from the trunk's pose in data (which the arm does not move) by the tree's own per-body update,
+// with its fast path for joints about a coordinate axis (docs/hand.md sec. 8)
+Eigen::Vector3d armForward(const Model& model, Data& data, const ArmChain& arm, const Eigen::VectorXd& q,
+                           Eigen::Matrix3Xd& J) {
+  forwardKinematicsBodies(model, data, q, arm.bodies);
   const int n = static_cast<int>(arm.joints.size());
-  Eigen::Isometry3d X = X_WTrunk;
+  const Eigen::Isometry3d& X_WHandBody = data.X_WB[static_cast<std::size_t>(arm.bodies.back())];
+  const Eigen::Vector3d p_hand =
+      X_WHandBody * model.frames[static_cast<std::size_t>(arm.hand_frame)].X_BF.translation();
   for (int k = 0; k < n; ++k) {
-    const Body& body = model.bodies[static_cast<std::size_t>(arm.bodies[static_cast<std::size_t>(k)])];
-    X = X * body.X_PB;  // the joint frame at zero angle
-    axis_W.col(k) = X.linear() * body.axis_B;
-    X.linear() = X.linear() * axisAngleRotation(body.axis_B, q[body.idx_q]);
-    p_W.col(k) = X.translation();
+    const std::size_t b = static_cast<std::size_t>(arm.bodies[static_cast<std::size_t>(k)]);
+    // the rotation about the joint's axis leaves the axis where the joint frame had it
+    const int i = data.axis_index[b];
+    const Eigen::Vector3d axis_W = i >= 0 ? Eigen::Vector3d(data.axis_sign[b] * data.X_WB[b].linear().col(i))
+                                          : Eigen::Vector3d(data.X_WB[b].linear() * model.bodies[b].axis_B);
+    J.col(k) = axis_W.cross(p_hand - data.X_WB[b].translation());
   }
-  const Eigen::Vector3d p_hand = X * model.frames[static_cast<std::size_t>(arm.hand_frame)].X_BF.translation();
-  for (int k = 0; k < n; ++k) J.col(k) = axis_W.col(k).cross(p_hand - p_W.col(k));
   return p_hand;
 }
 
 // damped least squares from one start; joints at a limit that the step would push further
 // out leave the Jacobian for that step (else the clamp wastes it and the solve stalls)
-// X_WTrunk: the pose of the body the arm hangs from (the arm's angles do not move it)
-ArmReachResult reachFrom(const Model& model, const ArmChain& arm, const ArmReachDef& def,
-                         const Eigen::Isometry3d& X_WTrunk, const Eigen::VectorXd& q_start,
-                         const Eigen::Vector3d& p_WTarget) {
+// data: posed inwards of the arm; on return the arm's bodies are posed at the result's q
+ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
+                         const Eigen::VectorXd& q_start, const Eigen::Vector3d& p_WTarget) {
   const int n = static_cast<int>(arm.joints.size());
   const int q0 = model.nq - model.nj;  // joint j is q[q0 + j]
   ArmReachResult out;
   out.q = q_start;
   Eigen::Matrix3Xd J(3, n);  // 3 rows known at compile time: the small products unroll
-  Eigen::Matrix3Xd p_W(3, n), axis_W(3, n);
   const Eigen::VectorXd& lo = arm.lower;
   const Eigen::VectorXd& hi = arm.upper;
   Eigen::VectorXd dq(n);  // allocated once per solve, not per iteration
   double best = std::numeric_limits<double>::infinity();  // the best residual so far [m]
   int best_it = 0;                                         // where it last improved enough
   for (int it = 0;; ++it) {
-    const Eigen::Vector3d e = p_WTarget - armForward(model, arm, X_WTrunk, out.q, J, p_W, axis_W);
+    const Eigen::Vector3d e = p_WTarget - armForward(model, data, arm, out.q, J);
     out.residual = e.norm();
     out.iterations = it;
     if (out.residual <= def.tolerance) {
@@ -126,7 +126,7 @@ ArmReachResult reachFrom(const Model& model, const ArmChain& arm, const ArmReach
     }
     for (int pass = 0; pass < 2; ++pass) {
       const Eigen::Matrix3d A = J * J.transpose() + def.damping * def.damping * Eigen::Matrix3d::Identity();
-      dq.noalias() = J.transpose() * A.llt().solve(e);  // A is positive definite (lambda > 0)
+      dq.noalias() = J.transpose() * (A.inverse() * e);  // 3 x 3 closed form; A is positive definite (lambda > 0)
       bool blocked = false;
       for (int k = 0; k < n; ++k) {
         const double qj = out.q[q0 + arm.joints[static_cast<std::size_t>(k)]];
@@ -148,7 +148,45 @@ ArmReachResult reachFrom(const Model& model, const ArmChain& arm, const ArmReach
   }
 }
 
+// the plain solve and its restart. Every return leaves the arm's bodies in data posed at the
+// result's q: reachFrom ends on the forward pass of its last iterate, so only the case that
+// returns the first start after a restart poses again.
+ArmReachResult solveFromPosedTrunk(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
+                                   const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
+  if (!withinArmLength(model, data, arm, def, p_WTarget)) {
+    forwardKinematicsBodies(model, data, q, arm.bodies);
+    ArmReachResult far;
+    far.q = q;
+    far.residual = (p_WTarget - framePlacement(model, data, arm.hand_frame).translation()).norm();
+    return far;
+  }
+  ArmReachResult best = reachFrom(model, data, arm, def, q, p_WTarget);
+  if (best.reached || !def.restart_mid_range) return best;
+  // a local method stalls where the arm must swing through: once more from the middle of
+  // every arm joint's range, and the better of the two
+  Eigen::VectorXd q_mid = q;
+  for (std::size_t k = 0; k < arm.joints.size(); ++k) {
+    const Eigen::Index i = static_cast<Eigen::Index>(k);
+    if (arm.lower[i] < arm.upper[i]) q_mid[model.nq - model.nj + arm.joints[k]] = 0.5 * (arm.lower[i] + arm.upper[i]);
+  }
+  ArmReachResult second = reachFrom(model, data, arm, def, q_mid, p_WTarget);
+  second.iterations += best.iterations;
+  if (second.reached || second.residual < best.residual) return second;
+  best.iterations = second.iterations;
+  forwardKinematicsBodies(model, data, best.q, arm.bodies);
+  return best;
+}
+
 }  // namespace
+
+bool withinArmLength(const Model& model, const Data& data, const ArmChain& arm, const ArmReachDef& def,
+                     const Eigen::Vector3d& p_W) {
+  // the first joint's origin from the trunk's pose: its own angle does not move it
+  const Body& first = model.bodies[static_cast<std::size_t>(arm.bodies.front())];
+  const Eigen::Isometry3d& X_WP = data.X_WB[static_cast<std::size_t>(first.parent)];
+  const Eigen::Vector3d shoulder = X_WP.translation() + X_WP.linear() * first.X_PB.translation();  // updateBody's sum
+  return (p_W - shoulder).norm() <= arm.length + def.tolerance;
+}
 
 ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
                              const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
@@ -158,31 +196,7 @@ ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm
 
 ArmReachResult solveArmReachPosed(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
                                   const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
-  // the arm's bodies at q from the trunk's pose in data: the bits the whole tree's pass gives
-  forwardKinematicsBodies(model, data, q, arm.bodies);
-  const Eigen::Isometry3d X_WTrunk =
-      data.X_WB[static_cast<std::size_t>(model.bodies[static_cast<std::size_t>(arm.bodies.front())].parent)];
-  const Eigen::Vector3d shoulder = data.X_WB[static_cast<std::size_t>(arm.bodies.front())].translation();
-  if ((p_WTarget - shoulder).norm() > arm.length + def.tolerance) {
-    ArmReachResult far;
-    far.q = q;
-    far.residual = (p_WTarget - framePlacement(model, data, arm.hand_frame).translation()).norm();
-    return far;
-  }
-  ArmReachResult best = reachFrom(model, arm, def, X_WTrunk, q, p_WTarget);
-  if (best.reached || !def.restart_mid_range) return best;
-  // a local method stalls where the arm must swing through: once more from the middle of
-  // every arm joint's range, and the better of the two
-  Eigen::VectorXd q_mid = q;
-  for (std::size_t k = 0; k < arm.joints.size(); ++k) {
-    const Eigen::Index i = static_cast<Eigen::Index>(k);
-    if (arm.lower[i] < arm.upper[i]) q_mid[model.nq - model.nj + arm.joints[k]] = 0.5 * (arm.lower[i] + arm.upper[i]);
-  }
-  ArmReachResult second = reachFrom(model, arm, def, X_WTrunk, q_mid, p_WTarget);
-  second.iterations += best.iterations;
-  if (second.reached || second.residual < best.residual) return second;
-  best.iterations = second.iterations;
-  return best;
+  return solveFromPosedTrunk(model, data, arm, def, q, p_WTarget);
 }
 
 }  // namespace pushsim::control

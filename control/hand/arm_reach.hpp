@@ -67,11 +67,18 @@ ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm
                              const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget);
 
 /// The same solve, bit for bit, for a caller that keeps `data` posed instead of paying for the
-/// whole tree's forward kinematics on every call (a reach check solves seven per candidate).
+/// whole tree's forward kinematics on every call (a reach check solves six per candidate).
 /// @pre data holds forwardKinematics of a configuration that agrees with q on every joint
 ///   inwards of the arm (the arm's own angles may differ). On return the arm's bodies in data
-///   are posed at q and the rest is untouched, so the precondition still holds.
+///   are posed at the result's q (the bits of the tree's pass there) and the rest is untouched,
+///   so the precondition still holds.
 ArmReachResult solveArmReachPosed(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
                                   const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget);
+
+/// Is p_W within the arm's length (plus the tolerance) of its shoulder, the first joint's origin?
+/// Farther, no solve can reach it. @pre data posed inwards of the arm (the arm's own bodies
+/// may be posed anywhere).
+bool withinArmLength(const Model& model, const Data& data, const ArmChain& arm, const ArmReachDef& def,
+                     const Eigen::Vector3d& p_W);
 
 }  // namespace pushsim::control

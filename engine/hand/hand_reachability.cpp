@@ -116,9 +116,8 @@ struct HandReachability::Impl {
   }
 
   // along a path only the arm moves: the rest of the robot keeps its pose from pose(), and the
-  // arm's bodies are posed from the trunk's (the same bits as the whole tree's pass)
-  void poseArm(const Eigen::VectorXd& q) {
-    control::forwardKinematicsBodies(*model, data, q, arm.bodies);
+  // arm's bodies are where the last solve left them (solveArmReachPosed: at its result)
+  void placeArmShapes() {
     for (int a : arm_shapes) place(shapes[static_cast<std::size_t>(a)]);
   }
 
@@ -205,39 +204,43 @@ CandidateReach HandReachability::check(const Eigen::VectorXd& q, const ContactPo
   CandidateReach out;
   const Eigen::Vector3d goal = contact.p_W + im.def.standoff * contact.normal_W.normalized();
   // the robot at q: every IK below changes only the arm, posed from the trunk
-  // (solveArmReachPosed, poseArm), so the tree's pass is not repeated per solve
+  // (solveArmReachPosed), so the tree's pass is not repeated per solve
   im.poseForCheck(q);
   const Eigen::Vector3d start = control::framePlacement(model, im.data, im.arm.hand_frame).translation();
   out.distance = (goal - start).norm();
-  // 1. can the palm get there at all
-  const control::ArmReachResult at_goal =
-      control::solveArmReachPosed(model, im.data, im.arm, im.def.ik, q, goal);
-  out.residual = at_goal.residual;
-  out.q_goal = at_goal.q;
-  out.goal_reachable = at_goal.reached;
-  if (!at_goal.reached) {
-    out.verdict = ReachVerdict::OutOfReach;
-    return out;
+  // 1. beyond the arm's length of the shoulder no solve can get there
+  if (!control::withinArmLength(model, im.data, im.arm, im.def.ik, goal)) {
+    out.residual = (goal - start).norm();
+    out.q_goal = q;
+    return out;  // OutOfReach, goal_reachable false
   }
-  // 2. the straight path, posed point by point (the solve above left the arm's bodies at q)
+  // 2. the straight path, posed point by point; its last point is the goal, so a reachable
+  // candidate costs no solve of its own for the goal (the path's solves are short steps,
+  // warm-started from the last; docs/hand.md sec. 8). On a failure the direct solve from q
+  // says whether the goal itself is in the arm's workspace (goal_reachable; if not, the verdict
+  // is OutOfReach, whatever stopped the path); only failures pay for it.
+  auto failed = [&](ReachVerdict verdict, double path_residual) {
+    const control::ArmReachResult at_goal = control::solveArmReachPosed(model, im.data, im.arm, im.def.ik, q, goal);
+    out.verdict = at_goal.reached ? verdict : ReachVerdict::OutOfReach;
+    out.goal_reachable = at_goal.reached;
+    out.residual = at_goal.reached ? path_residual : at_goal.residual;
+    out.q_goal = at_goal.q;
+    return out;
+  };
   Eigen::VectorXd q_k = q;
   for (int k = 1; k <= im.def.path_samples; ++k) {
     const double s = static_cast<double>(k) / im.def.path_samples;
     const control::ArmReachResult step =
         control::solveArmReachPosed(model, im.data, im.arm, im.def.ik, q_k, start + s * (goal - start));
-    if (!step.reached) {
-      out.verdict = ReachVerdict::OutOfReach;  // the straight path leaves the arm's workspace
-      out.residual = step.residual;
-      return out;
-    }
+    // the straight path leaves the arm's workspace
+    if (!step.reached) return failed(ReachVerdict::OutOfReach, step.residual);
     q_k = step.q;
-    im.poseArm(q_k);
+    im.placeArmShapes();
     const ReachVerdict v = im.collidesPosed();
-    if (v != ReachVerdict::Reachable) {
-      out.verdict = v;
-      return out;
-    }
+    if (v != ReachVerdict::Reachable) return failed(v, step.residual);
+    out.residual = step.residual;
   }
+  out.goal_reachable = true;
   out.q_goal = q_k;
   out.verdict = ReachVerdict::Reachable;
   return out;

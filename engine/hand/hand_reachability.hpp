@@ -3,13 +3,13 @@
 // "Reachability"). The only place FCL is used: control/ stays Eigen-only and asks through
 // this adapter, the way it reads the wall through ControllerContext.
 //
-// A candidate is reachable by an arm when
-//   1. the arm's inverse kinematics (control/hand/arm_reach) puts the palm within tolerance
-//      of the pre-contact point p_C + standoff n (the last `standoff` is the approach along
-//      the wall's normal n, which touches the wall by design), and
-//   2. the palm's straight path from where it is to that point is free of collisions: at
-//      `path_samples` points along it, the arm posed by the same IK (warm-started from the
-//      last point) touches neither the wall nor the robot's other links.
+// A candidate is reachable by an arm when the palm's straight path from where it is to the
+// pre-contact point p_C + standoff n (the last `standoff` is the approach along the wall's
+// normal n, which touches the wall by design) stays in the arm's workspace and free of
+// collisions: at `path_samples` points along it, the last the pre-contact point itself, the
+// arm's inverse kinematics (control/hand/arm_reach, warm-started from the last point) puts the
+// palm within tolerance, and the arm so posed touches neither the wall nor the robot's other
+// links.
 // Collision shapes are the URDF's (boxes, spheres, cylinders, as the physics uses). Pairs of
 // the arm and the rest of the robot that already touch in the posture the checker is built
 // from (a shoulder inside the chest's box) never count: they are how the model is drawn,

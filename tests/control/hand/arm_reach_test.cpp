@@ -112,7 +112,7 @@ TEST(ArmReach, APointBeyondTheArmsLengthIsNotReached) {
 
 // the solve for a caller that keeps data posed (the reach check's) gives the bits of the
 // plain one: from random arm angles, with data posed at other arm angles, to random targets
-// around the shoulder (reachable or not)
+// around the shoulder (reachable or not), and leaves data posed at its result
 TEST(ArmReach, ThePosedSolveGivesThePlainSolvesBits) {
   const Model model = parseUrdfFile(humanoidUrdfPath());
   const Eigen::VectorXd q0 = loadHumanoidPostures(model).at("stand_centered").q;
@@ -140,6 +140,13 @@ TEST(ArmReach, ThePosedSolveGivesThePlainSolvesBits) {
     EXPECT_EQ(a.residual, b.residual) << t;
     EXPECT_EQ(a.iterations, b.iterations) << t;
     EXPECT_EQ(a.q, b.q) << t;
+    // the posed data is left at the result: the arm's bodies as the tree's pass there puts them
+    Data fresh(model);
+    forwardKinematics(model, fresh, b.q);
+    for (int body = 1; body < fresh.nb; ++body) {
+      EXPECT_EQ(fresh.X_WB[static_cast<size_t>(body)].matrix(), posed.X_WB[static_cast<size_t>(body)].matrix())
+          << t << ", body " << body;
+    }
     reached += a.reached ? 1 : 0;
   }
   EXPECT_GT(reached, 10);  // both kinds of outcome were compared
