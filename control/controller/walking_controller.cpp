@@ -10,6 +10,7 @@
 #include "control/model/configuration.hpp"
 #include "control/hand/arm_reach.hpp"
 #include "control/hand/force_qp1.hpp"
+#include "control/hand/trunk_tip.hpp"
 #include "control/hand/wall_slack.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
@@ -322,6 +323,9 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     // why the hand last let go the wall: 0 not yet, 1 the slack's calm, 2 the wall's force
     // gone, 3 the held point out of the arm's reach
     g.hand_let_go = telemetry_.add("hand_let_go");
+    // the trunk's tip towards the wall at the last period (measureTrunkTip) [rad/s], [rad]
+    g.hand_tip_rate = telemetry_.add("hand_tip_rate");
+    g.hand_tip_angle = telemetry_.add("hand_tip_angle");
     g.mpc_slack_free_fallbacks = telemetry_.add("mpc_slack_free_fallbacks");
   }
   if (idqp_model_) {
@@ -980,6 +984,17 @@ double WalkingController::handSlack(const FootstepMpcResult& plan) const {
   return s;
 }
 
+// the trunk's tip towards the wall (trunk_tip.hpp), for the tip trigger and the telemetry
+void WalkingController::measureTrunkTip(const Sensors& s) {
+  trunk_tip_rate_ = 0.0;
+  trunk_tip_angle_ = 0.0;
+  if (hand_trunk_frame_ < 0 || ctx_.contacts.empty()) return;
+  forwardKinematics(model_, data_, s.q);
+  const TrunkTip tip = trunkTip(model_, data_, hand_trunk_frame_, s.v, ctx_.contacts.front().normal_W);
+  trunk_tip_rate_ = tip.rate;
+  trunk_tip_angle_ = tip.angle;
+}
+
 // thesis Alg. 1 after the MPC: its slack decides, the reach comes from the app's check
 void WalkingController::stepHand(const Sensors& s) {
   const WalkingDesign& d = *design_;
@@ -1020,6 +1035,9 @@ void WalkingController::stepHand(const Sensors& s) {
                                      ctx_.contacts[static_cast<size_t>(hand_.contact)].p_W)
                            .reached;
   }
+  measureTrunkTip(s);
+  in.tipping = (d.def.hand_tip_rate > 0.0 && trunk_tip_rate_ > d.def.hand_tip_rate) ||
+               (d.def.hand_tip_angle > 0.0 && trunk_tip_angle_ > d.def.hand_tip_angle);
   if (hand_.phase == HandPhase::Idle && in.max_slack > d.def.hand.slack_threshold) in.preferred = selectHandContact();
   const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
   if (ev.release) hand_let_go_ = ev.out_of_reach ? 3 : ev.lost ? 2 : 1;
@@ -1181,6 +1199,8 @@ void WalkingController::publish(const Sensors& s) {
     v[g.hand_y] = hand_p_W_.y();
     v[g.hand_ref_y] = idqp_refs_.hand_active ? idqp_refs_.p_WHand.y() : nan;
     v[g.hand_let_go] = hand_let_go_;
+    v[g.hand_tip_rate] = trunk_tip_rate_;
+    v[g.hand_tip_angle] = trunk_tip_angle_;
     // the angle between the palm's normal and the reached point's -n, while reaching or on it
     const bool at_wall = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact;
     v[g.hand_palm_tilt] =

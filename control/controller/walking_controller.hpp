@@ -140,6 +140,7 @@ class WalkingController final : public Controller {
   int handSlackDelay(double t) const;
   const FootstepMpcResult& handPlan() const;
   double handSlack(const FootstepMpcResult& plan) const;
+  void measureTrunkTip(const Sensors& s);
   int selectHandContact();
   void handReference(const Sensors& s);
   void startRecovery(double t_plan, const Eigen::Vector2d& dcm_W);
@@ -211,6 +212,11 @@ class WalkingController final : public Controller {
   Eigen::Vector3d hand_f_W_ = Eigen::Vector3d::Zero();  // QP1's force for the slack [N]
   Eigen::Quaterniond q_BaseTorso_ = Eigen::Quaterniond::Identity();  // the chest in the pelvis, standing
   double hand_slack_ = 0.0;  // the slack of the last period's decision [m]
+  // the trunk tipping towards the wall, measured each period (hand_tip_rate / hand_tip_angle):
+  // its angular velocity about the wall's horizontal tangent, positive moving its top towards
+  // the wall [rad/s], and its z axis' lean towards the wall from upright [rad]
+  double trunk_tip_rate_ = 0.0;
+  double trunk_tip_angle_ = 0.0;
   int hand_let_go_ = 0;      // why the hand last let go: 0 not yet, 1 calm, 2 off the wall, 3 out of reach
   // in contact, does the arm still reach the held point? Its chain from the trunk, and a Data
   // of its own for the inverse kinematics (hand_reach_data_ null: no trunk frame, never asked)
@@ -252,7 +258,7 @@ class WalkingController final : public Controller {
         ff_status, ff_zmp_x, ff_zmp_y, wrench, clamps, feedback, updates, mpc_status, mpc_slack,
         mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, hand_phase,
         hand_contact, hand_force, hand_force_ref, hand_contacts, hand_force_x, hand_force_y,
-        hand_force_z, hand_force_ref_x, hand_force_ref_y, hand_force_ref_z, hand_slack_free, hand_slack, hand_y, hand_ref_y, hand_palm_tilt, hand_let_go,
+        hand_force_z, hand_force_ref_x, hand_force_ref_y, hand_force_ref_z, hand_slack_free, hand_slack, hand_y, hand_ref_y, hand_palm_tilt, hand_let_go, hand_tip_rate, hand_tip_angle,
         mpc_slack_free_fallbacks, idqp_status, idqp_iterations, idqp_fallbacks, step_timing,
         step_timing_slack, retimed_steps;
   } sig_{};

@@ -163,6 +163,13 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "largest |S_i| (thesis Alg. 1); wall, the largest component of S_i along the wall's normal, "
        "the part a push on the wall can give (docs/hand.md sec. 13)"},
       {"hand_reach_speed", PShape::Scalar, 1, 1.0, 0.05, 10.0, "m/s", "hand: the palm's mean speed to the wall"},
+      {"hand_tip_rate", PShape::Scalar, 1, 0.0, 0.0, 100.0, "rad/s",
+       "hand: the trunk turning its top towards the wall faster than this needs the hand, as a "
+       "slack above the threshold does (the fall the LIPM's slack does not see: the upper body "
+       "tipping over the stance foot; docs/hand.md sec. 14); 0: off"},
+      {"hand_tip_angle", PShape::Scalar, 1, 0.0, 0.0, 1.5, "rad",
+       "hand: the trunk leaning towards the wall farther than this from upright needs the hand "
+       "(and keeps it on the wall); 0: off"},
       {"hand_release_after", PShape::Scalar, 1, 0.5, 0.0, 10.0, "s",
        "hand: the slack below the threshold this long lets the wall go"},
       {"hand_press", PShape::Scalar, 1, 0.02, 0.0, 0.1, "m",
@@ -349,6 +356,8 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand_release_out_of_reach = get(p, "hand_release_out_of_reach") >= 0.5;
   d.hand_force_gain = get(p, "hand_force_gain");
   d.hand_max_force = get(p, "hand_max_force");
+  d.hand_tip_rate = get(p, "hand_tip_rate");
+  d.hand_tip_angle = get(p, "hand_tip_angle");
   if (d.hand_contact && (d.planner != WalkingPlanner::Mpc || d.stabilizer != WalkingStabilizer::IdQp)) {
     throw std::invalid_argument("hand_contact: on needs planner: mpc (its slack) and stabilizer: id_qp (its hand task)");
   }

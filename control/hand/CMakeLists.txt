@@ -4,6 +4,7 @@ target_sources(pushsim_control PRIVATE
   hand_phase.cpp
   zmp_shift.cpp
   wall_slack.cpp
+  trunk_tip.cpp
   friction_pyramid.cpp
   force_qp1.cpp
   force_qp2.cpp

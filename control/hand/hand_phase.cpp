@@ -56,7 +56,7 @@ void enter(HandPhaseState& s, HandPhase phase, double t) {
 
 HandPhaseEvents stepHandPhase(const HandPhaseDef& def, HandPhaseState& s, const HandPhaseInput& in) {
   HandPhaseEvents ev;
-  const bool needs_hand = in.max_slack > def.slack_threshold;
+  const bool needs_hand = in.max_slack > def.slack_threshold || in.tipping;
   switch (s.phase) {
     case HandPhase::Idle: {
       if (!needs_hand) break;

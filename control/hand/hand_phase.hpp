@@ -3,7 +3,8 @@
 // thesis Alg. 1 around the MPC, as one plain step function per MPC period (docs/hand.md,
 // "The hand's phases").
 //
-//   Idle --(the MPC's slack above slack_threshold and a candidate within reach)--> Reaching
+//   Idle --(the MPC's slack above slack_threshold, or the trunk tipping towards the wall, and a
+//          candidate within reach)--> Reaching
 //   Reaching --(the wall pushes on the hand with contact_force)--> Contact
 //   Reaching --(no contact by reach time + reach_timeout, or the slack below the threshold
 //              for release_after: the steps caught the push on the way)--> Releasing (gave up)
@@ -55,6 +56,9 @@ struct HandPhaseInput {
   double hand_force = 0.0;               // the wall's normal force on the hand (reaching or in contact) [N]
   bool held_in_reach = true;             // in contact: the arm still reaches the held point
                                          // from the body's pose now (false: let go)
+  bool tipping = false;                  // the trunk tips or leans towards the wall beyond the
+                                         // caller's bounds: needs the hand as a slack above
+                                         // slack_threshold does (docs/hand.md sec. 14)
 };
 
 struct HandPhaseState {

@@ -310,6 +310,56 @@ TEST(WalkingMpcRun, WalkingPastTheWallTheHandLetsGoWhenTheArmNoLongerReachesTheP
   EXPECT_GE(held_off, 2.0 * held_on) << "on " << held_on << " s, off " << held_off << " s";
 }
 
+// the tip trigger (hand_tip_rate, docs/hand.md sec. 14): at 0 steps, 20 N s on the pelvis 0.2 s
+// into the single support on the far foot tips the upper body over towards the wall while the
+// CoM hardly moves. The slack passes its threshold only 0.4 s later and the arm, swung away by
+// then, reaches nothing before the forearm meets the wall (a fall). The trunk's tip passes
+// 0.5 1/s within 0.1 s of the push: the hand goes at once, touches the wall, and the walk
+// recovers and lands every step
+TEST(WalkingMpcRun, TheTipTriggerCatchesAFallTheSlackSeesTooLate) {
+  struct Outcome {
+    bool fell = false;
+    std::string reason;
+    WalkingFigures figures;
+    double first_reach = -1.0;  // when the hand's phase first left idle [s]
+  };
+  const auto walk = [](double tip_rate) {
+    engine::Scenario s = engine::loadScenario(sourcePath("scenarios/wall_recovery_0step.yaml"));
+    s.output.log = false;
+    s.duration = 12.3;  // the plan's end and 2 s, as maxpush judges a walk
+    EXPECT_EQ(s.pushes.size(), 1u);  // the scenario's own push, moved
+    s.pushes.resize(1);
+    s.pushes[0].link = "pelvis";
+    s.pushes[0].p_L.setZero();
+    s.pushes[0].start = 6.0;
+    s.pushes[0].force = 200.0;  // [N] for 0.1 s: 20 N s
+    s.controller.params["hand_tip_rate"] = Eigen::VectorXd::Constant(1, tip_rate);
+    SimLoop loop(s);
+    const control::Telemetry& tm = loop.controller().telemetry();
+    const int phase = signal(tm, "hand_phase");
+    Outcome out;
+    while (!loop.finished()) {
+      loop.tick();
+      if (out.first_reach < 0.0 && tm.values[phase] != 0.0) out.first_reach = loop.time();
+    }
+    out.fell = loop.fall().fell;
+    out.reason = loop.fall().reason;
+    out.figures = loop.walkingFigures().value();
+    return out;
+  };
+  const Outcome slack = walk(0.0);
+  EXPECT_TRUE(slack.fell);
+  EXPECT_NE(slack.reason.find("forearm"), std::string::npos) << slack.reason;
+  EXPECT_EQ(slack.figures.hand_contacts.size(), 0u);
+  const Outcome tip = walk(0.5);
+  EXPECT_FALSE(tip.fell) << tip.reason;
+  EXPECT_EQ(tip.figures.steps_landed, tip.figures.steps_planned);
+  EXPECT_GE(tip.figures.hand_contacts.size(), 1u);
+  EXPECT_GT(tip.first_reach, 6.0);
+  EXPECT_LT(tip.first_reach, 6.25) << "the reach starts within a period or two of the push";
+  EXPECT_GT(slack.first_reach, tip.first_reach + 0.3);
+}
+
 // the palm attitude task (docs/hand.md sec. 12) on the same 0-step push: over the reach the
 // palm's normal turns from 1.5 rad off the wall's to 0.37 rad (what the wrist's stops leave),
 // and the wall's largest force, the 1 ms impact of an edge of the hand of 699 N without the

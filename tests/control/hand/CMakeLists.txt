@@ -3,6 +3,7 @@ pushsim_add_test(hand_test
     hand_types_test.cpp
     zmp_shift_test.cpp
     wall_slack_test.cpp
+    trunk_tip_test.cpp
     friction_pyramid_test.cpp
     force_qp1_test.cpp
     mccormick_test.cpp

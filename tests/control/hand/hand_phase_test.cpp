@@ -65,6 +65,30 @@ TEST(HandPhase, WithNothingWithinReachItStaysIdle) {
   EXPECT_EQ(s.contact, -1);
 }
 
+// the trunk tipping towards the wall (trunk_tip.hpp) needs the hand as a slack does: it sends
+// the hand with no slack at all, and while it lasts the hand's calm spell does not begin
+TEST(HandPhase, TippingSendsTheHandAndKeepsItOnTheWall) {
+  const HandPhaseDef def;
+  HandPhaseState s;
+  const std::vector<HandCandidate> c = wall();
+  EXPECT_FALSE(stepHandPhase(def, s, at(0.0, 0.0, c)).reach);
+  HandPhaseInput tipping = at(0.1, 0.0, c);
+  tipping.tipping = true;
+  EXPECT_TRUE(stepHandPhase(def, s, tipping).reach);
+  EXPECT_EQ(s.contact, 1);  // the nearest, as without a selection
+  tipping.t = 0.2;
+  tipping.hand_force = 30.0;
+  EXPECT_TRUE(stepHandPhase(def, s, tipping).contact);
+  // still tipping (or leaning) 1 s on: no calm, no release
+  for (double t = 0.3; t < 1.35; t += 0.1) {
+    tipping.t = t;
+    EXPECT_FALSE(stepHandPhase(def, s, tipping).release) << t;
+  }
+  // upright again: the calm spell of release_after lets go
+  EXPECT_FALSE(stepHandPhase(def, s, at(1.4, 0.0, c, 30.0)).release);
+  EXPECT_TRUE(stepHandPhase(def, s, at(1.4 + def.release_after, 0.0, c, 30.0)).release);
+}
+
 TEST(HandPhase, ContactThenReleaseAfterACalmSpellThenBackToIdle) {
   const HandPhaseDef def;
   HandPhaseState s;
