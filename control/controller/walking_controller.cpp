@@ -323,7 +323,7 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     // why the hand last let go the wall: 0 not yet, 1 the slack's calm, 2 the wall's force
     // gone, 3 the held point out of the arm's reach
     g.hand_let_go = telemetry_.add("hand_let_go");
-    // the trunk's tip towards the wall at the last period (measureTrunkTip) [rad/s], [rad]
+    // the trunk's tip towards the wall at the last period (trunk_tip.hpp): rate [1/s], lean [rad]
     g.hand_tip_rate = telemetry_.add("hand_tip_rate");
     g.hand_tip_angle = telemetry_.add("hand_tip_angle");
     g.mpc_slack_free_fallbacks = telemetry_.add("mpc_slack_free_fallbacks");

@@ -213,8 +213,8 @@ class WalkingController final : public Controller {
   Eigen::Quaterniond q_BaseTorso_ = Eigen::Quaterniond::Identity();  // the chest in the pelvis, standing
   double hand_slack_ = 0.0;  // the slack of the last period's decision [m]
   // the trunk tipping towards the wall, measured each period (hand_tip_rate / hand_tip_angle):
-  // its angular velocity about the wall's horizontal tangent, positive moving its top towards
-  // the wall [rad/s], and its z axis' lean towards the wall from upright [rad]
+  // TrunkTip's rate, positive while its top moves towards the wall [1/s], and its z axis' lean
+  // towards the wall from upright [rad]
   double trunk_tip_rate_ = 0.0;
   double trunk_tip_angle_ = 0.0;
   int hand_let_go_ = 0;      // why the hand last let go: 0 not yet, 1 calm, 2 off the wall, 3 out of reach

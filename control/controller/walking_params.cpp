@@ -163,9 +163,10 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "largest |S_i| (thesis Alg. 1); wall, the largest component of S_i along the wall's normal, "
        "the part a push on the wall can give (docs/hand.md sec. 13)"},
       {"hand_reach_speed", PShape::Scalar, 1, 1.0, 0.05, 10.0, "m/s", "hand: the palm's mean speed to the wall"},
-      {"hand_tip_rate", PShape::Scalar, 1, 0.0, 0.0, 100.0, "rad/s",
-       "hand: the trunk turning its top towards the wall faster than this needs the hand, as a "
-       "slack above the threshold does (the fall the LIPM's slack does not see: the upper body "
+      {"hand_tip_rate", PShape::Scalar, 1, 0.0, 0.0, 100.0, "1/s",
+       "hand: the trunk turning its top towards the wall faster than this (d/dt of the sine of "
+       "its lean, near upright the lean's rate in rad/s) needs the hand, as a "
+       "slack above the threshold does (the fall the LIPM's slack sees late: the upper body "
        "tipping over the stance foot; docs/hand.md sec. 14); 0: off"},
       {"hand_tip_angle", PShape::Scalar, 1, 0.0, 0.0, 1.5, "rad",
        "hand: the trunk leaning towards the wall farther than this from upright needs the hand "

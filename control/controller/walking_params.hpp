@@ -98,7 +98,7 @@ struct WalkingControlDef {
   double hand_max_force = 150.0;  // [N]
   double hand_torso_weight = 0.0;  // the ID-QP's chest task while reaching or pushing, 0: none [-]
   // the trunk tipping towards the wall needs the hand, as a slack above the threshold does
-  // (docs/hand.md sec. 14): its rate of tipping [rad/s] and its lean [rad] past which; 0: off
+  // (docs/hand.md sec. 14): its rate of tipping [1/s] and its lean [rad] past which; 0: off
   double hand_tip_rate = 0.0;
   double hand_tip_angle = 0.0;
   // recovery steps from standing (planner mpc)

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -469,8 +468,9 @@ TEST(ScenarioLoader, TheSmallestPeriodIsBlamedOnWorldDt) {
 }
 
 // the values in force before an event are carried along, not recomputed from every earlier
-// event: 10,000 events took 12 s to load (issue 18; these 39 s), well under a second now
-TEST(ScenarioLoader, ManyEventsLoadInLinearTime) {
+// event (10,000 events took 12 s to load, issue 18). Each event holds what the ones before it
+// set; the load's speed is bench/scenario/scenario_bench's (its complexity fit: N)
+TEST(ScenarioLoader, ManyEventsCarryTheValuesInForce) {
   TempDir dir;
   std::string yaml = robotBlock() + "duration: 20\nevents:\n";
   for (int i = 0; i < 10000; ++i) {
@@ -480,16 +480,13 @@ TEST(ScenarioLoader, ManyEventsLoadInLinearTime) {
                              "}}, actuation: {cutoff: " + std::to_string(10 + i % 5) + "}}\n";
   }
   const std::string path = dir.write("events.yaml", yaml);
-  const auto start = std::chrono::steady_clock::now();
   const Scenario s = loadScenario(path);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(s.events.size(), 10000u);
   // the last event keeps what the one before it set
   const ControllerEvent& last = s.events.back();
   EXPECT_DOUBLE_EQ(last.params.at("kp")[s.model->findJoint("l_knee")], 100.0 + 9998 % 50);
   EXPECT_DOUBLE_EQ(last.params.at("kp")[s.model->findJoint("r_knee")], 200.0 + 9999 % 50);
   EXPECT_DOUBLE_EQ(last.actuation.at("cutoff")[0], 10.0 + 9999 % 5);
-  EXPECT_LT(seconds, 5.0);
 }
 
 // a list of contact points is capped as the grid is (issue 18: it had no cap), counting both
