@@ -148,11 +148,28 @@ ArmReachResult reachFrom(const Model& model, Data& data, const ArmChain& arm, co
   }
 }
 
+}  // namespace
+
+bool withinArmLength(const Model& model, const Data& data, const ArmChain& arm, const ArmReachDef& def,
+                     const Eigen::Vector3d& p_W) {
+  // the first joint's origin from the trunk's pose: its own angle does not move it
+  const Body& first = model.bodies[static_cast<std::size_t>(arm.bodies.front())];
+  const Eigen::Isometry3d& X_WP = data.X_WB[static_cast<std::size_t>(first.parent)];
+  const Eigen::Vector3d shoulder = X_WP.translation() + X_WP.linear() * first.X_PB.translation();  // updateBody's sum
+  return (p_W - shoulder).norm() <= arm.length + def.tolerance;
+}
+
+ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
+                             const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
+  forwardKinematics(model, data, q);
+  return solveArmReachPosed(model, data, arm, def, q, p_WTarget);
+}
+
 // the plain solve and its restart. Every return leaves the arm's bodies in data posed at the
 // result's q: reachFrom ends on the forward pass of its last iterate, so only the case that
 // returns the first start after a restart poses again.
-ArmReachResult solveFromPosedTrunk(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
-                                   const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
+ArmReachResult solveArmReachPosed(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
+                                  const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
   if (!withinArmLength(model, data, arm, def, p_WTarget)) {
     forwardKinematicsBodies(model, data, q, arm.bodies);
     ArmReachResult far;
@@ -175,28 +192,6 @@ ArmReachResult solveFromPosedTrunk(const Model& model, Data& data, const ArmChai
   best.iterations = second.iterations;
   forwardKinematicsBodies(model, data, best.q, arm.bodies);
   return best;
-}
-
-}  // namespace
-
-bool withinArmLength(const Model& model, const Data& data, const ArmChain& arm, const ArmReachDef& def,
-                     const Eigen::Vector3d& p_W) {
-  // the first joint's origin from the trunk's pose: its own angle does not move it
-  const Body& first = model.bodies[static_cast<std::size_t>(arm.bodies.front())];
-  const Eigen::Isometry3d& X_WP = data.X_WB[static_cast<std::size_t>(first.parent)];
-  const Eigen::Vector3d shoulder = X_WP.translation() + X_WP.linear() * first.X_PB.translation();  // updateBody's sum
-  return (p_W - shoulder).norm() <= arm.length + def.tolerance;
-}
-
-ArmReachResult solveArmReach(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
-                             const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
-  forwardKinematics(model, data, q);
-  return solveArmReachPosed(model, data, arm, def, q, p_WTarget);
-}
-
-ArmReachResult solveArmReachPosed(const Model& model, Data& data, const ArmChain& arm, const ArmReachDef& def,
-                                  const Eigen::VectorXd& q, const Eigen::Vector3d& p_WTarget) {
-  return solveFromPosedTrunk(model, data, arm, def, q, p_WTarget);
 }
 
 }  // namespace pushsim::control
