@@ -43,6 +43,7 @@ std::optional<DecisionStatus> decisionStatus(const control::Telemetry& t) {
     d.hand_phase = p >= 0 && p <= 3 ? control::toString(static_cast<control::HandPhase>(p)) : "unknown";
     d.hand_contact = value(t, "hand_contact") ? count(value(t, "hand_contact")) : -1;
     d.hand_slack = value(t, "hand_slack").value_or(0.0);
+    d.trunk_tip = value(t, "hand_tip_rate").value_or(0.0);
     d.slack_free = count(value(t, "hand_slack_free"));
     d.hand_force = value(t, "hand_force").value_or(0.0);
     d.hand_force_ref = value(t, "hand_force_ref").value_or(0.0);
@@ -68,7 +69,8 @@ std::string handDecisionText(const DecisionStatus& d) {
   if (!d.hand) return "";
   std::string s = "hand " + d.hand_phase;
   if (d.hand_contact >= 0) s += ", contact " + std::to_string(d.hand_contact);
-  s += ": slack " + millimetres(d.hand_slack) + ", N_D " + std::to_string(d.slack_free);
+  s += ": slack " + millimetres(d.hand_slack) + ", N_D " + std::to_string(d.slack_free) + ", trunk tip " +
+       formatQuantity(d.trunk_tip, "1/s");
   if (d.hand_force > 0.5 || d.hand_force_ref > 0.5) {
     s += "; wall " + formatQuantity(d.hand_force, "N") + " of " + formatQuantity(d.hand_force_ref, "N") + " asked";
   }

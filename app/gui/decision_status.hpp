@@ -20,6 +20,7 @@ struct DecisionStatus {
   std::string hand_phase;      // "idle", "reaching", "contact", "releasing"
   int hand_contact = -1;       // the candidate reached for, -1 none
   double hand_slack = 0.0;     // the slack of the solve the hand reads [m]
+  double trunk_tip = 0.0;      // the trunk's tip towards the wall, hand_tip_rate's measure [1/s]
   int slack_free = 0;          // N_D of that solve
   double hand_force = 0.0;     // the wall's force on the hand [N]
   double hand_force_ref = 0.0; // the force asked of the wall [N]

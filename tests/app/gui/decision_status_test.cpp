@@ -42,14 +42,15 @@ TEST(DecisionStatus, TheTimingAndTheHandAsTheyDecide) {
                                            {"hand_force_ref", 40.0},
                                            {"hand_contacts", 1},
                                            {"hand_slack_free", 2},
-                                           {"hand_slack", 0.0125}}));
+                                           {"hand_slack", 0.0125},
+                                           {"hand_tip_rate", 0.62}}));
   ASSERT_TRUE(d.has_value());
   EXPECT_EQ(mpcDecisionText(*d), "MPC slack 0 mm");
   EXPECT_EQ(timingDecisionText(*d), "next swing 0.5 s (retimed 2x)");
-  EXPECT_EQ(handDecisionText(*d), "hand contact, contact 3: slack 12.5 mm, N_D 2; wall 35.2 N of 40 N asked; 1 contact made");
+  EXPECT_EQ(handDecisionText(*d), "hand contact, contact 3: slack 12.5 mm, N_D 2, trunk tip 0.62 1/s; wall 35.2 N of 40 N asked; 1 contact made");
   const auto idle = decisionStatus(telemetry({{"mpc_status", 0}, {"hand_phase", 0}, {"hand_contact", -1}}));
   ASSERT_TRUE(idle.has_value());
-  EXPECT_EQ(handDecisionText(*idle), "hand idle: slack 0 mm, N_D 0; 0 contacts made");
+  EXPECT_EQ(handDecisionText(*idle), "hand idle: slack 0 mm, N_D 0, trunk tip 0 1/s; 0 contacts made");
   // a phase the GUI does not know is said so, not read out of range
   EXPECT_EQ(decisionStatus(telemetry({{"mpc_status", 0}, {"hand_phase", 7}}))->hand_phase, "unknown");
 }
