@@ -985,11 +985,11 @@ double WalkingController::handSlack(const FootstepMpcResult& plan) const {
 }
 
 // the trunk's tip towards the wall (trunk_tip.hpp), for the tip trigger and the telemetry
+// @pre data_ posed at s.q
 void WalkingController::measureTrunkTip(const Sensors& s) {
   trunk_tip_rate_ = 0.0;
   trunk_tip_angle_ = 0.0;
   if (hand_trunk_frame_ < 0 || ctx_.contacts.empty()) return;
-  forwardKinematics(model_, data_, s.q);
   const TrunkTip tip = trunkTip(model_, data_, hand_trunk_frame_, s.v, ctx_.contacts.front().normal_W);
   trunk_tip_rate_ = tip.rate;
   trunk_tip_angle_ = tip.angle;
@@ -1035,13 +1035,14 @@ void WalkingController::stepHand(const Sensors& s) {
                                      ctx_.contacts[static_cast<size_t>(hand_.contact)].p_W)
                            .reached;
   }
+  // one pass for the tip, and for the palm's and the trunk's poses a reach or a release takes
+  forwardKinematics(model_, data_, s.q);
   measureTrunkTip(s);
   in.tipping = (d.def.hand_tip_rate > 0.0 && trunk_tip_rate_ > d.def.hand_tip_rate) ||
                (d.def.hand_tip_angle > 0.0 && trunk_tip_angle_ > d.def.hand_tip_angle);
   if (hand_.phase == HandPhase::Idle && in.max_slack > d.def.hand.slack_threshold) in.preferred = selectHandContact();
   const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
   if (ev.release) hand_let_go_ = ev.out_of_reach ? 3 : ev.lost ? 2 : 1;
-  if (ev.reach || ev.release) forwardKinematics(model_, data_, s.q);
   if (ev.reach) {
     hand_p0_ = framePlacement(model_, data_, hand_frame_).translation();
     if (hand_trunk_frame_ >= 0) {

@@ -210,7 +210,7 @@ CandidateReach HandReachability::check(const Eigen::VectorXd& q, const ContactPo
   out.distance = (goal - start).norm();
   // 1. beyond the arm's length of the shoulder no solve can get there
   if (!control::withinArmLength(model, im.data, im.arm, im.def.ik, goal)) {
-    out.residual = (goal - start).norm();
+    out.residual = out.distance;
     out.q_goal = q;
     return out;  // OutOfReach, goal_reachable false
   }
