@@ -1,52 +1,76 @@
 #!/usr/bin/env python3
-"""The table of sweeps/fig5_6_grid.yaml's results (docs/hand.md sec. 14).
+"""The table of a Fig. 5.6 grid's results (sweeps/fig5_6_grid.yaml, sweeps/fig5_6_limits.yaml;
+docs/hand.md secs. 14-15).
 
     build/bin/pushsim sweep sweeps/fig5_6_grid.yaml --out DIR --jobs 2
     tools/fig56_grid_summary.py DIR/results.csv
 
 A run is recovered when it completed, did not fall and landed every planned step (as maxpush
-judges a walk). Per wall distance and hand setting it prints the runs recovered of the grid,
+judges a walk). The grid's axes are the wall (three distances), push.start, push.magnitude and
+any others; each combination of the others is a setting (the hand off or on, a trigger, a
+stabilizer's key...). Per wall distance and setting it prints the runs recovered of the grid,
 and per gait time the first failure from below: the largest impulse of the grid with every
 smaller one recovered (the thesis' "largest recoverable impulse" at the grid's 2 N s spacing;
-"<12" when the smallest fails). The hand off appears twice in the grid, once per trigger
-setting; the two must agree, and the script says whether they do. Standard library only.
+"<12" when the smallest fails). With the hand off, settings that differ only in the hand's own
+keys (controller.hand_*) must agree run for run, and the script says whether they do; they are
+then shown once. Standard library only.
 """
 import collections
 import csv
 import sys
 
 DISTANCES = {"[0.0, 0.65, 1.0]": "0step", "[0.0, 0.77, 1.0]": "1step", "[0.0, 0.93, 1.0]": "2step"}
+FIXED = {"case", "wall", "push.start", "push.magnitude"}
 
 
-def setting(row):
-    if row["hand"] == "off":
-        return "no_hand"
-    return "tip" if float(row["controller.hand_tip_rate"]) > 0 else "hand"
+def setting_columns(header):
+    cols = header[: header.index("outcome")]
+    return [c for c in cols if c not in FIXED]
+
+
+def label(row, cols):
+    parts = []
+    for c in cols:
+        if row.get("hand") == "off" and c.startswith("controller.hand_"):
+            continue  # the hand's keys do nothing with the hand off
+        parts.append(f"{c.removeprefix('controller.')}={row[c]}")
+    return ", ".join(parts) if parts else "-"
 
 
 def main(path):
     with open(path) as f:
-        rows = list(csv.DictReader(f))
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        header = reader.fieldnames or []
     if not rows:
         sys.exit(f"{path}: no rows")
+    cols = setting_columns(header)
     ok = {}
-    off_pairs = collections.defaultdict(list)
+    seen = collections.defaultdict(list)
+    settings = []
     for r in rows:
         rec = (r["outcome"] == "completed" and r["fell"] == "false" and
                r["walking.steps_landed"] == r["walking.steps_planned"])
-        key = (DISTANCES[r["wall"]], setting(r), round(float(r["push.start"]), 3), float(r["push.magnitude"]))
-        if key[1] == "no_hand":
-            off_pairs[key].append(rec)
+        s = label(r, cols)
+        if s not in settings:
+            settings.append(s)
+        key = (DISTANCES[r["wall"]], s, round(float(r["push.start"]), 3), float(r["push.magnitude"]))
+        seen[key].append(rec)
         ok[key] = rec
-    disagree = sum(1 for v in off_pairs.values() if len(set(v)) > 1)
-    print(f"hand off twice: {len(off_pairs)} pairs, {disagree} disagree")
-    settings = ["no_hand", "hand", "tip"]
+    repeated = [v for v in seen.values() if len(v) > 1]
+    if repeated:
+        disagree = sum(1 for v in repeated if len(set(v)) > 1)
+        print(f"the hand off under several hand settings: {len(repeated)} runs, {disagree} disagree")
     times = sorted({k[2] for k in ok})
     impulses = sorted({k[3] for k in ok})
+    n = len(times) * len(impulses)
+    print("\nrecovered of " + str(n) + " per distance:")
+    print("| setting | " + " | ".join(DISTANCES.values()) + " | all |\n|---|" + "---|" * (len(DISTANCES) + 1))
+    for s in settings:
+        counts = [sum(ok.get((d, s, t, i), False) for t in times for i in impulses) for d in DISTANCES.values()]
+        print(f"| {s} | " + " | ".join(str(c) for c in counts) + f" | {sum(counts)} |")
     for d in DISTANCES.values():
-        counts = {s: sum(ok.get((d, s, t, i), False) for t in times for i in impulses) for s in settings}
-        n = len(times) * len(impulses)
-        print(f"\n{d}: recovered of {n}: " + ", ".join(f"{s} {counts[s]}" for s in settings))
+        print(f"\n{d}: first failure from below (runs recovered of {len(impulses)})")
         print("| time [s] | " + " | ".join(settings) + " |\n|---|" + "---|" * len(settings))
         for t in times:
             cells = []

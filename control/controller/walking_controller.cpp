@@ -73,6 +73,7 @@ std::shared_ptr<const WalkingDesign> makeWalkingDesign(const ControllerContext& 
   const Model& model = *ctx.model;
   auto d = std::make_shared<WalkingDesign>();
   d->def = walkingControlDef(params, model.nj);
+  d->def.idqp.limit_step = ctx.dt;  // the joint stops look one control period ahead
   if (d->def.arm_posture_weight != d->def.idqp.posture.weight) {
     // the arms' own posture weight: the joints of each hand's chain to the trunk
     Eigen::VectorXd w = Eigen::VectorXd::Constant(model.nj, std::numeric_limits<double>::quiet_NaN());
@@ -332,6 +333,8 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     g.idqp_status = telemetry_.add("idqp_status");  // IdQpStatus: 0 ok, 1 infeasible, ...
     g.idqp_iterations = telemetry_.add("idqp_iterations");
     g.idqp_fallbacks = telemetry_.add("idqp_fallbacks");
+    g.idqp_limits_active = telemetry_.add("idqp_limits_active");    // joint-stop bounds holding
+    g.idqp_limits_relaxed = telemetry_.add("idqp_limits_relaxed");  // ticks solved without them
   }
   telemetry_.state.reserve(64);
   telemetry_.state = supportName(phase_.support);
@@ -1212,6 +1215,8 @@ void WalkingController::publish(const Sensors& s) {
     v[g.idqp_status] = static_cast<double>(idqp_status_);
     v[g.idqp_iterations] = idqp_result_.iterations;
     v[g.idqp_fallbacks] = idqp_fallbacks_;
+    v[g.idqp_limits_active] = idqp_result_.n_limits_active;
+    v[g.idqp_limits_relaxed] = static_cast<double>(idqp_ws_->limit_relaxations);
   }
   telemetry_.state = supportName(phase_.support);
   if (hand_side_ >= 0 && hand_.phase != HandPhase::Idle) {

@@ -259,7 +259,7 @@ class WalkingController final : public Controller {
         mpc_iterations, mpc_failures, mpc_steps, mpc_step_x, mpc_step_y, recoveries, hand_phase,
         hand_contact, hand_force, hand_force_ref, hand_contacts, hand_force_x, hand_force_y,
         hand_force_z, hand_force_ref_x, hand_force_ref_y, hand_force_ref_z, hand_slack_free, hand_slack, hand_y, hand_ref_y, hand_palm_tilt, hand_let_go, hand_tip_rate, hand_tip_angle,
-        mpc_slack_free_fallbacks, idqp_status, idqp_iterations, idqp_fallbacks, step_timing,
+        mpc_slack_free_fallbacks, idqp_status, idqp_iterations, idqp_fallbacks, idqp_limits_active, idqp_limits_relaxed, step_timing,
         step_timing_slack, retimed_steps;
   } sig_{};
   int updates_ = 0;

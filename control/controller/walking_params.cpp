@@ -141,6 +141,9 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "ID-QP: each standing sole's CoP is kept this far inside its edges"},
       {"idqp_stance_damping", PShape::Scalar, 1, 100.0, 0.0, 1e3, "1/s",
        "ID-QP: a standing sole that moves is decelerated at this rate (0: held rigid, eq. 3.4)"},
+      {"idqp_limit_braking", PShape::Scalar, 1, 0.0, 0.0, 1e5, "rad/s^2",
+       "ID-QP: every joint stays able to stop before its URDF limits braking at this rate "
+       "(0: the stops left to the simulator; docs/id_qp.md, joint stops)"},
       {"idqp_hand_weight", PShape::Scalar, 1, 0.1, 0.0, 1e6, "-",
        "ID-QP: weight of the hand position task (1 rolled the pelvis while reaching, docs/hand.md)"},
       {"idqp_hand_kp", PShape::Scalar, 1, 100.0, 0.0, 1e5, "1/s^2", "ID-QP: hand position stiffness"},
@@ -365,6 +368,7 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.idqp.contact.min_force = get(p, "idqp_min_force");
   d.idqp.contact.margin = get(p, "idqp_cop_margin");
   d.idqp.stance_damping = get(p, "idqp_stance_damping");
+  d.idqp.limit_braking = get(p, "idqp_limit_braking");
   d.mpc_period = get(p, "mpc_period");
   d.mpc_samples = static_cast<int>(get(p, "mpc_samples"));
   d.mpc_max_steps = static_cast<int>(get(p, "mpc_max_steps"));

@@ -10,6 +10,7 @@
 #include "control/model/kinematics.hpp"
 #include "control/model/momentum.hpp"
 #include "control/model/so3.hpp"
+#include "control/wbc/joint_stop_bounds.hpp"
 
 namespace pushsim::control {
 namespace {
@@ -73,6 +74,8 @@ void zeroOutputs(IdQpResult& r) {
   r.n_active = 0;
   r.warm_rows_kept = 0;
   r.warm_started = false;
+  r.n_limits_active = 0;
+  r.limits_relaxed = false;
   r.objective = 0.0;
 }
 
@@ -93,6 +96,8 @@ void validateIdQpDef(const IdQpDef& def) {
   finitePositive(def.torsion, "torsion");
   finitePositive(def.effort_fraction, "effort_fraction");
   finiteAtLeast(def.stance_damping, 0.0, "stance_damping");
+  finiteAtLeast(def.limit_braking, 0.0, "limit_braking");
+  finitePositive(def.limit_step, "limit_step");
   for (Eigen::Index j = 0; j < def.posture_joint_weight.size(); ++j) {
     const double w = def.posture_joint_weight[j];
     if (!std::isnan(w) && !(std::isfinite(w) && w >= 0.0)) {
@@ -168,6 +173,8 @@ IdQpModel makeIdQpModel(const Model& model, const IdQpFrames& frames, const Sole
     }
   }
   idm.effort = model.effortLimits();
+  idm.q_min = model.lowerLimits();
+  idm.q_max = model.upperLimits();
   for (int j = 0; j < model.nj; ++j) {
     if (!(std::isfinite(idm.effort[j]) && idm.effort[j] > 0.0)) {
       throw std::invalid_argument("id_qp: joint '" + model.joint_names[static_cast<size_t>(j)] +
@@ -444,6 +451,18 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
   p.C_in.block(r_eff + nj, 0, nj, n) = -p.C_in.block(r_eff, 0, nj, n);
   p.d_in.segment(r_eff + nj, nj) = -def.effort_fraction * idm.effort + ws.h.tail(nj);
 
+  // joint stops as bounds on the joints' qdd (the wrenches are never bounded)
+  const bool limits = def.limit_braking > 0.0;
+  for (int j = 0; j < nj; ++j) {
+    const Body& b = model.bodies[static_cast<std::size_t>(j + 1)];
+    JointAccelerationBounds bj;
+    if (limits) {
+      bj = jointStopBounds(q[b.idx_q], v[b.idx_v], idm.q_min[j], idm.q_max[j], def.limit_braking, def.limit_step);
+    }
+    p.lb[b.idx_v] = bj.lower;
+    p.ub[b.idx_v] = bj.upper;
+  }
+
   // warm start from the last solve in the same support state (its rows mean the same)
   QpResult& qr = ws.qp_result[static_cast<int>(support)];
   const bool warm = ws.last_support == static_cast<int>(support);
@@ -451,6 +470,15 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
       warm ? std::span<const int>(qr.active.data(), static_cast<std::size_t>(qr.n_active))
            : std::span<const int>();
   solveQp(p, def.qp, ws.qp_ws, qr, warm_ids);
+  result.limits_relaxed = false;
+  if (limits && qr.status == QpStatus::Infeasible) {
+    // the stops cannot all be kept with the contacts and the efforts: keep the rest, cold
+    p.lb.head(nv).setConstant(-std::numeric_limits<double>::infinity());
+    p.ub.head(nv).setConstant(std::numeric_limits<double>::infinity());
+    solveQp(p, def.qp, ws.qp_ws, qr, std::span<const int>());
+    result.limits_relaxed = true;
+    ++ws.limit_relaxations;
+  }
 
   result.qp_status = qr.status;
   switch (qr.status) {
@@ -495,8 +523,11 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
       def.posture.weight > 0.0 ? (result.qdd.tail(nj) - ws.a_posture).norm() : 0.0;
   result.iterations = qr.iterations;
   result.n_active = 0;
+  result.n_limits_active = 0;
+  const QpDims dims = dimsOf(p);
   for (int k = 0; k < qr.n_active; ++k) {
     if (qr.active[k] >= p.A_eq.rows()) ++result.n_active;
+    if (qr.active[k] >= dims.n_eq + dims.n_in) ++result.n_limits_active;
   }
   result.warm_rows_kept = qr.warm_rows_kept;
   result.warm_started = warm;

@@ -20,6 +20,10 @@
 //     each standing sole: min normal force, CoP inside the sole shrunk by the margin, friction
 //     pyramid, torsion (sole_wrench.hpp; 11 rows)
 //     each joint: -e_j <= tau_j <= e_j, e_j = effort_fraction * URDF effort (2 rows)
+// Bounds (with limit_braking > 0): each joint's qdd within jointStopBounds() of its URDF stops
+//     (joint_stop_bounds.hpp), so that it can still stop before them. If the bounds leave the
+//     QP infeasible (a standing leg at a stop, or braking beyond the efforts), it is solved once
+//     more without them (IdQpResult::limits_relaxed).
 // Cost, 1/2 x'Hx + g'x = 1/2 sum_t w_t |J_t qdd + Jdot_t v - a_t*|^2 + regularization:
 //     a_t* = a_ref + Kd (v_ref - v_t) + Kp (x_ref (-) x_t)     (the PD of each task)
 //   - CoM (3):            J_Com, Jdot v = dA_G_v.head(3) / m           [m/s^2]
@@ -100,6 +104,11 @@ struct IdQpDef {
   double effort_fraction = 1.0;  // |tau_j| <= effort_fraction * URDF effort limit [-]
   double stance_damping = 0.0;   // k_s: standing soles accelerate as -k_s (their velocity)
                                  // [1/s]; 0 is the rigid contact of eq. 3.4
+  // joint stops: the deceleration [rad/s^2] with which every joint must remain able to stop
+  // before its URDF limits, looking one step of limit_step [s] (the control period) ahead;
+  // 0: no bounds, the stops left to the simulator's constraint
+  double limit_braking = 0.0;
+  double limit_step = 1e-3;
   QpSettings qp = defaultQpSettings();
 };
 
@@ -107,7 +116,8 @@ IdQpDef defaultIdQpDef();
 
 /// @throws std::invalid_argument naming the field ("com.weight", "contact: ... cop_length",
 ///   "qp: ...") if a weight or gain is negative or not finite, a regularization, the torsion
-///   radius or the effort fraction is not > 0, or the embedded contact / QP settings are bad.
+///   radius, the effort fraction or the limit step is not > 0, limit_braking is negative, or
+///   the embedded contact / QP settings are bad.
 void validateIdQpDef(const IdQpDef& def);
 
 /// Frame names of the tasks. Empty torso / hand: no such task.
@@ -130,6 +140,7 @@ struct IdQpModel {
   // trunk frame; all with none); empty without a hand frame
   Eigen::VectorXd hand_attitude_dofs;
   Eigen::VectorXd effort;     // URDF effort limits, nj [N m]
+  Eigen::VectorXd q_min, q_max;  // URDF joint stops, nj (+-infinity: continuous) [rad]
   double weight = 0.0;        // m g, the unit of the wrench variables [N]
   int nq = 0, nv = 0, nj = 0;
 };
@@ -204,6 +215,7 @@ struct IdQpWorkspace {
   int last_support = -1;       // SupportState of the last successful solve, -1: cold
   long solves = 0;             // counters, never reset by the solve
   long failures = 0;           // solves whose status was not Ok
+  long limit_relaxations = 0;  // solves the joint-stop bounds left infeasible
 };
 
 /// Rows of IdQpWorkspace::T: CoM 0-2, swing sole 3-8, base 9-11, torso 12-14, hand 15-17,
@@ -251,6 +263,8 @@ struct IdQpResult {
   int n_active = 0;         // active inequality rows and bounds at the solution
   int warm_rows_kept = 0;   // warm-start rows that survived
   bool warm_started = false;
+  int n_limits_active = 0;  // joint-stop bounds active at the solution
+  bool limits_relaxed = false;  // the bounds made the QP infeasible: solved without them
   double objective = 0.0;   // the QP's cost at x
 };
 

@@ -1,4 +1,4 @@
-pushsim_add_test(control_wbc_tests SOURCES id_qp_test.cpp LIBS pushsim_control yaml-cpp)
+pushsim_add_test(control_wbc_tests SOURCES id_qp_test.cpp joint_stop_bounds_test.cpp LIBS pushsim_control yaml-cpp)
 # the 1 kHz solve allocates nothing; the counting allocator replaces the global allocation
 # functions, so it is a program of its own
 pushsim_add_test(control_wbc_no_allocation_tests

@@ -8,6 +8,7 @@
 
 #include "control/model/so3.hpp"
 #include "control/walking/feedforward_torque.hpp"
+#include "control/wbc/joint_stop_bounds.hpp"
 #include "tests/control/wbc/id_qp_test_support.hpp"
 
 namespace pushsim::control {
@@ -526,6 +527,121 @@ TEST(IdQp, TheReferencesTorsoWeightOverridesTheDefs) {
   EXPECT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::InvalidInput);
 }
 
+// the joint stops: a posture that pulls the left shoulder's abduction past its 2.8 rad stop,
+// the arm already 0.05 rad from it and moving towards it at 1.72 rad/s, just inside the
+// braking curve of 30 rad/s^2 (1.72^2 / 60 = 0.049 rad). Without the bounds the QP accelerates
+// it into the stop; with them its qdd is the viability bound (joint_stop_bounds), a braking of
+// about 18 rad/s^2, and everything else stays physical
+TEST(IdQp, TheJointStopsBoundTheAccelerations) {
+  IdQpFixture f;
+  const int j = f.model.jointIndex("l_shoulder_aa");
+  const Body& b = f.model.bodies[static_cast<std::size_t>(j + 1)];
+  const double q_max = f.idm.q_max[j];
+  Eigen::VectorXd q = f.posture("stand_centered");
+  q[b.idx_q] = q_max - 0.05;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(f.model.nv);
+  v[b.idx_v] = 1.72;  // the arm is not in the soles' chains: they stay at rest
+  IdQpReferences refs = holdReferences(f.model, f.idm, q);
+  refs.q_posture[j] = q_max + 0.5;
+  refs.v_posture[j] = v[b.idx_v];  // a* = kp 0.55 rad
+  IdQpDef def = f.def;
+  def.posture_joint_weight = Eigen::VectorXd::Constant(f.model.nj, std::nan(""));
+  def.posture_joint_weight[j] = 1.0;
+  ASSERT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  EXPECT_GT(f.out.qdd[b.idx_v], 0.0);  // towards the stop
+  EXPECT_EQ(f.out.n_limits_active, 0);
+
+  def.limit_braking = 30.0;
+  def.limit_step = 1e-3;
+  const JointAccelerationBounds bound = jointStopBounds(q[b.idx_q], v[b.idx_v], f.idm.q_min[j], q_max, 30.0, 1e-3);
+  ASSERT_LT(bound.upper, -10.0);  // it must brake already
+  ASSERT_GT(bound.upper, -30.0);  // and less than the braking rate: it is inside the curve
+  ASSERT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  EXPECT_NEAR(f.out.qdd[b.idx_v], bound.upper, 1e-9);
+  EXPECT_GE(f.out.n_limits_active, 1);
+  EXPECT_FALSE(f.out.limits_relaxed);
+  expectPhysical(f, def, SupportState::Double, q, v);
+  for (int k = 0; k < f.model.nj; ++k) {
+    const Body& bk = f.model.bodies[static_cast<std::size_t>(k + 1)];
+    const JointAccelerationBounds bk_bound =
+        jointStopBounds(q[bk.idx_q], v[bk.idx_v], f.idm.q_min[k], f.idm.q_max[k], 30.0, 1e-3);
+    EXPECT_LE(f.out.qdd[bk.idx_v], bk_bound.upper + 1e-9) << f.model.joint_names[static_cast<std::size_t>(k)];
+    EXPECT_GE(f.out.qdd[bk.idx_v], bk_bound.lower - 1e-9) << f.model.joint_names[static_cast<std::size_t>(k)];
+  }
+}
+
+// integrated kinematically for 1.5 s (as TheHandAttitudeErrorConverges), the posture pulling the
+// shoulder 0.5 rad past its stop: with the bounds it comes to rest at the stop and never passes
+// it, without them it runs through
+TEST(IdQp, AJointPulledPastItsStopComesToRestAtIt) {
+  IdQpFixture f;
+  const int j = f.model.jointIndex("l_shoulder_aa");
+  const Body& b = f.model.bodies[static_cast<std::size_t>(j + 1)];
+  const double q_max = f.idm.q_max[j];
+  const auto run = [&](double braking) {
+    IdQpDef def = f.def;
+    def.posture_joint_weight = Eigen::VectorXd::Constant(f.model.nj, std::nan(""));
+    def.posture_joint_weight[j] = 1.0;
+    def.limit_braking = braking;
+    Eigen::VectorXd q = f.posture("stand_centered");
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(f.model.nv);
+    IdQpReferences refs = holdReferences(f.model, f.idm, q);
+    refs.q_posture[j] = q_max + 0.5;
+    resetIdQpWarmStart(f.ws);
+    const double dt = 1e-3;  // [s]
+    double peak = q[b.idx_q];
+    for (int k = 0; k < 1500; ++k) {
+      EXPECT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok) << k;
+      v += dt * f.out.qdd;
+      integrate(f.model, q, v, dt, q);
+      peak = std::max(peak, q[b.idx_q]);
+    }
+    return std::pair{peak, q[b.idx_q]};
+  };
+  const auto [free_peak, free_end] = run(0.0);
+  EXPECT_GT(free_peak, q_max + 0.3);
+  const auto [held_peak, held_end] = run(30.0);
+  // the bound is exact for a constant qdd over the step; the semi-implicit Euler step above
+  // differs from it by dt^2 qdd / 2 per step
+  EXPECT_LE(held_peak, q_max + 1e-3);
+  EXPECT_NEAR(held_end, q_max, 1e-3);
+  EXPECT_EQ(f.ws.limit_relaxations, 0);
+}
+
+// stops the QP cannot keep: every joint of both legs given a range of zero at its angle (as if
+// each stood at both its stops), and the robot turning about the vertical at 0.5 rad/s. The
+// bounds then fix the legs' qdd at 0, and two soles on one rigid body that turns about an axis
+// across the line between them cannot both be held (eq. 3.4): the QP is infeasible with them.
+// They are dropped for that solve, which then keeps every other row
+TEST(IdQp, StopsTheQpCannotKeepAreRelaxed) {
+  IdQpFixture f;
+  const Eigen::VectorXd q = f.posture("stand_centered");
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(f.model.nv);
+  v[5] = 0.5;  // the base's yaw rate [rad/s]
+  IdQpModel locked = f.idm;
+  for (int j = 0; j < f.model.nj; ++j) {
+    const std::string& name = f.model.joint_names[static_cast<std::size_t>(j)];
+    if (name.find("hip") == std::string::npos && name.find("knee") == std::string::npos &&
+        name.find("ankle") == std::string::npos) {
+      continue;
+    }
+    const double qj = q[f.model.bodies[static_cast<std::size_t>(j + 1)].idx_q];
+    locked.q_min[j] = locked.q_max[j] = qj;
+  }
+  IdQpDef def = f.def;
+  def.limit_braking = 30.0;
+  const IdQpReferences refs = holdReferences(f.model, f.idm, q);
+  ASSERT_EQ(solveIdQp(f.model, locked, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  EXPECT_TRUE(f.out.limits_relaxed);
+  EXPECT_EQ(f.ws.limit_relaxations, 1);
+  EXPECT_EQ(f.out.n_limits_active, 0);
+  expectPhysical(f, def, SupportState::Double, q, v);
+  // with the URDF's stops the same state keeps its bounds
+  ASSERT_EQ(solveIdQp(f.model, f.idm, def, f.ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  EXPECT_FALSE(f.out.limits_relaxed);
+  EXPECT_EQ(f.ws.limit_relaxations, 1);
+}
+
 TEST(IdQp, BadDefValuesThrowNamingTheField) {
   IdQpFixture f;
   const std::vector<std::pair<std::string, std::function<void(IdQpDef&)>>> cases = {
@@ -542,6 +658,8 @@ TEST(IdQp, BadDefValuesThrowNamingTheField) {
       {"torsion", [](IdQpDef& d) { d.torsion = 0.0; }},
       {"effort_fraction", [](IdQpDef& d) { d.effort_fraction = 0.0; }},
       {"stance_damping", [](IdQpDef& d) { d.stance_damping = -1.0; }},
+      {"limit_braking", [](IdQpDef& d) { d.limit_braking = -1.0; }},
+      {"limit_step", [](IdQpDef& d) { d.limit_step = 0.0; }},
       {"friction", [](IdQpDef& d) { d.contact.friction = 0.0; }},
       {"min_force", [](IdQpDef& d) { d.contact.min_force = -5.0; }},
       {"cop_length", [](IdQpDef& d) { d.contact.cop_length = 0.0; }},
