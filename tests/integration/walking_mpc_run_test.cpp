@@ -153,6 +153,49 @@ TEST(WalkingMpcRun, TheStanceDampingHoldsAStandingPushTheRigidContactFallsFrom) 
   EXPECT_LT(r.final_com_deviation, 0.02);
 }
 
+// the ID-QP's joint stops (idqp_limit_braking, docs/id_qp.md): standing, 22 N s on the chest
+// forward. Without them the arms swing into their stops, the right wrist 0.059 rad past one (a
+// soft stop hit at speed); with the bounds every joint stays within 0.02 rad of its stops
+// (0.012 measured), the bounds hold at some ticks, no tick has to drop them, and it stands
+TEST(WalkingMpcRun, TheJointStopBoundsKeepTheArmsOffTheirStops) {
+  TempDir dir;
+  const auto overshoot = [&](const std::string& name, const std::string& extra, double* active, double* relaxed) {
+    engine::Scenario s = engine::loadScenario(dir.write(
+        name, "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
+                  "\n  posture: stand_centered\nworld:\n  wall: {enabled: false}\nduration: 3.0\n"
+                  "pushes:\n  - link: chest\n    point: [0.0, 0.0, 0.2]\n    direction: [1.0, 0.0, 0.0]\n"
+                  "    start: 1.0\n    profile: constant\n    force: 220\n    duration: 0.1\n"
+                  "controller:\n  type: walking_lqr\n  planner: mpc\n  stabilizer: id_qp\n" + extra));
+    s.output.log = false;
+    SimLoop loop(s);
+    const control::Model& m = loop.model();
+    const Eigen::VectorXd lo = m.lowerLimits(), hi = m.upperLimits();
+    const control::Telemetry& tm = loop.controller().telemetry();
+    const int limits = signal(tm, "idqp_limits_active"), relaxations = signal(tm, "idqp_limits_relaxed");
+    double worst = 0.0;
+    while (!loop.finished()) {
+      loop.tick();
+      const Eigen::VectorXd& q = loop.record().q;
+      for (int j = 0; j < m.nj; ++j) {
+        const double qj = q[m.bodies[static_cast<std::size_t>(j + 1)].idx_q];
+        worst = std::max({worst, qj - hi[j], lo[j] - qj});
+      }
+      *active = std::max(*active, tm.values[limits]);
+      *relaxed = tm.values[relaxations];
+    }
+    EXPECT_FALSE(loop.fall().fell) << name;
+    return worst;
+  };
+  double active = 0.0, relaxed = 0.0;
+  const double free = overshoot("free.yaml", "", &active, &relaxed);
+  EXPECT_EQ(active, 0.0);
+  EXPECT_GT(free, 0.04);
+  const double bounded = overshoot("bounded.yaml", "  idqp_limit_braking: 20\n", &active, &relaxed);
+  EXPECT_LT(bounded, 0.02);
+  EXPECT_GE(active, 1.0);
+  EXPECT_EQ(relaxed, 0.0);
+}
+
 // thesis Alg. 1: walking beside the wall, a 28 N s push towards it makes the MPC ask for slack,
 // and the hand on the wall's side goes to a point it reaches (the contact selection's, among
 // those it reaches as soon as the nearest) and touches the wall there
