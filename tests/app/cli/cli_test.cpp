@@ -464,8 +464,10 @@ TEST(Cli, AFailedEventEndsTheRunWithItsStatus) {
 }
 
 // a signal stops a run at the next tick: log.csv up to there, summary.json "interrupted", the
-// video closed so that it plays, and the shell's exit code (128 + the signal); `timeout` sends
-// the signal to the run's process group, as a Ctrl-C on a terminal does
+// video closed so that it plays, and the shell's exit code (128 + the signal). The run gets its
+// own process group and the signal goes to the group, as a Ctrl-C on a terminal does (ffmpeg
+// too). It is sent once the log being written holds 1 MB (about 400 ticks), not after a fixed
+// wall-clock time: on a starved machine 3 s were once too few for 100 ticks
 TEST(Cli, ASignalEndsTheRunWithItsOutputsAndTheShellsExitCode) {
   TempDir dir;
   const std::string yaml = dir.write("long.yaml", "robot:\n  urdf: " + sourcePath("assets/humanoid/humanoid.urdf") +
@@ -474,8 +476,11 @@ TEST(Cli, ASignalEndsTheRunWithItsOutputsAndTheShellsExitCode) {
     const std::filesystem::path out = dir.path() / signal;
     const std::string video = signal == "INT" ? " --video " + (out / "v.mp4").string() : "";
     // 600 s at 1 kHz is a log of 2.3 GB: allowed, as the run is stopped long before
-    const std::string cmd = "timeout --preserve-status -s " + signal + " 3 " + std::string(PUSHSIM_BINARY) + " run " + yaml +
-                            " --allow-large --out " + out.string() + video + " 2>&1";
+    // at most 120 s of waiting: a run that writes nothing fails the log's check below
+    const std::string cmd = "setsid " + std::string(PUSHSIM_BINARY) + " run " + yaml + " --allow-large --out " +
+                            out.string() + video + " 2>&1 & pid=$!; n=0; while [ $n -lt 1200 ]; do " +
+                            "[ \"$(cat " + out.string() + "/.log.csv.tmp.* 2>/dev/null | wc -c)\" -gt 1000000 ] && break; " +
+                            "sleep 0.1; n=$((n + 1)); done; kill -s " + signal + " -- -$pid; wait $pid";
     const Outcome o = runCommand(cmd);
     const std::string& output = o.output;
     EXPECT_EQ(o.exit_code, code) << output;
