@@ -1081,6 +1081,34 @@ void WalkingController::stepHand(const Sensors& s) {
   }
   if (ev.contact) ++hand_contacts_;
   if (hand_.phase != HandPhase::Contact) hand_f_W_.setZero();
+  updateHandReady(s);
+}
+
+// idle, the palm held hand_ready_gap off the nearest candidate it reaches, so that the reach is a
+// few centimetres when it comes: hanging at the side, the forearm is what the chest's fold towards
+// the wall puts on it first (docs/hand.md secs. 14, 16). The point is chosen again each period
+// (walking along the wall moves it); with none in reach the palm stays where it was held.
+void WalkingController::updateHandReady(const Sensors& s) {
+  const WalkingDesign& d = *design_;
+  if (hand_.phase != HandPhase::Idle || d.def.hand_ready_gap <= 0.0) {
+    hand_ready_on_ = false;
+    return;
+  }
+  int nearest = -1;
+  for (size_t i = 0; i < hand_candidates_.size(); ++i) {
+    const HandCandidate& c = hand_candidates_[i];
+    if (c.arm < 0) continue;
+    if (nearest < 0 || c.distance < hand_candidates_[static_cast<size_t>(nearest)].distance) nearest = static_cast<int>(i);
+  }
+  if (nearest < 0) return;
+  const ControllerContext::HandContactPoint& c = ctx_.contacts[static_cast<size_t>(nearest)];
+  hand_ready_target_W_ = c.p_W + d.def.hand_ready_gap * c.normal_W;
+  if (!hand_ready_on_) {
+    hand_ready_on_ = true;
+    hand_ready_p_W_ = framePlacement(model_, data_, hand_frame_).translation();
+    hand_ready_v_W_.setZero();
+    hand_ready_t_ = s.t;
+  }
 }
 
 // the hand task: a quintic from where the reach began to hand_approach_gap off the point, then
@@ -1092,13 +1120,29 @@ void WalkingController::handReference(const Sensors& sensors) {
   const bool active = hand_.phase == HandPhase::Reaching || hand_.phase == HandPhase::Contact ||
                       (hand_.phase == HandPhase::Releasing && hand_trunk_frame_ >= 0 &&
                        design_->def.hand_return_path);
-  idqp_refs_.hand_active = active;
+  const bool ready = hand_.phase == HandPhase::Idle && hand_ready_on_ && design_->def.hand_ready_gap > 0.0;
+  idqp_refs_.hand_active = active || ready;
+  idqp_refs_.hand_arm_only = ready && hand_trunk_frame_ >= 0;
   idqp_refs_.torso_weight = active && design_->def.hand_torso_weight > 0.0 ? design_->def.hand_torso_weight
                                                                             : std::numeric_limits<double>::quiet_NaN();
   idqp_refs_.f_WHand.setZero();  // no force once the hand lets go
   // the palm's attitude is held while it goes to the wall and on it; on the way back it is free
   idqp_refs_.hand_rotation_active =
       active && hand_.phase != HandPhase::Releasing && design_->def.idqp.hand_rotation.weight > 0.0;
+  if (ready) {
+    // the held-out palm's reference: a critically damped filter to the point off the wall,
+    // stepped semi-implicitly at the control period (stable for rate * dt < 1)
+    const double w = design_->def.hand_ready_rate;
+    const double dt = std::clamp(t - hand_ready_t_, 0.0, 0.05);
+    hand_ready_t_ = t;
+    const Eigen::Vector3d a = w * w * (hand_ready_target_W_ - hand_ready_p_W_) - 2.0 * w * hand_ready_v_W_;
+    hand_ready_v_W_ += dt * a;
+    hand_ready_p_W_ += dt * hand_ready_v_W_;
+    idqp_refs_.p_WHand = hand_ready_p_W_;
+    idqp_refs_.v_WHand = hand_ready_v_W_;
+    idqp_refs_.a_WHand = a;
+    return;
+  }
   if (!active) return;
   const double T = std::max(hand_T_, 1e-3);
   const double u = std::clamp((t - hand_t0_) / T, 0.0, 1.0);

@@ -143,6 +143,7 @@ class WalkingController final : public Controller {
   void measureTrunkTip(const Sensors& s);
   int selectHandContact();
   void handReference(const Sensors& s);
+  void updateHandReady(const Sensors& s);
   void startRecovery(double t_plan, const Eigen::Vector2d& dcm_W);
   void publish(const Sensors& s);
 
@@ -223,6 +224,12 @@ class WalkingController final : public Controller {
   ArmChain hand_arm_;
   std::unique_ptr<Data> hand_reach_data_;
   double hand_force_peak_ = 0.0;  // the wall's largest normal force on the hand since the last period [N]
+  // the palm held out to the wall while idle (hand_ready_gap): the point it is held at, off the
+  // nearest candidate it reaches, and the filtered reference that goes there [m], [m/s]
+  bool hand_ready_on_ = false;  // the filter runs (from the palm's place when it started)
+  Eigen::Vector3d hand_ready_target_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hand_ready_p_W_ = Eigen::Vector3d::Zero(), hand_ready_v_W_ = Eigen::Vector3d::Zero();
+  double hand_ready_t_ = 0.0;  // the filter's last step [s]
   // reference
   WholeBodyTargets targets_;
   SwingReference swing_;

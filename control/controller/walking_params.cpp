@@ -174,6 +174,14 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"hand_tip_angle", PShape::Scalar, 1, 0.0, 0.0, 1.5, "rad",
        "hand: the trunk leaning towards the wall farther than this from upright needs the hand "
        "(and keeps it on the wall); 0: off"},
+      {"hand_ready_gap", PShape::Scalar, 1, 0.0, 0.0, 0.5, "m",
+       "hand: while the hand is idle, the palm is held this far off the nearest candidate it "
+       "reaches, so that a reach is short when it comes (the forearm no longer hangs where the "
+       "chest folding towards the wall puts it on the wall; docs/hand.md sec. 16); 0: off, the "
+       "arm left to the posture"},
+      {"hand_ready_rate", PShape::Scalar, 1, 6.0, 0.5, 50.0, "1/s",
+       "hand: the natural frequency of the critically damped filter that takes the held-out "
+       "palm's reference to its point off the wall (hand_ready_gap)"},
       {"hand_release_after", PShape::Scalar, 1, 0.5, 0.0, 10.0, "s",
        "hand: the slack below the threshold this long lets the wall go"},
       {"hand_press", PShape::Scalar, 1, 0.02, 0.0, 0.1, "m",
@@ -362,6 +370,8 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand_max_force = get(p, "hand_max_force");
   d.hand_tip_rate = get(p, "hand_tip_rate");
   d.hand_tip_angle = get(p, "hand_tip_angle");
+  d.hand_ready_gap = get(p, "hand_ready_gap");
+  d.hand_ready_rate = get(p, "hand_ready_rate");
   if (d.hand_contact && (d.planner != WalkingPlanner::Mpc || d.stabilizer != WalkingStabilizer::IdQp)) {
     throw std::invalid_argument("hand_contact: on needs planner: mpc (its slack) and stabilizer: id_qp (its hand task)");
   }

@@ -101,6 +101,11 @@ struct WalkingControlDef {
   // (docs/hand.md sec. 14): its rate of tipping [1/s] and its lean [rad] past which; 0: off
   double hand_tip_rate = 0.0;
   double hand_tip_angle = 0.0;
+  // idle, the palm held hand_ready_gap off the nearest candidate it reaches [m] (0: off), its
+  // reference taken there by a critically damped filter of natural frequency hand_ready_rate
+  // [1/s] (docs/hand.md sec. 16)
+  double hand_ready_gap = 0.0;
+  double hand_ready_rate = 6.0;
   // recovery steps from standing (planner mpc)
   int recovery_steps = 0;
   double recovery_dcm_scale = 0.8;   // [-]

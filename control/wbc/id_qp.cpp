@@ -353,7 +353,11 @@ IdQpStatus solveIdQp(const Model& model, const IdQpModel& idm, const IdQpDef& de
     if (hand_position) {
       Eigen::Vector3d vh;
       vh.noalias() = ws.J_frame.topRows(3) * v;
-      T.middleRows(kHandRow, 3) = ws.J_frame.topRows(3);
+      if (refs.hand_arm_only) {
+        for (int c = 0; c < nv; ++c) T.block<3, 1>(kHandRow, c) = idm.hand_attitude_dofs[c] * ws.J_frame.block<3, 1>(0, c);
+      } else {
+        T.middleRows(kHandRow, 3) = ws.J_frame.topRows(3);
+      }
       ws.task_rhs.segment<3>(kHandRow) =
           pd3(def.hand, refs.a_WHand, refs.v_WHand, vh, refs.p_WHand - X_WHand.translation()) - drift.head<3>();
       ws.task_weight.segment<3>(kHandRow).setConstant(def.hand.weight);

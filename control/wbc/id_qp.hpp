@@ -32,7 +32,8 @@
 //   - base orientation (3): w_WB = R_WB w_B, so J = R_WB on v[3:6] and Jdot v = 0
 //   - torso orientation (3): optional (IdQpFrames::torso), angular rows of its frame
 //   - hand position (3):  optional (IdQpFrames::hand, switched on per tick by
-//                         IdQpReferences::hand_active), linear rows of its frame
+//                         IdQpReferences::hand_active), linear rows of its frame; on the
+//                         arm's joints only with IdQpReferences::hand_arm_only
 //   - hand attitude (3):  optional, the same frame's angular rows (switched on by
 //                         IdQpReferences::hand_rotation_active) on the arm's joints only
 //                         (IdQpFrames::hand_trunk: the palm is turned by the wrist and the
@@ -170,6 +171,10 @@ struct IdQpReferences {
   Eigen::Vector3d p_WHand = Eigen::Vector3d::Zero();    // [m]
   Eigen::Vector3d v_WHand = Eigen::Vector3d::Zero();    // [m/s]
   Eigen::Vector3d a_WHand = Eigen::Vector3d::Zero();    // [m/s^2]
+  // the position task on the arm's joints only (IdQpFrames::hand_trunk's chain, as the attitude
+  // task): the body's accelerations are not asked to move the palm (a palm held out to the wall
+  // while walking, docs/hand.md sec. 16); false: every joint
+  bool hand_arm_only = false;
   // the hand frame's attitude task, off by default (with a hand frame only)
   bool hand_rotation_active = false;
   // only the hand frame's z axis (a palm's normal) towards quat_WHand's: the rows are those of

@@ -403,6 +403,42 @@ TEST(WalkingMpcRun, TheTipTriggerCatchesAFallTheSlackSeesTooLate) {
   EXPECT_GT(slack.first_reach, tip.first_reach + 0.3);
 }
 
+// the hand held out to the wall while idle (hand_ready_gap, docs/hand.md sec. 16): walking in place
+// at 0 steps, unpushed, the palm goes out to 0.1 m off the nearest candidate (y = 0.50 m, the
+// wall's face at 0.60) and stays within 2 cm of it while every step lands. Its task is on the
+// arm's joints only: on every joint it rolled the chest into its 0.4 rad stop at each step as
+// the pelvis swayed under the held palm. It never touches the wall and never reaches
+TEST(WalkingMpcRun, TheReadyHandIsHeldOffTheWallWhileTheWalkGoesOn) {
+  engine::Scenario s = engine::loadScenario(sourcePath("scenarios/wall_recovery_0step.yaml"));
+  s.output.log = false;
+  s.pushes.clear();
+  s.controller.params["hand_ready_gap"] = Eigen::VectorXd::Constant(1, 0.1);
+  SimLoop loop(s);
+  const control::Telemetry& tm = loop.controller().telemetry();
+  const int phase = signal(tm, "hand_phase"), hand_y = signal(tm, "hand_y"), lean = signal(tm, "hand_tip_angle");
+  double y_lo = 1e9, y_hi = -1e9, max_lean = 0.0;
+  int moved = 0;
+  while (!loop.finished()) {
+    loop.tick();
+    EXPECT_EQ(tm.values[phase], 0.0) << "at " << loop.time() << " s";
+    max_lean = std::max(max_lean, std::abs(tm.values[lean]));
+    if (loop.time() < 2.0) continue;
+    y_lo = std::min(y_lo, tm.values[hand_y]);
+    y_hi = std::max(y_hi, tm.values[hand_y]);
+    ++moved;
+  }
+  EXPECT_FALSE(loop.fall().fell) << loop.fall().reason;
+  const std::optional<WalkingFigures> w = loop.walkingFigures();
+  ASSERT_TRUE(w.has_value());
+  EXPECT_EQ(w->steps_landed, w->steps_planned);
+  EXPECT_EQ(w->hand_reaches, 0);
+  EXPECT_EQ(loop.maxWallForce(), 0.0);
+  ASSERT_GT(moved, 0);
+  EXPECT_GT(y_lo, 0.48) << "the palm 0.1 m off the face at 0.60 m";
+  EXPECT_LT(y_hi, 0.52);
+  EXPECT_LT(max_lean, 0.12) << "the chest upright [rad]";
+}
+
 // the palm attitude task (docs/hand.md sec. 12) on the same 0-step push: over the reach the
 // palm's normal turns from 1.5 rad off the wall's to 0.37 rad (what the wrist's stops leave),
 // and the wall's largest force, the 1 ms impact of an edge of the hand of 699 N without the

@@ -290,6 +290,43 @@ TEST(IdQp, TorsoAndHandTasksFollowTheirCommands) {
   EXPECT_LT((comAcceleration(f.model, q, v, f.out.qdd) - refs.targets.a_WCom).norm(), 1e-6);
 }
 
+// the hand position task on the arm's joints only (IdQpReferences::hand_arm_only, the palm held
+// out to the wall while walking): the same palm acceleration asked of every joint, and of the arm
+// alone. On every joint the palm's acceleration is the command. On the arm alone the rows the QP
+// meets are J_arm qdd_arm = a*: the palm's acceleration is the command plus the body's share,
+// J_body qdd_body, which the other tasks (here the CoM's, compensating the arm's mass) decide
+TEST(IdQp, TheArmOnlyHandTaskAsksNothingOfTheBody) {
+  IdQpFixture f;
+  IdQpFrames frames = testing::humanoidIdQpFrames();
+  frames.hand_trunk = "chest";
+  const IdQpModel idm = makeIdQpModel(f.model, frames, SoleRectangle{}, SoleRectangle{});
+  IdQpWorkspace ws(f.model, idm);
+  const IdQpDef def = dominantTasks();
+  const Eigen::VectorXd q = f.posture("stand_centered");
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(f.model.nv);
+  IdQpReferences refs = holdReferences(f.model, idm, q);
+  ASSERT_EQ(idm.hand_attitude_dofs.sum(), 7.0);  // the shoulder's 3, the elbow, the wrist's 3
+  const auto body = [&](const Eigen::VectorXd& qdd) {  // every dof but the hand's arm
+    return Eigen::VectorXd((1.0 - idm.hand_attitude_dofs.array()) * qdd.array());
+  };
+  Data d(f.model);
+  forwardKinematics(f.model, d, q, v);
+  Eigen::MatrixXd J(6, f.model.nv);
+  frameJacobian(f.model, d, idm.hand_frame, ReferenceFrame::LocalWorldAligned, J);
+  refs.hand_active = true;
+  refs.a_WHand = Eigen::Vector3d(0.0, 2.0, 1.0);  // out towards the wall and up [m/s^2]
+  ASSERT_EQ(solveIdQp(f.model, idm, def, ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  EXPECT_LT((frameAcceleration(f.model, idm.hand_frame, q, v, f.out.qdd).head<3>() - refs.a_WHand).norm(), 1e-6);
+  refs.hand_arm_only = true;
+  ASSERT_EQ(solveIdQp(f.model, idm, def, ws, SupportState::Double, q, v, refs, f.out), IdQpStatus::Ok);
+  expectPhysical(f, def, SupportState::Double, q, v);
+  const Eigen::Vector3d a_hand = frameAcceleration(f.model, idm.hand_frame, q, v, f.out.qdd).head<3>();
+  const Eigen::Vector3d body_share = J.topRows(3) * body(f.out.qdd);
+  EXPECT_GT(body_share.norm(), 1e-3) << "the body moves under the arm, and the task does not see it";
+  EXPECT_LT((a_hand - refs.a_WHand - body_share).norm(), 1e-6);
+  EXPECT_LT(f.out.residual.hand, 1e-6);
+}
+
 // the palm's attitude task: off unless the references switch it on; on, the hand frame's
 // angular acceleration is the commanded one while the position task holds its own
 TEST(IdQp, TheHandAttitudeTaskFollowsItsCommand) {
