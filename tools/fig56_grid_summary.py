@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The table of a Fig. 5.6 grid's results (sweeps/fig5_6_grid.yaml, sweeps/fig5_6_limits.yaml;
-docs/hand.md secs. 14-15).
+"""The table of a Fig. 5.6 grid's results (sweeps/fig5_6_grid.yaml, sweeps/fig5_6_limits.yaml,
+sweeps/fig5_6_ready.yaml, sweeps/fig5_6_no_wall.yaml; docs/hand.md secs. 14-16).
 
     build/bin/pushsim sweep sweeps/fig5_6_grid.yaml --out DIR --jobs 2
     tools/fig56_grid_summary.py DIR/results.csv
@@ -19,7 +19,8 @@ import collections
 import csv
 import sys
 
-DISTANCES = {"[0.0, 0.65, 1.0]": "0step", "[0.0, 0.77, 1.0]": "1step", "[0.0, 0.93, 1.0]": "2step"}
+DISTANCES = {"[0.0, 0.65, 1.0]": "0step", "[0.0, 0.77, 1.0]": "1step", "[0.0, 0.93, 1.0]": "2step",
+             "[0.0, 5.0, 1.0]": "far"}  # sweeps/fig5_6_no_wall.yaml: the wall out of every reach
 FIXED = {"case", "wall", "push.start", "push.magnitude"}
 
 
@@ -64,12 +65,13 @@ def main(path):
     times = sorted({k[2] for k in ok})
     impulses = sorted({k[3] for k in ok})
     n = len(times) * len(impulses)
+    present = [d for d in DISTANCES.values() if any(k[0] == d for k in ok)]
     print("\nrecovered of " + str(n) + " per distance:")
-    print("| setting | " + " | ".join(DISTANCES.values()) + " | all |\n|---|" + "---|" * (len(DISTANCES) + 1))
+    print("| setting | " + " | ".join(present) + " | all |\n|---|" + "---|" * (len(present) + 1))
     for s in settings:
-        counts = [sum(ok.get((d, s, t, i), False) for t in times for i in impulses) for d in DISTANCES.values()]
+        counts = [sum(ok.get((d, s, t, i), False) for t in times for i in impulses) for d in present]
         print(f"| {s} | " + " | ".join(str(c) for c in counts) + f" | {sum(counts)} |")
-    for d in DISTANCES.values():
+    for d in present:
         print(f"\n{d}: first failure from below (runs recovered of {len(impulses)})")
         print("| time [s] | " + " | ".join(settings) + " |\n|---|" + "---|" * len(settings))
         for t in times:

@@ -1043,6 +1043,12 @@ void WalkingController::stepHand(const Sensors& s) {
   measureTrunkTip(s);
   in.tipping = (d.def.hand_tip_rate > 0.0 && trunk_tip_rate_ > d.def.hand_tip_rate) ||
                (d.def.hand_tip_angle > 0.0 && trunk_tip_angle_ > d.def.hand_tip_angle);
+  if (in.tipping && d.def.hand_tip_reach > 0.0) {
+    // a long reach tips the walk more than the push it answers (docs/hand.md sec. 14)
+    bool near = false;
+    for (const HandCandidate& c : hand_candidates_) near = near || (c.arm >= 0 && c.distance <= d.def.hand_tip_reach);
+    in.tipping = near;
+  }
   if (hand_.phase == HandPhase::Idle && in.max_slack > d.def.hand.slack_threshold) in.preferred = selectHandContact();
   const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
   if (ev.release) hand_let_go_ = ev.out_of_reach ? 3 : ev.lost ? 2 : 1;

@@ -166,6 +166,9 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "largest |S_i| (thesis Alg. 1); wall, the largest component of S_i along the wall's normal, "
        "the part a push on the wall can give (docs/hand.md sec. 13)"},
       {"hand_reach_speed", PShape::Scalar, 1, 1.0, 0.05, 10.0, "m/s", "hand: the palm's mean speed to the wall"},
+      {"hand_reach_time_min", PShape::Scalar, 1, 0.2, 0.01, 2.0, "s",
+       "hand: no reach's path to its point off the wall is quicker than this (a palm held out "
+       "close to the wall, hand_ready_gap, has centimetres to go)"},
       {"hand_tip_rate", PShape::Scalar, 1, 0.0, 0.0, 100.0, "1/s",
        "hand: the trunk turning its top towards the wall faster than this (d/dt of the sine of "
        "its lean, near upright the lean's rate in rad/s) needs the hand, as a "
@@ -174,6 +177,9 @@ std::vector<ParamSpec> walkingParamSpecs() {
       {"hand_tip_angle", PShape::Scalar, 1, 0.0, 0.0, 1.5, "rad",
        "hand: the trunk leaning towards the wall farther than this from upright needs the hand "
        "(and keeps it on the wall); 0: off"},
+      {"hand_tip_reach", PShape::Scalar, 1, 0.0, 0.0, 2.0, "m",
+       "hand: the trunk's tip sends the hand only when the nearest candidate is within this "
+       "palm travel (a long reach itself tips the walk: docs/hand.md secs. 14, 16); 0: any"},
       {"hand_ready_gap", PShape::Scalar, 1, 0.0, 0.0, 0.5, "m",
        "hand: while the hand is idle, the palm is held this far off the nearest candidate it "
        "reaches, so that a reach is short when it comes (the forearm no longer hangs where the "
@@ -353,6 +359,7 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand_contact = get(p, "hand_contact") >= 0.5;
   d.hand.slack_threshold = get(p, "hand_slack_threshold");
   d.hand.reach_speed = get(p, "hand_reach_speed");
+  d.hand.reach_time_min = get(p, "hand_reach_time_min");
   d.hand.release_after = get(p, "hand_release_after");
   d.hand_press = get(p, "hand_press");
   d.hand_approach_gap = get(p, "hand_approach_gap");
@@ -370,6 +377,7 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand_max_force = get(p, "hand_max_force");
   d.hand_tip_rate = get(p, "hand_tip_rate");
   d.hand_tip_angle = get(p, "hand_tip_angle");
+  d.hand_tip_reach = get(p, "hand_tip_reach");
   d.hand_ready_gap = get(p, "hand_ready_gap");
   d.hand_ready_rate = get(p, "hand_ready_rate");
   if (d.hand_contact && (d.planner != WalkingPlanner::Mpc || d.stabilizer != WalkingStabilizer::IdQp)) {

@@ -101,6 +101,8 @@ struct WalkingControlDef {
   // (docs/hand.md sec. 14): its rate of tipping [1/s] and its lean [rad] past which; 0: off
   double hand_tip_rate = 0.0;
   double hand_tip_angle = 0.0;
+  // the tip counts only with a candidate within this palm travel [m], 0: any
+  double hand_tip_reach = 0.0;
   // idle, the palm held hand_ready_gap off the nearest candidate it reaches [m] (0: off), its
   // reference taken there by a critically damped filter of natural frequency hand_ready_rate
   // [1/s] (docs/hand.md sec. 16)

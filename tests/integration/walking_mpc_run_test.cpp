@@ -403,6 +403,55 @@ TEST(WalkingMpcRun, TheTipTriggerCatchesAFallTheSlackSeesTooLate) {
   EXPECT_GT(slack.first_reach, tip.first_reach + 0.3);
 }
 
+// hand_tip_reach (docs/hand.md secs. 14, 16): at 2 steps (the wall's face at 0.88 m) 8 N s on the
+// chest 0.3 s before the double support tips the trunk past the trigger's 0.5 1/s at 5.7 s. Sent
+// at any distance, the hand reaches for a point 0.5 m or more away, the task takes the chest
+// after the palm and the lean grows to 0.75 rad. With the trigger held to candidates within
+// 0.3 m of palm travel the hand stays at the side and the lean peaks near 0.23 rad. Both land
+// every step
+TEST(WalkingMpcRun, TheTipTriggerLeavesAFarWallAlone) {
+  struct Outcome {
+    bool fell = false;
+    WalkingFigures figures;
+    double first_reach = -1.0;  // [s]
+    double max_lean = 0.0;      // [rad]
+  };
+  const auto walk = [](double tip_reach) {
+    engine::Scenario s = engine::loadScenario(sourcePath("scenarios/wall_recovery_2step.yaml"));
+    s.output.log = false;
+    s.duration = 12.3;
+    EXPECT_EQ(s.pushes.size(), 1u);
+    s.pushes.resize(1);
+    s.pushes[0].p_L.setZero();
+    s.pushes[0].start = 5.5;
+    s.pushes[0].force = 80.0;  // [N] for 0.1 s
+    s.controller.params["hand_tip_rate"] = Eigen::VectorXd::Constant(1, 0.5);
+    s.controller.params["hand_tip_reach"] = Eigen::VectorXd::Constant(1, tip_reach);
+    SimLoop loop(s);
+    const control::Telemetry& tm = loop.controller().telemetry();
+    const int phase = signal(tm, "hand_phase"), lean = signal(tm, "hand_tip_angle");
+    Outcome out;
+    while (!loop.finished()) {
+      loop.tick();
+      if (out.first_reach < 0.0 && tm.values[phase] != 0.0) out.first_reach = loop.time();
+      out.max_lean = std::max(out.max_lean, tm.values[lean]);
+    }
+    out.fell = loop.fall().fell;
+    out.figures = loop.walkingFigures().value();
+    return out;
+  };
+  const Outcome any = walk(0.0);
+  const Outcome near = walk(0.3);
+  EXPECT_FALSE(any.fell);
+  EXPECT_FALSE(near.fell);
+  EXPECT_EQ(near.figures.steps_landed, near.figures.steps_planned);
+  EXPECT_GT(any.first_reach, 5.5);
+  EXPECT_LT(any.first_reach, 5.8);
+  EXPECT_LT(near.first_reach, 0.0) << "the hand never left the side";
+  EXPECT_GT(any.max_lean, 0.5);
+  EXPECT_LT(near.max_lean, 0.3);
+}
+
 // the hand held out to the wall while idle (hand_ready_gap, docs/hand.md sec. 16): walking in place
 // at 0 steps, unpushed, the palm goes out to 0.1 m off the nearest candidate (y = 0.50 m, the
 // wall's face at 0.60) and stays within 2 cm of it while every step lands. Its task is on the
