@@ -1093,7 +1093,9 @@ void WalkingController::stepHand(const Sensors& s) {
 // idle, the palm held hand_ready_gap off the nearest candidate it reaches, so that the reach is a
 // few centimetres when it comes: hanging at the side, the forearm is what the chest's fold towards
 // the wall puts on it first (docs/hand.md secs. 14, 16). The point is chosen again each period
-// (walking along the wall moves it); with none in reach the palm stays where it was held.
+// (walking along the wall moves it). The palm goes out only to a candidate within
+// hand_ready_reach of it, and comes back (the hand task off, the posture's) when the reach check
+// finds none: held out at its full stretch to a far wall, the arm tipped the trunk into it.
 void WalkingController::updateHandReady(const Sensors& s) {
   const WalkingDesign& d = *design_;
   if (hand_.phase != HandPhase::Idle || d.def.hand_ready_gap <= 0.0) {
@@ -1106,7 +1108,11 @@ void WalkingController::updateHandReady(const Sensors& s) {
     if (c.arm < 0) continue;
     if (nearest < 0 || c.distance < hand_candidates_[static_cast<size_t>(nearest)].distance) nearest = static_cast<int>(i);
   }
-  if (nearest < 0) return;
+  if (nearest < 0) {
+    hand_ready_on_ = false;
+    return;
+  }
+  if (!hand_ready_on_ && hand_candidates_[static_cast<size_t>(nearest)].distance > d.def.hand_ready_reach) return;
   const ControllerContext::HandContactPoint& c = ctx_.contacts[static_cast<size_t>(nearest)];
   hand_ready_target_W_ = c.p_W + d.def.hand_ready_gap * c.normal_W;
   if (!hand_ready_on_) {
