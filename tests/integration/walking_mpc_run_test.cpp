@@ -488,6 +488,39 @@ TEST(WalkingMpcRun, TheReadyHandIsHeldOffTheWallWhileTheWalkGoesOn) {
   EXPECT_LT(max_lean, 0.12) << "the chest upright [rad]";
 }
 
+// hand_ready_reach (0.5 m): at 2 steps (the wall's face at 0.88 m) the nearest candidate is 0.5 m
+// or more of palm travel from the hanging palm. Held out there whenever the reach check found a
+// point as the body swayed, the arm at its full stretch tipped the trunk 0.3 rad towards the
+// wall, the tip trigger sent the hand again and again, and the unpushed walk fell at 8.0 s.
+// With the bound the hand never reaches, the trunk stays within 0.05 rad of upright while the
+// steps go on, and every step lands (the palm goes out only in the last step, at 9.7 s, and
+// standing after it the trunk leans 0.2 rad: docs/hand.md sec. 16)
+TEST(WalkingMpcRun, TheReadyHandDoesNotTipTheWalkBesideAFarWall) {
+  engine::Scenario s = engine::loadScenario(sourcePath("scenarios/wall_recovery_2step.yaml"));
+  s.output.log = false;
+  s.pushes.clear();
+  s.controller.params["hand_ready_gap"] = Eigen::VectorXd::Constant(1, 0.05);
+  s.controller.params["hand_tip_rate"] = Eigen::VectorXd::Constant(1, 0.5);
+  s.controller.params["hand_tip_reach"] = Eigen::VectorXd::Constant(1, 0.3);
+  SimLoop loop(s);
+  const control::Telemetry& tm = loop.controller().telemetry();
+  const int phase = signal(tm, "hand_phase"), lean = signal(tm, "hand_tip_angle"), steps = signal(tm, "steps_landed");
+  int reaching = 0;
+  double max_lean = 0.0;
+  while (!loop.finished()) {
+    loop.tick();
+    if (tm.values[steps] < 8.0) max_lean = std::max(max_lean, std::abs(tm.values[lean]));
+    reaching += tm.values[phase] != 0.0 ? 1 : 0;
+  }
+  EXPECT_FALSE(loop.fall().fell) << loop.fall().reason;
+  const std::optional<WalkingFigures> w = loop.walkingFigures();
+  ASSERT_TRUE(w.has_value());
+  EXPECT_EQ(w->steps_planned, 8);
+  EXPECT_EQ(w->steps_landed, w->steps_planned);
+  EXPECT_EQ(reaching, 0);
+  EXPECT_LT(max_lean, 0.05) << "the trunk's lean while walking [rad]";
+}
+
 // the palm attitude task (docs/hand.md sec. 12) on the same 0-step push: over the reach the
 // palm's normal turns from 1.5 rad off the wall's to 0.37 rad (what the wrist's stops leave),
 // and the wall's largest force, the 1 ms impact of an edge of the hand of 699 N without the
