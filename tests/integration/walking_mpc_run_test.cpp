@@ -489,12 +489,12 @@ TEST(WalkingMpcRun, TheReadyHandIsHeldOffTheWallWhileTheWalkGoesOn) {
 }
 
 // hand_ready_reach (0.5 m): at 2 steps (the wall's face at 0.88 m) the nearest candidate is 0.5 m
-// or more of palm travel from the hanging palm. Held out there whenever the reach check found a
-// point as the body swayed, the arm at its full stretch tipped the trunk 0.3 rad towards the
-// wall, the tip trigger sent the hand again and again, and the unpushed walk fell at 8.0 s.
-// With the bound the hand never reaches, the trunk stays within 0.05 rad of upright while the
-// steps go on, and every step lands (the palm goes out only in the last step, at 9.7 s, and
-// standing after it the trunk leans 0.2 rad: docs/hand.md sec. 16)
+// or more of palm travel from the hanging palm, and the palm stays at the side until the last step
+// (it goes out at 9.7 s; standing after it the trunk leans 0.2 rad: docs/hand.md sec. 16). The
+// hand never reaches, the trunk stays within 0.05 rad of upright while the steps go on (0.027
+// measured), and every step lands. Without the bound the palm is held out from the start at its
+// full stretch and the lean reaches 0.055 rad; a held point kept after the reach check stopped
+// finding any (the first version) tipped the trunk 0.3 rad, and the unpushed walk fell at 8.0 s
 TEST(WalkingMpcRun, TheReadyHandDoesNotTipTheWalkBesideAFarWall) {
   engine::Scenario s = engine::loadScenario(sourcePath("scenarios/wall_recovery_2step.yaml"));
   s.output.log = false;
@@ -505,11 +505,13 @@ TEST(WalkingMpcRun, TheReadyHandDoesNotTipTheWalkBesideAFarWall) {
   SimLoop loop(s);
   const control::Telemetry& tm = loop.controller().telemetry();
   const int phase = signal(tm, "hand_phase"), lean = signal(tm, "hand_tip_angle"), steps = signal(tm, "steps_landed");
-  int reaching = 0;
+  const int ref_y = signal(tm, "hand_ref_y");
+  int reaching = 0, held = 0;
   double max_lean = 0.0;
   while (!loop.finished()) {
     loop.tick();
     if (tm.values[steps] < 8.0) max_lean = std::max(max_lean, std::abs(tm.values[lean]));
+    if (tm.values[steps] < 7.0) held += std::isfinite(tm.values[ref_y]) ? 1 : 0;
     reaching += tm.values[phase] != 0.0 ? 1 : 0;
   }
   EXPECT_FALSE(loop.fall().fell) << loop.fall().reason;
@@ -519,6 +521,7 @@ TEST(WalkingMpcRun, TheReadyHandDoesNotTipTheWalkBesideAFarWall) {
   EXPECT_EQ(w->steps_landed, w->steps_planned);
   EXPECT_EQ(reaching, 0);
   EXPECT_LT(max_lean, 0.05) << "the trunk's lean while walking [rad]";
+  EXPECT_EQ(held, 0) << "ticks with the palm held out before the last step";
 }
 
 // the palm attitude task (docs/hand.md sec. 12) on the same 0-step push: over the reach the
