@@ -210,7 +210,8 @@ WalkingController::WalkingController(const ControllerContext& ctx, const ParamVa
     IdQpFrames frames;
     frames.left_sole = ctx.left_sole_frame;
     frames.right_sole = ctx.right_sole_frame;
-    if (design_->def.idqp.torso.weight > 0.0 || (design_->def.hand_contact && design_->def.hand_torso_weight > 0.0)) {
+    if (design_->def.idqp.torso.weight > 0.0 ||
+        (design_->def.hand_contact && (design_->def.hand_torso_weight > 0.0 || design_->def.hand_ready_torso_weight > 0.0))) {
       frames.torso = ctx.trunk_frame;
     }
     if (design_->def.hand_contact && !ctx.contacts.empty()) {
@@ -1136,7 +1137,9 @@ void WalkingController::handReference(const Sensors& sensors) {
   idqp_refs_.hand_active = active || ready;
   idqp_refs_.hand_arm_only = ready && hand_trunk_frame_ >= 0;
   idqp_refs_.torso_weight = active && design_->def.hand_torso_weight > 0.0 ? design_->def.hand_torso_weight
-                                                                            : std::numeric_limits<double>::quiet_NaN();
+                            : ready && design_->def.hand_ready_torso_weight > 0.0
+                                ? design_->def.hand_ready_torso_weight
+                                : std::numeric_limits<double>::quiet_NaN();
   idqp_refs_.f_WHand.setZero();  // no force once the hand lets go
   // the palm's attitude is held while it goes to the wall and on it; on the way back it is free
   idqp_refs_.hand_rotation_active =

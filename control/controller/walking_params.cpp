@@ -189,6 +189,9 @@ std::vector<ParamSpec> walkingParamSpecs() {
        "hand: the palm is held out only to a candidate within this palm travel of where it is (an "
        "arm held out at its full stretch tips the trunk towards the wall: docs/hand.md sec. 16); "
        "once out, it stays while the reach check finds a candidate, and comes back when none"},
+      {"hand_ready_torso_weight", PShape::Scalar, 1, 0.0, 0.0, 1e6, "-",
+       "hand: while the palm is held out (hand_ready_gap), the weight of the chest orientation "
+       "task (0: idqp_torso_weight's; the arm's weight held out sags the chest towards the wall)"},
       {"hand_ready_rate", PShape::Scalar, 1, 6.0, 0.5, 50.0, "1/s",
        "hand: the natural frequency of the critically damped filter that takes the held-out "
        "palm's reference to its point off the wall (hand_ready_gap)"},
@@ -384,6 +387,7 @@ WalkingControlDef walkingControlDef(const ParamValues& p, int nj) {
   d.hand_tip_reach = get(p, "hand_tip_reach");
   d.hand_ready_gap = get(p, "hand_ready_gap");
   d.hand_ready_rate = get(p, "hand_ready_rate");
+  d.hand_ready_torso_weight = get(p, "hand_ready_torso_weight");
   d.hand_ready_reach = get(p, "hand_ready_reach");
   if (d.hand_contact && (d.planner != WalkingPlanner::Mpc || d.stabilizer != WalkingStabilizer::IdQp)) {
     throw std::invalid_argument("hand_contact: on needs planner: mpc (its slack) and stabilizer: id_qp (its hand task)");

@@ -108,6 +108,7 @@ struct WalkingControlDef {
   // [1/s] (docs/hand.md sec. 16)
   double hand_ready_gap = 0.0;
   double hand_ready_rate = 6.0;
+  double hand_ready_torso_weight = 0.0;  // the ID-QP's chest task while held out, 0: none [-]
   double hand_ready_reach = 0.5;  // held out only to a candidate within this palm travel [m]
   // recovery steps from standing (planner mpc)
   int recovery_steps = 0;
