@@ -1146,9 +1146,10 @@ void WalkingController::handReference(const Sensors& sensors) {
       active && hand_.phase != HandPhase::Releasing && design_->def.idqp.hand_rotation.weight > 0.0;
   if (ready) {
     // the held-out palm's reference: a critically damped filter to the point off the wall,
-    // stepped semi-implicitly at the control period (stable for rate * dt < 1)
+    // stepped semi-implicitly at the control period; the step is bounded to keep rate * dt
+    // below 0.5, where that stepping is stable and close to the exact response
     const double w = design_->def.hand_ready_rate;
-    const double dt = std::clamp(t - hand_ready_t_, 0.0, 0.05);
+    const double dt = std::clamp(t - hand_ready_t_, 0.0, 0.5 / w);
     hand_ready_t_ = t;
     const Eigen::Vector3d a = w * w * (hand_ready_target_W_ - hand_ready_p_W_) - 2.0 * w * hand_ready_v_W_;
     hand_ready_v_W_ += dt * a;
