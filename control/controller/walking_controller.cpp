@@ -908,13 +908,10 @@ int WalkingController::selectHandContact() {
   const FootstepMpcResult& r = handPlan();
   const double T = planner_->mpc->def.period;
   const int N = static_cast<int>(r.slack_W.cols());
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const HandCandidate& c : hand_candidates_) {
-    if (c.arm >= 0) nearest = std::min(nearest, c.distance);
-  }
-  if (!std::isfinite(nearest)) return -1;
+  const int k = nearestHandCandidate();
+  if (k < 0) return -1;
   HandPhaseState idle;
-  const int n_d = handSlackFreeSamples(d.def.hand, idle, nearest, T, N);
+  const int n_d = handSlackFreeSamples(d.def.hand, idle, hand_candidates_[static_cast<size_t>(k)].distance, T, N);
   const double z = planner_->mpc->def.com_height;
   HandDef hd;
   hd.mass = model_.total_mass;
@@ -970,12 +967,21 @@ int WalkingController::handSlackDelay(double t) const {
     case HandPhase::Idle:
     case HandPhase::Releasing: break;
   }
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const HandCandidate& c : hand_candidates_) {
-    if (c.arm >= 0) nearest = std::min(nearest, c.distance);
+  const int k = nearestHandCandidate();
+  if (k < 0) return 0;
+  return handSlackFreeSamples(design_->def.hand, HandPhaseState{}, hand_candidates_[static_cast<size_t>(k)].distance, T, N);
+}
+
+// the candidate our palm reaches with the least travel (the app's check), -1: none within reach
+int WalkingController::nearestHandCandidate() const {
+  int nearest = -1;
+  for (size_t i = 0; i < hand_candidates_.size(); ++i) {
+    const HandCandidate& c = hand_candidates_[i];
+    if (c.arm >= 0 && (nearest < 0 || c.distance < hand_candidates_[static_cast<size_t>(nearest)].distance)) {
+      nearest = static_cast<int>(i);
+    }
   }
-  if (!std::isfinite(nearest)) return 0;
-  return handSlackFreeSamples(design_->def.hand, HandPhaseState{}, nearest, T, N);
+  return nearest;
 }
 
 // the slack Alg. 1 decides on: all of it, or what a push on the wall can give (wall_slack.hpp)
@@ -1046,9 +1052,8 @@ void WalkingController::stepHand(const Sensors& s) {
                (d.def.hand_tip_angle > 0.0 && trunk_tip_angle_ > d.def.hand_tip_angle);
   if (in.tipping && d.def.hand_tip_reach > 0.0) {
     // a long reach tips the walk more than the push it answers (docs/hand.md sec. 14)
-    bool near = false;
-    for (const HandCandidate& c : hand_candidates_) near = near || (c.arm >= 0 && c.distance <= d.def.hand_tip_reach);
-    in.tipping = near;
+    const int k = nearestHandCandidate();
+    in.tipping = k >= 0 && hand_candidates_[static_cast<size_t>(k)].distance <= d.def.hand_tip_reach;
   }
   if (hand_.phase == HandPhase::Idle && in.max_slack > d.def.hand.slack_threshold) in.preferred = selectHandContact();
   const HandPhaseEvents ev = stepHandPhase(d.def.hand, hand_, in);
@@ -1103,12 +1108,7 @@ void WalkingController::updateHandReady(const Sensors& s) {
     hand_ready_on_ = false;
     return;
   }
-  int nearest = -1;
-  for (size_t i = 0; i < hand_candidates_.size(); ++i) {
-    const HandCandidate& c = hand_candidates_[i];
-    if (c.arm < 0) continue;
-    if (nearest < 0 || c.distance < hand_candidates_[static_cast<size_t>(nearest)].distance) nearest = static_cast<int>(i);
-  }
+  const int nearest = nearestHandCandidate();
   if (nearest < 0) {
     hand_ready_on_ = false;
     return;
@@ -1146,8 +1146,8 @@ void WalkingController::handReference(const Sensors& sensors) {
       active && hand_.phase != HandPhase::Releasing && design_->def.idqp.hand_rotation.weight > 0.0;
   if (ready) {
     // the held-out palm's reference: a critically damped filter to the point off the wall,
-    // stepped semi-implicitly at the control period; the step is bounded to keep rate * dt
-    // below 0.5, where that stepping is stable and close to the exact response
+    // stepped semi-implicitly over the time since its last step (none on the tick it starts);
+    // the step is bounded to keep rate * dt below 0.5, where that stepping is stable
     const double w = design_->def.hand_ready_rate;
     const double dt = std::clamp(t - hand_ready_t_, 0.0, 0.5 / w);
     hand_ready_t_ = t;

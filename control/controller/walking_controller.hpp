@@ -144,6 +144,7 @@ class WalkingController final : public Controller {
   int selectHandContact();
   void handReference(const Sensors& s);
   void updateHandReady(const Sensors& s);
+  int nearestHandCandidate() const;
   void startRecovery(double t_plan, const Eigen::Vector2d& dcm_W);
   void publish(const Sensors& s);
 
